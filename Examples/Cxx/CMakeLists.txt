@@ -1,0 +1,20 @@
+set(vtkhatching_example_components
+  FiltersCore FiltersSources FiltersGeneral FiltersTexture IOGeometry IOImage CommonComputationalGeometry
+  CommonTransforms)
+set(vtkhatching_examples_ok TRUE)
+foreach (component IN LISTS vtkhatching_example_components)
+  if (NOT TARGET VTK::${component})
+    message(STATUS "vtkHatching: examples skipped, VTK::${component} is missing")
+    set(vtkhatching_examples_ok FALSE)
+  endif ()
+endforeach ()
+if (NOT vtkhatching_examples_ok)
+  return ()
+endif ()
+
+add_executable(vtkHatchingGallery Gallery/Gallery.cxx)
+target_link_libraries(vtkHatchingGallery PRIVATE vtkHatching::Hatching
+  VTK::CommonComputationalGeometry VTK::CommonSystem VTK::CommonTransforms VTK::FiltersCore
+  VTK::FiltersGeneral VTK::FiltersSources VTK::FiltersTexture VTK::IOGeometry VTK::IOImage
+  VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS vtkHatchingGallery MODULES vtkHatching::Hatching VTK::RenderingOpenGL2)

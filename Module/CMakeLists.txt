@@ -1,0 +1,40 @@
+# GLM: header-only CPU mirror of the shader maths (vtkHatchingMath.h, a public
+# header), so consumers of the installed package find it too.
+vtk_module_find_package(PACKAGE glm)
+
+set(classes
+  vtkHatchingObjectFactory
+  vtkHatchingPolyDataMapper
+  vtkHatchingStyle
+  vtkStrokeMapSource)
+
+# Not wrapped: the GLM mirror is C++ templates, and parsing GLM would only slow the
+# wrapping tools down (minutes) for nothing a wrapped language could call.
+set(nowrap_headers
+  vtkHatchingMath.h)
+
+# GLSL snippets live as files and are embedded at build time.
+set(shader_files
+  glsl/vtkHatchingCoordinatesFS.glsl
+  glsl/vtkHatchingInkFS.glsl
+  glsl/vtkHatchingToneFS.glsl)
+set(shader_sources)
+set(shader_headers)
+foreach (file IN LISTS shader_files)
+  vtk_encode_string(
+    INPUT         "${file}"
+    EXPORT_SYMBOL "VTKHATCHING_NO_EXPORT"
+    EXPORT_HEADER "vtkHatchingModule.h"
+    HEADER_OUTPUT header
+    SOURCE_OUTPUT source)
+  list(APPEND shader_sources "${source}")
+  list(APPEND shader_headers "${header}")
+endforeach ()
+
+vtk_module_add_module(vtkHatching::Hatching
+  CLASSES ${classes}
+  NOWRAP_HEADERS ${nowrap_headers}
+  SOURCES ${shader_sources}
+  PRIVATE_HEADERS ${shader_headers})
+
+vtk_module_link(vtkHatching::Hatching PUBLIC glm::glm)

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: BSD-3-Clause
+//
+// Tone functions of the hatching mapper. Inserted before the lighting declarations of the
+// fragment shader. Their CPU twins are in vtkHatchingMath.h: keep both identical.
+//
+// T: screen or stroke-map value in [0,1], 1 = paper; I: target intensity in [0,1].
+// Each threshold returns the paper amount of the pixel (ink is 1 - that).
+
+uniform sampler2D hatchPattern;
+// hatch coordinates -> pattern texture coordinates: st = (dot(m.xy, p), dot(m.zw, p)) + offset
+uniform vec4 hatchPatternMatrix;
+uniform vec2 hatchPatternOffset;
+uniform float hatchSharpness;
+uniform vec3 hatchInkColor;
+uniform vec3 hatchPaperColor;
+
+float hatchLuminance(vec3 rgb)
+{
+  return dot(rgb, vec3(0.2126, 0.7152, 0.0722));
+}
+
+// Freudenberg's smooth threshold taken literally.
+float hatchThresholdSeed(float T, float I, float c)
+{
+  return clamp(1.0 - c * (1.0 - (T + I)), 0.0, 1.0);
+}
+
+// The same ramp centred on T + I = 1: mean ink of a uniform screen is 1 - I.
+float hatchThreshold(float T, float I, float c)
+{
+  return clamp(0.5 + c * (T + I - 1.0), 0.0, 1.0);
+}
+
+// Sharpness from the pattern's change across one pixel (w = fwidth(T)): edges stay
+// one pixel wide; halftone screens finer than a pixel fade to the flat tone I.
+float hatchThresholdAntialiased(float T, float I, float w)
+{
+  float edge = clamp(0.5 + (T + I - 1.0) / max(w, 1e-4), 0.0, 1.0);
+#if defined(HATCH_HALFTONE)
+  return mix(edge, I, smoothstep(0.5, 1.0, w));
+#else
+  return edge;
+#endif
+}

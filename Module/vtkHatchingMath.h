@@ -1,0 +1,454 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   vtkHatchingMath.h
+ * @brief  CPU mirror (GLM) of the tone functions in glsl/vtkHatchingToneFS.glsl.
+ *
+ * Every function here has a GLSL twin of the same name (prefixed `hatch` in GLSL)
+ * and the same arithmetic. The tests compare both: the CPU predicts the mean ink of
+ * a flat, evenly lit patch and the GPU must draw that amount. A change to one side
+ * is a change to the other.
+ *
+ * Conventions:
+ * - T is the halftone screen or stroke-map value in [0,1]: 1 is paper, lower values
+ *   turn to ink first as the surface darkens.
+ * - I is the target intensity in [0,1] (0 black, 1 paper white).
+ * - Threshold functions return the *paper* amount of a pixel in [0,1]; ink is 1 - that.
+ *
+ * This header is used by the module (built-in screens, stroke-map composition) and by
+ * the tests. It needs GLM's headers only.
+ */
+
+#ifndef vtkHatchingMath_h
+#define vtkHatchingMath_h
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <vector>
+
+namespace vtkHatching
+{
+
+/// Rec. 709 luminance weights, as in GLSL `hatchLuminance`.
+inline float Luminance(const glm::vec3& rgb)
+{
+  return glm::dot(rgb, glm::vec3(0.2126f, 0.7152f, 0.0722f));
+}
+
+/**
+ * Freudenberg's smooth threshold taken literally: `clamp(1 - c (1 - (T + I)))`.
+ * With T uniform on [0,1] it draws every mid tone 1/(2c) too light (the ramp
+ * starts at the hard-threshold edge instead of straddling it).
+ */
+inline float ThresholdSeed(float T, float I, float c)
+{
+  return glm::clamp(1.0f - c * (1.0f - (T + I)), 0.0f, 1.0f);
+}
+
+/**
+ * The same ramp centred on the hard-threshold edge T + I = 1:
+ * `clamp(0.5 + c (T + I - 1))`. Mean ink of a uniform screen is then exactly 1 - I
+ * in mid tones, whatever c is. This is the default ("calibrated") threshold.
+ */
+inline float Threshold(float T, float I, float c)
+{
+  return glm::clamp(0.5f + c * (T + I - 1.0f), 0.0f, 1.0f);
+}
+
+/**
+ * Antialiased threshold: the sharpness is derived from the pattern's change across one
+ * pixel, w = fwidth(T), so every stroke edge is about one pixel wide at any zoom.
+ * For a halftone screen (`fade` true), a pixel that spans much of a period (w > 0.5)
+ * cannot resolve the strokes, and the result fades to the flat tone I, which is what a
+ * box filter over the screen gives: no moire, and the tone stays right. Stroke maps
+ * have real edges where w is large (stroke against paper), so they do not fade.
+ */
+inline float ThresholdAntialiased(float T, float I, float w, bool fade = true)
+{
+  const float edge = glm::clamp(0.5f + (T + I - 1.0f) / glm::max(w, 1e-4f), 0.0f, 1.0f);
+  return fade ? glm::mix(edge, I, glm::smoothstep(0.5f, 1.0f, w)) : edge;
+}
+
+/// The built-in halftone screens.
+enum class Screen : int
+{
+  Line = 0,       ///< parallel lines whose width follows the light (seed, Fig. 1)
+  Dot = 1,        ///< round dots that grow and merge (Euclidean dot)
+  CrossHatch = 2, ///< lines in one direction, a second direction from mid tones on
+};
+
+/// Triangle wave with period 1: 0 at x = 0.5, 1 at integers. Uniform on [0,1].
+inline float TriangleWave(float x)
+{
+  return std::abs(2.0f * (x - std::floor(x)) - 1.0f);
+}
+
+/**
+ * Replace every value by its mid-rank, so the values are uniformly distributed on
+ * [0,1]: a hard threshold at 1 - I then inks exactly a share 1 - I of the texels.
+ * Equal values share one rank, so symmetric spot functions stay symmetric.
+ */
+inline void EqualizeHistogram(std::vector<float>& values)
+{
+  const std::size_t n = values.size();
+  if (n == 0)
+  {
+    return;
+  }
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(),
+    [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
+  std::vector<float> ranked(n);
+  std::size_t i = 0;
+  while (i < n)
+  {
+    std::size_t j = i;
+    while (j + 1 < n && values[order[j + 1]] == values[order[i]])
+    {
+      ++j;
+    }
+    const float rank = (0.5f * static_cast<float>(i + j) + 0.5f) / static_cast<float>(n);
+    for (std::size_t k = i; k <= j; ++k)
+    {
+      ranked[order[k]] = rank;
+    }
+    i = j + 1;
+  }
+  values.swap(ranked);
+}
+
+/**
+ * One period of a built-in screen as a size x size tile (row-major, y up), values in
+ * [0,1], tileable. The texture repeats it; one tile is one screen period.
+ */
+inline std::vector<float> MakeScreen(Screen screen, int size)
+{
+  size = std::max(size, 2);
+  std::vector<float> tile(static_cast<std::size_t>(size) * size);
+  for (int y = 0; y < size; ++y)
+  {
+    for (int x = 0; x < size; ++x)
+    {
+      // texel centres; integer texel indices map the triangle wave's peaks and
+      // troughs onto texel centres, so linear filtering reproduces it exactly
+      const float u = static_cast<float>(x) / size;
+      const float v = static_cast<float>(y) / size;
+      float value = 0.0f;
+      switch (screen)
+      {
+        case Screen::Line:
+          value = TriangleWave(v);
+          break;
+        case Screen::Dot:
+        {
+          // PostScript's Euclidean spot function on |x|, |y| in [0,1] (0 at the dot
+          // centre, 1 at the cell border); negated so the centre turns to ink first
+          const float dx = TriangleWave(u);
+          const float dy = TriangleWave(v);
+          float spot;
+          if (dx + dy <= 1.0f)
+          {
+            spot = 1.0f - (dx * dx + dy * dy);
+          }
+          else
+          {
+            spot = (dx - 1.0f) * (dx - 1.0f) + (dy - 1.0f) * (dy - 1.0f) - 1.0f;
+          }
+          value = -spot;
+          break;
+        }
+        case Screen::CrossHatch:
+          // first direction at once, the second one only past a third of the ink
+          value = std::min(TriangleWave(v), 0.35f + TriangleWave(u));
+          break;
+      }
+      tile[static_cast<std::size_t>(y) * size + x] = value;
+    }
+  }
+  if (screen != Screen::Line)
+  {
+    EqualizeHistogram(tile);
+  }
+  return tile;
+}
+
+/**
+ * Bilinear lookup with GL_REPEAT wrapping and texel centres at (i + 0.5) / size, as
+ * `texture()` on a GL_LINEAR sampler does.
+ */
+inline float SampleRepeat(const float* data, int width, int height, const glm::vec2& st)
+{
+  const float x = st.x * width - 0.5f;
+  const float y = st.y * height - 0.5f;
+  const float fx = std::floor(x);
+  const float fy = std::floor(y);
+  const float ax = x - fx;
+  const float ay = y - fy;
+  auto wrap = [](long i, int n) { return static_cast<int>(((i % n) + n) % n); };
+  const int x0 = wrap(static_cast<long>(fx), width);
+  const int x1 = wrap(static_cast<long>(fx) + 1, width);
+  const int y0 = wrap(static_cast<long>(fy), height);
+  const int y1 = wrap(static_cast<long>(fy) + 1, height);
+  const float v00 = data[static_cast<std::size_t>(y0) * width + x0];
+  const float v10 = data[static_cast<std::size_t>(y0) * width + x1];
+  const float v01 = data[static_cast<std::size_t>(y1) * width + x0];
+  const float v11 = data[static_cast<std::size_t>(y1) * width + x1];
+  return glm::mix(glm::mix(v00, v10, ax), glm::mix(v01, v11, ax), ay);
+}
+
+/**
+ * Grey level of each stroke layer from the ink coverage the map has once that layer is
+ * drawn (cumulative, layer 0 first). Layer k turns to ink where T < 1 - I, i.e. for
+ * I < 1 - level_k; placing the level midway between the coverage before and after the
+ * layer rounds the drawn coverage to the nearest available tone, so the mean tone
+ * follows 1 - I without a bias. Levels are kept strictly increasing.
+ */
+inline std::vector<float> LayerLevels(const std::vector<float>& cumulativeCoverage)
+{
+  std::vector<float> levels(cumulativeCoverage.size());
+  float before = 0.0f;
+  float last = -1.0f;
+  for (std::size_t k = 0; k < cumulativeCoverage.size(); ++k)
+  {
+    const float after = glm::clamp(cumulativeCoverage[k], before, 1.0f);
+    float level = 0.5f * (before + after);
+    level = std::max(level, last + 1.0f / 255.0f);
+    levels[k] = glm::clamp(level, 0.0f, 254.0f / 255.0f);
+    last = levels[k];
+    before = after;
+  }
+  return levels;
+}
+
+/**
+ * Composite prioritized stroke layers into one stroke map (the seed's Fig. 2). Each
+ * layer holds ink coverage in [0,1] per texel; layer 0 has the highest priority. The
+ * map starts as paper (1) and is painted from the last layer to the first, each at its
+ * own grey level, so a texel covered by several layers keeps the first layer's level.
+ */
+inline std::vector<float> CompositeLayers(
+  const std::vector<std::vector<float>>& layerCoverage, const std::vector<float>& levels)
+{
+  if (layerCoverage.empty())
+  {
+    return {};
+  }
+  std::vector<float> map(layerCoverage[0].size(), 1.0f);
+  for (std::size_t k = layerCoverage.size(); k-- > 0;)
+  {
+    const std::vector<float>& layer = layerCoverage[k];
+    for (std::size_t i = 0; i < map.size() && i < layer.size(); ++i)
+    {
+      map[i] = glm::mix(map[i], levels[k], glm::clamp(layer[i], 0.0f, 1.0f));
+    }
+  }
+  return map;
+}
+
+/// Mid-rank values from `from` to `to` for texels `ids`, ordered by `key` (ties share).
+template <typename Key>
+inline void SpreadByRank(
+  std::vector<std::size_t>& ids, Key key, double from, double to, std::vector<float>& map)
+{
+  std::stable_sort(
+    ids.begin(), ids.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  for (std::size_t r = 0; r < ids.size();)
+  {
+    std::size_t e = r;
+    while (e + 1 < ids.size() && key(ids[e + 1]) == key(ids[r]))
+    {
+      ++e;
+    }
+    const double rank = (0.5 * static_cast<double>(r + e) + 0.5) / ids.size();
+    for (std::size_t q = r; q <= e; ++q)
+    {
+      map[ids[q]] = static_cast<float>(from + (to - from) * rank);
+    }
+    r = e + 1;
+  }
+}
+
+/**
+ * Composite stroke layers whose strokes grow from their centre line as the tone darkens
+ * (the default of vtkStrokeMapSource), on a width x height tile.
+ *
+ * `profiles[k]` holds, per texel, the distance to the nearest stroke centre of layer k
+ * relative to the stroke's half width (0 on the centre line, below 1 inside a stroke, 1
+ * or more outside; a huge value where no stroke measured it). The texels that layer k adds (inside
+ * its strokes, not covered by an earlier layer: priority) are ranked from the centre lines outwards
+ * and get values spread from C(k-1) to C(k), the share of texels covered before and after the layer
+ * (C(-1) = 0). So layer k appears at I = 1 - C(k-1) and reaches full width at
+ * I = 1 - C(k): the ink share of a hard threshold is exactly 1 - I and strokes stay
+ * black, the seed's halftone line screen applied to every layer. The inner `core` share
+ * of a stroke's width appears at once: hairlines sampled on texels would otherwise
+ * appear stroke by stroke, depending on where each centre falls between texel centres.
+ *
+ * With `fill`, the paper left after the last layer is ranked too, by its distance to
+ * the nearest ink (wrapping around the tile), and spread from C(last) to 1: in the
+ * deepest shadows the strokes merge into solid black, so the map reproduces every tone
+ * from white to black. Without it the paper stays 1.
+ *
+ * `cumulative`, when given, receives C(k) per layer.
+ */
+inline std::vector<float> CompositeGrowingLayers(const std::vector<std::vector<float>>& profiles,
+  int width, int height, bool fill = true, std::vector<float>* cumulative = nullptr,
+  float core = 0.5f)
+{
+  if (cumulative)
+  {
+    cumulative->clear();
+  }
+  if (profiles.empty())
+  {
+    return {};
+  }
+  const std::size_t n = static_cast<std::size_t>(width) * height;
+  std::vector<float> map(n, 1.0f);
+  std::vector<bool> covered(n, false);
+  std::vector<std::size_t> added;
+  double before = 0.0;
+  for (const std::vector<float>& profile : profiles)
+  {
+    added.clear();
+    for (std::size_t i = 0; i < n && i < profile.size(); ++i)
+    {
+      if (!covered[i] && profile[i] < 1.0f)
+      {
+        added.push_back(i);
+        covered[i] = true;
+      }
+    }
+    const double share = static_cast<double>(added.size()) / n;
+    SpreadByRank(
+      added, [&](std::size_t i) { return std::max(0.0f, profile[i] - core); }, before,
+      before + share, map);
+    before += share;
+    if (cumulative)
+    {
+      cumulative->push_back(static_cast<float>(before));
+    }
+  }
+
+  if (fill && before > 0.0 && before < 1.0)
+  {
+    // Rank the paper by how close it is to a stroke: the relative distance from the
+    // profiles where strokes measured it, else breadth-first steps (4-neighbours,
+    // wrapping) from the nearest measured texel, after all measured ones.
+    std::vector<float> near(n, std::numeric_limits<float>::max());
+    for (const std::vector<float>& profile : profiles)
+    {
+      for (std::size_t i = 0; i < n && i < profile.size(); ++i)
+      {
+        near[i] = std::min(near[i], profile[i]);
+      }
+    }
+    std::vector<int> steps(n, -1);
+    std::vector<std::size_t> queue;
+    queue.reserve(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (near[i] < 1e6f)
+      {
+        steps[i] = 0;
+        queue.push_back(i);
+      }
+    }
+    for (std::size_t head = 0; head < queue.size(); ++head)
+    {
+      const std::size_t i = queue[head];
+      const int x = static_cast<int>(i % width);
+      const int y = static_cast<int>(i / width);
+      const int nx[4] = { (x + 1) % width, (x + width - 1) % width, x, x };
+      const int ny[4] = { y, y, (y + 1) % height, (y + height - 1) % height };
+      for (int k = 0; k < 4; ++k)
+      {
+        const std::size_t j = static_cast<std::size_t>(ny[k]) * width + nx[k];
+        if (steps[j] < 0)
+        {
+          steps[j] = steps[i] + 1;
+          queue.push_back(j);
+        }
+      }
+    }
+    std::vector<std::size_t> paper;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (!covered[i])
+      {
+        paper.push_back(i);
+      }
+    }
+    // the last texel stays below paper white (also after 8-bit rounding), so I = 1
+    // never inks it
+    SpreadByRank(
+      paper,
+      [&](std::size_t i) { return steps[i] == 0 ? near[i] : 1e6f + static_cast<float>(steps[i]); },
+      before, 1.0 - 1.0 / 255.0, map);
+  }
+  return map;
+}
+
+/// Which threshold a prediction uses; mirrors the shader's compile-time switch.
+enum class ThresholdKind : int
+{
+  Calibrated = 0,  ///< Threshold()
+  Seed = 1,        ///< ThresholdSeed()
+  Antialiased = 2, ///< ThresholdAntialiased()
+};
+
+/**
+ * Mean ink (0..1) that the shader draws on a flat patch of constant intensity I,
+ * simulated pixel by pixel. `pixelToST` maps pixel centres to pattern coordinates
+ * exactly as the shader's pattern matrix does for screen-space coordinates; fwidth is
+ * computed as the GPU does, from differences inside 2x2 pixel quads.
+ */
+inline double PredictMeanInk(const std::vector<float>& pattern, int width, int height, float I,
+  ThresholdKind kind, float sharpness, const glm::mat2& pixelToST, int pixelsX, int pixelsY,
+  bool halftone = true)
+{
+  auto T = [&](float px, float py)
+  { return SampleRepeat(pattern.data(), width, height, pixelToST * glm::vec2(px, py)); };
+  double ink = 0.0;
+  for (int y = 0; y < pixelsY; ++y)
+  {
+    for (int x = 0; x < pixelsX; ++x)
+    {
+      const float cx = x + 0.5f;
+      const float cy = y + 0.5f;
+      const float t = T(cx, cy);
+      float paper = 0.0f;
+      switch (kind)
+      {
+        case ThresholdKind::Calibrated:
+          paper = Threshold(t, I, sharpness);
+          break;
+        case ThresholdKind::Seed:
+          paper = ThresholdSeed(t, I, sharpness);
+          break;
+        case ThresholdKind::Antialiased:
+        {
+          // coarse derivatives: the quad's left/bottom pixel pair
+          const float qx = static_cast<float>(x - (x & 1)) + 0.5f;
+          const float qy = static_cast<float>(y - (y & 1)) + 0.5f;
+          const float t00 = T(qx, qy);
+          const float dx = T(qx + 1.0f, qy) - t00;
+          const float dy = T(qx, qy + 1.0f) - t00;
+          paper = ThresholdAntialiased(t, I, std::abs(dx) + std::abs(dy), halftone);
+          break;
+        }
+      }
+      ink += 1.0 - paper;
+    }
+  }
+  return ink / (static_cast<double>(pixelsX) * pixelsY);
+}
+
+} // namespace vtkHatching
+
+#endif
+// VTK-HeaderTest-Exclude: vtkHatchingMath.h

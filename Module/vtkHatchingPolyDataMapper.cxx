@@ -1,0 +1,408 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkHatchingPolyDataMapper.h"
+
+#include "vtkHatchingStyle.h"
+
+#include "vtkActor.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h" // also brings in the GL loader (glew in 9.1, glad in 9.4+)
+#include "vtkOpenGLHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLVertexBufferObjectCache.h"
+#include "vtkOpenGLVertexBufferObjectGroup.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+
+// shader snippets, embedded at build time from glsl/*.glsl
+#include "vtkHatchingCoordinatesFS.h"
+#include "vtkHatchingInkFS.h"
+#include "vtkHatchingToneFS.h"
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+vtkStandardNewMacro(vtkHatchingPolyDataMapper);
+
+namespace
+{
+// Size of one coordinate unit (see vtkHatchingStyle) per coordinate mode.
+constexpr double TCoordUnit = 1.0 / 256.0;
+constexpr double ScreenUnit = 1.0;
+
+enum ShaderKeyBits
+{
+  KeyHatching = 1 << 0,
+  KeyStrokeMap = 1 << 1,
+  KeyTCoords = 1 << 2,
+  KeyThresholdShift = 3 // two bits
+};
+}
+
+//------------------------------------------------------------------------------
+vtkHatchingPolyDataMapper::vtkHatchingPolyDataMapper()
+{
+  this->Style = vtkSmartPointer<vtkHatchingStyle>::New();
+  this->PatternTexture->SetWrapS(vtkTextureObject::Repeat);
+  this->PatternTexture->SetWrapT(vtkTextureObject::Repeat);
+  this->PatternTexture->SetMagnificationFilter(vtkTextureObject::Linear);
+}
+
+//------------------------------------------------------------------------------
+vtkHatchingPolyDataMapper::~vtkHatchingPolyDataMapper() = default;
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::SetStyle(vtkHatchingStyle* style)
+{
+  if (style == this->Style && style)
+  {
+    return;
+  }
+  // The style is not part of the mapper's modification time on purpose: a Modified()
+  // here would rebuild buffers and shaders. Shader-relevant changes are detected
+  // through the shader key, pattern changes through the pattern time.
+  this->Style = style ? style : vtkSmartPointer<vtkHatchingStyle>::New().GetPointer();
+}
+
+//------------------------------------------------------------------------------
+vtkHatchingStyle* vtkHatchingPolyDataMapper::GetStyle()
+{
+  return this->Style;
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::SetHatching(bool on)
+{
+  // only the shader key changes; no Modified(), so buffers are kept
+  this->Hatching = on;
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->PatternTexture->ReleaseGraphicsResources(window);
+  this->UploadedPatternTime = 0;
+  this->UploadedPatternMode = -1;
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::CheckInput()
+{
+  vtkPolyData* input = this->GetInput();
+  if (!input || input->GetMTime() == this->CheckedInputTime)
+  {
+    return;
+  }
+  this->CheckedInputTime = input->GetMTime();
+  if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
+  {
+    vtkWarningMacro("The input has no " << (input->GetNumberOfPoints() ? "cells" : "points")
+                                        << ": nothing to hatch.");
+    return;
+  }
+  if (input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
+  {
+    return; // points and lines are drawn as the stock mapper draws them
+  }
+  if (!input->GetPointData()->GetNormals() && !input->GetCellData()->GetNormals())
+  {
+    vtkWarningMacro("The input has no normals: the light, and so the hatching, is "
+                    "computed per facet. Run vtkPolyDataNormals for smooth tone.");
+  }
+  if (this->Style->GetCoordinateMode() == vtkHatchingStyle::TextureCoordinates &&
+    !input->GetPointData()->GetTCoords())
+  {
+    vtkWarningMacro("The input has no texture coordinates: the pattern is drawn in "
+                    "screen space (fixed to the paper). Generate coordinates (e.g. "
+                    "vtkTextureMapToSphere) to attach the strokes to the surface.");
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::ComputeBounds()
+{
+  // Empty data is culled before it reaches RenderPiece: check it here too.
+  this->CheckInput();
+  this->Superclass::ComputeBounds();
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
+{
+  this->CheckInput();
+  this->Superclass::RenderPiece(ren, act);
+}
+
+//------------------------------------------------------------------------------
+int vtkHatchingPolyDataMapper::ComputeShaderKey()
+{
+  if (!this->Hatching)
+  {
+    return 0;
+  }
+  vtkHatchingStyle* style = this->Style;
+  vtkDataArray* tcoords =
+    this->CurrentInput ? this->CurrentInput->GetPointData()->GetTCoords() : nullptr;
+  this->UseTCoords = style->GetCoordinateMode() == vtkHatchingStyle::TextureCoordinates &&
+    tcoords && (tcoords->GetNumberOfComponents() == 2 || tcoords->GetNumberOfComponents() == 3);
+  int key = KeyHatching;
+  key |= style->GetMode() == vtkHatchingStyle::StrokeMap ? KeyStrokeMap : 0;
+  key |= this->UseTCoords ? KeyTCoords : 0;
+  key |= style->GetEffectiveThreshold() << KeyThresholdShift;
+  return key;
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act)
+{
+  const int key = this->ComputeShaderKey();
+  if (key != this->ShaderKey)
+  {
+    this->ShaderKey = key;
+    this->ShaderKeyTime.Modified();
+  }
+
+  this->Superclass::RenderPieceStart(ren, act);
+
+  if (this->Hatching)
+  {
+    this->UpdatePatternTexture(ren);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::UpdatePatternTexture(vtkRenderer* ren)
+{
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!renWin)
+  {
+    return;
+  }
+  vtkHatchingStyle* style = this->Style;
+  const vtkMTimeType patternTime = style->GetPatternMTime();
+  const int mode = style->GetMode();
+  if (this->PatternTexture->GetContext() != renWin)
+  {
+    this->PatternTexture->SetContext(renWin);
+    this->UploadedPatternTime = 0;
+  }
+  if (patternTime != this->UploadedPatternTime || mode != this->UploadedPatternMode ||
+    !this->PatternTexture->GetHandle())
+  {
+    std::vector<float> texels;
+    int width = 0;
+    int height = 0;
+    if (!style->GetPatternTexels(texels, width, height) || texels.empty())
+    {
+      // cannot happen with the built-in fallbacks; draw paper rather than garbage
+      texels.assign(1, 1.0f);
+      width = height = 1;
+    }
+    const int maxSize = vtkTextureObject::GetMaximumTextureSize(renWin);
+    if (maxSize > 0 && (width > maxSize || height > maxSize))
+    {
+      vtkWarningMacro("The pattern ("
+        << width << "x" << height << ") exceeds the largest texture this context takes (" << maxSize
+        << "); it is cropped to " << maxSize << ".");
+      const int w = std::min(width, maxSize);
+      const int h = std::min(height, maxSize);
+      std::vector<float> cropped(static_cast<std::size_t>(w) * h);
+      for (int y = 0; y < h; ++y)
+      {
+        std::copy_n(texels.begin() + static_cast<std::ptrdiff_t>(y) * width, w,
+          cropped.begin() + static_cast<std::ptrdiff_t>(y) * w);
+      }
+      texels.swap(cropped);
+      width = w;
+      height = h;
+    }
+
+    // Halftone screens are sampled without mipmaps: averaging a screen turns it into
+    // a flat grey that a threshold cannot reproduce; the antialiased threshold fades to
+    // the flat tone itself. Stroke maps are mipmapped so distant strokes blend to tone.
+    const bool mipmaps = mode == vtkHatchingStyle::StrokeMap;
+    this->PatternTexture->SetMinificationFilter(
+      mipmaps ? vtkTextureObject::LinearMipmapLinear : vtkTextureObject::Linear);
+    this->PatternTexture->Create2DFromRaw(static_cast<unsigned int>(width),
+      static_cast<unsigned int>(height), 1, VTK_FLOAT, texels.data());
+    if (mipmaps)
+    {
+      this->PatternTexture->Activate();
+      glGenerateMipmap(GL_TEXTURE_2D);
+      this->PatternTexture->Deactivate();
+    }
+    vtkOpenGLCheckErrorMacro("failed after uploading the hatching pattern");
+    this->PatternSize[0] = width;
+    this->PatternSize[1] = height;
+    this->UploadedPatternTime = patternTime;
+    this->UploadedPatternMode = mode;
+    ++this->PatternUploadCount;
+  }
+  this->PatternTexture->Activate();
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* act)
+{
+  if (this->Hatching && this->PatternTexture->GetContext())
+  {
+    this->PatternTexture->Deactivate();
+  }
+  this->Superclass::RenderPieceFinish(ren, act);
+}
+
+//------------------------------------------------------------------------------
+bool vtkHatchingPolyDataMapper::GetNeedToRebuildShaders(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+{
+  // the superclass updates its light and pass state as a side effect: call it first
+  const bool rebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
+  return rebuild || cellBO.ShaderSourceTime < this->ShaderKeyTime;
+}
+
+//------------------------------------------------------------------------------
+bool vtkHatchingPolyDataMapper::IsHatchedPrimitive(vtkActor* act) const
+{
+  if (!this->Hatching || this->DrawingVertices)
+  {
+    return false;
+  }
+  if (act->GetProperty()->GetRepresentation() != VTK_SURFACE)
+  {
+    return false;
+  }
+  return this->LastBoundBO == &this->Primitives[PrimitiveTris] ||
+    this->LastBoundBO == &this->Primitives[PrimitiveTriStrips];
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::ReplaceShaderLight(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+{
+  ++this->ShaderBuildCount;
+  const bool hatched = this->IsHatchedPrimitive(act);
+  if (hatched)
+  {
+    // Declarations go before VTK's lighting uniforms, which consume the tag.
+    std::string fs = shaders[vtkShader::Fragment]->GetSource();
+    std::ostringstream dec;
+    switch (this->Style->GetEffectiveThreshold())
+    {
+      case vtkHatchingStyle::Seed:
+        dec << "#define HATCH_THRESHOLD_SEED\n";
+        break;
+      case vtkHatchingStyle::Antialiased:
+        dec << "#define HATCH_THRESHOLD_ANTIALIASED\n";
+        break;
+      default:
+        break;
+    }
+    if (this->UseTCoords)
+    {
+      dec << "#define HATCH_COORDINATES_TCOORD\n";
+    }
+    if (this->Style->GetMode() == vtkHatchingStyle::Halftone)
+    {
+      dec << "#define HATCH_HALFTONE\n";
+    }
+    dec << vtkHatchingToneFS << "\n" << vtkHatchingCoordinatesFS << "\n//VTK::Light::Dec\n";
+    vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", dec.str());
+    shaders[vtkShader::Fragment]->SetSource(fs);
+  }
+
+  this->Superclass::ReplaceShaderLight(shaders, ren, act);
+
+  if (hatched)
+  {
+    // After VTK's lighting code, which ends by writing gl_FragData[0] and re-appends
+    // the tag; keep the tag for later passes.
+    std::string fs = shaders[vtkShader::Fragment]->GetSource();
+    vtkShaderProgram::Substitute(
+      fs, "//VTK::Light::Impl", std::string(vtkHatchingInkFS) + "  //VTK::Light::Impl\n", false);
+    shaders[vtkShader::Fragment]->SetSource(fs);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::ReplaceShaderTCoord(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+{
+  // The stock path passes texture coordinates only when the actor has a texture, so
+  // the mapper passes its own copy (attribute hatchTCoordMC) under its own name.
+  if (this->IsHatchedPrimitive(act) && this->UseTCoords)
+  {
+    std::string vs = shaders[vtkShader::Vertex]->GetSource();
+    vtkShaderProgram::Substitute(vs, "//VTK::TCoord::Dec",
+      "in vec2 hatchTCoordMC;\nout vec2 hatchTCoordVSOutput;\n//VTK::TCoord::Dec");
+    vtkShaderProgram::Substitute(
+      vs, "//VTK::TCoord::Impl", "hatchTCoordVSOutput = hatchTCoordMC;\n//VTK::TCoord::Impl");
+    shaders[vtkShader::Vertex]->SetSource(vs);
+  }
+  this->Superclass::ReplaceShaderTCoord(shaders, ren, act);
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
+{
+  vtkPolyData* poly = this->CurrentInput;
+  vtkDataArray* tcoords = poly ? poly->GetPointData()->GetTCoords() : nullptr;
+  if (tcoords && tcoords->GetNumberOfComponents() != 2 && tcoords->GetNumberOfComponents() != 3)
+  {
+    tcoords = nullptr;
+  }
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  this->VBOs->CacheDataArray("hatchTCoordMC", tcoords, renWin->GetVBOCache(), VTK_FLOAT);
+  this->Superclass::BuildBufferObjects(ren, act);
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+{
+  this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
+
+  vtkShaderProgram* program = cellBO.Program;
+  if (!program || !program->IsUniformUsed("hatchPattern"))
+  {
+    return;
+  }
+  vtkHatchingStyle* style = this->Style;
+  program->SetUniformi("hatchPattern", this->PatternTexture->GetTextureUnit());
+
+  // pattern matrix: rotate the hatch coordinates, then scale one tile to [0,1]
+  double tileUnits[2];
+  style->GetPatternTileUnits(tileUnits);
+  const double unit = this->UseTCoords ? TCoordUnit : ScreenUnit;
+  const double angle = style->GetAngle() * M_PI / 180.0;
+  const double c = std::cos(angle);
+  const double s = std::sin(angle);
+  const double sx = 1.0 / (unit * style->GetStrokeScale() * tileUnits[0]);
+  const double sy = 1.0 / (unit * style->GetStrokeScale() * tileUnits[1]);
+  const float matrix[4] = { static_cast<float>(sx * c), static_cast<float>(sx * s),
+    static_cast<float>(-sy * s), static_cast<float>(sy * c) };
+  program->SetUniform4f("hatchPatternMatrix", matrix);
+  const float offset[2] = { 0.0f, 0.0f };
+  program->SetUniform2f("hatchPatternOffset", offset);
+  program->SetUniformf("hatchSharpness", static_cast<float>(style->GetSharpness()));
+  program->SetUniform3f("hatchInkColor", style->GetInkColor());
+  program->SetUniform3f("hatchPaperColor", style->GetPaperColor());
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Hatching: " << (this->Hatching ? "On" : "Off") << "\n";
+  os << indent << "PatternUploadCount: " << this->PatternUploadCount << "\n";
+  os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
+  os << indent << "Style:\n";
+  this->Style->PrintSelf(os, indent.GetNextIndent());
+}

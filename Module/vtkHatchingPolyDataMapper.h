@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkHatchingPolyDataMapper
+ * @brief   Draws lit surfaces as pen-and-ink hatching, in one pass on the GPU.
+ *
+ * vtkHatchingPolyDataMapper is a vtkOpenGLPolyDataMapper that keeps all of VTK's
+ * lighting (no light, headlight, light kits, positional and spot lights, materials,
+ * scalar colouring) and turns its result into ink on paper, following Freudenberg's
+ * real-time stroke-based halftoning: the luminance of the lit colour is the target
+ * intensity I, a halftone screen or prioritized stroke map gives T at every pixel, and
+ * a threshold of T + I decides between ink and paper, so strokes thicken (halftone) or
+ * more stroke layers appear (stroke map) where the light falls off. Specular
+ * highlights raise I and so turn to paper.
+ *
+ * What is drawn is described by a vtkHatchingStyle (GetStyle()), which may be shared
+ * by many mappers. Changing its numbers between frames only updates uniforms; the
+ * shader is rebuilt only when its mode, threshold kind or coordinate mode change, and
+ * the pattern texture is uploaded only when the pattern itself changes.
+ *
+ * The ink code is inserted at `//VTK::Light::Impl`, after VTK's own lighting code and
+ * keeping the tag, so render passes that edit lighting (vtkShadowMapPass) or read the
+ * result later (depth peeling, hardware picking) keep working. Points and lines, and
+ * surfaces drawn as wireframe or points, are drawn as the stock mapper draws them.
+ *
+ * Texture coordinates: in TextureCoordinates mode the mesh's own coordinates place the
+ * pattern on the surface; when the input has none, the mapper warns once and draws the
+ * pattern in screen space instead.
+ *
+ * @code
+ * vtkNew<vtkHatchingPolyDataMapper> mapper;
+ * mapper->SetInputConnection(source->GetOutputPort());
+ * mapper->GetStyle()->SetModeToHalftone();
+ * actor->SetMapper(mapper);
+ * @endcode
+ *
+ * To hatch every vtkPolyDataMapper an existing application creates, register
+ * vtkHatchingObjectFactory (opt-in).
+ *
+ * @sa vtkHatchingStyle vtkStrokeMapSource vtkHatchingObjectFactory
+ */
+
+#ifndef vtkHatchingPolyDataMapper_h
+#define vtkHatchingPolyDataMapper_h
+
+#include "vtkHatchingModule.h" // for export macro
+#include "vtkNew.h"            // for members
+#include "vtkOpenGLPolyDataMapper.h"
+#include "vtkSmartPointer.h" // for members
+
+class vtkHatchingStyle;
+class vtkTextureObject;
+
+class VTKHATCHING_EXPORT vtkHatchingPolyDataMapper : public vtkOpenGLPolyDataMapper
+{
+public:
+  static vtkHatchingPolyDataMapper* New();
+  vtkTypeMacro(vtkHatchingPolyDataMapper, vtkOpenGLPolyDataMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The style this mapper draws with. Never null: a mapper starts with its own
+   * default style, and setting null restores a default one.
+   */
+  void SetStyle(vtkHatchingStyle* style);
+  vtkHatchingStyle* GetStyle();
+  ///@}
+
+  ///@{
+  /**
+   * Switch hatching off to draw exactly as vtkOpenGLPolyDataMapper does (for
+   * comparisons). Default on.
+   */
+  void SetHatching(bool on);
+  vtkGetMacro(Hatching, bool);
+  vtkBooleanMacro(Hatching, bool);
+  ///@}
+
+  /**
+   * Release the pattern texture together with the superclass's resources.
+   */
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+  /**
+   * Check the input (empty data, missing normals or texture coordinates) before
+   * drawing; warns once per input change.
+   */
+  void RenderPiece(vtkRenderer* ren, vtkActor* act) override;
+
+  ///@{
+  /**
+   * Number of times the pattern texture was uploaded, and of shader programs built
+   * (for tests and benchmarks: unchanged frames must leave both alone).
+   */
+  vtkGetMacro(PatternUploadCount, int);
+  vtkGetMacro(ShaderBuildCount, int);
+  ///@}
+
+protected:
+  vtkHatchingPolyDataMapper();
+  ~vtkHatchingPolyDataMapper() override;
+
+  void ComputeBounds() override;
+  void RenderPieceStart(vtkRenderer* ren, vtkActor* act) override;
+  void RenderPieceFinish(vtkRenderer* ren, vtkActor* act) override;
+  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  void ReplaceShaderLight(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  void ReplaceShaderTCoord(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
+
+  /// Warn about empty data, missing normals or texture coordinates, once per input.
+  void CheckInput();
+
+  /// True when the primitive being built is a surface that gets hatched.
+  bool IsHatchedPrimitive(vtkActor* act) const;
+
+  /// Upload the style's pattern when it changed, and bind it.
+  void UpdatePatternTexture(vtkRenderer* ren);
+
+  /// Shader-affecting choices, packed; a change rebuilds the shaders.
+  int ComputeShaderKey();
+
+  vtkSmartPointer<vtkHatchingStyle> Style;
+  bool Hatching = true;
+
+  vtkNew<vtkTextureObject> PatternTexture;
+  vtkMTimeType UploadedPatternTime = 0;
+  int UploadedPatternMode = -1;
+  int PatternUploadCount = 0;
+  int ShaderBuildCount = 0;
+  int PatternSize[2] = { 1, 1 };
+
+  int ShaderKey = -1;
+  vtkTimeStamp ShaderKeyTime;
+  bool UseTCoords = false;
+
+  // input checks, once per input change
+  vtkMTimeType CheckedInputTime = 0;
+
+private:
+  vtkHatchingPolyDataMapper(const vtkHatchingPolyDataMapper&) = delete;
+  void operator=(const vtkHatchingPolyDataMapper&) = delete;
+};
+
+#endif

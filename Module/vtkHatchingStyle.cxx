@@ -1,0 +1,313 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkHatchingStyle.h"
+
+#include "vtkHatchingMath.h"
+#include "vtkStrokeMapSource.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkAlgorithmOutput.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkHatchingStyle);
+
+namespace
+{
+constexpr int ScreenTileSize = 64;
+constexpr double ScreenPeriodUnits = 8.0;
+
+double Clamp01(double v)
+{
+  return std::isfinite(v) ? std::min(1.0, std::max(0.0, v)) : 0.0;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkHatchingStyle::vtkHatchingStyle() = default;
+vtkHatchingStyle::~vtkHatchingStyle() = default;
+
+//------------------------------------------------------------------------------
+void vtkHatchingStyle::SetSharpness(double c)
+{
+  if (!std::isfinite(c))
+  {
+    vtkErrorMacro("Sharpness must be a finite number above 1, not " << c << "; keeping "
+                                                                    << this->Sharpness << ".");
+    return;
+  }
+  if (c < 1.0)
+  {
+    vtkWarningMacro("Sharpness " << c << " is below 1 (the ramp would be wider than the tone "
+                                 << "range); using 1.");
+    c = 1.0;
+  }
+  if (c > 1000.0)
+  {
+    vtkWarningMacro("Sharpness " << c << " is above 1000; using 1000.");
+    c = 1000.0;
+  }
+  if (c != this->Sharpness)
+  {
+    this->Sharpness = c;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingStyle::SetStrokeScale(double scale)
+{
+  if (!std::isfinite(scale) || scale <= 0.0)
+  {
+    vtkErrorMacro("StrokeScale must be a finite number above 0, not " << scale << "; keeping "
+                                                                      << this->StrokeScale << ".");
+    return;
+  }
+  const double clamped = std::min(1e3, std::max(1e-3, scale));
+  if (clamped != scale)
+  {
+    vtkWarningMacro(
+      "StrokeScale " << scale << " is outside [0.001, 1000]; using " << clamped << ".");
+  }
+  if (clamped != this->StrokeScale)
+  {
+    this->StrokeScale = clamped;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingStyle::SetAngle(double degrees)
+{
+  if (!std::isfinite(degrees))
+  {
+    vtkErrorMacro("Angle must be finite, not " << degrees << "; keeping " << this->Angle << ".");
+    return;
+  }
+  if (degrees != this->Angle)
+  {
+    this->Angle = degrees;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingStyle::SetInkColor(double r, double g, double b)
+{
+  const double c[3] = { Clamp01(r), Clamp01(g), Clamp01(b) };
+  if (c[0] != r || c[1] != g || c[2] != b)
+  {
+    vtkWarningMacro("InkColor (" << r << ", " << g << ", " << b << ") clamped to [0,1].");
+  }
+  if (!std::equal(c, c + 3, this->InkColor))
+  {
+    std::copy(c, c + 3, this->InkColor);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingStyle::SetPaperColor(double r, double g, double b)
+{
+  const double c[3] = { Clamp01(r), Clamp01(g), Clamp01(b) };
+  if (c[0] != r || c[1] != g || c[2] != b)
+  {
+    vtkWarningMacro("PaperColor (" << r << ", " << g << ", " << b << ") clamped to [0,1].");
+  }
+  if (!std::equal(c, c + 3, this->PaperColor))
+  {
+    std::copy(c, c + 3, this->PaperColor);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingStyle::SetStrokeMapData(vtkImageData* image)
+{
+  if (image == this->StrokeMapData && !this->StrokeMapConnection)
+  {
+    return;
+  }
+  this->StrokeMapData = image;
+  this->StrokeMapConnection = nullptr;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingStyle::SetStrokeMapConnection(vtkAlgorithmOutput* output)
+{
+  if (output == this->StrokeMapConnection && !this->StrokeMapData)
+  {
+    return;
+  }
+  this->StrokeMapConnection = output;
+  this->StrokeMapData = nullptr;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkHatchingStyle::GetStrokeMapImage()
+{
+  if (this->StrokeMapConnection)
+  {
+    vtkAlgorithm* producer = this->StrokeMapConnection->GetProducer();
+    const int port = this->StrokeMapConnection->GetIndex();
+    if (producer)
+    {
+      producer->Update(port);
+      return vtkImageData::SafeDownCast(producer->GetOutputDataObject(port));
+    }
+    return nullptr;
+  }
+  if (this->StrokeMapData)
+  {
+    return this->StrokeMapData;
+  }
+  if (!this->DefaultStrokeMap)
+  {
+    this->DefaultStrokeMap = vtkSmartPointer<vtkStrokeMapSource>::New();
+  }
+  this->DefaultStrokeMap->Update();
+  return this->DefaultStrokeMap->GetOutput();
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkHatchingStyle::GetPatternMTime()
+{
+  if (this->Mode == Halftone)
+  {
+    if (this->CachedScreen != this->Screen)
+    {
+      this->ScreenTexels =
+        vtkHatching::MakeScreen(static_cast<vtkHatching::Screen>(this->Screen), ScreenTileSize);
+      this->CachedScreen = this->Screen;
+      this->ScreenTime.Modified();
+    }
+    return this->ScreenTime.GetMTime();
+  }
+  vtkImageData* image = this->GetStrokeMapImage();
+  return image ? image->GetMTime() : 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkHatchingStyle::GetPatternTexels(std::vector<float>& texels, int& width, int& height)
+{
+  if (this->Mode == Halftone)
+  {
+    this->GetPatternMTime();
+    texels = this->ScreenTexels;
+    width = height = ScreenTileSize;
+    return true;
+  }
+
+  vtkImageData* image = this->GetStrokeMapImage();
+  int dims[3] = { 0, 0, 0 };
+  vtkDataArray* scalars = nullptr;
+  if (image)
+  {
+    image->GetDimensions(dims);
+    scalars = image->GetPointData()->GetScalars();
+  }
+  const char* problem = nullptr;
+  if (!image || !scalars || dims[0] < 1 || dims[1] < 1 ||
+    scalars->GetNumberOfTuples() < static_cast<vtkIdType>(dims[0]) * dims[1])
+  {
+    problem = "is empty or has no scalars";
+  }
+  else if (dims[2] != 1)
+  {
+    problem = "is not a 2D image";
+  }
+  else if (dims[0] < 4 || dims[1] < 4)
+  {
+    problem = "is smaller than 4x4 texels (a failed reader gives 1x1)";
+  }
+  else if (scalars->GetNumberOfComponents() != 1)
+  {
+    problem = "has more than one component (use vtkStrokeMapSource, or vtkImageLuminance first)";
+  }
+  if (problem)
+  {
+    vtkErrorMacro("The stroke map " << problem << "; using the default stroke map instead.");
+    if (!this->DefaultStrokeMap)
+    {
+      this->DefaultStrokeMap = vtkSmartPointer<vtkStrokeMapSource>::New();
+    }
+    this->DefaultStrokeMap->Update();
+    image = this->DefaultStrokeMap->GetOutput();
+    image->GetDimensions(dims);
+    scalars = image->GetPointData()->GetScalars();
+  }
+
+  // unsigned char and other integer types map their type range to [0,1];
+  // floating point data is taken as [0,1] already
+  double scale = 1.0;
+  double shift = 0.0;
+  const int type = scalars->GetDataType();
+  if (type != VTK_FLOAT && type != VTK_DOUBLE)
+  {
+    shift = -scalars->GetDataTypeMin();
+    scale = 1.0 / (scalars->GetDataTypeMax() - scalars->GetDataTypeMin());
+  }
+  width = dims[0];
+  height = dims[1];
+  const vtkIdType n = static_cast<vtkIdType>(width) * height;
+  texels.resize(static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    texels[static_cast<std::size_t>(i)] =
+      static_cast<float>(Clamp01((scalars->GetComponent(i, 0) + shift) * scale));
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingStyle::GetPatternTileUnits(double units[2])
+{
+  if (this->Mode == Halftone)
+  {
+    units[0] = units[1] = ScreenPeriodUnits;
+    return;
+  }
+  vtkImageData* image = this->GetStrokeMapImage();
+  int dims[3] = { 0, 0, 0 };
+  if (image)
+  {
+    image->GetDimensions(dims);
+  }
+  units[0] = dims[0] > 0 ? dims[0] : 256.0;
+  units[1] = dims[1] > 0 ? dims[1] : 256.0;
+}
+
+//------------------------------------------------------------------------------
+int vtkHatchingStyle::GetEffectiveThreshold() const
+{
+  return this->Threshold;
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingStyle::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  static const char* modes[] = { "Halftone", "StrokeMap" };
+  static const char* screens[] = { "Line", "Dot", "CrossHatch" };
+  static const char* thresholds[] = { "Calibrated", "Seed", "Antialiased" };
+  static const char* coordinates[] = { "TextureCoordinates", "ScreenSpace" };
+  os << indent << "Mode: " << modes[this->Mode] << "\n";
+  os << indent << "Screen: " << screens[this->Screen] << "\n";
+  os << indent << "Threshold: " << thresholds[this->Threshold] << "\n";
+  os << indent << "CoordinateMode: " << coordinates[this->CoordinateMode] << "\n";
+  os << indent << "Sharpness: " << this->Sharpness << "\n";
+  os << indent << "StrokeScale: " << this->StrokeScale << "\n";
+  os << indent << "Angle: " << this->Angle << "\n";
+  os << indent << "InkColor: (" << this->InkColor[0] << ", " << this->InkColor[1] << ", "
+     << this->InkColor[2] << ")\n";
+  os << indent << "PaperColor: (" << this->PaperColor[0] << ", " << this->PaperColor[1] << ", "
+     << this->PaperColor[2] << ")\n";
+  os << indent << "StrokeMapData: " << this->StrokeMapData.GetPointer() << "\n";
+  os << indent << "StrokeMapConnection: " << this->StrokeMapConnection.GetPointer() << "\n";
+}

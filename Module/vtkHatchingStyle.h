@@ -1,0 +1,234 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkHatchingStyle
+ * @brief   The look of a hatched surface: pattern, threshold, scale and colours.
+ *
+ * vtkHatchingStyle holds everything vtkHatchingPolyDataMapper needs to turn lighting
+ * into ink, apart from the geometry. It is to the mapper what vtkProperty is to an
+ * actor: one style can be shared by many mappers, and changing it between frames only
+ * changes shader uniforms. Only the choices that change the shader's code (mode,
+ * threshold kind, coordinate mode) rebuild shaders, and only the pattern image
+ * (screen type or stroke map) re-uploads the texture.
+ *
+ * Two modes, after Freudenberg's real-time stroke-based halftoning:
+ * - Halftone: a built-in tileable screen T (line, dot or cross-hatch) is compared with
+ *   the intensity I at every pixel, so strokes thicken where the light falls off.
+ * - StrokeMap: a texture of prioritized stroke layers, one grey level per layer
+ *   (see vtkStrokeMapSource); the same threshold shows more layers as I falls.
+ *
+ * The threshold is `clamp(0.5 + c (T + I - 1))` by default (Calibrated): the seed's
+ * `clamp(1 - c (1 - (T + I)))` (Seed) draws every mid tone 1/(2c) too light, the
+ * centred ramp does not. Antialiased derives c from the screen's change across one
+ * pixel so stroke edges stay about one pixel wide, at any zoom, for screens and for
+ * stroke maps whose strokes grow from their centre line (vtkStrokeMapSource's default);
+ * on a flat-level stroke map the layers then switch on sharply.
+ *
+ * Sizes: StrokeScale multiplies the size and spacing of the pattern. At 1, one
+ * halftone period spans 8 units and one stroke-map texel spans 1 unit, where a unit is
+ * a pixel for screen coordinates and 1/256 of the texture-coordinate range for the
+ * mesh's own texture coordinates.
+ *
+ * @sa vtkHatchingPolyDataMapper vtkStrokeMapSource
+ */
+
+#ifndef vtkHatchingStyle_h
+#define vtkHatchingStyle_h
+
+#include "vtkHatchingModule.h" // for export macro
+#include "vtkObject.h"
+#include "vtkSmartPointer.h" // for members
+
+#include <vector> // for GetPatternTexels
+
+class vtkAlgorithmOutput;
+class vtkImageData;
+class vtkStrokeMapSource;
+
+class VTKHATCHING_EXPORT vtkHatchingStyle : public vtkObject
+{
+public:
+  static vtkHatchingStyle* New();
+  vtkTypeMacro(vtkHatchingStyle, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum ModeType
+  {
+    Halftone = 0,
+    StrokeMap = 1
+  };
+
+  enum ScreenType
+  {
+    LineScreen = 0,
+    DotScreen = 1,
+    CrossHatchScreen = 2
+  };
+
+  enum ThresholdType
+  {
+    Calibrated = 0,
+    Seed = 1,
+    Antialiased = 2
+  };
+
+  enum CoordinateModeType
+  {
+    /// The mesh's own texture coordinates; screen space when it has none.
+    TextureCoordinates = 0,
+    /// Fixed to the paper, in pixels: strokes do not follow the surface.
+    ScreenSpace = 1
+  };
+
+  ///@{
+  /**
+   * Halftone screen or stroke map. Default StrokeMap, with the default cross-hatching
+   * map of vtkStrokeMapSource when no map is set.
+   */
+  vtkSetClampMacro(Mode, int, Halftone, StrokeMap);
+  vtkGetMacro(Mode, int);
+  void SetModeToHalftone() { this->SetMode(Halftone); }
+  void SetModeToStrokeMap() { this->SetMode(StrokeMap); }
+  ///@}
+
+  ///@{
+  /**
+   * Built-in halftone screen for the Halftone mode. Default LineScreen.
+   */
+  vtkSetClampMacro(Screen, int, LineScreen, CrossHatchScreen);
+  vtkGetMacro(Screen, int);
+  void SetScreenToLine() { this->SetScreen(LineScreen); }
+  void SetScreenToDot() { this->SetScreen(DotScreen); }
+  void SetScreenToCrossHatch() { this->SetScreen(CrossHatchScreen); }
+  ///@}
+
+  ///@{
+  /**
+   * Threshold function. Default Antialiased.
+   */
+  vtkSetClampMacro(Threshold, int, Calibrated, Antialiased);
+  vtkGetMacro(Threshold, int);
+  void SetThresholdToCalibrated() { this->SetThreshold(Calibrated); }
+  void SetThresholdToSeed() { this->SetThreshold(Seed); }
+  void SetThresholdToAntialiased() { this->SetThreshold(Antialiased); }
+  ///@}
+
+  ///@{
+  /**
+   * Where the pattern is placed. Default TextureCoordinates.
+   */
+  vtkSetClampMacro(CoordinateMode, int, TextureCoordinates, ScreenSpace);
+  vtkGetMacro(CoordinateMode, int);
+  void SetCoordinateModeToTextureCoordinates() { this->SetCoordinateMode(TextureCoordinates); }
+  void SetCoordinateModeToScreenSpace() { this->SetCoordinateMode(ScreenSpace); }
+  ///@}
+
+  ///@{
+  /**
+   * Sharpness c of the Calibrated and Seed thresholds (c > 1): the grey ramp between
+   * ink and paper spans 1/c of the intensity range. Default 4, as in the seed paper.
+   * Values below 1 are clamped to 1 with a warning; NaN and infinity are refused.
+   */
+  void SetSharpness(double c);
+  vtkGetMacro(Sharpness, double);
+  ///@}
+
+  ///@{
+  /**
+   * Size multiplier of strokes and their spacing (> 0). Default 1.
+   * Values outside [1e-3, 1e3] are clamped with a warning; NaN and infinity, zero
+   * and negative values are refused with an error (the old value stays).
+   */
+  void SetStrokeScale(double scale);
+  vtkGetMacro(StrokeScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * Rotation of the pattern in degrees, counter-clockwise. Default 0. On a mesh's own
+   * texture coordinates, angles other than multiples of 90 open a seam where the
+   * coordinates wrap around.
+   */
+  void SetAngle(double degrees);
+  vtkGetMacro(Angle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Ink and paper colours (RGB in [0,1]). Default black ink on white paper.
+   */
+  void SetInkColor(double r, double g, double b);
+  void SetInkColor(const double rgb[3]) { this->SetInkColor(rgb[0], rgb[1], rgb[2]); }
+  vtkGetVector3Macro(InkColor, double);
+  void SetPaperColor(double r, double g, double b);
+  void SetPaperColor(const double rgb[3]) { this->SetPaperColor(rgb[0], rgb[1], rgb[2]); }
+  vtkGetVector3Macro(PaperColor, double);
+  ///@}
+
+  ///@{
+  /**
+   * The stroke map for the StrokeMap mode: a one-component image (any scalar type;
+   * unsigned char maps 0..255 to 0..1, float and double are taken as 0..1), as made
+   * by vtkStrokeMapSource. Either the data itself or a pipeline connection, which is
+   * updated when the mapper renders. Setting one clears the other. With neither, a
+   * default vtkStrokeMapSource is used.
+   */
+  void SetStrokeMapData(vtkImageData* image);
+  void SetStrokeMapConnection(vtkAlgorithmOutput* output);
+  ///@}
+
+  /**
+   * The pattern the mapper uploads as texels in [0,1] (row-major, y up): the built-in
+   * screen in Halftone mode, the stroke map otherwise. Returns false when there is none;
+   * a malformed stroke map (empty, several components) gives an error and the default
+   * map instead. Used by vtkHatchingPolyDataMapper; cheap when nothing changed.
+   */
+  bool GetPatternTexels(std::vector<float>& texels, int& width, int& height);
+
+  /**
+   * Modification time of what GetPatternTexels() returns (updates the stroke-map
+   * pipeline). The mapper re-uploads its texture only when this changes.
+   */
+  vtkMTimeType GetPatternMTime();
+
+  /**
+   * Number of coordinate units one tile of the current pattern spans at StrokeScale 1
+   * in each direction: 8 for a halftone screen (one period), the image size for a map.
+   */
+  void GetPatternTileUnits(double units[2]);
+
+  /**
+   * The threshold that the shader uses.
+   */
+  int GetEffectiveThreshold() const;
+
+protected:
+  vtkHatchingStyle();
+  ~vtkHatchingStyle() override;
+
+  vtkImageData* GetStrokeMapImage();
+
+  int Mode = StrokeMap;
+  int Screen = LineScreen;
+  int Threshold = Antialiased;
+  int CoordinateMode = TextureCoordinates;
+  double Sharpness = 4.0;
+  double StrokeScale = 1.0;
+  double Angle = 0.0;
+  double InkColor[3] = { 0.0, 0.0, 0.0 };
+  double PaperColor[3] = { 1.0, 1.0, 1.0 };
+
+  vtkSmartPointer<vtkImageData> StrokeMapData;
+  vtkSmartPointer<vtkAlgorithmOutput> StrokeMapConnection;
+  vtkSmartPointer<vtkStrokeMapSource> DefaultStrokeMap;
+
+  // cache of the built-in screen texels
+  int CachedScreen = -1;
+  std::vector<float> ScreenTexels;
+  vtkTimeStamp ScreenTime;
+
+private:
+  vtkHatchingStyle(const vtkHatchingStyle&) = delete;
+  void operator=(const vtkHatchingStyle&) = delete;
+};
+
+#endif

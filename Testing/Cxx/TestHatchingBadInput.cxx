@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Bad input gets a clear message and a safe fallback, never a crash or a blank
+// picture: out-of-range and NaN parameters, missing and mismatched layer images, a
+// malformed stroke map, meshes without normals or texture coordinates, empty data.
+#include "vtkHatchingPolyDataMapper.h"
+#include "vtkHatchingStyle.h"
+#include "vtkHatchingTestUtilities.h"
+#include "vtkStrokeMapSource.h"
+
+#include "vtkExecutive.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGReader.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkSphereSource.h"
+#include "vtkTestErrorObserver.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+using vtkHatchingTest::Check;
+
+namespace
+{
+// ink is drawn, and it is ink on paper, not a flat or black window
+bool DrawsHatching(vtkHatchingTest::Scene& scene, const std::string& what)
+{
+  scene.Window->Render();
+  auto image = vtkHatchingTest::Capture(scene.Window);
+  const double ink = vtkHatchingTest::MeanInk(image);
+  const double grey = vtkHatchingTest::GreyShare(image);
+  std::ostringstream s;
+  s << what << ": still draws hatching (ink " << ink << ", grey share " << grey << ")";
+  return Check(ink > 0.03 && ink < 0.9 && grey < 0.3, s.str());
+}
+
+bool Says(
+  vtkTest::ErrorObserver* observer, bool error, const std::string& part, const std::string& what)
+{
+  const bool got = error ? observer->GetError() : observer->GetWarning();
+  const std::string message = error ? observer->GetErrorMessage() : observer->GetWarningMessage();
+  const bool ok = got && message.find(part) != std::string::npos;
+  observer->Clear();
+  return Check(ok, what + (ok ? "" : " (got: '" + message + "')"));
+}
+}
+
+int TestHatchingBadInput(int, char*[])
+{
+  bool ok = true;
+  vtkNew<vtkTest::ErrorObserver> observer;
+
+  // parameters
+  vtkNew<vtkHatchingStyle> style;
+  style->AddObserver(vtkCommand::ErrorEvent, observer);
+  style->AddObserver(vtkCommand::WarningEvent, observer);
+  style->SetSharpness(std::nan(""));
+  ok &= Says(observer, true, "Sharpness must be a finite", "NaN sharpness is refused");
+  ok &= Check(style->GetSharpness() == 4.0, "sharpness keeps 4");
+  style->SetSharpness(std::numeric_limits<double>::infinity());
+  ok &= Says(observer, true, "Sharpness must be a finite", "infinite sharpness is refused");
+  style->SetSharpness(0.0);
+  ok &= Says(observer, false, "below 1", "zero sharpness warns");
+  ok &= Check(style->GetSharpness() == 1.0, "zero sharpness becomes 1");
+  style->SetSharpness(-3.0);
+  ok &= Says(observer, false, "below 1", "negative sharpness warns");
+  ok &= Check(style->GetSharpness() == 1.0, "negative sharpness becomes 1");
+  style->SetStrokeScale(0.0);
+  ok &= Says(observer, true, "StrokeScale must be", "zero scale is refused");
+  style->SetStrokeScale(-2.0);
+  ok &= Says(observer, true, "StrokeScale must be", "negative scale is refused");
+  style->SetStrokeScale(std::nan(""));
+  ok &= Says(observer, true, "StrokeScale must be", "NaN scale is refused");
+  ok &= Check(style->GetStrokeScale() == 1.0, "scale keeps 1");
+  style->SetAngle(std::nan(""));
+  ok &= Says(observer, true, "Angle must be finite", "NaN angle is refused");
+  style->SetInkColor(2.0, -1.0, 0.5);
+  ok &= Says(observer, false, "clamped", "out-of-range ink colour warns");
+  ok &= Check(style->GetInkColor()[0] == 1.0 && style->GetInkColor()[1] == 0.0,
+    "ink colour clamped to [0,1]");
+
+  // a missing layer image: the reader fails (its output is 1x1), the stroke-map source
+  // reports it and makes its procedural layers instead
+  {
+    vtkNew<vtkTest::ErrorObserver> readerErrors;
+    vtkNew<vtkPNGReader> reader;
+    reader->SetFileName("/nonexistent/layer0.png");
+    reader->AddObserver(vtkCommand::ErrorEvent, readerErrors);
+    reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, readerErrors);
+    vtkNew<vtkStrokeMapSource> source;
+    source->AddObserver(vtkCommand::ErrorEvent, readerErrors);
+    source->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, readerErrors);
+    source->AddInputConnection(reader->GetOutputPort());
+    auto sphere = vtkHatchingTest::MakeSphere();
+    vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(sphere->GetOutputPort());
+    scene.Mapper->GetStyle()->SetStrokeMapConnection(source->GetOutputPort());
+    scene.Mapper->GetStyle()->AddObserver(vtkCommand::ErrorEvent, observer);
+    scene.Window->Render();
+    ok &= Says(readerErrors, true, "Using procedural layers",
+      "missing layer file: the reader fails, the stroke-map source says so and falls back");
+    ok &= DrawsHatching(scene, "missing layer file");
+  }
+
+  // layers of different sizes
+  {
+    vtkNew<vtkImageData> a;
+    a->SetDimensions(16, 16, 1);
+    a->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+    vtkNew<vtkImageData> b;
+    b->SetDimensions(8, 16, 1);
+    b->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+    vtkNew<vtkStrokeMapSource> source;
+    source->AddObserver(vtkCommand::ErrorEvent, observer);
+    source->AddInputData(a);
+    source->AddInputData(b);
+    source->Update();
+    ok &= Says(observer, true, "Using procedural layers",
+      "mismatched layer sizes: error and procedural fallback");
+    ok &= Check(source->GetOutput()->GetDimensions()[0] == 256, "mismatched layers: usable map");
+  }
+
+  // a stroke map with three components given to the style: error, default map drawn
+  {
+    auto sphere = vtkHatchingTest::MakeSphere();
+    vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(sphere->GetOutputPort());
+    vtkNew<vtkImageData> rgb;
+    rgb->SetDimensions(32, 32, 1);
+    rgb->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+    scene.Mapper->GetStyle()->SetStrokeMapData(rgb);
+    scene.Mapper->GetStyle()->AddObserver(vtkCommand::ErrorEvent, observer);
+    ok &= DrawsHatching(scene, "RGB stroke map");
+    ok &= Says(observer, true, "more than one component", "RGB stroke map: error");
+
+    vtkNew<vtkImageData> empty;
+    scene.Mapper->GetStyle()->SetStrokeMapData(empty);
+    ok &= DrawsHatching(scene, "empty stroke map");
+    ok &= Says(observer, true, "is empty", "empty stroke map: error");
+  }
+
+  // no normals: a warning, faceted tone, still hatching
+  {
+    auto sphere = vtkHatchingTest::MakeSphere(32);
+    vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(sphere->GetOutputPort());
+    scene.Mapper->AddObserver(vtkCommand::WarningEvent, observer);
+    scene.Mapper->GetStyle()->SetModeToHalftone();
+    sphere->Update();
+    vtkNew<vtkPolyData> bare;
+    bare->DeepCopy(vtkPolyData::SafeDownCast(sphere->GetOutputDataObject(0)));
+    bare->GetPointData()->SetNormals(nullptr);
+    scene.Mapper->SetInputData(bare);
+    ok &= DrawsHatching(scene, "mesh without normals");
+    ok &= Says(observer, false, "no normals", "mesh without normals: warning");
+  }
+
+  // no texture coordinates: a warning, the pattern in screen space
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(48);
+    sphere->SetPhiResolution(24);
+    vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(nullptr);
+    scene.Mapper->AddObserver(vtkCommand::WarningEvent, observer);
+    scene.Mapper->SetInputConnection(sphere->GetOutputPort());
+    scene.Renderer->ResetCamera();
+    ok &= DrawsHatching(scene, "mesh without texture coordinates");
+    ok &= Says(observer, false, "no texture coordinates",
+      "mesh without texture coordinates: warning (screen-space fallback)");
+    // warned once per input, not every frame
+    scene.Window->Render();
+    ok &= Check(!observer->GetWarning(), "the warning is not repeated every frame");
+  }
+
+  // empty polydata: a warning, nothing drawn, no crash; paper stays paper
+  {
+    vtkNew<vtkPolyData> empty;
+    vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(nullptr);
+    scene.Mapper->SetInputData(empty);
+    scene.Mapper->AddObserver(vtkCommand::WarningEvent, observer);
+    scene.Window->Render();
+    ok &= Says(observer, false, "nothing to hatch", "empty polydata: warning");
+    ok &= Check(vtkHatchingTest::MeanInk(vtkHatchingTest::Capture(scene.Window)) < 0.001,
+      "empty polydata: the window shows paper");
+  }
+  return ok ? 0 : 1;
+}

@@ -1,0 +1,245 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkHatchingTestUtilities.h"
+
+#include "vtkHatchingPolyDataMapper.h"
+
+#include "vtkAlgorithmOutput.h"
+#include "vtkCamera.h"
+#include "vtkNew.h"
+#include "vtkPNGReader.h"
+#include "vtkPNGWriter.h"
+#include "vtkParametricFunctionSource.h"
+#include "vtkParametricTorus.h"
+#include "vtkPointData.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkTestUtilities.h"
+#include "vtkTexturedSphereSource.h"
+#include "vtkTransform.h"
+#include "vtkTransformFilter.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <cmath>
+#include <iostream>
+
+namespace vtkHatchingTest
+{
+//------------------------------------------------------------------------------
+Scene MakeScene(vtkAlgorithmOutput* input, int width, int height)
+{
+  Scene scene;
+  scene.Window = vtkSmartPointer<vtkRenderWindow>::New();
+  scene.Window->SetMultiSamples(0);
+  scene.Window->SetSize(width, height);
+  scene.Renderer = vtkSmartPointer<vtkRenderer>::New();
+  scene.Renderer->SetBackground(1.0, 1.0, 1.0);
+  scene.Window->AddRenderer(scene.Renderer);
+  scene.Mapper = vtkSmartPointer<vtkHatchingPolyDataMapper>::New();
+  if (input)
+  {
+    scene.Mapper->SetInputConnection(input);
+  }
+  scene.Actor = vtkSmartPointer<vtkActor>::New();
+  scene.Actor->SetMapper(scene.Mapper);
+  scene.Renderer->AddActor(scene.Actor);
+  if (input)
+  {
+    scene.Renderer->ResetCamera();
+    scene.Renderer->GetActiveCamera()->Zoom(1.5);
+  }
+  return scene;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkAlgorithm> MakeSphere(int resolution)
+{
+  // a textured sphere duplicates the seam's points, so u runs 0..1 without a jump;
+  // its poles lie on z: turn them to y, so the camera sees the sphere from the side
+  vtkNew<vtkTexturedSphereSource> sphere;
+  sphere->SetThetaResolution(resolution);
+  sphere->SetPhiResolution(resolution / 2);
+  vtkNew<vtkTransform> turn;
+  turn->RotateX(-90.0);
+  turn->RotateZ(-90.0);
+  auto transform = vtkSmartPointer<vtkTransformFilter>::New();
+  transform->SetInputConnection(sphere->GetOutputPort());
+  transform->SetTransform(turn);
+  return transform;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkAlgorithm> MakeTorus()
+{
+  vtkNew<vtkParametricTorus> torus;
+  torus->SetRingRadius(1.0);
+  torus->SetCrossSectionRadius(0.4);
+  auto source = vtkSmartPointer<vtkParametricFunctionSource>::New();
+  source->SetParametricFunction(torus);
+  source->SetUResolution(120);
+  source->SetVResolution(48);
+  source->SetScalarModeToNone();
+  source->GenerateTextureCoordinatesOn();
+  return source;
+}
+
+//------------------------------------------------------------------------------
+Pair MakePair()
+{
+  Pair pair;
+  pair.Window = vtkSmartPointer<vtkRenderWindow>::New();
+  pair.Window->SetMultiSamples(0);
+  pair.Window->SetSize(300, 150);
+  auto sphere = MakeSphere();
+  auto torus = MakeTorus();
+  vtkAlgorithm* sources[2] = { sphere, torus };
+  for (int i = 0; i < 2; ++i)
+  {
+    vtkNew<vtkRenderer> renderer;
+    renderer->SetBackground(1.0, 1.0, 1.0);
+    renderer->SetViewport(0.5 * i, 0.0, 0.5 * (i + 1), 1.0);
+    auto mapper = vtkSmartPointer<vtkHatchingPolyDataMapper>::New();
+    mapper->SetInputConnection(sources[i]->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    renderer->AddActor(actor);
+    pair.Window->AddRenderer(renderer);
+    if (i == 1)
+    {
+      pair.Torus = mapper;
+      mapper->SetStyle(pair.Sphere->GetStyle());
+      renderer->GetActiveCamera()->Elevation(50.0);
+    }
+    else
+    {
+      pair.Sphere = mapper;
+    }
+    renderer->ResetCamera();
+    renderer->GetActiveCamera()->Zoom(1.5);
+  }
+  return pair;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
+}
+
+namespace
+{
+double InkAt(vtkUnsignedCharArray* rgb, vtkIdType i)
+{
+  const int n = rgb->GetNumberOfComponents();
+  const unsigned char* p = rgb->GetPointer(i * n);
+  const double lum = (0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]) / 255.0;
+  return 1.0 - lum;
+}
+}
+
+//------------------------------------------------------------------------------
+double MeanInk(vtkImageData* image, int x0, int x1, int y0, int y1)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  if (x1 <= x0)
+  {
+    x0 = 0;
+    x1 = dims[0];
+    y0 = 0;
+    y1 = dims[1];
+  }
+  auto* rgb = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  double sum = 0.0;
+  long count = 0;
+  for (int y = y0; y < y1; ++y)
+  {
+    for (int x = x0; x < x1; ++x)
+    {
+      sum += InkAt(rgb, static_cast<vtkIdType>(y) * dims[0] + x);
+      ++count;
+    }
+  }
+  return count ? sum / count : 0.0;
+}
+
+//------------------------------------------------------------------------------
+double GreyShare(vtkImageData* image)
+{
+  auto* rgb = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  const vtkIdType n = rgb->GetNumberOfTuples();
+  long grey = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double ink = InkAt(rgb, i);
+    grey += (ink > 0.1 && ink < 0.9) ? 1 : 0;
+  }
+  return n ? static_cast<double>(grey) / n : 0.0;
+}
+
+//------------------------------------------------------------------------------
+double MeanDifference(vtkImageData* a, vtkImageData* b)
+{
+  int da[3];
+  int db[3];
+  a->GetDimensions(da);
+  b->GetDimensions(db);
+  if (da[0] != db[0] || da[1] != db[1])
+  {
+    return 1.0;
+  }
+  auto* ra = vtkUnsignedCharArray::SafeDownCast(a->GetPointData()->GetScalars());
+  auto* rb = vtkUnsignedCharArray::SafeDownCast(b->GetPointData()->GetScalars());
+  if (!ra || !rb)
+  {
+    return 1.0;
+  }
+  double sum = 0.0;
+  const vtkIdType n = ra->GetNumberOfTuples();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    sum += std::abs(InkAt(ra, i) - InkAt(rb, i));
+  }
+  return n ? sum / n : 1.0;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkImageData> ReadPNG(const std::string& path)
+{
+  vtkNew<vtkPNGReader> reader;
+  if (!reader->CanReadFile(path.c_str()))
+  {
+    return nullptr;
+  }
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(reader->GetOutput());
+  return image;
+}
+
+//------------------------------------------------------------------------------
+void Save(vtkImageData* image, int argc, char* argv[], const std::string& name)
+{
+  char* dir = vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", ".");
+  const std::string path = std::string(dir) + "/" + name + ".png";
+  delete[] dir;
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(path.c_str());
+  writer->Write();
+}
+
+//------------------------------------------------------------------------------
+bool Check(bool condition, const std::string& what)
+{
+  std::cout << (condition ? "ok:     " : "FAILED: ") << what << std::endl;
+  return condition;
+}
+}

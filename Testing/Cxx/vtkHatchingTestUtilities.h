@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file  vtkHatchingTestUtilities.h
+ * @brief Scenes and measurements shared by the hatching tests.
+ *
+ * Ink is measured from pixels read back from the GPU: the ink amount of a pixel is
+ * where its luminance lies between the paper and the ink colour (0 paper, 1 ink).
+ */
+
+#ifndef vtkHatchingTestUtilities_h
+#define vtkHatchingTestUtilities_h
+
+#include "vtkActor.h"
+#include "vtkImageData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+
+#include <string>
+
+class vtkAlgorithm;
+class vtkAlgorithmOutput;
+class vtkHatchingPolyDataMapper;
+
+namespace vtkHatchingTest
+{
+/// A 300x300 window (or the given size) with multisampling off and white paper.
+struct Scene
+{
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkSmartPointer<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkActor> Actor;
+  vtkSmartPointer<vtkHatchingPolyDataMapper> Mapper;
+};
+
+/// Window + renderer + actor + hatching mapper on `input`, camera reset.
+Scene MakeScene(vtkAlgorithmOutput* input, int width = 300, int height = 300);
+
+/// A sphere with normals and spherical texture coordinates (seam-free at 4 tiles).
+vtkSmartPointer<vtkAlgorithm> MakeSphere(int resolution = 96);
+
+/// A torus (parametric) with normals and its own texture coordinates.
+vtkSmartPointer<vtkAlgorithm> MakeTorus();
+
+/**
+ * A sphere (left) and a torus (right) under the headlight in a 300x150 window, both
+ * with `mapperA` / `mapperB` (hatching mappers sharing one style), camera reset.
+ */
+struct Pair
+{
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkSmartPointer<vtkHatchingPolyDataMapper> Sphere;
+  vtkSmartPointer<vtkHatchingPolyDataMapper> Torus;
+};
+Pair MakePair();
+
+/// Read the window's colour buffer.
+vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window);
+
+/// Mean ink over the pixels of `image` inside [x0,x1) x [y0,y1) (all when x1 <= x0).
+double MeanInk(vtkImageData* image, int x0 = 0, int x1 = 0, int y0 = 0, int y1 = 0);
+
+/// Share of pixels whose ink amount is between 0.1 and 0.9 (neither ink nor paper).
+double GreyShare(vtkImageData* image);
+
+/// Mean absolute difference (0..1) of the luminance of two images of equal size.
+double MeanDifference(vtkImageData* a, vtkImageData* b);
+
+/// Read a PNG file; null if it cannot be read.
+vtkSmartPointer<vtkImageData> ReadPNG(const std::string& path);
+
+/// Write `image` to <tempdir>/<name>.png for a person to look at (-T argument).
+void Save(vtkImageData* image, int argc, char* argv[], const std::string& name);
+
+/// Check a condition, print what failed; returns the condition.
+bool Check(bool condition, const std::string& what);
+}
+
+#endif
