@@ -345,6 +345,17 @@ void vtkHatchingPolyDataMapper::ReplaceShaderTCoord(
     vtkShaderProgram::Substitute(
       vs, "//VTK::TCoord::Impl", "hatchTCoordVSOutput = hatchTCoordMC;\n//VTK::TCoord::Impl");
     shaders[vtkShader::Vertex]->SetSource(vs);
+    // With a geometry shader (edges, wide lines) the varying passes through it; VTK
+    // renames the fragment shader's VSOutput inputs to GSOutput then.
+    std::string gs = shaders[vtkShader::Geometry]->GetSource();
+    if (!gs.empty())
+    {
+      vtkShaderProgram::Substitute(gs, "//VTK::TCoord::Dec",
+        "in vec2 hatchTCoordVSOutput[];\nout vec2 hatchTCoordGSOutput;\n//VTK::TCoord::Dec");
+      vtkShaderProgram::Substitute(gs, "//VTK::TCoord::Impl",
+        "hatchTCoordGSOutput = hatchTCoordVSOutput[i];\n//VTK::TCoord::Impl");
+      shaders[vtkShader::Geometry]->SetSource(gs);
+    }
   }
   this->Superclass::ReplaceShaderTCoord(shaders, ren, act);
 }
