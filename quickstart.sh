@@ -25,7 +25,7 @@ esac
 install_packages() {
   [ "${SKIP_APT:-0}" = 1 ] && return 0
   command -v dpkg-query > /dev/null || { echo "quickstart: no dpkg; install VTK 9, GLM, cmake and Xvfb yourself (SKIP_APT=1)"; return 0; }
-  local wanted=(cmake make g++ libglm-dev libosmesa6-dev xvfb xauth glmark2-data)
+  local wanted=(cmake make g++ libglm-dev libosmesa6-dev libx11-dev xvfb xauth glmark2-data)
   [ -z "${VTK_DIR:-}" ] && wanted+=(libvtk9-dev)
   local missing=()
   for p in "${wanted[@]}"; do
@@ -57,6 +57,9 @@ if [ "$vtk_minor" -ge 9004 ] && ldconfig -p 2> /dev/null | grep -q libOSMesa; th
 elif [ -z "${DISPLAY:-}" ]; then
   headless=(xvfb-run -a -s "-screen 0 1280x1024x24")
   echo "quickstart: VTK $vtk_version, rendering under Xvfb"
+  # retry X connections that Xvfb refuses under load (Testing/XDisplayRetry)
+  retry="$build/Testing/lib/libvtkHatchingXOpenDisplayRetry.so"
+  [ -f "$retry" ] && export LD_PRELOAD="$retry${LD_PRELOAD:+:$LD_PRELOAD}"
 fi
 
 # 4. the job

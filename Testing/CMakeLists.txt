@@ -1,3 +1,17 @@
+# Under Xvfb, retry refused X connections instead of aborting (see the source). VTK's
+# test functions preload `_vtk_testing_ld_preload` into every test they declare.
+find_package(X11 QUIET)
+if (X11_FOUND AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  add_library(vtkHatchingXOpenDisplayRetry MODULE XDisplayRetry/vtkHatchingXOpenDisplayRetry.c)
+  target_include_directories(vtkHatchingXOpenDisplayRetry PRIVATE ${X11_INCLUDE_DIR})
+  target_link_libraries(vtkHatchingXOpenDisplayRetry PRIVATE ${CMAKE_DL_LIBS})
+  set_target_properties(vtkHatchingXOpenDisplayRetry PROPERTIES
+    PREFIX "lib"
+    LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/lib")
+  set(_vtk_testing_ld_preload
+    "${CMAKE_BINARY_DIR}/Testing/lib/libvtkHatchingXOpenDisplayRetry.so")
+endif ()
+
 add_subdirectory(Cxx)
 
 # A separate project builds against the install tree (find_package(vtkHatching)).
@@ -9,3 +23,7 @@ add_test(NAME vtkHatching-ConsumerBuild
     "-DVTK_DIR=${VTK_DIR}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/ConsumerBuild.cmake")
 set_tests_properties(vtkHatching-ConsumerBuild PROPERTIES LABELS "core" TIMEOUT 600)
+if (_vtk_testing_ld_preload)
+  set_property(TEST vtkHatching-ConsumerBuild APPEND PROPERTY
+    ENVIRONMENT "LD_PRELOAD=${_vtk_testing_ld_preload}")
+endif ()
