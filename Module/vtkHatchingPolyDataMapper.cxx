@@ -11,6 +11,7 @@
 #include "vtkOpenGLError.h" // also brings in the GL loader (glew in 9.1, glad in 9.4+)
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLVertexBufferObject.h"
 #include "vtkOpenGLVertexBufferObjectCache.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
@@ -41,8 +42,9 @@ enum ShaderKeyBits
 {
   KeyHatching = 1 << 0,
   KeyStrokeMap = 1 << 1,
-  KeyTCoords = 1 << 2,
-  KeyThresholdShift = 3 // two bits
+  KeyNormals = 1 << 2,
+  KeyThresholdShift = 3,  // two bits
+  KeyCoordinatesShift = 5 // two bits
 };
 }
 
@@ -151,12 +153,19 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
   vtkHatchingStyle* style = this->Style;
   vtkDataArray* tcoords =
     this->CurrentInput ? this->CurrentInput->GetPointData()->GetTCoords() : nullptr;
-  this->UseTCoords = style->GetCoordinateMode() == vtkHatchingStyle::TextureCoordinates &&
+  const bool haveTCoords =
     tcoords && (tcoords->GetNumberOfComponents() == 2 || tcoords->GetNumberOfComponents() == 3);
+  this->Coordinates = style->GetCoordinateMode();
+  if (this->Coordinates == vtkHatchingStyle::TextureCoordinates && !haveTCoords)
+  {
+    this->Coordinates = vtkHatchingStyle::ScreenSpace;
+  }
+  this->HaveNormals = this->CurrentInput && this->CurrentInput->GetPointData()->GetNormals();
   int key = KeyHatching;
   key |= style->GetMode() == vtkHatchingStyle::StrokeMap ? KeyStrokeMap : 0;
-  key |= this->UseTCoords ? KeyTCoords : 0;
+  key |= this->HaveNormals ? KeyNormals : 0;
   key |= style->GetEffectiveThreshold() << KeyThresholdShift;
+  key |= this->Coordinates << KeyCoordinatesShift;
   return key;
 }
 
@@ -305,9 +314,21 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
       default:
         break;
     }
-    if (this->UseTCoords)
+    if (this->Coordinates == vtkHatchingStyle::TextureCoordinates)
     {
       dec << "#define HATCH_COORDINATES_TCOORD\n";
+    }
+    else if (this->Coordinates == vtkHatchingStyle::ObjectSpace)
+    {
+      dec << "#define HATCH_COORDINATES_OBJECT\n";
+      // VTK's normal code (it runs before this) declares normalMC only when the
+      // normals are used for lighting; otherwise the shader takes facet normals
+      this->UseNormalMC = this->HaveNormals &&
+        shaders[vtkShader::Vertex]->GetSource().find("in vec3 normalMC;") != std::string::npos;
+      if (this->UseNormalMC)
+      {
+        dec << "#define HATCH_HAVE_NORMALS\n";
+      }
     }
     if (this->Style->GetMode() == vtkHatchingStyle::Halftone)
     {
@@ -336,24 +357,50 @@ void vtkHatchingPolyDataMapper::ReplaceShaderTCoord(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
 {
   // The stock path passes texture coordinates only when the actor has a texture, so
-  // the mapper passes its own copy (attribute hatchTCoordMC) under its own name.
-  if (this->IsHatchedPrimitive(act) && this->UseTCoords)
+  // the mapper passes its own inputs under its own names: a copy of the texture
+  // coordinates (attribute hatchTCoordMC), or the model position and normal.
+  if (this->IsHatchedPrimitive(act) && this->Coordinates != vtkHatchingStyle::ScreenSpace)
   {
+    std::string vsDec;
+    std::string vsImpl;
+    std::string gsDec;
+    std::string gsImpl;
+    if (this->Coordinates == vtkHatchingStyle::TextureCoordinates)
+    {
+      vsDec = "in vec2 hatchTCoordMC;\nout vec2 hatchTCoordVSOutput;\n";
+      vsImpl = "hatchTCoordVSOutput = hatchTCoordMC;\n";
+      gsDec = "in vec2 hatchTCoordVSOutput[];\nout vec2 hatchTCoordGSOutput;\n";
+      gsImpl = "hatchTCoordGSOutput = hatchTCoordVSOutput[i];\n";
+    }
+    else
+    {
+      // vertexMC may be shifted and scaled by the VBO for precision: undo it, so the
+      // pattern stays fixed to the model whatever the VBO does
+      vsDec = "uniform vec3 hatchVertexShift;\nuniform vec3 hatchVertexScale;\n"
+              "out vec3 hatchPositionVSOutput;\n";
+      vsImpl = "hatchPositionVSOutput = vertexMC.xyz / hatchVertexScale + hatchVertexShift;\n";
+      gsDec = "in vec3 hatchPositionVSOutput[];\nout vec3 hatchPositionGSOutput;\n";
+      gsImpl = "hatchPositionGSOutput = hatchPositionVSOutput[i];\n";
+      if (this->UseNormalMC)
+      {
+        // normalMC is declared by VTK's normal code, which runs before this
+        vsDec += "out vec3 hatchNormalVSOutput;\n";
+        vsImpl += "hatchNormalVSOutput = normalMC;\n";
+        gsDec += "in vec3 hatchNormalVSOutput[];\nout vec3 hatchNormalGSOutput;\n";
+        gsImpl += "hatchNormalGSOutput = hatchNormalVSOutput[i];\n";
+      }
+    }
     std::string vs = shaders[vtkShader::Vertex]->GetSource();
-    vtkShaderProgram::Substitute(vs, "//VTK::TCoord::Dec",
-      "in vec2 hatchTCoordMC;\nout vec2 hatchTCoordVSOutput;\n//VTK::TCoord::Dec");
-    vtkShaderProgram::Substitute(
-      vs, "//VTK::TCoord::Impl", "hatchTCoordVSOutput = hatchTCoordMC;\n//VTK::TCoord::Impl");
+    vtkShaderProgram::Substitute(vs, "//VTK::TCoord::Dec", vsDec + "//VTK::TCoord::Dec");
+    vtkShaderProgram::Substitute(vs, "//VTK::TCoord::Impl", vsImpl + "//VTK::TCoord::Impl");
     shaders[vtkShader::Vertex]->SetSource(vs);
-    // With a geometry shader (edges, wide lines) the varying passes through it; VTK
+    // With a geometry shader (edges, wide lines) the varyings pass through it; VTK
     // renames the fragment shader's VSOutput inputs to GSOutput then.
     std::string gs = shaders[vtkShader::Geometry]->GetSource();
     if (!gs.empty())
     {
-      vtkShaderProgram::Substitute(gs, "//VTK::TCoord::Dec",
-        "in vec2 hatchTCoordVSOutput[];\nout vec2 hatchTCoordGSOutput;\n//VTK::TCoord::Dec");
-      vtkShaderProgram::Substitute(gs, "//VTK::TCoord::Impl",
-        "hatchTCoordGSOutput = hatchTCoordVSOutput[i];\n//VTK::TCoord::Impl");
+      vtkShaderProgram::Substitute(gs, "//VTK::TCoord::Dec", gsDec + "//VTK::TCoord::Dec");
+      vtkShaderProgram::Substitute(gs, "//VTK::TCoord::Impl", gsImpl + "//VTK::TCoord::Impl");
       shaders[vtkShader::Geometry]->SetSource(gs);
     }
   }
@@ -391,7 +438,16 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   // pattern matrix: rotate the hatch coordinates, then scale one tile to [0,1]
   double tileUnits[2];
   style->GetPatternTileUnits(tileUnits);
-  const double unit = this->UseTCoords ? TCoordUnit : ScreenUnit;
+  double unit = ScreenUnit;
+  if (this->Coordinates == vtkHatchingStyle::TextureCoordinates)
+  {
+    unit = TCoordUnit;
+  }
+  else if (this->Coordinates == vtkHatchingStyle::ObjectSpace)
+  {
+    unit = 1.0; // the shader converts model lengths to units (hatchObjectScale)
+    this->SetObjectSpaceParameters(program);
+  }
   const double angle = style->GetAngle() * M_PI / 180.0;
   const double c = std::cos(angle);
   const double s = std::sin(angle);
@@ -405,6 +461,39 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   program->SetUniformf("hatchSharpness", static_cast<float>(style->GetSharpness()));
   program->SetUniform3f("hatchInkColor", style->GetInkColor());
   program->SetUniform3f("hatchPaperColor", style->GetPaperColor());
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::SetObjectSpaceParameters(vtkShaderProgram* program)
+{
+  float shift[3] = { 0.0f, 0.0f, 0.0f };
+  float scale[3] = { 1.0f, 1.0f, 1.0f };
+  vtkOpenGLVertexBufferObject* positions = this->VBOs->GetVBO("vertexMC");
+  if (positions && positions->GetCoordShiftAndScaleEnabled())
+  {
+    const std::vector<double>& s = positions->GetShift();
+    const std::vector<double>& k = positions->GetScale();
+    for (std::size_t i = 0; i < 3 && i < s.size() && i < k.size(); ++i)
+    {
+      shift[i] = static_cast<float>(s[i]);
+      scale[i] = static_cast<float>(k[i] != 0.0 ? k[i] : 1.0);
+    }
+  }
+  program->SetUniform3f("hatchVertexShift", shift);
+  program->SetUniform3f("hatchVertexScale", scale);
+
+  double length = this->Style->GetObjectUnit();
+  if (length <= 0.0)
+  {
+    double bounds[6];
+    this->CurrentInput->GetBounds(bounds);
+    const double dx = bounds[1] - bounds[0];
+    const double dy = bounds[3] - bounds[2];
+    const double dz = bounds[5] - bounds[4];
+    const double diagonal = std::sqrt(dx * dx + dy * dy + dz * dz);
+    length = (std::isfinite(diagonal) && diagonal > 0.0 ? diagonal : 1.0) / 256.0;
+  }
+  program->SetUniformf("hatchObjectScale", static_cast<float>(1.0 / length));
 }
 
 //------------------------------------------------------------------------------

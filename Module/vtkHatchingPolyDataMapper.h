@@ -120,6 +120,9 @@ protected:
   /// Upload the style's pattern when it changed, and bind it.
   void UpdatePatternTexture(vtkRenderer* ren);
 
+  /// Uniforms of the object-space (triplanar) coordinates.
+  void SetObjectSpaceParameters(vtkShaderProgram* program);
+
   /// Shader-affecting choices, packed; a change rebuilds the shaders.
   int ComputeShaderKey();
 
@@ -135,7 +138,11 @@ protected:
 
   int ShaderKey = -1;
   vtkTimeStamp ShaderKeyTime;
-  bool UseTCoords = false;
+  // coordinates the shader uses (vtkHatchingStyle::CoordinateModeType): the style's,
+  // or screen space when it asks for texture coordinates the input does not have
+  int Coordinates = 1;
+  bool HaveNormals = false;
+  bool UseNormalMC = false; // set while a shader is built
 
   // input checks, once per input change
   vtkMTimeType CheckedInputTime = 0;

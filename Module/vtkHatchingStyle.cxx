@@ -81,6 +81,22 @@ void vtkHatchingStyle::SetStrokeScale(double scale)
 }
 
 //------------------------------------------------------------------------------
+void vtkHatchingStyle::SetObjectUnit(double length)
+{
+  if (!std::isfinite(length) || length < 0.0)
+  {
+    vtkErrorMacro("ObjectUnit must be a finite length (0 for relative to the data), not "
+      << length << "; keeping " << this->ObjectUnit << ".");
+    return;
+  }
+  if (length != this->ObjectUnit)
+  {
+    this->ObjectUnit = length;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkHatchingStyle::SetAngle(double degrees)
 {
   if (!std::isfinite(degrees))
@@ -296,13 +312,14 @@ void vtkHatchingStyle::PrintSelf(ostream& os, vtkIndent indent)
   static const char* modes[] = { "Halftone", "StrokeMap" };
   static const char* screens[] = { "Line", "Dot", "CrossHatch" };
   static const char* thresholds[] = { "Calibrated", "Seed", "Antialiased" };
-  static const char* coordinates[] = { "TextureCoordinates", "ScreenSpace" };
+  static const char* coordinates[] = { "TextureCoordinates", "ScreenSpace", "ObjectSpace" };
   os << indent << "Mode: " << modes[this->Mode] << "\n";
   os << indent << "Screen: " << screens[this->Screen] << "\n";
   os << indent << "Threshold: " << thresholds[this->Threshold] << "\n";
   os << indent << "CoordinateMode: " << coordinates[this->CoordinateMode] << "\n";
   os << indent << "Sharpness: " << this->Sharpness << "\n";
   os << indent << "StrokeScale: " << this->StrokeScale << "\n";
+  os << indent << "ObjectUnit: " << this->ObjectUnit << "\n";
   os << indent << "Angle: " << this->Angle << "\n";
   os << indent << "InkColor: (" << this->InkColor[0] << ", " << this->InkColor[1] << ", "
      << this->InkColor[2] << ")\n";

@@ -25,8 +25,9 @@
  *
  * Sizes: StrokeScale multiplies the size and spacing of the pattern. At 1, one
  * halftone period spans 8 units and one stroke-map texel spans 1 unit, where a unit is
- * a pixel for screen coordinates and 1/256 of the texture-coordinate range for the
- * mesh's own texture coordinates.
+ * a pixel for screen coordinates, 1/256 of the texture-coordinate range for the mesh's
+ * own texture coordinates, and ObjectUnit (by default 1/256 of the bounding-box
+ * diagonal) for object-space (triplanar) coordinates.
  *
  * @sa vtkHatchingPolyDataMapper vtkStrokeMapSource
  */
@@ -76,7 +77,10 @@ public:
     /// The mesh's own texture coordinates; screen space when it has none.
     TextureCoordinates = 0,
     /// Fixed to the paper, in pixels: strokes do not follow the surface.
-    ScreenSpace = 1
+    ScreenSpace = 1,
+    /// Triplanar: three axis-aligned projections of the model coordinates blended by
+    /// the normal. Needs no texture coordinates; strokes stay on the surface.
+    ObjectSpace = 2
   };
 
   ///@{
@@ -116,10 +120,22 @@ public:
   /**
    * Where the pattern is placed. Default TextureCoordinates.
    */
-  vtkSetClampMacro(CoordinateMode, int, TextureCoordinates, ScreenSpace);
+  vtkSetClampMacro(CoordinateMode, int, TextureCoordinates, ObjectSpace);
   vtkGetMacro(CoordinateMode, int);
   void SetCoordinateModeToTextureCoordinates() { this->SetCoordinateMode(TextureCoordinates); }
   void SetCoordinateModeToScreenSpace() { this->SetCoordinateMode(ScreenSpace); }
+  void SetCoordinateModeToObjectSpace() { this->SetCoordinateMode(ObjectSpace); }
+  ///@}
+
+  ///@{
+  /**
+   * Length of one coordinate unit in model coordinates for ObjectSpace. 0 (default)
+   * makes it relative to the data: 1/256 of the diagonal of the input's bounds, so a
+   * stroke map tile spans the whole object as it spans the texture-coordinate range.
+   * Negative, NaN and infinite values are refused with an error.
+   */
+  void SetObjectUnit(double length);
+  vtkGetMacro(ObjectUnit, double);
   ///@}
 
   ///@{
@@ -213,6 +229,7 @@ protected:
   int CoordinateMode = TextureCoordinates;
   double Sharpness = 4.0;
   double StrokeScale = 1.0;
+  double ObjectUnit = 0.0;
   double Angle = 0.0;
   double InkColor[3] = { 0.0, 0.0, 0.0 };
   double PaperColor[3] = { 1.0, 1.0, 1.0 };

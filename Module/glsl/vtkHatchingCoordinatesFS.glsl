@@ -1,17 +1,62 @@
 // SPDX-License-Identifier: BSD-3-Clause
 //
-// Where the pattern is placed on the surface: one function, chosen at shader build
-// time. New coordinate modes add a branch here and their inputs in the mapper.
-#if defined(HATCH_COORDINATES_TCOORD)
-in vec2 hatchTCoordVSOutput;
-vec2 hatchCoordinates()
+// Where the pattern is placed on the surface, chosen at shader build time, and the
+// paper amount of this fragment at intensity I. New coordinate modes add a branch
+// here and their inputs in vtkHatchingPolyDataMapper.
+
+// Paper amount of the pattern placed at 2D coordinates p (coordinate units).
+float hatchPaperAt(vec2 p, float I)
 {
-  return hatchTCoordVSOutput;
+  vec2 st = vec2(dot(hatchPatternMatrix.xy, p), dot(hatchPatternMatrix.zw, p)) + hatchPatternOffset;
+  float T = texture(hatchPattern, st).r;
+#if defined(HATCH_THRESHOLD_ANTIALIASED)
+  return hatchThresholdAntialiased(T, I, fwidth(T));
+#elif defined(HATCH_THRESHOLD_SEED)
+  return hatchThresholdSeed(T, I, hatchSharpness);
+#else
+  return hatchThreshold(T, I, hatchSharpness);
+#endif
+}
+
+#if defined(HATCH_COORDINATES_TCOORD)
+// the mesh's own texture coordinates
+in vec2 hatchTCoordVSOutput;
+float hatchPaperAmount(float I)
+{
+  return hatchPaperAt(hatchTCoordVSOutput, I);
+}
+#elif defined(HATCH_COORDINATES_OBJECT)
+// triplanar: three axis-aligned projections of the model coordinates, blended by the
+// normal. Each projection is thresholded on its own and their paper amounts are
+// blended, so every blend zone keeps the tone (each projection draws 1 - I ink).
+in vec3 hatchPositionVSOutput;
+#if defined(HATCH_HAVE_NORMALS)
+in vec3 hatchNormalVSOutput;
+#endif
+uniform float hatchObjectScale; // model units -> coordinate units
+float hatchPaperAmount(float I)
+{
+  vec3 p = hatchPositionVSOutput * hatchObjectScale;
+#if defined(HATCH_HAVE_NORMALS)
+  vec3 n = abs(normalize(hatchNormalVSOutput));
+#else
+  vec3 n = abs(normalize(cross(dFdx(hatchPositionVSOutput), dFdy(hatchPositionVSOutput))));
+#endif
+  // n^8: narrow blend zones (each shows two patterns at partial strength)
+  vec3 w = n * n;
+  w = w * w;
+  w = w * w;
+  w /= (w.x + w.y + w.z);
+  // all three are evaluated every time, so fwidth stays in uniform control flow
+  float x = hatchPaperAt(p.yz, I);
+  float y = hatchPaperAt(p.zx, I);
+  float z = hatchPaperAt(p.xy, I);
+  return w.x * x + w.y * y + w.z * z;
 }
 #else
 // screen space: the pattern is fixed to the paper, in pixels
-vec2 hatchCoordinates()
+float hatchPaperAmount(float I)
 {
-  return gl_FragCoord.xy;
+  return hatchPaperAt(gl_FragCoord.xy, I);
 }
 #endif

@@ -4,15 +4,13 @@
 # Image tests compare against Testing/Data/Baseline/<Test>.png (plain PNG files,
 # alternates <Test>_1.png ...). Tests that only measure pass NO_VALID.
 #
-# vtkhatching_add_tests(<label> <test spec>...) declares the tests of one capability in
-# the executable vtkHatching<Label>Tests and gives them the label. Each label's tests are
-# listed in <label>.cmake next to this file.
+# vtkhatching_add_tests(<label> <test spec>...) declares tests in the executable
+# vtkHatchingTests-<file>, named after the .cmake file next to this one that calls it,
+# and gives them the label. A capability's tests live in one or more such files.
 
 function (vtkhatching_add_tests label)
-  string(SUBSTRING "${label}" 0 1 first)
-  string(TOUPPER "${first}" first)
-  string(SUBSTRING "${label}" 1 -1 rest)
-  set(exe "vtkHatching${first}${rest}Tests")
+  get_filename_component(group "${CMAKE_CURRENT_LIST_FILE}" NAME_WE)
+  set(exe "vtkHatchingTests-${group}")
   get_property(before DIRECTORY PROPERTY TESTS)
   vtk_add_test_cxx(${exe} tests ${ARGN})
   # a source that serves several tests is listed once in the driver
@@ -26,7 +24,12 @@ function (vtkhatching_add_tests label)
   set_tests_properties(${after} PROPERTIES LABELS "${label}")
 endfunction ()
 
+set(VTKHATCHING_TEST_GROUPS "" CACHE STRING
+  "Test groups to build (names of Testing/Cxx/<group>.cmake, ;-separated); empty: all")
 file(GLOB vtkhatching_test_groups "${CMAKE_CURRENT_SOURCE_DIR}/*.cmake")
 foreach (group IN LISTS vtkhatching_test_groups)
-  include("${group}")
+  get_filename_component(name "${group}" NAME_WE)
+  if (NOT VTKHATCHING_TEST_GROUPS OR name IN_LIST VTKHATCHING_TEST_GROUPS)
+    include("${group}")
+  endif ()
 endforeach ()

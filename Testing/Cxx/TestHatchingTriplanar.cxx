@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Object-space (triplanar) coordinates on surfaces without texture coordinates: a
+// sphere and, behind it, an isosurface of VTK's wavelet source, under a key light.
+// No warning about texture coordinates is given, and the blend zones between the three
+// projections keep the tone: on the unlit sphere, every 16x16 pixel patch has the ink
+// of its grey level (no seam).
+#include "vtkHatchingPolyDataMapper.h"
+#include "vtkHatchingStyle.h"
+#include "vtkHatchingTestUtilities.h"
+
+#include "vtkCamera.h"
+#include "vtkLight.h"
+#include "vtkNew.h"
+#include "vtkProperty.h"
+#include "vtkRegressionTestImage.h"
+#include "vtkSphereSource.h"
+#include "vtkTestErrorObserver.h"
+
+#include <algorithm>
+#include <cstring>
+#include <sstream>
+
+int TestHatchingTriplanar(int argc, char* argv[])
+{
+  bool halftone = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    halftone |= std::strcmp(argv[i], "-halftone") == 0;
+  }
+  vtkNew<vtkSphereSource> sphere; // normals, no texture coordinates
+  sphere->SetThetaResolution(96);
+  sphere->SetPhiResolution(48);
+
+  vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(nullptr);
+  vtkNew<vtkTest::ErrorObserver> warnings;
+  scene.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
+  scene.Mapper->SetInputConnection(sphere->GetOutputPort());
+  vtkHatchingStyle* style = scene.Mapper->GetStyle();
+  style->SetCoordinateModeToObjectSpace();
+  if (halftone)
+  {
+    style->SetModeToHalftone();
+    style->SetAngle(30.0);
+  }
+  scene.Actor->RotateY(30.0);
+  scene.Actor->RotateX(20.0);
+  scene.Renderer->ResetCamera();
+  scene.Renderer->GetActiveCamera()->Zoom(1.8);
+
+  // seam check: unlit grey, ink measured in patches over the middle of the sphere
+  scene.Actor->GetProperty()->LightingOff();
+  scene.Actor->GetProperty()->SetColor(0.5, 0.5, 0.5);
+  scene.Window->Render();
+  auto flat = vtkHatchingTest::Capture(scene.Window);
+  double lowest = 1.0;
+  double highest = 0.0;
+  for (int y = 62; y + 16 <= 238; y += 16)
+  {
+    for (int x = 62; x + 16 <= 238; x += 16)
+    {
+      const int cx = x + 8 - 150;
+      const int cy = y + 8 - 150;
+      if (cx * cx + cy * cy > 84 * 84)
+      {
+        continue; // keep to the middle of the sphere
+      }
+      const double ink = vtkHatchingTest::MeanInk(flat, x, x + 16, y, y + 16);
+      lowest = std::min(lowest, ink);
+      highest = std::max(highest, ink);
+    }
+  }
+  std::ostringstream seam;
+  seam << "grey 0.5: ink of every 16x16 patch in [" << lowest << ", " << highest
+       << "], within 0.5 +- 0.15 (blend zones keep the tone)";
+  bool ok = vtkHatchingTest::Check(lowest > 0.35 && highest < 0.65, seam.str());
+  scene.Actor->GetProperty()->LightingOn();
+  scene.Actor->GetProperty()->SetColor(1.0, 1.0, 1.0);
+
+  vtkNew<vtkLight> key;
+  key->SetLightTypeToCameraLight();
+  key->SetPosition(-1.0, 1.0, 0.6);
+  key->SetFocalPoint(0.0, 0.0, 0.0);
+  scene.Renderer->AddLight(key);
+  scene.Window->Render();
+
+  ok &= vtkHatchingTest::Check(!warnings->GetWarning(),
+    "object space needs no texture coordinates: no warning (" + warnings->GetWarningMessage() +
+      ")");
+  ok &= vtkRegressionTestImage(scene.Window) != vtkTesting::FAILED;
+  return ok ? 0 : 1;
+}
