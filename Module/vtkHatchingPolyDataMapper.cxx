@@ -52,9 +52,6 @@ enum ShaderKeyBits
 vtkHatchingPolyDataMapper::vtkHatchingPolyDataMapper()
 {
   this->Style = vtkSmartPointer<vtkHatchingStyle>::New();
-  this->PatternTexture->SetWrapS(vtkTextureObject::Repeat);
-  this->PatternTexture->SetWrapT(vtkTextureObject::Repeat);
-  this->PatternTexture->SetMagnificationFilter(vtkTextureObject::Linear);
 }
 
 //------------------------------------------------------------------------------
@@ -89,9 +86,8 @@ void vtkHatchingPolyDataMapper::SetHatching(bool on)
 //------------------------------------------------------------------------------
 void vtkHatchingPolyDataMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
-  this->PatternTexture->ReleaseGraphicsResources(window);
-  this->UploadedPatternTime = 0;
-  this->UploadedPatternMode = -1;
+  this->Style->ReleaseGraphicsResources(window);
+  this->ActiveTexture = nullptr;
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
@@ -191,79 +187,31 @@ void vtkHatchingPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act
 void vtkHatchingPolyDataMapper::UpdatePatternTexture(vtkRenderer* ren)
 {
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  this->ActiveTexture = nullptr;
   if (!renWin)
   {
     return;
   }
-  vtkHatchingStyle* style = this->Style;
-  const vtkMTimeType patternTime = style->GetPatternMTime();
-  const int mode = style->GetMode();
-  if (this->PatternTexture->GetContext() != renWin)
+  // the style keeps one texture per context for all the mappers that share it
+  bool uploaded = false;
+  this->ActiveTexture = this->Style->GetPatternTexture(renWin, &uploaded);
+  if (uploaded)
   {
-    this->PatternTexture->SetContext(renWin);
-    this->UploadedPatternTime = 0;
-  }
-  if (patternTime != this->UploadedPatternTime || mode != this->UploadedPatternMode ||
-    !this->PatternTexture->GetHandle())
-  {
-    std::vector<float> texels;
-    int width = 0;
-    int height = 0;
-    if (!style->GetPatternTexels(texels, width, height) || texels.empty())
-    {
-      // cannot happen with the built-in fallbacks; draw paper rather than garbage
-      texels.assign(1, 1.0f);
-      width = height = 1;
-    }
-    const int maxSize = vtkTextureObject::GetMaximumTextureSize(renWin);
-    if (maxSize > 0 && (width > maxSize || height > maxSize))
-    {
-      vtkWarningMacro("The pattern ("
-        << width << "x" << height << ") exceeds the largest texture this context takes (" << maxSize
-        << "); it is cropped to " << maxSize << ".");
-      const int w = std::min(width, maxSize);
-      const int h = std::min(height, maxSize);
-      std::vector<float> cropped(static_cast<std::size_t>(w) * h);
-      for (int y = 0; y < h; ++y)
-      {
-        std::copy_n(texels.begin() + static_cast<std::ptrdiff_t>(y) * width, w,
-          cropped.begin() + static_cast<std::ptrdiff_t>(y) * w);
-      }
-      texels.swap(cropped);
-      width = w;
-      height = h;
-    }
-
-    // Halftone screens are sampled without mipmaps: averaging a screen turns it into
-    // a flat grey that a threshold cannot reproduce; the antialiased threshold fades to
-    // the flat tone itself. Stroke maps are mipmapped so distant strokes blend to tone.
-    const bool mipmaps = mode == vtkHatchingStyle::StrokeMap;
-    this->PatternTexture->SetMinificationFilter(
-      mipmaps ? vtkTextureObject::LinearMipmapLinear : vtkTextureObject::Linear);
-    this->PatternTexture->Create2DFromRaw(static_cast<unsigned int>(width),
-      static_cast<unsigned int>(height), 1, VTK_FLOAT, texels.data());
-    if (mipmaps)
-    {
-      this->PatternTexture->Activate();
-      glGenerateMipmap(GL_TEXTURE_2D);
-      this->PatternTexture->Deactivate();
-    }
-    vtkOpenGLCheckErrorMacro("failed after uploading the hatching pattern");
-    this->PatternSize[0] = width;
-    this->PatternSize[1] = height;
-    this->UploadedPatternTime = patternTime;
-    this->UploadedPatternMode = mode;
     ++this->PatternUploadCount;
   }
-  this->PatternTexture->Activate();
+  if (this->ActiveTexture)
+  {
+    this->ActiveTexture->Activate();
+  }
 }
 
 //------------------------------------------------------------------------------
 void vtkHatchingPolyDataMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* act)
 {
-  if (this->Hatching && this->PatternTexture->GetContext())
+  if (this->ActiveTexture)
   {
-    this->PatternTexture->Deactivate();
+    this->ActiveTexture->Deactivate();
+    this->ActiveTexture = nullptr;
   }
   this->Superclass::RenderPieceFinish(ren, act);
 }
@@ -428,12 +376,12 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
 
   vtkShaderProgram* program = cellBO.Program;
-  if (!program || !program->IsUniformUsed("hatchPattern"))
+  if (!program || !program->IsUniformUsed("hatchPattern") || !this->ActiveTexture)
   {
     return;
   }
   vtkHatchingStyle* style = this->Style;
-  program->SetUniformi("hatchPattern", this->PatternTexture->GetTextureUnit());
+  program->SetUniformi("hatchPattern", this->ActiveTexture->GetTextureUnit());
 
   // pattern matrix: rotate the hatch coordinates, then scale one tile to [0,1]
   double tileUnits[2];

@@ -89,8 +89,9 @@ public:
 
   ///@{
   /**
-   * Number of times the pattern texture was uploaded, and of shader programs built
-   * (for tests and benchmarks: unchanged frames must leave both alone).
+   * Number of pattern texture uploads this mapper caused (mappers sharing a style share
+   * its texture: the first to draw a changed pattern uploads it), and of shader
+   * programs built (for tests and benchmarks: unchanged frames must leave both alone).
    */
   vtkGetMacro(PatternUploadCount, int);
   vtkGetMacro(ShaderBuildCount, int);
@@ -117,7 +118,7 @@ protected:
   /// True when the primitive being built is a surface that gets hatched.
   bool IsHatchedPrimitive(vtkActor* act) const;
 
-  /// Upload the style's pattern when it changed, and bind it.
+  /// Get the style's pattern texture for this context (uploaded if changed), bind it.
   void UpdatePatternTexture(vtkRenderer* ren);
 
   /// Uniforms of the object-space (triplanar) coordinates.
@@ -129,12 +130,9 @@ protected:
   vtkSmartPointer<vtkHatchingStyle> Style;
   bool Hatching = true;
 
-  vtkNew<vtkTextureObject> PatternTexture;
-  vtkMTimeType UploadedPatternTime = 0;
-  int UploadedPatternMode = -1;
+  vtkTextureObject* ActiveTexture = nullptr; // the style's, bound while drawing
   int PatternUploadCount = 0;
   int ShaderBuildCount = 0;
-  int PatternSize[2] = { 1, 1 };
 
   int ShaderKey = -1;
   vtkTimeStamp ShaderKeyTime;

@@ -9,7 +9,10 @@
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h" // also brings in the GL loader
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
+#include "vtkTextureObject.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,6 +32,8 @@ double Clamp01(double v)
 
 //------------------------------------------------------------------------------
 vtkHatchingStyle::vtkHatchingStyle() = default;
+// The textures release themselves with their context (VTK's resource callback), so
+// the destructor only drops them: a window may already be gone.
 vtkHatchingStyle::~vtkHatchingStyle() = default;
 
 //------------------------------------------------------------------------------
@@ -279,6 +284,121 @@ bool vtkHatchingStyle::GetPatternTexels(std::vector<float>& texels, int& width, 
       static_cast<float>(Clamp01((scalars->GetComponent(i, 0) + shift) * scale));
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkHatchingStyle::GetPatternTexture(
+  vtkOpenGLRenderWindow* context, bool* uploaded)
+{
+  if (uploaded)
+  {
+    *uploaded = false;
+  }
+  if (!context)
+  {
+    return nullptr;
+  }
+  PatternTextureEntry* entry = nullptr;
+  for (auto& item : this->PatternTextures)
+  {
+    if (item.first == context)
+    {
+      entry = &item.second;
+    }
+  }
+  if (!entry)
+  {
+    this->PatternTextures.emplace_back(context, PatternTextureEntry());
+    entry = &this->PatternTextures.back().second;
+  }
+  if (!entry->Texture || !entry->Texture->GetHandle() || entry->Texture->GetContext() != context)
+  {
+    // new, or released with its context (a window destroyed and another one created,
+    // perhaps at the same address): start from a fresh texture object
+    entry->Texture = vtkSmartPointer<vtkTextureObject>::New();
+    entry->Time = 0;
+    entry->Texture->SetContext(context);
+    entry->Texture->SetWrapS(vtkTextureObject::Repeat);
+    entry->Texture->SetWrapT(vtkTextureObject::Repeat);
+    entry->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
+  }
+  const vtkMTimeType patternTime = this->GetPatternMTime();
+  if (patternTime == entry->Time && this->Mode == entry->Mode && entry->Texture->GetHandle())
+  {
+    return entry->Texture;
+  }
+
+  std::vector<float> texels;
+  int width = 0;
+  int height = 0;
+  if (!this->GetPatternTexels(texels, width, height) || texels.empty())
+  {
+    // cannot happen with the built-in fallbacks; draw paper rather than garbage
+    texels.assign(1, 1.0f);
+    width = height = 1;
+  }
+  const int maxSize = vtkTextureObject::GetMaximumTextureSize(context);
+  if (maxSize > 0 && (width > maxSize || height > maxSize))
+  {
+    vtkWarningMacro("The pattern ("
+      << width << "x" << height << ") exceeds the largest texture this context takes (" << maxSize
+      << "); it is cropped to " << maxSize << ".");
+    const int w = std::min(width, maxSize);
+    const int h = std::min(height, maxSize);
+    std::vector<float> cropped(static_cast<std::size_t>(w) * h);
+    for (int y = 0; y < h; ++y)
+    {
+      std::copy_n(texels.begin() + static_cast<std::ptrdiff_t>(y) * width, w,
+        cropped.begin() + static_cast<std::ptrdiff_t>(y) * w);
+    }
+    texels.swap(cropped);
+    width = w;
+    height = h;
+  }
+
+  // Halftone screens are sampled without mipmaps: averaging a screen turns it into a
+  // flat grey that a threshold cannot reproduce; the antialiased threshold fades to the
+  // flat tone itself. Stroke maps are mipmapped so distant strokes blend to tone.
+  vtkTextureObject* texture = entry->Texture;
+  const bool mipmaps = this->Mode == StrokeMap;
+  texture->SetMinificationFilter(
+    mipmaps ? vtkTextureObject::LinearMipmapLinear : vtkTextureObject::Linear);
+  texture->Create2DFromRaw(static_cast<unsigned int>(width), static_cast<unsigned int>(height), 1,
+    VTK_FLOAT, texels.data());
+  if (mipmaps)
+  {
+    texture->Activate();
+    glGenerateMipmap(GL_TEXTURE_2D);
+    texture->Deactivate();
+  }
+  vtkOpenGLCheckErrorMacro("failed after uploading the hatching pattern");
+  entry->Time = patternTime;
+  entry->Mode = this->Mode;
+  if (uploaded)
+  {
+    *uploaded = true;
+  }
+  return texture;
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingStyle::ReleaseGraphicsResources(vtkWindow* window)
+{
+  for (auto it = this->PatternTextures.begin(); it != this->PatternTextures.end();)
+  {
+    if (!window || it->first == static_cast<vtkOpenGLRenderWindow*>(window))
+    {
+      if (window && it->second.Texture)
+      {
+        it->second.Texture->ReleaseGraphicsResources(window);
+      }
+      it = this->PatternTextures.erase(it);
+    }
+    else
+    {
+      ++it;
+    }
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -39,11 +39,15 @@
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // for members
 
-#include <vector> // for GetPatternTexels
+#include <utility> // for std::pair
+#include <vector>  // for GetPatternTexels
 
 class vtkAlgorithmOutput;
 class vtkImageData;
+class vtkOpenGLRenderWindow;
 class vtkStrokeMapSource;
+class vtkTextureObject;
+class vtkWindow;
 
 class VTKHATCHING_EXPORT vtkHatchingStyle : public vtkObject
 {
@@ -213,6 +217,20 @@ public:
   void GetPatternTileUnits(double units[2]);
 
   /**
+   * The pattern as a texture of `context`, shared by every mapper that draws with this
+   * style: uploaded (and `*uploaded` set) only when the pattern changed since the last
+   * upload to that context. Patterns larger than the context's maximum texture size
+   * are cropped with a warning. Used by vtkHatchingPolyDataMapper while it renders.
+   */
+  vtkTextureObject* GetPatternTexture(vtkOpenGLRenderWindow* context, bool* uploaded = nullptr);
+
+  /**
+   * Release the pattern texture of the context `window`. Null forgets every texture
+   * without touching their contexts (which release them themselves).
+   */
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+  /**
    * The threshold that the shader uses.
    */
   int GetEffectiveThreshold() const;
@@ -242,6 +260,15 @@ protected:
   int CachedScreen = -1;
   std::vector<float> ScreenTexels;
   vtkTimeStamp ScreenTime;
+
+  // GPU copies of the pattern, one per OpenGL context
+  struct PatternTextureEntry
+  {
+    vtkSmartPointer<vtkTextureObject> Texture;
+    vtkMTimeType Time = 0;
+    int Mode = -1;
+  };
+  std::vector<std::pair<vtkOpenGLRenderWindow*, PatternTextureEntry>> PatternTextures;
 
 private:
   vtkHatchingStyle(const vtkHatchingStyle&) = delete;
