@@ -439,7 +439,7 @@ void vtkHatchingPolyDataMapper::SetObjectSpaceParameters(vtkShaderProgram* progr
     const double dy = bounds[3] - bounds[2];
     const double dz = bounds[5] - bounds[4];
     const double diagonal = std::sqrt(dx * dx + dy * dy + dz * dz);
-    length = (std::isfinite(diagonal) && diagonal > 0.0 ? diagonal : 1.0) / 256.0;
+    length = (std::isfinite(diagonal) && diagonal > 0.0 ? diagonal : 1.0) / 512.0;
   }
   program->SetUniformf("hatchObjectScale", static_cast<float>(1.0 / length));
 }

@@ -26,7 +26,7 @@
  * Sizes: StrokeScale multiplies the size and spacing of the pattern. At 1, one
  * halftone period spans 8 units and one stroke-map texel spans 1 unit, where a unit is
  * a pixel for screen coordinates, 1/256 of the texture-coordinate range for the mesh's
- * own texture coordinates, and ObjectUnit (by default 1/256 of the bounding-box
+ * own texture coordinates, and ObjectUnit (by default 1/512 of the bounding-box
  * diagonal) for object-space (triplanar) coordinates.
  *
  * @sa vtkHatchingPolyDataMapper vtkStrokeMapSource
@@ -134,8 +134,9 @@ public:
   ///@{
   /**
    * Length of one coordinate unit in model coordinates for ObjectSpace. 0 (default)
-   * makes it relative to the data: 1/256 of the diagonal of the input's bounds, so a
-   * stroke map tile spans the whole object as it spans the texture-coordinate range.
+   * makes it relative to the data: 1/512 of the diagonal of the input's bounds, so a
+   * 256-texel stroke map tile spans half the diagonal and a halftone has 64 periods
+   * along it.
    * Negative, NaN and infinite values are refused with an error.
    */
   void SetObjectUnit(double length);

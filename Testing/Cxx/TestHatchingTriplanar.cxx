@@ -37,6 +37,7 @@ int TestHatchingTriplanar(int argc, char* argv[])
   scene.Mapper->SetInputConnection(sphere->GetOutputPort());
   vtkHatchingStyle* style = scene.Mapper->GetStyle();
   style->SetCoordinateModeToObjectSpace();
+  style->SetStrokeScale(1.6); // the default density suits larger pictures
   if (halftone)
   {
     style->SetModeToHalftone();

@@ -16,14 +16,13 @@
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
 #include "vtkPNGWriter.h"
+#include "vtkParametricFunctionSource.h"
+#include "vtkParametricRandomHills.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
-#include "vtkParametricFunctionSource.h"
-#include "vtkParametricRandomHills.h"
-#include "vtkTextureMapToCylinder.h"
 #include "vtkTexturedSphereSource.h"
 #include "vtkTransform.h"
 #include "vtkTransformFilter.h"
@@ -39,6 +38,7 @@ struct Subject
 {
   std::string Name;
   vtkSmartPointer<vtkAlgorithm> Source;
+  int Coordinates; // vtkHatchingStyle::CoordinateModeType
   double Azimuth;
   double Elevation;
   double Zoom;
@@ -48,6 +48,7 @@ void Render(const Subject& subject, bool strokeMap, const std::string& folder)
 {
   vtkNew<vtkHatchingPolyDataMapper> mapper;
   mapper->SetInputConnection(subject.Source->GetOutputPort());
+  mapper->GetStyle()->SetCoordinateMode(subject.Coordinates);
   if (strokeMap)
   {
     mapper->GetStyle()->SetModeToStrokeMap(); // the default cross-hatching map
@@ -126,7 +127,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkTransformFilter> sphereUp;
   sphereUp->SetInputConnection(sphere->GetOutputPort());
   sphereUp->SetTransform(poleUp);
-  subjects.push_back({ "sphere", sphereUp, 0.0, 0.0, 1.4 });
+  subjects.push_back({ "sphere", sphereUp, vtkHatchingStyle::TextureCoordinates, 0.0, 0.0, 1.4 });
 
   // a synthetic surface: random hills, a terrain-like height field with its own
   // texture coordinates, seen from above at an angle
@@ -140,10 +141,11 @@ int main(int argc, char* argv[])
   hillsSource->SetVResolution(160);
   hillsSource->GenerateTextureCoordinatesOn();
   hillsSource->SetScalarModeToNone();
-  subjects.push_back({ "hills", hillsSource, 0.0, -55.0, 1.15 });
+  subjects.push_back(
+    { "hills", hillsSource, vtkHatchingStyle::TextureCoordinates, 0.0, -55.0, 1.15 });
 
-  // the bunny has neither normals nor texture coordinates: compute normals, and map
-  // coordinates from a cylinder around it until a UV-free mode is used
+  // the bunny has neither normals nor texture coordinates: compute normals and place
+  // the strokes in object space (triplanar), which needs no coordinates at all
   if (std::ifstream(bunnyPath).good())
   {
     vtkNew<vtkOBJReader> reader;
@@ -151,19 +153,7 @@ int main(int argc, char* argv[])
     vtkNew<vtkPolyDataNormals> normals;
     normals->SetInputConnection(reader->GetOutputPort());
     normals->SplittingOff();
-    // wrap the coordinates around the bunny's vertical axis: strokes run around it
-    reader->Update();
-    double bounds[6];
-    reader->GetOutput()->GetBounds(bounds);
-    const double cx = 0.5 * (bounds[0] + bounds[1]);
-    const double cz = 0.5 * (bounds[4] + bounds[5]);
-    vtkNew<vtkTextureMapToCylinder> map;
-    map->SetInputConnection(normals->GetOutputPort());
-    map->AutomaticCylinderGenerationOff();
-    map->SetPoint1(cx, bounds[2], cz);
-    map->SetPoint2(cx, bounds[3], cz);
-    map->PreventSeamOff();
-    subjects.push_back({ "bunny", map, 0.0, 0.0, 1.4 });
+    subjects.push_back({ "bunny", normals, vtkHatchingStyle::ObjectSpace, 0.0, 0.0, 1.4 });
   }
   else
   {
