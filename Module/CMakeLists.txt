@@ -6,6 +6,7 @@ set(classes
   vtkHatchingObjectFactory
   vtkHatchingPolyDataMapper
   vtkHatchingStyle
+  vtkPrincipalCurvatureDirections
   vtkStrokeMapSource)
 
 # Not wrapped: the GLM mirror is C++ templates, and parsing GLM would only slow the

@@ -1,0 +1,22 @@
+# Scientific surfaces (issue: surfaces): the principal curvature directions filter.
+# These tests do not render.
+
+# bad input, one case per test (TestPrincipalCurvatureDirectionsBadInput.cxx)
+set(TestPrincipalCurvatureDirectionsNonManifold_ARGS -nonmanifold)
+set(TestPrincipalCurvatureDirectionsDegenerate_ARGS -degenerate)
+set(TestPrincipalCurvatureDirectionsNaN_ARGS -nan)
+set(TestPrincipalCurvatureDirectionsEmpty_ARGS -empty)
+set(TestPrincipalCurvatureDirectionsLinesOnly_ARGS -lines)
+set(TestPrincipalCurvatureDirectionsArrayNames_ARGS -names)
+set(TestPrincipalCurvatureDirectionsNoInput_ARGS -noinput)
+
+vtkhatching_add_tests(surfaces
+  TestPrincipalCurvatureDirections.cxx,NO_VALID
+  TestPrincipalCurvatureDirectionsNonManifold,TestPrincipalCurvatureDirectionsBadInput.cxx,NO_VALID
+  TestPrincipalCurvatureDirectionsDegenerate,TestPrincipalCurvatureDirectionsBadInput.cxx,NO_VALID
+  TestPrincipalCurvatureDirectionsNaN,TestPrincipalCurvatureDirectionsBadInput.cxx,NO_VALID
+  TestPrincipalCurvatureDirectionsEmpty,TestPrincipalCurvatureDirectionsBadInput.cxx,NO_VALID
+  TestPrincipalCurvatureDirectionsLinesOnly,TestPrincipalCurvatureDirectionsBadInput.cxx,NO_VALID
+  TestPrincipalCurvatureDirectionsArrayNames,TestPrincipalCurvatureDirectionsBadInput.cxx,NO_VALID
+  TestPrincipalCurvatureDirectionsNoInput,TestPrincipalCurvatureDirectionsBadInput.cxx,NO_VALID
+  )
