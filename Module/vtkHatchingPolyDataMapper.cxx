@@ -7,6 +7,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkFloatArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h" // also brings in the GL loader (glew in 9.1, glad in 9.4+)
 #include "vtkOpenGLHelper.h"
@@ -43,8 +44,9 @@ enum ShaderKeyBits
   KeyHatching = 1 << 0,
   KeyStrokeMap = 1 << 1,
   KeyNormals = 1 << 2,
-  KeyThresholdShift = 3,  // two bits
-  KeyCoordinatesShift = 5 // two bits
+  KeyThresholdShift = 3,   // two bits
+  KeyCoordinatesShift = 5, // two bits
+  KeyToneShift = 7         // two bits
 };
 }
 
@@ -162,7 +164,57 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
   key |= this->HaveNormals ? KeyNormals : 0;
   key |= style->GetEffectiveThreshold() << KeyThresholdShift;
   key |= this->Coordinates << KeyCoordinatesShift;
+  this->Tone = this->GetToneArray() ? style->GetToneSource() : vtkHatchingStyle::ToneFromLight;
+  key |= this->Tone << KeyToneShift;
   return key;
+}
+
+//------------------------------------------------------------------------------
+vtkDataArray* vtkHatchingPolyDataMapper::GetToneArray()
+{
+  vtkHatchingStyle* style = this->Style;
+  if (style->GetToneSource() == vtkHatchingStyle::ToneFromLight || !this->CurrentInput)
+  {
+    return nullptr;
+  }
+  vtkAbstractArray* array =
+    this->CurrentInput->GetPointData()->GetAbstractArray(style->GetToneArrayName());
+  vtkDataArray* data = vtkDataArray::SafeDownCast(array);
+  const vtkMTimeType checked = std::max(this->CurrentInput->GetMTime(), style->GetToneMTime());
+  if (!data && checked != this->WarnedToneTime)
+  {
+    this->WarnedToneTime = checked;
+    if (array)
+    {
+      vtkWarningMacro("The tone array '" << style->GetToneArrayName() << "' is not numeric ("
+                                         << array->GetClassName()
+                                         << "); the light sets the tone instead.");
+    }
+    else if (this->CurrentInput->GetCellData()->GetAbstractArray(style->GetToneArrayName()))
+    {
+      vtkWarningMacro("The tone array '"
+        << style->GetToneArrayName()
+        << "' is a cell array; tone from data takes point arrays (run vtkCellDataToPointData). "
+           "The light sets the tone instead.");
+    }
+    else
+    {
+      vtkWarningMacro("The input has no point array '" << style->GetToneArrayName()
+                                                       << "' for the tone; the light sets the "
+                                                          "tone instead.");
+    }
+  }
+  return data;
+}
+
+//------------------------------------------------------------------------------
+bool vtkHatchingPolyDataMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act)
+{
+  // the tone attribute depends on the style's tone settings, not on the mapper's time
+  const bool rebuild = this->Superclass::GetNeedToRebuildBufferObjects(ren, act);
+  return rebuild ||
+    (this->Tone != vtkHatchingStyle::ToneFromLight &&
+      this->Style->GetToneMTime() > this->ToneBuildTime.GetMTime());
 }
 
 //------------------------------------------------------------------------------
@@ -282,6 +334,14 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
     {
       dec << "#define HATCH_HALFTONE\n";
     }
+    if (this->Tone == vtkHatchingStyle::ToneFromData)
+    {
+      dec << "#define HATCH_TONE_DATA\n";
+    }
+    else if (this->Tone == vtkHatchingStyle::ToneFromDataAndLight)
+    {
+      dec << "#define HATCH_TONE_DATA_LIGHT\n";
+    }
     dec << vtkHatchingToneFS << "\n" << vtkHatchingCoordinatesFS << "\n//VTK::Light::Dec\n";
     vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", dec.str());
     shaders[vtkShader::Fragment]->SetSource(fs);
@@ -307,28 +367,39 @@ void vtkHatchingPolyDataMapper::ReplaceShaderTCoord(
   // The stock path passes texture coordinates only when the actor has a texture, so
   // the mapper passes its own inputs under its own names: a copy of the texture
   // coordinates (attribute hatchTCoordMC), or the model position and normal.
-  if (this->IsHatchedPrimitive(act) && this->Coordinates != vtkHatchingStyle::ScreenSpace)
+  if (this->IsHatchedPrimitive(act))
   {
     std::string vsDec;
     std::string vsImpl;
     std::string gsDec;
     std::string gsImpl;
-    if (this->Coordinates == vtkHatchingStyle::TextureCoordinates)
+    if (this->Tone != vtkHatchingStyle::ToneFromLight)
     {
-      vsDec = "in vec2 hatchTCoordMC;\nout vec2 hatchTCoordVSOutput;\n";
-      vsImpl = "hatchTCoordVSOutput = hatchTCoordMC;\n";
-      gsDec = "in vec2 hatchTCoordVSOutput[];\nout vec2 hatchTCoordGSOutput;\n";
-      gsImpl = "hatchTCoordGSOutput = hatchTCoordVSOutput[i];\n";
+      vsDec += "in float hatchToneMC;\nout float hatchToneVSOutput;\n";
+      vsImpl += "hatchToneVSOutput = hatchToneMC;\n";
+      gsDec += "in float hatchToneVSOutput[];\nout float hatchToneGSOutput;\n";
+      gsImpl += "hatchToneGSOutput = hatchToneVSOutput[i];\n";
+    }
+    if (this->Coordinates == vtkHatchingStyle::ScreenSpace)
+    {
+      // gl_FragCoord needs no input
+    }
+    else if (this->Coordinates == vtkHatchingStyle::TextureCoordinates)
+    {
+      vsDec += "in vec2 hatchTCoordMC;\nout vec2 hatchTCoordVSOutput;\n";
+      vsImpl += "hatchTCoordVSOutput = hatchTCoordMC;\n";
+      gsDec += "in vec2 hatchTCoordVSOutput[];\nout vec2 hatchTCoordGSOutput;\n";
+      gsImpl += "hatchTCoordGSOutput = hatchTCoordVSOutput[i];\n";
     }
     else
     {
       // vertexMC may be shifted and scaled by the VBO for precision: undo it, so the
       // pattern stays fixed to the model whatever the VBO does
-      vsDec = "uniform vec3 hatchVertexShift;\nuniform vec3 hatchVertexScale;\n"
-              "out vec3 hatchPositionVSOutput;\n";
-      vsImpl = "hatchPositionVSOutput = vertexMC.xyz / hatchVertexScale + hatchVertexShift;\n";
-      gsDec = "in vec3 hatchPositionVSOutput[];\nout vec3 hatchPositionGSOutput;\n";
-      gsImpl = "hatchPositionGSOutput = hatchPositionVSOutput[i];\n";
+      vsDec += "uniform vec3 hatchVertexShift;\nuniform vec3 hatchVertexScale;\n"
+               "out vec3 hatchPositionVSOutput;\n";
+      vsImpl += "hatchPositionVSOutput = vertexMC.xyz / hatchVertexScale + hatchVertexShift;\n";
+      gsDec += "in vec3 hatchPositionVSOutput[];\nout vec3 hatchPositionGSOutput;\n";
+      gsImpl += "hatchPositionGSOutput = hatchPositionVSOutput[i];\n";
       if (this->UseNormalMC)
       {
         // normalMC is declared by VTK's normal code, which runs before this
@@ -366,6 +437,26 @@ void vtkHatchingPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* a
   }
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   this->VBOs->CacheDataArray("hatchTCoordMC", tcoords, renWin->GetVBOCache(), VTK_FLOAT);
+
+  // tone from data: the array through the tone function, once per change
+  vtkDataArray* toneArray =
+    this->Tone != vtkHatchingStyle::ToneFromLight ? this->GetToneArray() : nullptr;
+  vtkNew<vtkFloatArray> tone;
+  if (toneArray)
+  {
+    std::vector<float> values;
+    const vtkIdType nans = this->Style->MapTone(toneArray, values);
+    if (nans > 0)
+    {
+      vtkWarningMacro("The tone array '" << toneArray->GetName() << "' has " << nans
+                                         << " NaN or infinite values; they are drawn as paper.");
+    }
+    tone->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+    std::copy(values.begin(), values.end(), tone->GetPointer(0));
+  }
+  this->VBOs->CacheDataArray(
+    "hatchToneMC", toneArray ? tone.GetPointer() : nullptr, renWin->GetVBOCache(), VTK_FLOAT);
+  this->ToneBuildTime.Modified();
   this->Superclass::BuildBufferObjects(ren, act);
 }
 

@@ -47,6 +47,7 @@
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkSmartPointer.h" // for members
 
+class vtkDataArray;
 class vtkHatchingStyle;
 class vtkTextureObject;
 
@@ -105,6 +106,7 @@ protected:
   void RenderPieceStart(vtkRenderer* ren, vtkActor* act) override;
   void RenderPieceFinish(vtkRenderer* ren, vtkActor* act) override;
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  bool GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
   void ReplaceShaderLight(
     std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void ReplaceShaderTCoord(
@@ -120,6 +122,9 @@ protected:
 
   /// Get the style's pattern texture for this context (uploaded if changed), bind it.
   void UpdatePatternTexture(vtkRenderer* ren);
+
+  /// The point array that sets the tone, or null (with a warning once) when unusable.
+  vtkDataArray* GetToneArray();
 
   /// Uniforms of the object-space (triplanar) coordinates.
   void SetObjectSpaceParameters(vtkShaderProgram* program);
@@ -141,6 +146,9 @@ protected:
   int Coordinates = 1;
   bool HaveNormals = false;
   bool UseNormalMC = false; // set while a shader is built
+  int Tone = 0;             // vtkHatchingStyle::ToneSourceType in use
+  vtkTimeStamp ToneBuildTime;
+  vtkMTimeType WarnedToneTime = 0;
 
   // input checks, once per input change
   vtkMTimeType CheckedInputTime = 0;

@@ -11,6 +11,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h" // also brings in the GL loader
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkTextureObject.h"
 
@@ -99,6 +100,89 @@ void vtkHatchingStyle::SetObjectUnit(double length)
     this->ObjectUnit = length;
     this->Modified();
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingStyle::SetToneSource(int source)
+{
+  source = std::min(
+    static_cast<int>(ToneFromDataAndLight), std::max(static_cast<int>(ToneFromLight), source));
+  if (source != this->ToneSource)
+  {
+    this->ToneSource = source;
+    this->ToneTime.Modified(); // the mapper builds or drops the tone attribute
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingStyle::SetToneArrayName(const char* name)
+{
+  const std::string value = name ? name : "";
+  if (value != this->ToneArrayName)
+  {
+    this->ToneArrayName = value;
+    this->ToneTime.Modified();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingStyle::SetToneFunction(vtkPiecewiseFunction* function)
+{
+  if (function != this->ToneFunction)
+  {
+    this->ToneFunction = function;
+    this->ToneTime.Modified();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkPiecewiseFunction* vtkHatchingStyle::GetToneFunction()
+{
+  return this->ToneFunction;
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkHatchingStyle::GetToneMTime()
+{
+  vtkMTimeType t = this->ToneTime.GetMTime();
+  if (this->ToneFunction)
+  {
+    t = std::max(t, this->ToneFunction->GetMTime());
+  }
+  return t;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkHatchingStyle::MapTone(vtkDataArray* array, std::vector<float>& intensities)
+{
+  const vtkIdType n = array ? array->GetNumberOfTuples() : 0;
+  intensities.assign(static_cast<std::size_t>(n), 1.0f);
+  double range[2] = { 0.0, 1.0 };
+  if (!this->ToneFunction && n > 0)
+  {
+    array->GetRange(range, 0); // NaN values are skipped by GetRange
+    if (!(range[1] > range[0]))
+    {
+      range[1] = range[0] + 1.0;
+    }
+  }
+  vtkIdType nans = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double value = array->GetComponent(i, 0);
+    if (!std::isfinite(value))
+    {
+      ++nans;
+      continue;
+    }
+    const double tone = this->ToneFunction ? this->ToneFunction->GetValue(value)
+                                           : 1.0 - (value - range[0]) / (range[1] - range[0]);
+    intensities[static_cast<std::size_t>(i)] = static_cast<float>(Clamp01(tone));
+  }
+  return nans;
 }
 
 //------------------------------------------------------------------------------
@@ -210,21 +294,15 @@ vtkMTimeType vtkHatchingStyle::GetPatternMTime()
     }
     return this->ScreenTime.GetMTime();
   }
+  // a refused map falls back to the default one: a change to either counts
   vtkImageData* image = this->GetStrokeMapImage();
-  return image ? image->GetMTime() : 0;
+  vtkImageData* usable = this->GetUsableStrokeMap(false);
+  return std::max(image ? image->GetMTime() : 0, usable->GetMTime());
 }
 
 //------------------------------------------------------------------------------
-bool vtkHatchingStyle::GetPatternTexels(std::vector<float>& texels, int& width, int& height)
+vtkImageData* vtkHatchingStyle::GetUsableStrokeMap(bool report)
 {
-  if (this->Mode == Halftone)
-  {
-    this->GetPatternMTime();
-    texels = this->ScreenTexels;
-    width = height = ScreenTileSize;
-    return true;
-  }
-
   vtkImageData* image = this->GetStrokeMapImage();
   int dims[3] = { 0, 0, 0 };
   vtkDataArray* scalars = nullptr;
@@ -251,18 +329,37 @@ bool vtkHatchingStyle::GetPatternTexels(std::vector<float>& texels, int& width, 
   {
     problem = "has more than one component (use vtkStrokeMapSource, or vtkImageLuminance first)";
   }
-  if (problem)
+  if (!problem)
+  {
+    return image;
+  }
+  if (report)
   {
     vtkErrorMacro("The stroke map " << problem << "; using the default stroke map instead.");
-    if (!this->DefaultStrokeMap)
-    {
-      this->DefaultStrokeMap = vtkSmartPointer<vtkStrokeMapSource>::New();
-    }
-    this->DefaultStrokeMap->Update();
-    image = this->DefaultStrokeMap->GetOutput();
-    image->GetDimensions(dims);
-    scalars = image->GetPointData()->GetScalars();
   }
+  if (!this->DefaultStrokeMap)
+  {
+    this->DefaultStrokeMap = vtkSmartPointer<vtkStrokeMapSource>::New();
+  }
+  this->DefaultStrokeMap->Update();
+  return this->DefaultStrokeMap->GetOutput();
+}
+
+//------------------------------------------------------------------------------
+bool vtkHatchingStyle::GetPatternTexels(std::vector<float>& texels, int& width, int& height)
+{
+  if (this->Mode == Halftone)
+  {
+    this->GetPatternMTime();
+    texels = this->ScreenTexels;
+    width = height = ScreenTileSize;
+    return true;
+  }
+
+  vtkImageData* image = this->GetUsableStrokeMap(true);
+  int dims[3];
+  image->GetDimensions(dims);
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
 
   // unsigned char and other integer types map their type range to [0,1];
   // floating point data is taken as [0,1] already
@@ -409,12 +506,8 @@ void vtkHatchingStyle::GetPatternTileUnits(double units[2])
     units[0] = units[1] = ScreenPeriodUnits;
     return;
   }
-  vtkImageData* image = this->GetStrokeMapImage();
-  int dims[3] = { 0, 0, 0 };
-  if (image)
-  {
-    image->GetDimensions(dims);
-  }
+  int dims[3];
+  this->GetUsableStrokeMap(false)->GetDimensions(dims);
   units[0] = dims[0] > 0 ? dims[0] : 256.0;
   units[1] = dims[1] > 0 ? dims[1] : 256.0;
 }
@@ -437,6 +530,10 @@ void vtkHatchingStyle::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Screen: " << screens[this->Screen] << "\n";
   os << indent << "Threshold: " << thresholds[this->Threshold] << "\n";
   os << indent << "CoordinateMode: " << coordinates[this->CoordinateMode] << "\n";
+  static const char* tones[] = { "Light", "Data", "DataAndLight" };
+  os << indent << "ToneSource: " << tones[this->ToneSource] << "\n";
+  os << indent << "ToneArrayName: " << this->ToneArrayName << "\n";
+  os << indent << "ToneFunction: " << this->ToneFunction.GetPointer() << "\n";
   os << indent << "Sharpness: " << this->Sharpness << "\n";
   os << indent << "StrokeScale: " << this->StrokeScale << "\n";
   os << indent << "ObjectUnit: " << this->ObjectUnit << "\n";

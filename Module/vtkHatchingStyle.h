@@ -39,12 +39,15 @@
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // for members
 
+#include <string>  // for ToneArrayName
 #include <utility> // for std::pair
 #include <vector>  // for GetPatternTexels
 
 class vtkAlgorithmOutput;
 class vtkImageData;
+class vtkDataArray;
 class vtkOpenGLRenderWindow;
+class vtkPiecewiseFunction;
 class vtkStrokeMapSource;
 class vtkTextureObject;
 class vtkWindow;
@@ -142,6 +145,54 @@ public:
   void SetObjectUnit(double length);
   vtkGetMacro(ObjectUnit, double);
   ///@}
+
+  enum ToneSourceType
+  {
+    /// the luminance of VTK's lit colour (default)
+    ToneFromLight = 0,
+    /// a point data array through ToneFunction: a flat tone per point, no shading
+    ToneFromData = 1,
+    /// the data tone times the light: the data sets how dark, the light modulates it
+    ToneFromDataAndLight = 2
+  };
+
+  ///@{
+  /**
+   * What sets the target intensity I. With a data source, the point array ToneArrayName
+   * (first component) is mapped through ToneFunction to I in [0,1]. A missing or
+   * non-numeric array gives a warning and the light's tone; points whose value is NaN
+   * are drawn as paper (with a warning). Changing these rebuilds the tone attribute
+   * once, not per frame.
+   */
+  void SetToneSource(int source);
+  vtkGetMacro(ToneSource, int);
+  void SetToneSourceToLight() { this->SetToneSource(ToneFromLight); }
+  void SetToneSourceToData() { this->SetToneSource(ToneFromData); }
+  void SetToneSourceToDataAndLight() { this->SetToneSource(ToneFromDataAndLight); }
+  void SetToneArrayName(const char* name);
+  const char* GetToneArrayName() const { return this->ToneArrayName.c_str(); }
+  ///@}
+
+  ///@{
+  /**
+   * Maps the tone array's values to intensity (clamped to [0,1]). Null (default): the
+   * array's range, low values to paper white (1) and high values to black (0), so more
+   * ink means more of the quantity.
+   */
+  void SetToneFunction(vtkPiecewiseFunction* function);
+  vtkPiecewiseFunction* GetToneFunction();
+  ///@}
+
+  /**
+   * Intensity per point of `array` (first component) through the tone function, NaN
+   * values to paper (1). Returns the number of NaN values. Used by the mapper.
+   */
+  vtkIdType MapTone(vtkDataArray* array, std::vector<float>& intensities);
+
+  /**
+   * When the tone settings or the tone function last changed.
+   */
+  vtkMTimeType GetToneMTime();
 
   ///@{
   /**
@@ -242,6 +293,9 @@ protected:
 
   vtkImageData* GetStrokeMapImage();
 
+  /// The stroke map if it is usable, else (with an error when `report`) the default.
+  vtkImageData* GetUsableStrokeMap(bool report);
+
   int Mode = StrokeMap;
   int Screen = LineScreen;
   int Threshold = Antialiased;
@@ -250,6 +304,10 @@ protected:
   double StrokeScale = 1.0;
   double ObjectUnit = 0.0;
   double Angle = 0.0;
+  int ToneSource = ToneFromLight;
+  std::string ToneArrayName;
+  vtkSmartPointer<vtkPiecewiseFunction> ToneFunction;
+  vtkTimeStamp ToneTime;
   double InkColor[3] = { 0.0, 0.0, 0.0 };
   double PaperColor[3] = { 1.0, 1.0, 1.0 };
 

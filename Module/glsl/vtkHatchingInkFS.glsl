@@ -4,6 +4,11 @@
   // rewrite the lighting lines (shadows) or read the result later still work.
   {
     float hatchI = clamp(hatchLuminance(gl_FragData[0].rgb), 0.0, 1.0);
+#if defined(HATCH_TONE_DATA)
+    hatchI = hatchToneVSOutput; // the data alone: a flat tone per point
+#elif defined(HATCH_TONE_DATA_LIGHT)
+    hatchI *= hatchToneVSOutput; // the data sets how dark, the light modulates it
+#endif
     float hatchPaper = hatchPaperAmount(hatchI);
     gl_FragData[0].rgb = mix(hatchInkColor, hatchPaperColor, hatchPaper);
   }

@@ -13,6 +13,9 @@ uniform vec2 hatchPatternOffset;
 uniform float hatchSharpness;
 uniform vec3 hatchInkColor;
 uniform vec3 hatchPaperColor;
+#if defined(HATCH_TONE_DATA) || defined(HATCH_TONE_DATA_LIGHT)
+in float hatchToneVSOutput; // intensity from a data array, mapped on the CPU
+#endif
 
 float hatchLuminance(vec3 rgb)
 {

@@ -1,8 +1,10 @@
-# Scientific surfaces (issue: surfaces): coordinates without texture coordinates.
+# Scientific surfaces (issue: surfaces): the mapper's coordinates without texture
+# coordinates and tone from data.
 
 set(TestHatchingTriplanarHalftone_ARGS -halftone)
 
 vtkhatching_add_tests(surfaces
   TestHatchingTriplanar.cxx
   TestHatchingTriplanarHalftone,TestHatchingTriplanar.cxx
+  TestHatchingToneFromData.cxx,NO_VALID
   )
