@@ -23,6 +23,7 @@
 #include <sstream>
 
 using vtkHatchingTest::Check;
+using vtkHatchingTest::Says;
 
 namespace
 {
@@ -38,15 +39,6 @@ bool DrawsHatching(vtkHatchingTest::Scene& scene, const std::string& what)
   return Check(ink > 0.03 && ink < 0.9 && grey < 0.3, s.str());
 }
 
-bool Says(
-  vtkTest::ErrorObserver* observer, bool error, const std::string& part, const std::string& what)
-{
-  const bool got = error ? observer->GetError() : observer->GetWarning();
-  const std::string message = error ? observer->GetErrorMessage() : observer->GetWarningMessage();
-  const bool ok = got && message.find(part) != std::string::npos;
-  observer->Clear();
-  return Check(ok, what + (ok ? "" : " (got: '" + message + "')"));
-}
 }
 
 int TestHatchingBadInput(int, char*[])

@@ -30,13 +30,7 @@ int TestHatchingInkCoverage(int, char*[])
   vtkNew<vtkPlaneSource> plane;
   vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(plane->GetOutputPort(), size, size);
   scene.Actor->GetProperty()->LightingOff();
-  vtkCamera* camera = scene.Renderer->GetActiveCamera();
-  camera->ParallelProjectionOn();
-  camera->SetPosition(0, 0, 1);
-  camera->SetFocalPoint(0, 0, 0);
-  camera->SetViewUp(0, 1, 0);
-  camera->SetParallelScale(0.4); // the unit quad overfills the window
-  scene.Renderer->ResetCameraClippingRange();
+  vtkHatchingTest::LookAtQuad(scene.Renderer, 0.4); // the unit quad overfills the window
 
   vtkHatchingStyle* style = scene.Mapper->GetStyle();
   style->SetCoordinateModeToScreenSpace();

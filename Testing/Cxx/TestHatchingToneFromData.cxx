@@ -78,13 +78,7 @@ int TestHatchingToneFromData(int, char*[])
   vtkNew<vtkTest::ErrorObserver> warnings;
   scene.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
   scene.Mapper->SetInputData(quad);
-  vtkCamera* camera = scene.Renderer->GetActiveCamera();
-  camera->ParallelProjectionOn();
-  camera->SetPosition(0, 0, 1);
-  camera->SetFocalPoint(0, 0, 0);
-  camera->SetViewUp(0, 1, 0);
-  camera->SetParallelScale(0.5); // the quad fills the window exactly
-  scene.Renderer->ResetCameraClippingRange();
+  vtkHatchingTest::LookAtQuad(scene.Renderer, 0.5); // the quad fills the window exactly
 
   vtkHatchingStyle* style = scene.Mapper->GetStyle();
   style->SetCoordinateModeToScreenSpace();

@@ -4,6 +4,7 @@
 // and infinite AddLayer parameters. Each case checks the message and what is drawn.
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
+#include "vtkHatchingTestGL.h"
 #include "vtkHatchingTestUtilities.h"
 #include "vtkStrokeMapSource.h"
 
@@ -26,19 +27,12 @@
 #include <sstream>
 
 using vtkHatchingTest::Check;
+using vtkHatchingTest::GLErrors;
+using vtkHatchingTest::Num;
+using vtkHatchingTest::Says;
 
 namespace
 {
-bool Says(
-  vtkTest::ErrorObserver* observer, bool error, const std::string& part, const std::string& what)
-{
-  const bool got = error ? observer->GetError() : observer->GetWarning();
-  const std::string message = error ? observer->GetErrorMessage() : observer->GetWarningMessage();
-  const bool ok = got && message.find(part) != std::string::npos;
-  observer->Clear();
-  return Check(ok, what + (ok ? "" : " (got: '" + message + "')"));
-}
-
 // a 32x32 layer pattern: a diagonal ramp of grey levels, some ink, some paper
 unsigned char Pattern(int x, int y)
 {
@@ -100,23 +94,6 @@ int MaxByteDifference(vtkImageData* a, vtkImageData* b)
   return worst;
 }
 
-int GLErrors(vtkRenderWindow* window)
-{
-  window->MakeCurrent();
-  int n = 0;
-  while (glGetError() != GL_NO_ERROR && n < 100)
-  {
-    ++n;
-  }
-  return n;
-}
-
-std::string Num(double v)
-{
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 }
 
 int TestReliabilityBadInput(int, char*[])

@@ -15,25 +15,10 @@
 #include <sstream>
 
 using vtkHatchingTest::Check;
+using vtkHatchingTest::DifferingBytes;
 
 namespace
 {
-long DifferingBytes(vtkImageData* a, vtkImageData* b)
-{
-  auto* ra = vtkUnsignedCharArray::SafeDownCast(a->GetPointData()->GetScalars());
-  auto* rb = vtkUnsignedCharArray::SafeDownCast(b->GetPointData()->GetScalars());
-  if (!ra || !rb || ra->GetNumberOfValues() != rb->GetNumberOfValues())
-  {
-    return -1;
-  }
-  long n = 0;
-  for (vtkIdType i = 0; i < ra->GetNumberOfValues(); ++i)
-  {
-    n += ra->GetValue(i) != rb->GetValue(i) ? 1 : 0;
-  }
-  return n;
-}
-
 // FNV-1a of the bytes, printed so that runs can be compared across processes
 unsigned long long Hash(vtkImageData* image)
 {

@@ -5,6 +5,7 @@
 // onscreen switches. Each step compares the picture with the first one, byte for byte.
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
+#include "vtkHatchingTestGL.h"
 #include "vtkHatchingTestUtilities.h"
 #include "vtkStrokeMapSource.h"
 
@@ -22,43 +23,12 @@
 #include <sstream>
 
 using vtkHatchingTest::Check;
+using vtkHatchingTest::DifferingBytes;
+using vtkHatchingTest::GLErrors;
+using vtkHatchingTest::Num;
 
 namespace
 {
-std::string Num(double v)
-{
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-long DifferingBytes(vtkImageData* a, vtkImageData* b)
-{
-  auto* ra = vtkUnsignedCharArray::SafeDownCast(a->GetPointData()->GetScalars());
-  auto* rb = vtkUnsignedCharArray::SafeDownCast(b->GetPointData()->GetScalars());
-  if (!ra || !rb || ra->GetNumberOfValues() != rb->GetNumberOfValues())
-  {
-    return -1;
-  }
-  long n = 0;
-  for (vtkIdType i = 0; i < ra->GetNumberOfValues(); ++i)
-  {
-    n += ra->GetValue(i) != rb->GetValue(i) ? 1 : 0;
-  }
-  return n;
-}
-
-int GLErrors(vtkRenderWindow* window)
-{
-  window->MakeCurrent();
-  int n = 0;
-  while (glGetError() != GL_NO_ERROR && n < 100)
-  {
-    ++n;
-  }
-  return n;
-}
-
 bool Same(vtkImageData* a, vtkImageData* b, const std::string& what, bool assert = true)
 {
   const long d = DifferingBytes(a, b);

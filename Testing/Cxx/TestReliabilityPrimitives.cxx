@@ -5,6 +5,7 @@
 // stop the valid part of the surface from being hatched.
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
+#include "vtkHatchingTestGL.h"
 #include "vtkHatchingTestUtilities.h"
 
 #include "vtkCamera.h"
@@ -26,16 +27,11 @@
 #include <utility>
 
 using vtkHatchingTest::Check;
+using vtkHatchingTest::GLErrors;
+using vtkHatchingTest::Num;
 
 namespace
 {
-std::string Num(double v)
-{
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 // number of pixels whose RGB differs
 long DifferingPixels(vtkImageData* a, vtkImageData* b)
 {
@@ -57,17 +53,6 @@ long DifferingPixels(vtkImageData* a, vtkImageData* b)
         break;
       }
     }
-  }
-  return n;
-}
-
-int GLErrors(vtkRenderWindow* window)
-{
-  window->MakeCurrent();
-  int n = 0;
-  while (glGetError() != GL_NO_ERROR && n < 100)
-  {
-    ++n;
   }
   return n;
 }

@@ -27,6 +27,7 @@
 #include <unistd.h>
 
 using vtkHatchingTest::Check;
+using vtkHatchingTest::Num;
 
 namespace
 {
@@ -40,12 +41,6 @@ long ResidentBytes()
   return resident * sysconf(_SC_PAGESIZE);
 }
 
-std::string Num(double v)
-{
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 }
 
 int TestReliabilitySoak(int argc, char* argv[])

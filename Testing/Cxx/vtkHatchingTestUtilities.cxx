@@ -21,6 +21,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <sstream>
 
 namespace vtkHatchingTest
 {
@@ -48,6 +49,18 @@ Scene MakeScene(vtkAlgorithmOutput* input, int width, int height)
     scene.Renderer->GetActiveCamera()->Zoom(1.5);
   }
   return scene;
+}
+
+//------------------------------------------------------------------------------
+void LookAtQuad(vtkRenderer* renderer, double parallelScale)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  camera->SetPosition(0, 0, 1);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetParallelScale(parallelScale);
+  renderer->ResetCameraClippingRange();
 }
 
 //------------------------------------------------------------------------------
@@ -241,5 +254,41 @@ bool Check(bool condition, const std::string& what)
 {
   std::cout << (condition ? "ok:     " : "FAILED: ") << what << std::endl;
   return condition;
+}
+
+//------------------------------------------------------------------------------
+bool Says(
+  vtkTest::ErrorObserver* observer, bool error, const std::string& part, const std::string& what)
+{
+  const bool got = error ? observer->GetError() : observer->GetWarning();
+  const std::string message = error ? observer->GetErrorMessage() : observer->GetWarningMessage();
+  const bool ok = got && message.find(part) != std::string::npos;
+  observer->Clear();
+  return Check(ok, what + (ok ? "" : " (got: '" + message + "')"));
+}
+
+//------------------------------------------------------------------------------
+long DifferingBytes(vtkImageData* a, vtkImageData* b)
+{
+  auto* ra = vtkUnsignedCharArray::SafeDownCast(a->GetPointData()->GetScalars());
+  auto* rb = vtkUnsignedCharArray::SafeDownCast(b->GetPointData()->GetScalars());
+  if (!ra || !rb || ra->GetNumberOfValues() != rb->GetNumberOfValues())
+  {
+    return -1;
+  }
+  long n = 0;
+  for (vtkIdType i = 0; i < ra->GetNumberOfValues(); ++i)
+  {
+    n += ra->GetValue(i) != rb->GetValue(i) ? 1 : 0;
+  }
+  return n;
+}
+
+//------------------------------------------------------------------------------
+std::string Num(double value)
+{
+  std::ostringstream s;
+  s << value;
+  return s.str();
 }
 }

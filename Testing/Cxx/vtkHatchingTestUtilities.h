@@ -15,6 +15,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkTestErrorObserver.h"
 
 #include <string>
 
@@ -35,6 +36,10 @@ struct Scene
 
 /// Window + renderer + actor + hatching mapper on `input`, camera reset.
 Scene MakeScene(vtkAlgorithmOutput* input, int width = 300, int height = 300);
+
+/// Parallel view down -z on the xy plane, half height `parallelScale` (0.5 frames the
+/// unit quad of vtkPlaneSource exactly).
+void LookAtQuad(vtkRenderer* renderer, double parallelScale);
 
 /// A sphere with normals and spherical texture coordinates (seam-free at 4 tiles).
 vtkSmartPointer<vtkAlgorithm> MakeSphere(int resolution = 96);
@@ -74,6 +79,19 @@ void Save(vtkImageData* image, int argc, char* argv[], const std::string& name);
 
 /// Check a condition, print what failed; returns the condition.
 bool Check(bool condition, const std::string& what);
+
+/**
+ * Check that `observer` caught an error (or a warning) whose message contains `part`,
+ * then clear it.
+ */
+bool Says(
+  vtkTest::ErrorObserver* observer, bool error, const std::string& part, const std::string& what);
+
+/// Number of bytes that differ between two images' scalars (-1 if not comparable).
+long DifferingBytes(vtkImageData* a, vtkImageData* b);
+
+/// A number as text, for messages.
+std::string Num(double value);
 }
 
 #endif
