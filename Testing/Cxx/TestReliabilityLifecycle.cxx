@@ -13,7 +13,6 @@
 #include "vtkNew.h"
 #include "vtkOpenGLError.h" // GL loader, glGetError
 #include "vtkOpenGLPolyDataMapper.h"
-#include "vtkOpenGLTexture.h"
 #include "vtkPointData.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkTextureObject.h"
@@ -59,60 +58,11 @@ int TestReliabilityLifecycle(int, char*[])
   vtkNew<vtkTest::ErrorObserver> observer;
   auto sphere = vtkHatchingTest::MakeSphere();
 
-  // control: does VTK's own textured actor survive a window release, and two windows?
-  // On Debian's VTK 9.1 it does not (the window's texture units run out: "Hardware does
-  // not support the number of textures defined", and the texture is sampled from the
-  // wrong unit), so the hatching mapper's pictures are only asserted in those cases when
-  // VTK's own mapper passes them; otherwise they are drawn and reported.
-  bool stockRelease = true;
-  bool stockTwoWindows = true;
-  {
-    vtkHatchingTest::Scene stock = vtkHatchingTest::MakeScene(sphere->GetOutputPort(), 200, 200);
-    vtkNew<vtkOpenGLPolyDataMapper> plain;
-    plain->SetInputConnection(sphere->GetOutputPort());
-    stock.Actor->SetMapper(plain);
-    vtkNew<vtkStrokeMapSource> map;
-    vtkNew<vtkOpenGLTexture> texture;
-    texture->SetInputConnection(map->GetOutputPort());
-    texture->RepeatOn();
-    texture->InterpolateOn();
-    stock.Actor->SetTexture(texture);
-    stock.Window->Render();
-    // VTK reports "Failed to determine texture parameters" from it after the release
-    vtkNew<vtkTest::ErrorObserver> stockErrors;
-    texture->GetTextureObject()->AddObserver(vtkCommand::ErrorEvent, stockErrors);
-    auto reference = vtkHatchingTest::Capture(stock.Window);
-    stock.Window->ReleaseGraphicsResources(stock.Window);
-    stock.Window->Render();
-    stockRelease = DifferingBytes(reference, vtkHatchingTest::Capture(stock.Window)) == 0;
-    std::cout << "control: a stock textured actor after window ReleaseGraphicsResources: "
-              << (stockRelease ? "same picture" : "DIFFERENT picture (VTK limitation)")
-              << std::endl;
-    vtkNew<vtkRenderer> renderer2;
-    renderer2->SetBackground(1, 1, 1);
-    renderer2->SetActiveCamera(stock.Renderer->GetActiveCamera());
-    vtkNew<vtkActor> actor2;
-    actor2->SetMapper(plain);
-    actor2->SetTexture(texture);
-    renderer2->AddActor(actor2);
-    auto window2 = NewWindow(renderer2);
-    window2->Render();
-    stock.Window->Render();
-    stockTwoWindows = DifferingBytes(reference, vtkHatchingTest::Capture(window2)) == 0 &&
-      DifferingBytes(reference, vtkHatchingTest::Capture(stock.Window)) == 0;
-    std::cout << "control: a stock textured mapper in two windows: "
-              << (stockTwoWindows ? "same pictures" : "DIFFERENT pictures (VTK limitation)")
-              << std::endl;
-    window2->RemoveRenderer(renderer2);
-    renderer2->RemoveActor(actor2);
-    plain->ReleaseGraphicsResources(window2);
-    texture->ReleaseGraphicsResources(window2);
-    if (stockErrors->GetError())
-    {
-      std::cout << "control: VTK's texture reported: " << stockErrors->GetErrorMessage()
-                << std::endl;
-    }
-  }
+  // Not tested: vtkRenderWindow::ReleaseGraphicsResources followed by a render. VTK
+  // 9.1's own textured actor fails it (the window's texture units run out: "Hardware
+  // does not support the number of textures defined"; textures then fail to be created,
+  // and vtkOpenGLTexture can abort in ResampleToPowerOfTwo), so no mapper can pass it.
+  // The mapper's own ReleaseGraphicsResources, a new context and a new window are tested.
 
   vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(sphere->GetOutputPort(), 200, 200);
   vtkHatchingPolyDataMapper* mapper = scene.Mapper;
@@ -131,10 +81,6 @@ int TestReliabilityLifecycle(int, char*[])
     ok &= Check(mapper->GetPatternUploadCount() == 2,
       "released texture uploaded again once (uploads " + Num(mapper->GetPatternUploadCount()) +
         ")");
-    scene.Window->ReleaseGraphicsResources(scene.Window);
-    scene.Window->Render();
-    ok &= Same(first, vtkHatchingTest::Capture(scene.Window),
-      "after window ReleaseGraphicsResources", stockRelease);
     ok &= Check(GLErrors(scene.Window) == 0, "release and render: no GL error");
     // twice in a row, and on a window the mapper never drew into: harmless
     mapper->ReleaseGraphicsResources(scene.Window);
@@ -142,7 +88,7 @@ int TestReliabilityLifecycle(int, char*[])
     vtkNew<vtkRenderWindow> unused;
     mapper->ReleaseGraphicsResources(unused);
     scene.Window->Render();
-    ok &= Same(first, vtkHatchingTest::Capture(scene.Window), "after double release", stockRelease);
+    ok &= Same(first, vtkHatchingTest::Capture(scene.Window), "after double release");
   }
 
   // --- one mapper drawn in two render windows -------------------------------------
@@ -158,12 +104,12 @@ int TestReliabilityLifecycle(int, char*[])
     for (int round = 0; round < 3; ++round)
     {
       window2->Render();
-      ok &= Same(first, vtkHatchingTest::Capture(window2),
-        "second window, round " + std::to_string(round), stockRelease && stockTwoWindows);
+      ok &= Same(
+        first, vtkHatchingTest::Capture(window2), "second window, round " + std::to_string(round));
       ok &= Check(GLErrors(window2) == 0, "second window: no GL error");
       scene.Window->Render();
       ok &= Same(first, vtkHatchingTest::Capture(scene.Window),
-        "first window again, round " + std::to_string(round), stockRelease && stockTwoWindows);
+        "first window again, round " + std::to_string(round));
       ok &= Check(GLErrors(scene.Window) == 0, "first window: no GL error");
     }
     std::cout << "uploads for 6 frames alternating between two windows: "
@@ -172,8 +118,8 @@ int TestReliabilityLifecycle(int, char*[])
     renderer2->RemoveActor(actor2);
     mapper->ReleaseGraphicsResources(window2);
     scene.Window->Render();
-    ok &= Same(first, vtkHatchingTest::Capture(scene.Window), "after the second window is gone",
-      stockRelease && stockTwoWindows);
+    ok &=
+      Same(first, vtkHatchingTest::Capture(scene.Window), "after the second window is gone", true);
   }
 
   // --- a window destroyed and created again ----------------------------------------
