@@ -46,7 +46,8 @@ enum ShaderKeyBits
   KeyNormals = 1 << 2,
   KeyThresholdShift = 3,   // two bits
   KeyCoordinatesShift = 5, // two bits
-  KeyToneShift = 7         // two bits
+  KeyToneShift = 7,        // two bits
+  KeyLineScreen = 1 << 9
 };
 }
 
@@ -166,6 +167,10 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
   key |= this->Coordinates << KeyCoordinatesShift;
   this->Tone = this->GetToneArray() ? style->GetToneSource() : vtkHatchingStyle::ToneFromLight;
   key |= this->Tone << KeyToneShift;
+  key |= style->GetMode() == vtkHatchingStyle::Halftone &&
+      style->GetScreen() == vtkHatchingStyle::LineScreen
+    ? KeyLineScreen
+    : 0;
   return key;
 }
 
@@ -333,6 +338,10 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
     if (this->Style->GetMode() == vtkHatchingStyle::Halftone)
     {
       dec << "#define HATCH_HALFTONE\n";
+      if (this->Style->GetScreen() == vtkHatchingStyle::LineScreen)
+      {
+        dec << "#define HATCH_LINE_SCREEN\n";
+      }
     }
     if (this->Tone == vtkHatchingStyle::ToneFromData)
     {
@@ -467,12 +476,15 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
 
   vtkShaderProgram* program = cellBO.Program;
-  if (!program || !program->IsUniformUsed("hatchPattern") || !this->ActiveTexture)
+  if (!program || !program->IsUniformUsed("hatchInkColor"))
   {
     return;
   }
   vtkHatchingStyle* style = this->Style;
-  program->SetUniformi("hatchPattern", this->ActiveTexture->GetTextureUnit());
+  if (this->ActiveTexture && program->IsUniformUsed("hatchPattern"))
+  {
+    program->SetUniformi("hatchPattern", this->ActiveTexture->GetTextureUnit());
+  }
 
   // pattern matrix: rotate the hatch coordinates, then scale one tile to [0,1]
   double tileUnits[2];

@@ -8,7 +8,13 @@
 float hatchPaperAt(vec2 p, float I)
 {
   vec2 st = vec2(dot(hatchPatternMatrix.xy, p), dot(hatchPatternMatrix.zw, p)) + hatchPatternOffset;
+#if defined(HATCH_LINE_SCREEN)
+  // the line screen computed instead of sampled: the same triangle wave as its
+  // 64-texel tile (vtkHatching::MakeScreen), without the texture lookup's cost
+  float T = abs(2.0 * fract(st.y - 0.5 / 64.0) - 1.0);
+#else
   float T = texture(hatchPattern, st).r;
+#endif
 #if defined(HATCH_THRESHOLD_ANTIALIASED)
   return hatchThresholdAntialiased(T, I, fwidth(T));
 #elif defined(HATCH_THRESHOLD_SEED)

@@ -95,6 +95,22 @@ int TestHatchingMath(int, char*[])
     ok &= Check(jump < 0.2f, tiling.str());
   }
 
+  // the shader computes the line screen instead of sampling it: the same values
+  {
+    const std::vector<float> tile = MakeScreen(Screen::Line, 64);
+    float worst = 0.0f;
+    for (int i = 0; i < 1000; ++i)
+    {
+      const glm::vec2 st(0.37f * i / 1000.0f + 3.1f, 2.9f * i / 1000.0f - 1.7f);
+      const float sampled = SampleRepeat(tile.data(), 64, 64, st);
+      const float computed = TriangleWave(st.y - 0.5f / 64.0f);
+      worst = std::max(worst, std::abs(sampled - computed));
+    }
+    std::ostringstream what;
+    what << "computed line screen equals the sampled tile (worst difference " << worst << ")";
+    ok &= Check(worst < 1e-4f, what.str());
+  }
+
   // layer levels: midway between the coverage before and after each layer
   const std::vector<float> levels = LayerLevels({ 0.2f, 0.5f, 0.7f });
   ok &= Check(std::abs(levels[0] - 0.1f) < 1e-6f && std::abs(levels[1] - 0.35f) < 1e-6f &&

@@ -52,13 +52,22 @@ int TestHatchingUniforms(int, char*[])
       scene.Mapper->GetPatternUploadCount() == uploads && scene.Mapper->GetMTime() == mapperTime,
     a.str());
 
-  // a new screen is a new texture, not a new shader
+  // the line screen is computed in the shader, the others are sampled: leaving it
+  // builds the shader once; between sampled screens only the texture changes
   style->SetScreenToDot();
   scene.Window->Render();
+  const int dotBuilds = scene.Mapper->GetShaderBuildCount();
   scene.Window->Render();
-  ok &= Check(scene.Mapper->GetShaderBuildCount() == builds &&
+  ok &= Check(dotBuilds > builds && scene.Mapper->GetShaderBuildCount() == dotBuilds &&
       scene.Mapper->GetPatternUploadCount() == uploads + 1,
-    "another screen: one upload, no shader build");
+    "line to dot screen: shaders built once, one upload");
+  style->SetScreenToCrossHatch();
+  scene.Window->Render();
+  scene.Window->Render();
+  ok &= Check(scene.Mapper->GetShaderBuildCount() == dotBuilds &&
+      scene.Mapper->GetPatternUploadCount() == uploads + 2,
+    "dot to cross-hatch screen: one upload, no shader build");
+  const int screenBuilds = scene.Mapper->GetShaderBuildCount();
 
   // a new mode is a new shader, built once
   style->SetModeToStrokeMap();
@@ -66,7 +75,7 @@ int TestHatchingUniforms(int, char*[])
   const int modeBuilds = scene.Mapper->GetShaderBuildCount();
   scene.Window->Render();
   scene.Window->Render();
-  ok &= Check(modeBuilds > builds && scene.Mapper->GetShaderBuildCount() == modeBuilds,
+  ok &= Check(modeBuilds > screenBuilds && scene.Mapper->GetShaderBuildCount() == modeBuilds,
     "another mode: shaders rebuilt once");
 
   // a stroke map changed upstream is uploaded exactly once per change
