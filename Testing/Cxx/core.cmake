@@ -18,5 +18,6 @@ vtkhatching_add_tests(core
   TestHatchingUniforms.cxx,NO_VALID
   TestHatchingFactory.cxx,NO_VALID
   TestHatchingBadInput.cxx,NO_VALID
+  TestHatchingShaderPaths.cxx,NO_VALID
   TestStrokeMapSource.cxx,NO_VALID
   )
