@@ -8,6 +8,7 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h" // also brings in the GL loader (glew in 9.1, glad in 9.4+)
 #include "vtkOpenGLHelper.h"

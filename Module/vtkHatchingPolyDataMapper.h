@@ -43,7 +43,6 @@
 #define vtkHatchingPolyDataMapper_h
 
 #include "vtkHatchingModule.h" // for export macro
-#include "vtkNew.h"            // for members
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkSmartPointer.h" // for members
 

@@ -296,14 +296,13 @@ vtkMTimeType vtkHatchingStyle::GetPatternMTime()
   }
   // a refused map falls back to the default one: a change to either counts
   vtkImageData* image = this->GetStrokeMapImage();
-  vtkImageData* usable = this->GetUsableStrokeMap(false);
+  vtkImageData* usable = this->GetUsableStrokeMap(image, false);
   return std::max(image ? image->GetMTime() : 0, usable->GetMTime());
 }
 
 //------------------------------------------------------------------------------
-vtkImageData* vtkHatchingStyle::GetUsableStrokeMap(bool report)
+vtkImageData* vtkHatchingStyle::GetUsableStrokeMap(vtkImageData* image, bool report)
 {
-  vtkImageData* image = this->GetStrokeMapImage();
   int dims[3] = { 0, 0, 0 };
   vtkDataArray* scalars = nullptr;
   if (image)
@@ -356,7 +355,7 @@ bool vtkHatchingStyle::GetPatternTexels(std::vector<float>& texels, int& width, 
     return true;
   }
 
-  vtkImageData* image = this->GetUsableStrokeMap(true);
+  vtkImageData* image = this->GetUsableStrokeMap(this->GetStrokeMapImage(), true);
   int dims[3];
   image->GetDimensions(dims);
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
@@ -507,7 +506,7 @@ void vtkHatchingStyle::GetPatternTileUnits(double units[2])
     return;
   }
   int dims[3];
-  this->GetUsableStrokeMap(false)->GetDimensions(dims);
+  this->GetUsableStrokeMap(this->GetStrokeMapImage(), false)->GetDimensions(dims);
   units[0] = dims[0] > 0 ? dims[0] : 256.0;
   units[1] = dims[1] > 0 ? dims[1] : 256.0;
 }

@@ -293,8 +293,8 @@ protected:
 
   vtkImageData* GetStrokeMapImage();
 
-  /// The stroke map if it is usable, else (with an error when `report`) the default.
-  vtkImageData* GetUsableStrokeMap(bool report);
+  /// `image` if it is a usable stroke map, else (with an error when `report`) the default.
+  vtkImageData* GetUsableStrokeMap(vtkImageData* image, bool report);
 
   int Mode = StrokeMap;
   int Screen = LineScreen;
