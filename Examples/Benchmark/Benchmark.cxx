@@ -19,8 +19,10 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
+#include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
 #include "vtkObjectFactory.h"
@@ -38,6 +40,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureMapToCylinder.h"
+#include "vtkTextureMapToSphere.h"
 #include "vtkTextureObject.h"
 #include "vtkTexturedSphereSource.h"
 #include "vtkTransform.h"
@@ -163,7 +166,8 @@ bool ParseSize(const std::string& text, Size& size)
 
 struct Options
 {
-  std::vector<std::string> Scenes{ "sphere10k", "sphere130k", "sphere2m", "sphere8m", "bunny" };
+  std::vector<std::string> Scenes{ "sphere10k", "sphere130k", "sphere2m", "sphere8m", "bunny",
+    "brain" };
   std::vector<Size> Sizes{ { 1280, 720 }, { 1920, 1080 }, { 3840, 2160 } };
   std::vector<std::string> Modes{ "stock-b", "halftone-tcoord", "halftone-screen",
     "strokemap-tcoord", "strokemap-screen" };
@@ -180,13 +184,16 @@ struct Options
   std::string StrokeMapCsv = "strokemap.csv";
   std::string SnapshotDir;
   std::string Bunny = "/usr/share/glmark2/models/bunny.obj";
+  std::string Brain = "/usr/share/mricron/templates/ch2bet.nii.gz";
+  double BrainIso = 60.0;
 };
 
 void Usage(const char* program)
 {
   std::cout
     << "usage: " << program << " [options]\n"
-    << "  --scenes a,b,...     sphere10k sphere130k sphere2m sphere8m bunny (default all)\n"
+    << "  --scenes a,b,...     sphere10k sphere130k sphere2m sphere8m bunny brain\n"
+    << "                       (default all; bunny and brain are skipped when missing)\n"
     << "  --sizes WxH,...      window sizes (default 1280x720,1920x1080,3840x2160)\n"
     << "  --modes a,b,...      stock-b (second stock mapper, a control) hatch-off\n"
     << "                       (hatching mapper, SetHatching(false)) halftone-tcoord\n"
@@ -209,6 +216,9 @@ void Usage(const char* program)
     << "  --no-strokemap-timing\n"
     << "  --csv F --details F --strokemap-csv F   outputs\n"
     << "  --bunny F            bunny OBJ (default /usr/share/glmark2/models/bunny.obj)\n"
+    << "  --brain F            brain NIfTI volume, Debian's mricron-data (default\n"
+    << "                       /usr/share/mricron/templates/ch2bet.nii.gz)\n"
+    << "  --brain-iso V        its isosurface value (default 60)\n"
     << "  --snapshot DIR       only render each mode once per scene and write PNGs\n"
     << "  --quick              sphere10k,sphere130k,bunny at 1280x720,1920x1080,\n"
     << "                       4 rounds of 5 frames, --case-budget 20, unchanged\n"
@@ -334,6 +344,14 @@ bool ParseOptions(int argc, char* argv[], Options& options)
     {
       options.StrokeMapCsv = text;
     }
+    else if (arg == "--brain" && value(text))
+    {
+      options.Brain = text;
+    }
+    else if (arg == "--brain-iso" && value(text))
+    {
+      options.BrainIso = std::atof(text.c_str());
+    }
     else if (arg == "--bunny" && value(text))
     {
       options.Bunny = text;
@@ -398,6 +416,31 @@ vtkSmartPointer<vtkPolyData> MakeBunny(const std::string& path)
   return data;
 }
 
+// The scientific case: an isosurface of the skull-stripped MNI brain (Debian's mricron-data),
+// normals from the gradient, spherical texture coordinates for the tcoord modes.
+vtkSmartPointer<vtkPolyData> MakeBrain(const std::string& path, double iso)
+{
+  if (!std::ifstream(path).good())
+  {
+    return nullptr;
+  }
+  vtkNew<vtkNIFTIImageReader> reader;
+  reader->SetFileName(path.c_str());
+  vtkNew<vtkFlyingEdges3D> surface;
+  surface->SetInputConnection(reader->GetOutputPort());
+  surface->SetValue(0, iso);
+  surface->ComputeNormalsOn();
+  // no scalars: unsigned char values would be drawn as colours (dark grey)
+  surface->ComputeScalarsOff();
+  vtkNew<vtkTextureMapToSphere> map;
+  map->SetInputConnection(surface->GetOutputPort());
+  map->PreventSeamOff();
+  map->Update();
+  vtkSmartPointer<vtkPolyData> data = vtkSmartPointer<vtkPolyData>::New();
+  data->ShallowCopy(vtkPolyData::SafeDownCast(map->GetOutputDataObject(0)));
+  return data->GetNumberOfPolys() > 0 ? data : nullptr;
+}
+
 vtkSmartPointer<vtkPolyData> MakeScene(const std::string& name, const Options& options)
 {
   // vtkTexturedSphereSource with resolution r on both axes: 2 r (r - 1) triangles
@@ -420,6 +463,10 @@ vtkSmartPointer<vtkPolyData> MakeScene(const std::string& name, const Options& o
   if (name == "bunny")
   {
     return MakeBunny(options.Bunny);
+  }
+  if (name == "brain")
+  {
+    return MakeBrain(options.Brain, options.BrainIso);
   }
   return nullptr;
 }
@@ -1095,8 +1142,9 @@ int main(int argc, char* argv[])
     vtkSmartPointer<vtkPolyData> data = MakeScene(sceneName, options);
     if (!data)
     {
-      std::cout << "\nscene " << sceneName << " skipped (unknown, or " << options.Bunny
-                << " missing: apt-get install glmark2-data)" << std::endl;
+      std::cout << "\nscene " << sceneName
+                << " skipped (unknown, or its data is missing: " << options.Bunny
+                << " from glmark2-data, " << options.Brain << " from mricron-data)" << std::endl;
       continue;
     }
     const vtkIdType triangles = CountTriangles(data);
