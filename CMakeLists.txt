@@ -42,6 +42,11 @@ set(vtkhatching_vtk_optional_components
   InteractionStyle
   TestingCore
   TestingRendering)
+# the command-line renderer's readers and filters (Utilities/vtkhatch)
+list(APPEND vtkhatching_vtk_optional_components
+  FiltersGeometry IOLegacy IOPLY IOXML)
+# Python wrapping (CMake/vtkHatchingPython.cmake): VTK's Python, found through VTK
+include("${CMAKE_CURRENT_SOURCE_DIR}/CMake/vtkHatchingFindPython.cmake")
 find_package(VTK 9.1 REQUIRED
   COMPONENTS ${vtkhatching_vtk_components}
   OPTIONAL_COMPONENTS ${vtkhatching_vtk_optional_components})
@@ -103,9 +108,21 @@ install(
   DESTINATION "${vtkhatching_cmake_destination}"
   COMPONENT   development)
 
+# Python package `vtkhatching` (option VTKHATCHING_WRAP_PYTHON)
+include("${CMAKE_CURRENT_SOURCE_DIR}/CMake/vtkHatchingPython.cmake")
+
+# the command-line renderer, installed
+option(VTKHATCHING_BUILD_VTKHATCH "Build the vtkhatch command-line renderer" ON)
+if (VTKHATCHING_BUILD_VTKHATCH)
+  add_subdirectory(Utilities/vtkhatch)
+endif ()
+
 if (VTKHATCHING_BUILD_EXAMPLES)
   add_subdirectory(Examples)
 endif ()
+
+# `cpack -G DEB` in the build tree (CMake/vtkHatchingPackaging.cmake)
+include("${CMAKE_CURRENT_SOURCE_DIR}/CMake/vtkHatchingPackaging.cmake")
 
 if (BUILD_TESTING)
   ExternalData_add_target(vtkHatching-data)

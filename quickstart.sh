@@ -26,7 +26,8 @@ install_packages() {
   [ "${SKIP_APT:-0}" = 1 ] && return 0
   command -v dpkg-query > /dev/null || { echo "quickstart: no dpkg; install VTK 9, GLM, cmake and Xvfb yourself (SKIP_APT=1)"; return 0; }
   local wanted=(cmake make g++ libglm-dev libosmesa6-dev libx11-dev xvfb xauth glmark2-data)
-  [ -z "${VTK_DIR:-}" ] && wanted+=(libvtk9-dev)
+  # python3-vtk9: the Python package and its tests (libvtk9-dev depends on it today)
+  [ -z "${VTK_DIR:-}" ] && wanted+=(libvtk9-dev python3-vtk9)
   local missing=()
   for p in "${wanted[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2> /dev/null | grep -q "install ok installed" || missing+=("$p")

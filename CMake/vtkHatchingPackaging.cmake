@@ -1,0 +1,1 @@
+# CPack: see the next commit

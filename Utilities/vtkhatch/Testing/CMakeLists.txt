@@ -1,0 +1,125 @@
+# Tests of vtkhatch (label `cli`): every supported file type renders a picture with
+# ink in it, and every kind of bad input or command line gives its message and exit
+# code. The inputs are written at test time (vtkhatchTestData); the Stanford bunny
+# (glmark2-data) and the brain template (mricron-data) are used when installed.
+add_executable(vtkhatchTestData vtkhatchTestData.cxx)
+target_link_libraries(vtkhatchTestData PRIVATE VTK::CommonCore VTK::CommonDataModel
+  VTK::CommonExecutionModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
+  VTK::ImagingCore VTK::ImagingHybrid VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY
+  VTK::IOXML)
+add_executable(vtkhatchInk vtkhatchInk.cxx)
+target_link_libraries(vtkhatchInk PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOImage)
+
+set(vtkhatch_test_dir "${CMAKE_BINARY_DIR}/Testing/Temporary/vtkhatch")
+set(vtkhatch_preload "")
+if (TARGET vtkHatchingXOpenDisplayRetry)
+  # retry X connections that Xvfb refuses under load (Testing/XDisplayRetry)
+  set(vtkhatch_preload "LD_PRELOAD=$<TARGET_FILE:vtkHatchingXOpenDisplayRetry>")
+endif ()
+
+add_test(NAME vtkhatch-data
+  COMMAND "${CMAKE_COMMAND}" -E make_directory "${vtkhatch_test_dir}")
+add_test(NAME vtkhatch-data-write COMMAND vtkhatchTestData "${vtkhatch_test_dir}")
+set_tests_properties(vtkhatch-data PROPERTIES LABELS cli FIXTURES_SETUP vtkhatch-dir)
+set_tests_properties(vtkhatch-data-write PROPERTIES LABELS cli
+  FIXTURES_REQUIRED vtkhatch-dir FIXTURES_SETUP vtkhatch-inputs)
+
+# vtkhatch_test(<name> EXIT <code> [MATCH <regex>] [INK <min> <max>] [SIZE WxH]
+#               [REQUIRE <file>] ARGS <vtkhatch arguments>...)
+# With INK, the last argument is the output picture and is checked; `@OUT@` in ARGS
+# stands for the test's own output picture.
+function (vtkhatch_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 t "" "EXIT;MATCH;SIZE;REQUIRE" "INK;ARGS")
+  set(out "${vtkhatch_test_dir}/${name}.png")
+  string(REPLACE "@OUT@" "${out}" args "${t_ARGS}")
+  string(REPLACE ";" "\\;" args "${args}")
+  set(defs "-DVTKHATCH=$<TARGET_FILE:vtkhatch>" "-DARGS=${args}" "-DEXPECT_RC=${t_EXIT}")
+  if (DEFINED t_MATCH)
+    list(APPEND defs "-DEXPECT_REGEX=${t_MATCH}")
+  endif ()
+  if (t_INK)
+    list(GET t_INK 0 lo)
+    list(GET t_INK 1 hi)
+    if (NOT t_SIZE)
+      set(t_SIZE 300x300)
+    endif ()
+    list(APPEND defs "-DPNG=${out}" "-DINK=$<TARGET_FILE:vtkhatchInk>" "-DSIZE=${t_SIZE}"
+      "-DMIN_DARK=${lo}" "-DMAX_DARK=${hi}")
+  else ()
+    list(APPEND defs "-DNO_PNG=${out}")
+  endif ()
+  if (t_REQUIRE)
+    list(APPEND defs "-DREQUIRE_FILE=${t_REQUIRE}")
+  endif ()
+  add_test(NAME vtkhatch-${name}
+    COMMAND "${CMAKE_COMMAND}" ${defs} -P "${CMAKE_CURRENT_SOURCE_DIR}/RunVtkhatch.cmake")
+  set_tests_properties(vtkhatch-${name} PROPERTIES LABELS cli TIMEOUT 120
+    FIXTURES_REQUIRED vtkhatch-inputs
+    SKIP_REGULAR_EXPRESSION "vtkhatch-test: SKIP")
+  if (vtkhatch_preload)
+    set_property(TEST vtkhatch-${name} APPEND PROPERTY ENVIRONMENT "${vtkhatch_preload}")
+  endif ()
+endfunction ()
+
+set(d "${vtkhatch_test_dir}")
+set(small --size 300x300)
+# every file type: a picture with ink on paper (a hatched sphere or ball covers about
+# 40% of the frame; its dark share is well above 2% and below 60%)
+foreach (file sphere.vtp sphere.vtk sphere.ply sphere.stl sphere.obj ball.vtu)
+  string(REPLACE "." "-" name "${file}")
+  vtkhatch_test(${name} EXIT 0 MATCH "wrote .*${name}\\.png \\(300x300"
+    INK 0.02 0.6 ARGS ${small} "${d}/${file}" @OUT@)
+endforeach ()
+foreach (file ball.vti ball.nii ball.nii.gz ball-image.vtk)
+  string(REPLACE "." "-" name "${file}")
+  vtkhatch_test(${name} EXIT 0 MATCH "isosurface at 128 .*wrote"
+    INK 0.02 0.6 ARGS ${small} --iso 128 "${d}/${file}" @OUT@)
+endforeach ()
+# options: halftone dot screen in screen space, tone from an array, a lit headlight
+# view, colours, DPI (twice the pixels)
+vtkhatch_test(options-halftone EXIT 0 INK 0.02 0.6
+  ARGS ${small} --style halftone --screen dot --coords screen --light 1,1,1 --azimuth 30
+    --elevation 20 --zoom 1.2 "${d}/sphere.vtp" @OUT@)
+vtkhatch_test(options-tone-array EXIT 0 INK 0.02 0.6
+  ARGS ${small} --tone-array Height --tone data "${d}/sphere.vtp" @OUT@)
+vtkhatch_test(options-colours EXIT 0 INK 0.02 0.6
+  ARGS ${small} --ink navy --paper cream --light headlight "${d}/sphere.ply" @OUT@)
+vtkhatch_test(options-dpi EXIT 0 SIZE 400x400 INK 0.02 0.6 MATCH "wrote .* \\(400x400"
+  ARGS --size 200x200 --dpi 192 "${d}/sphere.stl" @OUT@)
+vtkhatch_test(help EXIT 0 MATCH "usage: vtkhatch.*--iso VALUE.*Exit status" ARGS --help)
+# real data from Debian packages, when installed
+vtkhatch_test(bunny EXIT 0 INK 0.02 0.6 REQUIRE /usr/share/glmark2/models/bunny.obj
+  ARGS ${small} /usr/share/glmark2/models/bunny.obj @OUT@)
+vtkhatch_test(brain EXIT 0 INK 0.02 0.7 REQUIRE /usr/share/mricron/templates/ch2bet.nii.gz
+  MATCH "isosurface at 60"
+  ARGS ${small} --iso 60 /usr/share/mricron/templates/ch2bet.nii.gz @OUT@)
+
+# errors: exit 1 for a bad input file, 2 for a bad command line, 3 for a failed write
+vtkhatch_test(error-missing EXIT 1 MATCH "no such file: .*nothere\\.vtp"
+  ARGS "${d}/nothere.vtp" @OUT@)
+vtkhatch_test(error-directory EXIT 1 MATCH "is a directory" ARGS "${d}" @OUT@)
+vtkhatch_test(error-type EXIT 1 MATCH "unsupported file type \\.png .*reads \\.vtp"
+  ARGS "${d}/picture.png" @OUT@)
+vtkhatch_test(error-garbage EXIT 1 MATCH "cannot read .*garbage\\.vtp: not a valid VTK XML polydata"
+  ARGS "${d}/garbage.vtp" @OUT@)
+vtkhatch_test(error-truncated EXIT 1 MATCH "cannot read .*truncated\\.vtp as VTK XML polydata \\(\\.vtp\\): Error parsing"
+  ARGS "${d}/truncated.vtp" @OUT@)
+vtkhatch_test(error-not-nifti EXIT 1 MATCH "cannot read .*text\\.nii: not a valid NIfTI"
+  ARGS "${d}/text.nii" @OUT@)
+vtkhatch_test(error-not-ply EXIT 1 MATCH "cannot read .*text\\.ply: not a valid PLY"
+  ARGS "${d}/text.ply" @OUT@)
+vtkhatch_test(error-empty EXIT 1 MATCH "empty\\.stl: the file is empty" ARGS "${d}/empty.stl" @OUT@)
+vtkhatch_test(error-no-polygons EXIT 1 MATCH "lines\\.vtp has no polygons"
+  ARGS "${d}/lines.vtp" @OUT@)
+vtkhatch_test(error-iso-empty EXIT 1 MATCH "isosurface at 300 .* is empty: choose --iso inside"
+  ARGS --iso 300 "${d}/ball.vti" @OUT@)
+vtkhatch_test(error-tone-array EXIT 1 MATCH "no point array 'Pressure' .*point arrays: .*Height"
+  ARGS --tone-array Pressure "${d}/sphere.vtp" @OUT@)
+vtkhatch_test(error-option EXIT 2 MATCH "unknown option --colour.*vtkhatch --help"
+  ARGS --colour red "${d}/sphere.vtp" @OUT@)
+vtkhatch_test(error-value EXIT 2 MATCH "bad value 'big' for --size"
+  ARGS --size big "${d}/sphere.vtp" @OUT@)
+vtkhatch_test(error-output-name EXIT 2 MATCH "must end in \\.png" ARGS "${d}/sphere.vtp" "${d}/out.jpg")
+vtkhatch_test(error-no-output EXIT 2 MATCH "no output file" ARGS "${d}/sphere.vtp")
+vtkhatch_test(error-write EXIT 3 MATCH "cannot write .*no-such-folder"
+  ARGS ${small} "${d}/sphere.vtp" "${d}/no-such-folder/out.png")

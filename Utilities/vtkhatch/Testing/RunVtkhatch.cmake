@@ -1,0 +1,44 @@
+# Runs vtkhatch once and checks what it did (one ctest, label `cli`):
+#
+#   cmake -DVTKHATCH=<exe> "-DARGS=<;-list>" -DEXPECT_RC=<code> [-DEXPECT_REGEX=<regex>]
+#         [-DPNG=<file> -DINK=<exe> -DSIZE=WxH -DMIN_DARK=<share> -DMAX_DARK=<share>]
+#         [-DNO_PNG=<file>] [-DREQUIRE_FILE=<file>] -P RunVtkhatch.cmake
+#
+# EXPECT_REGEX must match what vtkhatch printed (stdout and stderr). With PNG, the
+# picture must exist, have the size and a dark share in [MIN_DARK, MAX_DARK] (vtkhatchInk).
+# NO_PNG: a picture the run must not write. REQUIRE_FILE: data from a Debian package; missing, the test reports a skip.
+if (DEFINED REQUIRE_FILE AND NOT EXISTS "${REQUIRE_FILE}")
+  message("vtkhatch-test: SKIP, ${REQUIRE_FILE} is not installed")
+  return ()
+endif ()
+foreach (f IN ITEMS ${PNG} ${NO_PNG})
+  file(REMOVE "${f}")
+endforeach ()
+execute_process(COMMAND "${VTKHATCH}" ${ARGS}
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(REPLACE ";" " " shown "${ARGS}")
+message("vtkhatch ${shown}\n-> exit ${rc}\n${out}${err}")
+if (NOT rc STREQUAL "${EXPECT_RC}")
+  message(FATAL_ERROR "vtkhatch-test: exit code ${rc}, expected ${EXPECT_RC}")
+endif ()
+if (DEFINED EXPECT_REGEX AND NOT "${out}${err}" MATCHES "${EXPECT_REGEX}")
+  message(FATAL_ERROR "vtkhatch-test: the output does not match `${EXPECT_REGEX}`")
+endif ()
+if (DEFINED PNG)
+  if (NOT EXISTS "${PNG}")
+    message(FATAL_ERROR "vtkhatch-test: no picture ${PNG}")
+  endif ()
+  string(REPLACE "x" ";" wh "${SIZE}")
+  list(GET wh 0 w)
+  list(GET wh 1 h)
+  execute_process(COMMAND "${INK}" "${PNG}" ${w} ${h} ${MIN_DARK} ${MAX_DARK}
+    RESULT_VARIABLE ink_rc OUTPUT_VARIABLE ink_out ERROR_VARIABLE ink_err)
+  message("${ink_out}${ink_err}")
+  if (NOT ink_rc EQUAL 0)
+    message(FATAL_ERROR "vtkhatch-test: the picture fails the ink check")
+  endif ()
+endif ()
+# a failed run must not leave a picture behind
+if (DEFINED NO_PNG AND EXISTS "${NO_PNG}")
+  message(FATAL_ERROR "vtkhatch-test: failed, yet wrote ${NO_PNG}")
+endif ()

@@ -1,0 +1,187 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Writes the small input files the vtkhatch tests read, one per supported file type,
+// and a few broken ones, into the folder given:
+//
+//   vtkhatchTestData <folder>
+//
+// Surfaces: a sphere (with a point array "Height") as .vtp, legacy .vtk, .ply, .stl,
+// .obj; a block of voxels as .vtu; volumes: a sampled sphere distance field as .vti,
+// .nii, .nii.gz and a legacy .vtk image. Broken: garbage bytes, an empty file, a text
+// file named .nii, polydata with lines only.
+#include "vtkAppendFilter.h"
+#include "vtkDataSetWriter.h"
+#include "vtkDoubleArray.h"
+#include "vtkElevationFilter.h"
+#include "vtkImageData.h"
+#include "vtkImageShiftScale.h"
+#include "vtkLineSource.h"
+#include "vtkNIFTIImageWriter.h"
+#include "vtkNew.h"
+#include "vtkOBJWriter.h"
+#include "vtkPLYWriter.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataWriter.h"
+#include "vtkSTLWriter.h"
+#include "vtkSampleFunction.h"
+#include "vtkSphere.h"
+#include "vtkSphereSource.h"
+#include "vtkThreshold.h"
+#include "vtkXMLImageDataWriter.h"
+#include "vtkXMLPolyDataWriter.h"
+#include "vtkXMLUnstructuredGridWriter.h"
+
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace
+{
+bool Check(bool ok, const std::string& file)
+{
+  if (!ok)
+  {
+    std::cerr << "vtkhatchTestData: could not write " << file << std::endl;
+  }
+  return ok;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc != 2)
+  {
+    std::cerr << "usage: vtkhatchTestData <folder>" << std::endl;
+    return 2;
+  }
+  const std::string dir = std::string(argv[1]) + "/";
+  bool ok = true;
+
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(48);
+  sphere->SetPhiResolution(24);
+  sphere->SetRadius(1.0);
+  vtkNew<vtkElevationFilter> height; // point array "Height" for --tone-array
+  height->SetInputConnection(sphere->GetOutputPort());
+  height->SetLowPoint(0, -1, 0);
+  height->SetHighPoint(0, 1, 0);
+  height->Update();
+  vtkPolyData* surface = vtkPolyData::SafeDownCast(height->GetOutput());
+  surface->GetPointData()->GetScalars()->SetName("Height");
+
+  vtkNew<vtkXMLPolyDataWriter> vtp;
+  vtp->SetInputData(surface);
+  vtp->SetFileName((dir + "sphere.vtp").c_str());
+  ok &= Check(vtp->Write() == 1, "sphere.vtp");
+
+  vtkNew<vtkPolyDataWriter> legacy;
+  legacy->SetInputData(surface);
+  legacy->SetFileName((dir + "sphere.vtk").c_str());
+  ok &= Check(legacy->Write() == 1, "sphere.vtk");
+
+  vtkNew<vtkPLYWriter> ply;
+  ply->SetInputData(surface);
+  ply->SetFileName((dir + "sphere.ply").c_str());
+  ok &= Check(ply->Write() == 1, "sphere.ply");
+
+  vtkNew<vtkSTLWriter> stl;
+  stl->SetInputData(surface);
+  stl->SetFileTypeToBinary();
+  stl->SetFileName((dir + "sphere.stl").c_str());
+  ok &= Check(stl->Write() == 1, "sphere.stl");
+
+  vtkNew<vtkOBJWriter> obj;
+  obj->SetInputData(surface);
+  obj->SetFileName((dir + "sphere.obj").c_str());
+  ok &= Check(obj->Write() == 1, "sphere.obj");
+
+  // a volume: signed distance to a sphere of radius 0.7, sampled on 32^3 points
+  vtkNew<vtkSphere> ball;
+  ball->SetRadius(0.7);
+  vtkNew<vtkSampleFunction> sample;
+  sample->SetImplicitFunction(ball);
+  sample->SetModelBounds(-1, 1, -1, 1, -1, 1);
+  sample->SetSampleDimensions(32, 32, 32);
+  sample->ComputeNormalsOff();
+  // to 0..255 bytes, as scanners write them: value 128 lies near radius 0.7
+  vtkNew<vtkImageShiftScale> bytes;
+  bytes->SetInputConnection(sample->GetOutputPort());
+  bytes->SetShift(0.5);
+  bytes->SetScale(255.0 / 1.5);
+  bytes->SetOutputScalarTypeToUnsignedChar();
+  bytes->ClampOverflowOn();
+  bytes->Update();
+
+  vtkNew<vtkXMLImageDataWriter> vti;
+  vti->SetInputConnection(bytes->GetOutputPort());
+  vti->SetFileName((dir + "ball.vti").c_str());
+  ok &= Check(vti->Write() == 1, "ball.vti");
+
+  for (const char* name : { "ball.nii", "ball.nii.gz" })
+  {
+    vtkNew<vtkNIFTIImageWriter> nii;
+    nii->SetInputConnection(bytes->GetOutputPort());
+    nii->SetFileName((dir + name).c_str());
+    nii->Write();
+    ok &= Check(nii->GetErrorCode() == 0, name);
+  }
+
+  vtkNew<vtkDataSetWriter> legacyImage;
+  legacyImage->SetInputConnection(bytes->GetOutputPort());
+  legacyImage->SetFileName((dir + "ball-image.vtk").c_str());
+  ok &= Check(legacyImage->Write() == 1, "ball-image.vtk");
+
+  // volumetric cells: the voxels inside the ball, as an unstructured grid
+  vtkNew<vtkThreshold> inside;
+  inside->SetInputConnection(sample->GetOutputPort());
+  inside->SetLowerThreshold(-10.0);
+  inside->SetUpperThreshold(0.0);
+  inside->SetThresholdFunction(vtkThreshold::THRESHOLD_BETWEEN);
+  vtkNew<vtkAppendFilter> grid;
+  grid->SetInputConnection(inside->GetOutputPort());
+  vtkNew<vtkXMLUnstructuredGridWriter> vtu;
+  vtu->SetInputConnection(grid->GetOutputPort());
+  vtu->SetFileName((dir + "ball.vtu").c_str());
+  ok &= Check(vtu->Write() == 1, "ball.vtu");
+
+  // polydata with lines only: nothing to hatch
+  vtkNew<vtkLineSource> line;
+  vtkNew<vtkXMLPolyDataWriter> lines;
+  lines->SetInputConnection(line->GetOutputPort());
+  lines->SetFileName((dir + "lines.vtp").c_str());
+  ok &= Check(lines->Write() == 1, "lines.vtp");
+
+  // broken files
+  {
+    std::ofstream garbage(dir + "garbage.vtp", std::ios::binary);
+    for (int i = 0; i < 4096; ++i)
+    {
+      garbage.put(static_cast<char>((i * 7919) % 251));
+    }
+  }
+  {
+    std::ofstream truncated(dir + "truncated.vtp");
+    truncated << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\">\n"
+              << "<PolyData><Piece NumberOfPoints=\"3\" NumberOfPolys=\"1\">\n";
+  }
+  {
+    std::ofstream text(dir + "text.nii");
+    text << "this is a text file, not a NIfTI image\n";
+  }
+  {
+    std::ofstream empty(dir + "empty.stl");
+  }
+  {
+    std::ofstream picture(dir + "picture.png", std::ios::binary);
+    picture << "\x89PNG\r\n\x1a\n";
+  }
+  {
+    std::ofstream text(dir + "text.ply");
+    text << "not a ply file\n";
+  }
+  if (ok)
+  {
+    std::cout << "vtkhatchTestData: wrote the test inputs into " << dir << std::endl;
+  }
+  return ok ? 0 : 1;
+}
