@@ -18,6 +18,8 @@ set(nowrap_headers
 set(shader_files
   glsl/vtkHatchingCoordinatesFS.glsl
   glsl/vtkHatchingInkFS.glsl
+  glsl/vtkHatchingOctavesFS.glsl
+  glsl/vtkHatchingToneCurveFS.glsl
   glsl/vtkHatchingToneFS.glsl)
 set(shader_sources)
 set(shader_headers)

@@ -448,6 +448,168 @@ inline double PredictMeanInk(const std::vector<float>& pattern, int width, int h
   return ink / (static_cast<double>(pixelsX) * pixelsY);
 }
 
+//------------------------------------------------------------------------------
+// Tone curve (glsl/vtkHatchingToneCurveFS.glsl)
+
+/// Number of samples of a tone curve, at I = i / (ToneCurveSamples - 1).
+constexpr int ToneCurveSamples = 65;
+
+/**
+ * The intensity the pattern is thresholded at: `curve(I ^ gamma)`, the curve given by
+ * ToneCurveSamples values (linear in between), or none (`curve` null).
+ */
+inline float ApplyToneCurve(float I, float gamma, const float* curve = nullptr)
+{
+  I = glm::clamp(I, 0.0f, 1.0f);
+  if (gamma != 1.0f)
+  {
+    I = std::pow(I, gamma);
+  }
+  if (curve)
+  {
+    const float x = I * static_cast<float>(ToneCurveSamples - 1);
+    const int i =
+      static_cast<int>(std::min(std::floor(x), static_cast<float>(ToneCurveSamples - 2)));
+    I = glm::clamp(glm::mix(curve[i], curve[i + 1], x - static_cast<float>(i)), 0.0f, 1.0f);
+  }
+  return I;
+}
+
+//------------------------------------------------------------------------------
+// Scale coherence: octave blending (glsl/vtkHatchingOctavesFS.glsl)
+
+/// Rows (blend f = j / 8) and columns (coverage c = i / 16) of an octave table.
+constexpr int OctaveRows = 9;
+constexpr int OctaveColumns = 17;
+
+/// Octave k (integer) and blend f in [0,1) of a pattern seen at `rate` tiles per pixel
+/// when `target` tiles per pixel are wanted.
+struct Octave
+{
+  float K = 0.0f;
+  float F = 0.0f;
+};
+
+inline Octave OctaveOf(float rate, float target)
+{
+  const float L = glm::clamp(std::log2(target / std::max(rate, 1e-12f)), -40.0f, 40.0f);
+  Octave o;
+  o.K = std::floor(L);
+  o.F = L - o.K;
+  return o;
+}
+
+/// Share of octave k + 1's strokes that octave k holds: 1/2 for line and cross-hatch
+/// screens, 1/4 for dots (one in four fine dots is an old one), 0 for stroke maps.
+inline float OctaveShare(bool halftone, Screen screen)
+{
+  if (!halftone)
+  {
+    return 0.0f;
+  }
+  return screen == Screen::Dot ? 0.25f : 0.5f;
+}
+
+/**
+ * The octave table of a pattern: for blend f_j = j / (OctaveRows - 1) and coverage
+ * c_i = i / (OctaveColumns - 1), the g for which octave k drawn at coverage
+ * (1 - f (1 - share)) g united with octave k + 1 at coverage f g inks c of the
+ * surface, measured on the bilinearly filtered pattern (a pixel is ink where
+ * T_k < a or T_k+1 < b, i.e. where g > min(T_k / (1 - f (1 - share)), T_k+1 / f), so g
+ * is the c-quantile of that value). `offset` is where the octaves are sampled (0.5 +
+ * half a texel for the halftone screens, 0 for stroke maps). Row f = 0 is the pattern's
+ * own tone correction (its filtered values equalized). Row-major, OctaveRows rows.
+ */
+inline std::vector<float> OctaveCoverageTable(
+  const std::vector<float>& pattern, int width, int height, float share, float offset)
+{
+  std::vector<float> table(static_cast<std::size_t>(OctaveRows) * OctaveColumns, 0.0f);
+  if (pattern.empty() || width < 1 || height < 1)
+  {
+    for (int j = 0; j < OctaveRows; ++j)
+    {
+      for (int i = 0; i < OctaveColumns; ++i)
+      {
+        table[static_cast<std::size_t>(j) * OctaveColumns + i] =
+          static_cast<float>(i) / (OctaveColumns - 1);
+      }
+    }
+    return table;
+  }
+  // samples over one tile of octave k: two per texel, at most 256 x 256
+  const int nx = std::min(256, 2 * width);
+  const int ny = std::min(256, 2 * height);
+  std::vector<float> tk(static_cast<std::size_t>(nx) * ny);
+  std::vector<float> tk1(tk.size());
+  for (int y = 0; y < ny; ++y)
+  {
+    for (int x = 0; x < nx; ++x)
+    {
+      // an irrational sub-sample shift keeps the samples off the texel grid
+      const glm::vec2 st((x + 0.382f) / nx, (y + 0.618f) / ny);
+      const std::size_t n = static_cast<std::size_t>(y) * nx + x;
+      tk[n] = SampleRepeat(pattern.data(), width, height, st + glm::vec2(offset));
+      tk1[n] = SampleRepeat(pattern.data(), width, height, 2.0f * st + glm::vec2(offset));
+    }
+  }
+  std::vector<float> y(tk.size());
+  for (int j = 0; j < OctaveRows; ++j)
+  {
+    const float f = static_cast<float>(j) / (OctaveRows - 1);
+    const float coarse = 1.0f - f * (1.0f - share);
+    for (std::size_t n = 0; n < y.size(); ++n)
+    {
+      const float a = tk[n] / std::max(coarse, 1e-4f);
+      const float b = f > 0.0f ? tk1[n] / f : std::numeric_limits<float>::max();
+      y[n] = std::min(a, b);
+    }
+    std::sort(y.begin(), y.end());
+    for (int i = 0; i < OctaveColumns; ++i)
+    {
+      const float c = static_cast<float>(i) / (OctaveColumns - 1);
+      float g = 0.0f;
+      if (i == OctaveColumns - 1)
+      {
+        g = y.back() + 1.0f / 64.0f; // past the last value: all ink
+      }
+      else if (i > 0)
+      {
+        const float r = c * static_cast<float>(y.size()) - 0.5f;
+        const std::size_t r0 = static_cast<std::size_t>(std::max(0.0f, std::floor(r)));
+        const std::size_t r1 = std::min(r0 + 1, y.size() - 1);
+        g = glm::mix(y[r0], y[r1], glm::clamp(r - static_cast<float>(r0), 0.0f, 1.0f));
+      }
+      table[static_cast<std::size_t>(j) * OctaveColumns + i] = g;
+    }
+  }
+  return table;
+}
+
+/// g of the union at coverage c and blend f, bilinear in `table` (null: g = c, the line
+/// screen's exact value).
+inline float OctaveCoverage(const float* table, float c, float f)
+{
+  if (!table)
+  {
+    return c;
+  }
+  const float x = glm::clamp(f, 0.0f, 1.0f) * (OctaveRows - 1);
+  const float y = glm::clamp(c, 0.0f, 1.0f) * (OctaveColumns - 1);
+  const int j = static_cast<int>(std::min(std::floor(x), static_cast<float>(OctaveRows - 2)));
+  const int i = static_cast<int>(std::min(std::floor(y), static_cast<float>(OctaveColumns - 2)));
+  const float a = x - j;
+  const float b = y - i;
+  const float* r0 = table + j * OctaveColumns + i;
+  const float* r1 = r0 + OctaveColumns;
+  return glm::mix(glm::mix(r0[0], r0[1], b), glm::mix(r1[0], r1[1], b), a);
+}
+
+/// The line screen of octave k (k integer): every octave has a line at y = 0.
+inline float OctaveLine(float y, float k)
+{
+  return TriangleWave(std::exp2(k) * y + 0.5f);
+}
+
 } // namespace vtkHatching
 
 #endif

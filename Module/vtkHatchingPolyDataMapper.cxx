@@ -26,6 +26,8 @@
 // shader snippets, embedded at build time from glsl/*.glsl
 #include "vtkHatchingCoordinatesFS.h"
 #include "vtkHatchingInkFS.h"
+#include "vtkHatchingOctavesFS.h"
+#include "vtkHatchingToneCurveFS.h"
 #include "vtkHatchingToneFS.h"
 
 #include <cmath>
@@ -50,6 +52,8 @@ enum ShaderKeyBits
   KeyToneShift = 7,        // two bits
   KeyLineScreen = 1 << 9
 };
+// issue coherence: octave blending (kept apart from the bits above)
+constexpr int KeyOctaves = 1 << 20;
 }
 
 //------------------------------------------------------------------------------
@@ -172,6 +176,7 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
       style->GetScreen() == vtkHatchingStyle::LineScreen
     ? KeyLineScreen
     : 0;
+  key |= this->UseOctaves() ? KeyOctaves : 0;
   return key;
 }
 
@@ -352,7 +357,9 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
     {
       dec << "#define HATCH_TONE_DATA_LIGHT\n";
     }
-    dec << vtkHatchingToneFS << "\n" << vtkHatchingCoordinatesFS << "\n//VTK::Light::Dec\n";
+    dec << vtkHatchingToneFS << "\n";
+    this->AddCoherenceDeclarations(dec); // octaves and tone curve (issue coherence)
+    dec << vtkHatchingCoordinatesFS << "\n//VTK::Light::Dec\n";
     vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", dec.str());
     shaders[vtkShader::Fragment]->SetSource(fs);
   }
@@ -513,6 +520,58 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   program->SetUniformf("hatchSharpness", static_cast<float>(style->GetSharpness()));
   program->SetUniform3f("hatchInkColor", style->GetInkColor());
   program->SetUniform3f("hatchPaperColor", style->GetPaperColor());
+  this->SetCoherenceParameters(program, tileUnits);
+}
+
+//------------------------------------------------------------------------------
+bool vtkHatchingPolyDataMapper::UseOctaves() const
+{
+  // in screen space the pattern has the wanted size already (octave 0 alone), but the
+  // octave code also corrects the tone of filtered stroke maps
+  return this->Style->GetScaleCoherence();
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::AddCoherenceDeclarations(std::ostream& dec)
+{
+  if (this->UseOctaves())
+  {
+    dec << "#define HATCH_OCTAVES\n" << vtkHatchingOctavesFS << "\n";
+  }
+  dec << vtkHatchingToneCurveFS << "\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::SetCoherenceParameters(
+  vtkShaderProgram* program, const double tileUnits[2])
+{
+  vtkHatchingStyle* style = this->Style;
+  if (program->IsUniformUsed("hatchOctaveRate"))
+  {
+    // octaves: one tile spans StrokeScale * tileUnits pixels, as in screen space
+    const double tile = 0.5 * (tileUnits[0] + tileUnits[1]);
+    program->SetUniformf(
+      "hatchOctaveRate", static_cast<float>(1.0 / (style->GetStrokeScale() * tile)));
+  }
+  if (program->IsUniformUsed("hatchOctaveShare"))
+  {
+    std::vector<float> table;
+    float share = 0.5f;
+    if (style->GetOctaveTable(table, share) && program->IsUniformUsed("hatchOctaveTable"))
+    {
+      program->SetUniform1fv("hatchOctaveTable", static_cast<int>(table.size()), table.data());
+    }
+    program->SetUniformf("hatchOctaveShare", share);
+  }
+  // tone curve: uniforms only (the style resamples the curve when it changes)
+  program->SetUniformf("hatchToneGamma", static_cast<float>(style->GetToneGamma()));
+  std::vector<float> curve;
+  const bool haveCurve = style->GetToneCurveSamples(curve);
+  program->SetUniformi("hatchToneCurveOn", haveCurve ? 1 : 0);
+  if (haveCurve && program->IsUniformUsed("hatchToneCurve"))
+  {
+    program->SetUniform1fv("hatchToneCurve", static_cast<int>(curve.size()), curve.data());
+  }
 }
 
 //------------------------------------------------------------------------------

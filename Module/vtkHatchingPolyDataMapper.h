@@ -131,6 +131,14 @@ protected:
   /// Shader-affecting choices, packed; a change rebuilds the shaders.
   int ComputeShaderKey();
 
+  ///@{
+  /// Scale coherence (octave blending) and the tone curve (issue coherence): whether
+  /// the shader blends octaves, its declarations, its uniforms.
+  bool UseOctaves() const;
+  void AddCoherenceDeclarations(std::ostream& dec);
+  void SetCoherenceParameters(vtkShaderProgram* program, const double tileUnits[2]);
+  ///@}
+
   vtkSmartPointer<vtkHatchingStyle> Style;
   bool Hatching = true;
 

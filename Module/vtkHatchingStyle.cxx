@@ -518,6 +518,100 @@ int vtkHatchingStyle::GetEffectiveThreshold() const
 }
 
 //------------------------------------------------------------------------------
+void vtkHatchingStyle::SetToneGamma(double gamma)
+{
+  if (!std::isfinite(gamma))
+  {
+    vtkErrorMacro(
+      "ToneGamma must be finite, not " << gamma << "; keeping " << this->ToneGamma << ".");
+    return;
+  }
+  const double clamped = std::min(20.0, std::max(0.05, gamma));
+  if (clamped != gamma)
+  {
+    vtkWarningMacro("ToneGamma " << gamma << " is outside [0.05, 20]; using " << clamped << ".");
+  }
+  if (clamped != this->ToneGamma)
+  {
+    this->ToneGamma = clamped;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingStyle::SetToneCurve(vtkPiecewiseFunction* curve)
+{
+  if (curve != this->ToneCurve)
+  {
+    this->ToneCurve = curve;
+    this->ToneCurveSampledTime = 0;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkPiecewiseFunction* vtkHatchingStyle::GetToneCurve()
+{
+  return this->ToneCurve;
+}
+
+//------------------------------------------------------------------------------
+bool vtkHatchingStyle::GetOctaveTable(std::vector<float>& table, float& share)
+{
+  const bool halftone = this->Mode == Halftone;
+  if (halftone && this->Screen == LineScreen)
+  {
+    return false;
+  }
+  const vtkMTimeType t = this->GetPatternMTime();
+  const int mode = halftone ? this->Screen : -2;
+  if (t != this->OctaveTableTime || mode != this->OctaveTableMode || this->OctaveTable.empty())
+  {
+    std::vector<float> texels;
+    int width = 0;
+    int height = 0;
+    this->GetPatternTexels(texels, width, height);
+    this->OctaveTableShare =
+      vtkHatching::OctaveShare(halftone, static_cast<vtkHatching::Screen>(this->Screen));
+    // the shader samples the screens' octaves at integer points + 1/2 (dot centres), plus
+    // half a texel (texel x holds u = x / size)
+    const float offset = halftone ? 0.5f + 0.5f / ScreenTileSize : 0.0f;
+    this->OctaveTable =
+      vtkHatching::OctaveCoverageTable(texels, width, height, this->OctaveTableShare, offset);
+    this->OctaveTableTime = t;
+    this->OctaveTableMode = mode;
+  }
+  table = this->OctaveTable;
+  share = this->OctaveTableShare;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkHatchingStyle::GetToneCurveSamples(std::vector<float>& samples)
+{
+  if (!this->ToneCurve)
+  {
+    return false;
+  }
+  const vtkMTimeType t = this->ToneCurve->GetMTime();
+  if (t != this->ToneCurveSampledTime || this->ToneCurveSamples.empty())
+  {
+    const int n = vtkHatching::ToneCurveSamples;
+    this->ToneCurveSamples.resize(n);
+    for (int i = 0; i < n; ++i)
+    {
+      const double v = this->ToneCurve->GetSize() > 0
+        ? this->ToneCurve->GetValue(static_cast<double>(i) / (n - 1))
+        : static_cast<double>(i) / (n - 1);
+      this->ToneCurveSamples[i] = static_cast<float>(Clamp01(v));
+    }
+    this->ToneCurveSampledTime = t;
+  }
+  samples = this->ToneCurveSamples;
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkHatchingStyle::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -543,4 +637,7 @@ void vtkHatchingStyle::PrintSelf(ostream& os, vtkIndent indent)
      << this->PaperColor[2] << ")\n";
   os << indent << "StrokeMapData: " << this->StrokeMapData.GetPointer() << "\n";
   os << indent << "StrokeMapConnection: " << this->StrokeMapConnection.GetPointer() << "\n";
+  os << indent << "ScaleCoherence: " << (this->ScaleCoherence ? "On" : "Off") << "\n";
+  os << indent << "ToneGamma: " << this->ToneGamma << "\n";
+  os << indent << "ToneCurve: " << this->ToneCurve.GetPointer() << "\n";
 }

@@ -287,6 +287,56 @@ public:
    */
   int GetEffectiveThreshold() const;
 
+  ///@{
+  /**
+   * Tone curve (issue coherence): the target intensity I is remapped to
+   * `ToneCurve(I ^ ToneGamma)` before the pattern is thresholded, so a flat patch of
+   * intensity I draws `1 - ToneCurve(I ^ ToneGamma)` ink. ToneGamma above 1 darkens the
+   * mid tones, below 1 lightens them; default 1 (the calibrated `1 - I`). Clamped to
+   * [0.05, 20] with a warning; NaN and infinity are refused with an error. ToneCurve,
+   * a vtkPiecewiseFunction from [0,1] to [0,1] (values clamped), is sampled at 65
+   * points whenever it changes; null (default) is the identity. Both are uniforms:
+   * changing them rebuilds no shader and uploads no texture.
+   */
+  void SetToneGamma(double gamma);
+  vtkGetMacro(ToneGamma, double);
+  void SetToneCurve(vtkPiecewiseFunction* curve);
+  vtkPiecewiseFunction* GetToneCurve();
+  ///@}
+
+  ///@{
+  /**
+   * Scale coherence (issue coherence): on surface-attached coordinates (texture
+   * coordinates, object space) the pattern is drawn at the power-of-two multiple of its
+   * frequency that keeps one tile about StrokeScale * tile units pixels wide on screen,
+   * blended with the next octave (Freudenberg's octave blending, Praun's nesting), so
+   * strokes keep their width and spacing in pixels at any zoom while staying on the
+   * surface, and the strokes of the next octave fade in between the old ones. The
+   * blend keeps the tone, and the octave table also corrects the tone of filtered
+   * stroke maps (within 0.05 of 1 - I, measured), in every coordinate mode (screen
+   * space keeps octave 0, its size already). Off (default for now, so existing
+   * pictures stay as they were): the pattern scales with the surface (one unit is a
+   * fixed share of the coordinates). Changing it rebuilds the shader.
+   */
+  vtkSetMacro(ScaleCoherence, bool);
+  vtkGetMacro(ScaleCoherence, bool);
+  vtkBooleanMacro(ScaleCoherence, bool);
+  ///@}
+
+  /**
+   * The octave table of the current pattern for scale coherence
+   * (vtkHatching::OctaveCoverageTable) and the share of octave k + 1's strokes that
+   * octave k holds. False (nothing written) for the line screen, whose blend is exact
+   * without a table. Measured again only when the pattern changed. Used by the mapper.
+   */
+  bool GetOctaveTable(std::vector<float>& table, float& share);
+
+  /**
+   * The tone curve as the shader gets it: `samples` receives 65 values at I = i / 64,
+   * or nothing (false returned) without a curve. Resampled only when the curve changed.
+   */
+  bool GetToneCurveSamples(std::vector<float>& samples);
+
 protected:
   vtkHatchingStyle();
   ~vtkHatchingStyle() override;
@@ -328,6 +378,17 @@ protected:
     int Mode = -1;
   };
   std::vector<std::pair<vtkOpenGLRenderWindow*, PatternTextureEntry>> PatternTextures;
+
+  // scale coherence and tone curve (issue coherence)
+  bool ScaleCoherence = false;
+  std::vector<float> OctaveTable;
+  float OctaveTableShare = 0.0f;
+  vtkMTimeType OctaveTableTime = 0;
+  int OctaveTableMode = -1;
+  double ToneGamma = 1.0;
+  vtkSmartPointer<vtkPiecewiseFunction> ToneCurve;
+  std::vector<float> ToneCurveSamples;
+  vtkMTimeType ToneCurveSampledTime = 0;
 
 private:
   vtkHatchingStyle(const vtkHatchingStyle&) = delete;

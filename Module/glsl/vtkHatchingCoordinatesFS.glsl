@@ -8,6 +8,10 @@
 float hatchPaperAt(vec2 p, float I)
 {
   vec2 st = vec2(dot(hatchPatternMatrix.xy, p), dot(hatchPatternMatrix.zw, p)) + hatchPatternOffset;
+#if defined(HATCH_OCTAVES)
+  // scale coherence: octaves blended to keep the strokes' size on screen
+  return hatchOctavePaper(st, I);
+#endif
 #if defined(HATCH_LINE_SCREEN)
   // the line screen computed instead of sampled: the same triangle wave as its
   // 64-texel tile (vtkHatching::MakeScreen), without the texture lookup's cost

@@ -9,6 +9,6 @@
 #elif defined(HATCH_TONE_DATA_LIGHT)
     hatchI *= hatchToneVSOutput; // the data sets how dark, the light modulates it
 #endif
-    float hatchPaper = hatchPaperAmount(hatchI);
+    float hatchPaper = hatchPaperAmount(hatchApplyToneCurve(hatchI));
     gl_FragData[0].rgb = mix(hatchInkColor, hatchPaperColor, hatchPaper);
   }

@@ -1,0 +1,7 @@
+# Scale coherence, antialiasing and tone reproduction (issue: coherence).
+
+vtkhatching_add_tests(coherence
+  TestCoherenceToneCurve.cxx,NO_VALID
+  TestCoherenceZoom.cxx,NO_VALID
+  TestCoherenceRotation.cxx,NO_VALID
+  )
