@@ -610,6 +610,89 @@ inline float OctaveLine(float y, float k)
   return TriangleWave(std::exp2(k) * y + 0.5f);
 }
 
+/**
+ * Paper amount of one octave's value T at ink coverage a (GLSL hatchOctaveThreshold):
+ * a ramp w wide in T (the pattern's change across a pixel, or 1/c), moved near both
+ * ends so its mean ink stays a. `fade`: a halftone screen under the antialiased
+ * threshold fades to its flat tone when w passes 1/2. Not for the Seed threshold.
+ */
+inline float OctaveThreshold(float T, float a, float w, bool fade)
+{
+  w = std::max(w, 1e-4f);
+  const float h = 0.5f * std::min(w, 1.0f);
+  float e = a;
+  if (a < h)
+  {
+    e = std::sqrt(2.0f * h * 2.0f * std::max(a, 0.0f)) - h;
+  }
+  else if (a > 1.0f - h)
+  {
+    e = 1.0f + h - std::sqrt(2.0f * h * 2.0f * std::max(1.0f - a, 0.0f));
+  }
+  const float paper = glm::clamp(0.5f + (T - e) / w, 0.0f, 1.0f);
+  return fade ? glm::mix(paper, 1.0f - a, glm::smoothstep(0.5f, 1.0f, w)) : paper;
+}
+
+/**
+ * Mean ink that the octave-blended shader draws on a flat patch of intensity I whose
+ * pattern coordinates are affine in the pixel centres, st = A (x, y) + b (a quad facing
+ * the camera under a parallel projection). `pattern` is what the style uploads
+ * (GetPatternTexels), `table` its octave table (null for the line screen, which is
+ * computed), `target` the wanted tiles per pixel. Calibrated (`sharpness` c) or
+ * Antialiased (coarse derivatives over 2x2 pixel quads, as the GPU takes them).
+ */
+inline double PredictMeanInkOctaves(const std::vector<float>& pattern, int width, int height,
+  bool halftone, bool lineScreen, const float* table, float share, float I, bool antialiased,
+  float sharpness, const glm::mat2& A, const glm::vec2& b, float target, int pixelsX, int pixelsY)
+{
+  const float rate = std::max(glm::length(A[0]), glm::length(A[1]));
+  const Octave o = OctaveOf(rate, target);
+  const float s = std::exp2(o.K);
+  const float f = o.F;
+  const float g = OctaveCoverage(lineScreen ? nullptr : table, 1.0f - I, f);
+  const float a0 = (1.0f - f * (1.0f - share)) * g;
+  const float a1 = f * g;
+  // the value of octave k (level 0) or k + 1 (level 1) at pixel centre (px, py)
+  auto value = [&](int level, float px, float py)
+  {
+    const glm::vec2 st = A * glm::vec2(px, py) + b;
+    const float m = level ? 2.0f * s : s;
+    if (lineScreen)
+    {
+      return TriangleWave(m * st.y + 0.5f);
+    }
+    const glm::vec2 shift = halftone ? glm::vec2(0.5f + 0.5f / width) : glm::vec2(0.0f);
+    return SampleRepeat(pattern.data(), width, height, m * st + shift);
+  };
+  double ink = 0.0;
+  for (int y = 0; y < pixelsY; ++y)
+  {
+    for (int x = 0; x < pixelsX; ++x)
+    {
+      const float cx = x + 0.5f;
+      const float cy = y + 0.5f;
+      const float qx = static_cast<float>(x - (x & 1)) + 0.5f;
+      const float qy = static_cast<float>(y - (y & 1)) + 0.5f;
+      float paper = 1.0f;
+      for (int level = 0; level < 2; ++level)
+      {
+        const float t = value(level, cx, cy);
+        float w = 1.0f / sharpness;
+        if (antialiased)
+        {
+          const float t00 = value(level, qx, qy);
+          const float dx = value(level, qx + 1.0f, qy) - t00;
+          const float dy = value(level, qx, qy + 1.0f) - t00;
+          w = std::sqrt(dx * dx + dy * dy);
+        }
+        paper *= OctaveThreshold(t, level ? a1 : a0, w, halftone && antialiased);
+      }
+      ink += 1.0 - paper;
+    }
+  }
+  return ink / (static_cast<double>(pixelsX) * pixelsY);
+}
+
 } // namespace vtkHatching
 
 #endif

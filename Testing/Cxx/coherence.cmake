@@ -4,4 +4,5 @@ vtkhatching_add_tests(coherence
   TestCoherenceToneCurve.cxx,NO_VALID
   TestCoherenceZoom.cxx,NO_VALID
   TestCoherenceRotation.cxx,NO_VALID
+  TestCoherenceMirror.cxx,NO_VALID
   )

@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The GPU draws the octave-blended ink that the CPU mirror (vtkHatchingMath.h,
+// PredictMeanInkOctaves) predicts.
+//
+// A unit quad with texture coordinates 0..1, unlit at grey I, seen straight on under a
+// parallel projection in a 256x256 window: its pattern coordinates are affine in the
+// pixel centres, so the mirror can simulate every pixel, octave choice and blend
+// included. For each style, two zooms (two blend values f) and I = 0.2 ... 0.8, the
+// mean ink read back must be within 0.02 of the prediction, and the prediction must
+// tell the octave path from the plain one (at least one case 0.03 apart).
+#include "vtkHatchingMath.h"
+#include "vtkHatchingPolyDataMapper.h"
+#include "vtkHatchingStyle.h"
+#include "vtkHatchingTestUtilities.h"
+
+#include "vtkNew.h"
+#include "vtkPlaneSource.h"
+#include "vtkProperty.h"
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+using vtkHatchingTest::Check;
+
+int TestCoherenceMirror(int, char*[])
+{
+  const int size = 256;
+  vtkNew<vtkPlaneSource> plane; // (-0.5, -0.5) .. (0.5, 0.5), coordinates = position + 0.5
+  vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(plane->GetOutputPort(), size, size);
+  scene.Actor->GetProperty()->LightingOff();
+  vtkHatchingStyle* style = scene.Mapper->GetStyle();
+  style->SetScaleCoherence(true);
+  style->SetAngle(30.0);
+
+  struct Case
+  {
+    const char* Name;
+    int Mode;
+    int Screen;
+    int Threshold;
+  };
+  const Case cases[] = {
+    { "line screen, antialiased", vtkHatchingStyle::Halftone, vtkHatchingStyle::LineScreen,
+      vtkHatchingStyle::Antialiased },
+    { "line screen, calibrated", vtkHatchingStyle::Halftone, vtkHatchingStyle::LineScreen,
+      vtkHatchingStyle::Calibrated },
+    { "dot screen, antialiased", vtkHatchingStyle::Halftone, vtkHatchingStyle::DotScreen,
+      vtkHatchingStyle::Antialiased },
+    { "cross-hatch screen, calibrated", vtkHatchingStyle::Halftone,
+      vtkHatchingStyle::CrossHatchScreen, vtkHatchingStyle::Calibrated },
+    { "stroke map, antialiased", vtkHatchingStyle::StrokeMap, 0, vtkHatchingStyle::Antialiased },
+    { "stroke map, calibrated", vtkHatchingStyle::StrokeMap, 0, vtkHatchingStyle::Calibrated },
+  };
+
+  bool ok = true;
+  bool apart = false;
+  for (const Case& c : cases)
+  {
+    style->SetMode(c.Mode);
+    style->SetScreen(c.Screen);
+    style->SetThreshold(c.Threshold);
+    std::vector<float> texels;
+    int w = 0;
+    int h = 0;
+    style->GetPatternTexels(texels, w, h);
+    std::vector<float> table;
+    float share = 0.5f;
+    const bool haveTable = style->GetOctaveTable(table, share);
+    double tile[2];
+    style->GetPatternTileUnits(tile);
+    const bool halftone = c.Mode == vtkHatchingStyle::Halftone;
+    const bool line = halftone && c.Screen == vtkHatchingStyle::LineScreen;
+    const float target = static_cast<float>(1.0 / (style->GetStrokeScale() * tile[0]));
+
+    double maxError = 0.0;
+    for (double parallelScale : { 0.4, 0.13 })
+    {
+      vtkHatchingTest::LookAtQuad(scene.Renderer, parallelScale);
+      // pixel centre -> texture coordinates -> pattern coordinates (the mapper's matrix)
+      const float perPixel = static_cast<float>(2.0 * parallelScale / size);
+      const float a = static_cast<float>(style->GetAngle() * M_PI / 180.0);
+      const float sx = static_cast<float>(256.0 / (style->GetStrokeScale() * tile[0]));
+      const float sy = static_cast<float>(256.0 / (style->GetStrokeScale() * tile[1]));
+      const glm::mat2 M(glm::vec2(sx * std::cos(a), -sy * std::sin(a)),
+        glm::vec2(sx * std::sin(a), sy * std::cos(a)));
+      const glm::vec2 tc0(static_cast<float>(0.5 - parallelScale));
+      const glm::mat2 A = M * glm::mat2(perPixel);
+      const glm::vec2 b = M * tc0;
+      for (int i = 2; i <= 8; i += 2)
+      {
+        const float I = i / 10.0f;
+        scene.Actor->GetProperty()->SetColor(I, I, I);
+        scene.Window->Render();
+        const double gpu = vtkHatchingTest::MeanInk(vtkHatchingTest::Capture(scene.Window));
+        const double cpu = vtkHatching::PredictMeanInkOctaves(texels, w, h, halftone, line,
+          haveTable ? table.data() : nullptr, share, I,
+          c.Threshold == vtkHatchingStyle::Antialiased, static_cast<float>(style->GetSharpness()),
+          A, b, target, size, size);
+        maxError = std::max(maxError, std::abs(gpu - cpu));
+        if (std::abs(gpu - cpu) > 0.02)
+        {
+          std::cout << "  " << c.Name << ", scale " << parallelScale << ", I = " << I << ": GPU "
+                    << gpu << " CPU " << cpu << std::endl;
+        }
+        // the plain path's prediction (octave 0 of the mesh's own unit), for comparison
+        if (c.Threshold == vtkHatchingStyle::Calibrated)
+        {
+          glm::mat2 plain = A;
+          const double other =
+            vtkHatching::PredictMeanInk(texels, w, h, I, vtkHatching::ThresholdKind::Calibrated,
+              static_cast<float>(style->GetSharpness()), plain, size, size, halftone);
+          apart |= std::abs(other - cpu) > 0.03;
+        }
+      }
+    }
+    std::ostringstream what;
+    what << c.Name << ": GPU ink within 0.02 of the octave mirror (max difference " << maxError
+         << ")";
+    ok &= Check(maxError < 0.02, what.str());
+  }
+  ok &= Check(apart, "the octave mirror differs from the plain one somewhere by > 0.03");
+  return ok ? 0 : 1;
+}
