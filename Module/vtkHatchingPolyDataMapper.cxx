@@ -344,6 +344,14 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
         dec << "#define HATCH_LINE_SCREEN\n";
       }
     }
+    if (fs.find("float emix") != std::string::npos)
+    {
+      // surface with edges (VTK's edge code ran before this): the edges keep their
+      // colour over the hatching; 9.4+ also fade them by an edge opacity
+      dec << "#define HATCH_EDGE_MIX "
+          << (fs.find("edgeOpacity") != std::string::npos ? "(emix * edgeOpacity)" : "emix")
+          << "\n";
+    }
     if (this->Tone == vtkHatchingStyle::ToneFromData)
     {
       dec << "#define HATCH_TONE_DATA\n";

@@ -11,4 +11,7 @@
 #endif
     float hatchPaper = hatchPaperAmount(hatchI);
     gl_FragData[0].rgb = mix(hatchInkColor, hatchPaperColor, hatchPaper);
+#if defined(HATCH_EDGE_MIX)
+    gl_FragData[0].rgb = mix(gl_FragData[0].rgb, edgeColor, HATCH_EDGE_MIX);
+#endif
   }

@@ -1,0 +1,15 @@
+# A complete illustration (issue 5): VTK features that keep working with the hatching
+# mapper, outlines, shadows, print export. Tests measure (ink, widths, picks); image
+# tests compare with Testing/Data/Baseline.
+
+vtkhatching_add_tests(illustration
+  TestIllustrationScalarColors.cxx,NO_VALID
+  TestIllustrationPicking.cxx,NO_VALID
+  TestIllustrationClipping.cxx,NO_VALID
+  TestIllustrationTranslucent.cxx,NO_VALID
+  TestIllustrationSSAO.cxx,NO_VALID
+  TestIllustrationViewports.cxx,NO_VALID
+  TestIllustrationEdgesLines.cxx,NO_VALID
+  )
+# TestIllustrationSSAO reads GL errors itself (vtkHatchingTestGL.h)
+target_link_libraries(vtkHatchingTests-illustration PRIVATE VTK::opengl)
