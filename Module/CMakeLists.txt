@@ -4,6 +4,7 @@ vtk_module_find_package(PACKAGE glm)
 
 set(classes
   vtkHatchingObjectFactory
+  vtkHatchingOutlinePass
   vtkHatchingPolyDataMapper
   vtkHatchingStyle
   vtkPrincipalCurvatureDirections
@@ -18,6 +19,8 @@ set(nowrap_headers
 set(shader_files
   glsl/vtkHatchingCoordinatesFS.glsl
   glsl/vtkHatchingInkFS.glsl
+  glsl/vtkHatchingOutlineCompositeFS.glsl
+  glsl/vtkHatchingOutlineEdgeFS.glsl
   glsl/vtkHatchingToneFS.glsl)
 set(shader_sources)
 set(shader_headers)

@@ -10,6 +10,9 @@ vtkhatching_add_tests(illustration
   TestIllustrationSSAO.cxx,NO_VALID
   TestIllustrationViewports.cxx,NO_VALID
   TestIllustrationEdgesLines.cxx,NO_VALID
+  # outlines (vtkHatchingOutlinePass)
+  TestIllustrationOutlineWidth.cxx,NO_VALID
+  TestIllustrationOutline.cxx
   )
 # TestIllustrationSSAO reads GL errors itself (vtkHatchingTestGL.h)
 target_link_libraries(vtkHatchingTests-illustration PRIVATE VTK::opengl)
