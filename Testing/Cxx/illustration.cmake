@@ -13,6 +13,8 @@ vtkhatching_add_tests(illustration
   # outlines (vtkHatchingOutlinePass)
   TestIllustrationOutlineWidth.cxx,NO_VALID
   TestIllustrationOutline.cxx
+  # shadows (vtkShadowMapPass)
+  TestIllustrationShadows.cxx
   )
 # TestIllustrationSSAO reads GL errors itself (vtkHatchingTestGL.h)
 target_link_libraries(vtkHatchingTests-illustration PRIVATE VTK::opengl)
