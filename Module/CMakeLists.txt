@@ -4,6 +4,7 @@ vtk_module_find_package(PACKAGE glm)
 
 set(classes
   vtkHatchingObjectFactory
+  vtkHatchingOutlinePass
   vtkHatchingPolyDataMapper
   vtkHatchingStyle
   vtkPrincipalCurvatureDirections
@@ -20,6 +21,8 @@ set(shader_files
   glsl/vtkHatchingInkFS.glsl
   glsl/vtkHatchingOctavesFS.glsl
   glsl/vtkHatchingToneCurveFS.glsl
+  glsl/vtkHatchingOutlineCompositeFS.glsl
+  glsl/vtkHatchingOutlineEdgeFS.glsl
   glsl/vtkHatchingToneFS.glsl)
 set(shader_sources)
 set(shader_headers)
