@@ -160,6 +160,10 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
   {
     this->Coordinates = vtkHatchingStyle::ScreenSpace;
   }
+  if (this->Coordinates == vtkHatchingStyle::CurvatureAligned && !this->GetCurvatureCoordinates())
+  {
+    this->Coordinates = vtkHatchingStyle::ObjectSpace; // warned: triplanar instead
+  }
   this->HaveNormals = this->CurrentInput && this->CurrentInput->GetPointData()->GetNormals();
   int key = KeyHatching;
   key |= style->GetMode() == vtkHatchingStyle::StrokeMap ? KeyStrokeMap : 0;
@@ -214,10 +218,43 @@ vtkDataArray* vtkHatchingPolyDataMapper::GetToneArray()
 }
 
 //------------------------------------------------------------------------------
+vtkDataArray* vtkHatchingPolyDataMapper::GetCurvatureCoordinates()
+{
+  if (!this->CurrentInput)
+  {
+    return nullptr;
+  }
+  const char* name = this->Style->GetCurvatureCoordinatesArrayName();
+  vtkAbstractArray* array = this->CurrentInput->GetPointData()->GetAbstractArray(name);
+  vtkDataArray* data = vtkDataArray::SafeDownCast(array);
+  if (data && data->GetNumberOfComponents() == 2)
+  {
+    return data;
+  }
+  if (this->Style->GetCoordinateMode() == vtkHatchingStyle::CurvatureAligned &&
+    (this->CurrentInput->GetMTime() != this->WarnedCurvatureTime ||
+      this->WarnedCurvatureName != name))
+  {
+    this->WarnedCurvatureTime = this->CurrentInput->GetMTime();
+    this->WarnedCurvatureName = name;
+    vtkWarningMacro("Curvature-aligned strokes need the 2-component numeric point array '"
+      << name << "'" << (array ? " (the input's has the wrong type or size)" : "")
+      << " made by vtkCurvatureStrokeCoordinates (after vtkPrincipalCurvatureDirections); "
+         "the strokes are placed in object space (triplanar) instead.");
+  }
+  return nullptr;
+}
+
+//------------------------------------------------------------------------------
 bool vtkHatchingPolyDataMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act)
 {
   // the tone attribute depends on the style's tone settings, not on the mapper's time
   const bool rebuild = this->Superclass::GetNeedToRebuildBufferObjects(ren, act);
+  // the curvature attribute is taken from the array the style names
+  if (this->CurvatureArrayBuilt != this->Style->GetCurvatureCoordinatesArrayName())
+  {
+    return true;
+  }
   return rebuild ||
     (this->Tone != vtkHatchingStyle::ToneFromLight &&
       this->Style->GetToneMTime() > this->ToneBuildTime.GetMTime());
@@ -324,6 +361,10 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
     {
       dec << "#define HATCH_COORDINATES_TCOORD\n";
     }
+    else if (this->Coordinates == vtkHatchingStyle::CurvatureAligned)
+    {
+      dec << "#define HATCH_COORDINATES_CURVATURE\n";
+    }
     else if (this->Coordinates == vtkHatchingStyle::ObjectSpace)
     {
       dec << "#define HATCH_COORDINATES_OBJECT\n";
@@ -401,6 +442,14 @@ void vtkHatchingPolyDataMapper::ReplaceShaderTCoord(
       gsDec += "in vec2 hatchTCoordVSOutput[];\nout vec2 hatchTCoordGSOutput;\n";
       gsImpl += "hatchTCoordGSOutput = hatchTCoordVSOutput[i];\n";
     }
+    else if (this->Coordinates == vtkHatchingStyle::CurvatureAligned)
+    {
+      // vtkCurvatureStrokeCoordinates's (u, v), used like texture coordinates
+      vsDec += "in vec2 hatchCurvatureMC;\nout vec2 hatchCurvatureVSOutput;\n";
+      vsImpl += "hatchCurvatureVSOutput = hatchCurvatureMC;\n";
+      gsDec += "in vec2 hatchCurvatureVSOutput[];\nout vec2 hatchCurvatureGSOutput;\n";
+      gsImpl += "hatchCurvatureGSOutput = hatchCurvatureVSOutput[i];\n";
+    }
     else
     {
       // vertexMC may be shifted and scaled by the VBO for precision: undo it, so the
@@ -447,6 +496,12 @@ void vtkHatchingPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* a
   }
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   this->VBOs->CacheDataArray("hatchTCoordMC", tcoords, renWin->GetVBOCache(), VTK_FLOAT);
+
+  // curvature-aligned stroke coordinates, whatever the mode (a mode change then needs
+  // no rebuild); CurrentInput is the input being built
+  this->CurvatureArrayBuilt = this->Style->GetCurvatureCoordinatesArrayName();
+  this->VBOs->CacheDataArray(
+    "hatchCurvatureMC", this->GetCurvatureCoordinates(), renWin->GetVBOCache(), VTK_FLOAT);
 
   // tone from data: the array through the tone function, once per change
   vtkDataArray* toneArray =
@@ -500,6 +555,11 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
     unit = 1.0; // the shader converts model lengths to units (hatchObjectScale)
     this->SetObjectSpaceParameters(program);
   }
+  else if (this->Coordinates == vtkHatchingStyle::CurvatureAligned)
+  {
+    unit = 1.0; // as in object space
+    this->SetCurvatureParameters(program);
+  }
   const double angle = style->GetAngle() * M_PI / 180.0;
   const double c = std::cos(angle);
   const double s = std::sin(angle);
@@ -534,6 +594,25 @@ void vtkHatchingPolyDataMapper::SetObjectSpaceParameters(vtkShaderProgram* progr
   program->SetUniform3f("hatchVertexShift", shift);
   program->SetUniform3f("hatchVertexScale", scale);
 
+  double length = this->Style->GetObjectUnit();
+  if (length <= 0.0)
+  {
+    double bounds[6];
+    this->CurrentInput->GetBounds(bounds);
+    const double dx = bounds[1] - bounds[0];
+    const double dy = bounds[3] - bounds[2];
+    const double dz = bounds[5] - bounds[4];
+    const double diagonal = std::sqrt(dx * dx + dy * dy + dz * dz);
+    length = (std::isfinite(diagonal) && diagonal > 0.0 ? diagonal : 1.0) / 512.0;
+  }
+  program->SetUniformf("hatchObjectScale", static_cast<float>(1.0 / length));
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::SetCurvatureParameters(vtkShaderProgram* program)
+{
+  // the stroke coordinates are model lengths: one unit is ObjectUnit, as in object
+  // space (0: 1/512 of the bounds' diagonal)
   double length = this->Style->GetObjectUnit();
   if (length <= 0.0)
   {

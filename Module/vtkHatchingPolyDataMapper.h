@@ -46,6 +46,8 @@
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkSmartPointer.h" // for members
 
+#include <string> // for members
+
 class vtkDataArray;
 class vtkHatchingStyle;
 class vtkTextureObject;
@@ -128,6 +130,13 @@ protected:
   /// Uniforms of the object-space (triplanar) coordinates.
   void SetObjectSpaceParameters(vtkShaderProgram* program);
 
+  /// The point array of curvature-aligned stroke coordinates, or null (with a warning
+  /// once per input or name change) when the input has none.
+  vtkDataArray* GetCurvatureCoordinates();
+
+  /// Uniforms of the curvature-aligned coordinates.
+  void SetCurvatureParameters(vtkShaderProgram* program);
+
   /// Shader-affecting choices, packed; a change rebuilds the shaders.
   int ComputeShaderKey();
 
@@ -151,6 +160,11 @@ protected:
 
   // input checks, once per input change
   vtkMTimeType CheckedInputTime = 0;
+
+  // curvature-aligned coordinates: the array name in the buffers, and the last warning
+  std::string CurvatureArrayBuilt;
+  vtkMTimeType WarnedCurvatureTime = 0;
+  std::string WarnedCurvatureName;
 
 private:
   vtkHatchingPolyDataMapper(const vtkHatchingPolyDataMapper&) = delete;

@@ -128,6 +128,17 @@ void vtkHatchingStyle::SetToneArrayName(const char* name)
 }
 
 //------------------------------------------------------------------------------
+void vtkHatchingStyle::SetCurvatureCoordinatesArrayName(const char* name)
+{
+  const std::string value = name ? name : "";
+  if (value != this->CurvatureCoordinatesArrayName)
+  {
+    this->CurvatureCoordinatesArrayName = value; // the mapper re-reads the array
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkHatchingStyle::SetToneFunction(vtkPiecewiseFunction* function)
 {
   if (function != this->ToneFunction)
@@ -524,7 +535,8 @@ void vtkHatchingStyle::PrintSelf(ostream& os, vtkIndent indent)
   static const char* modes[] = { "Halftone", "StrokeMap" };
   static const char* screens[] = { "Line", "Dot", "CrossHatch" };
   static const char* thresholds[] = { "Calibrated", "Seed", "Antialiased" };
-  static const char* coordinates[] = { "TextureCoordinates", "ScreenSpace", "ObjectSpace" };
+  static const char* coordinates[] = { "TextureCoordinates", "ScreenSpace", "ObjectSpace",
+    "CurvatureAligned" };
   os << indent << "Mode: " << modes[this->Mode] << "\n";
   os << indent << "Screen: " << screens[this->Screen] << "\n";
   os << indent << "Threshold: " << thresholds[this->Threshold] << "\n";
@@ -536,6 +548,7 @@ void vtkHatchingStyle::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Sharpness: " << this->Sharpness << "\n";
   os << indent << "StrokeScale: " << this->StrokeScale << "\n";
   os << indent << "ObjectUnit: " << this->ObjectUnit << "\n";
+  os << indent << "CurvatureCoordinatesArrayName: " << this->CurvatureCoordinatesArrayName << "\n";
   os << indent << "Angle: " << this->Angle << "\n";
   os << indent << "InkColor: (" << this->InkColor[0] << ", " << this->InkColor[1] << ", "
      << this->InkColor[2] << ")\n";

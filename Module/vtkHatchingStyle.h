@@ -27,7 +27,7 @@
  * halftone period spans 8 units and one stroke-map texel spans 1 unit, where a unit is
  * a pixel for screen coordinates, 1/256 of the texture-coordinate range for the mesh's
  * own texture coordinates, and ObjectUnit (by default 1/512 of the bounding-box
- * diagonal) for object-space (triplanar) coordinates.
+ * diagonal) for object-space (triplanar) and curvature-aligned coordinates.
  *
  * @sa vtkHatchingPolyDataMapper vtkStrokeMapSource
  */
@@ -87,7 +87,11 @@ public:
     ScreenSpace = 1,
     /// Triplanar: three axis-aligned projections of the model coordinates blended by
     /// the normal. Needs no texture coordinates; strokes stay on the surface.
-    ObjectSpace = 2
+    ObjectSpace = 2,
+    /// Strokes along the principal curvature directions: the point array
+    /// CurvatureCoordinatesArrayName (made by vtkCurvatureStrokeCoordinates), in model
+    /// units scaled by ObjectUnit; ObjectSpace, with a warning, when the input has none.
+    CurvatureAligned = 3
   };
 
   ///@{
@@ -127,11 +131,26 @@ public:
   /**
    * Where the pattern is placed. Default TextureCoordinates.
    */
-  vtkSetClampMacro(CoordinateMode, int, TextureCoordinates, ObjectSpace);
+  vtkSetClampMacro(CoordinateMode, int, TextureCoordinates, CurvatureAligned);
   vtkGetMacro(CoordinateMode, int);
   void SetCoordinateModeToTextureCoordinates() { this->SetCoordinateMode(TextureCoordinates); }
   void SetCoordinateModeToScreenSpace() { this->SetCoordinateMode(ScreenSpace); }
   void SetCoordinateModeToObjectSpace() { this->SetCoordinateMode(ObjectSpace); }
+  void SetCoordinateModeToCurvatureAligned() { this->SetCoordinateMode(CurvatureAligned); }
+  ///@}
+
+  ///@{
+  /**
+   * The 2-component point array of stroke coordinates for CurvatureAligned: (u, v) in
+   * model units, u along the principal direction the strokes follow, v across it, as
+   * vtkCurvatureStrokeCoordinates makes them. Default "CurvatureStrokeCoordinates".
+   * The strokes of the pattern at Angle 0 follow u (lines of constant v).
+   */
+  void SetCurvatureCoordinatesArrayName(const char* name);
+  const char* GetCurvatureCoordinatesArrayName() const
+  {
+    return this->CurvatureCoordinatesArrayName.c_str();
+  }
   ///@}
 
   ///@{
@@ -303,6 +322,7 @@ protected:
   double Sharpness = 4.0;
   double StrokeScale = 1.0;
   double ObjectUnit = 0.0;
+  std::string CurvatureCoordinatesArrayName = "CurvatureStrokeCoordinates";
   double Angle = 0.0;
   int ToneSource = ToneFromLight;
   std::string ToneArrayName;

@@ -59,6 +59,15 @@ float hatchPaperAmount(float I)
   float z = hatchPaperAt(p.xy, I);
   return w.x * x + w.y * y + w.z * z;
 }
+#elif defined(HATCH_COORDINATES_CURVATURE)
+// curvature-aligned: the stroke coordinates (u, v) of vtkCurvatureStrokeCoordinates, in
+// model units; their level lines follow the principal directions
+in vec2 hatchCurvatureVSOutput;
+uniform float hatchObjectScale; // model units -> coordinate units
+float hatchPaperAmount(float I)
+{
+  return hatchPaperAt(hatchCurvatureVSOutput * hatchObjectScale, I);
+}
 #else
 // screen space: the pattern is fixed to the paper, in pixels
 float hatchPaperAmount(float I)

@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkCurvatureStrokeCoordinates
+ * @brief   Stroke coordinates whose level lines follow a direction field (principal
+ *          curvature directions), for curvature-aligned hatching.
+ *
+ * Why: a hatching pattern drawn in coordinates (u, v) lays its strokes along lines of
+ * constant v. For strokes that follow a tangent direction field d (the principal
+ * directions of vtkPrincipalCurvatureDirections), v must grow across d and stay
+ * constant along it, u the other way round. Projecting the position on the local
+ * direction in the fragment shader (dot(p, d)) is not such a coordinate: where the
+ * field turns, the projection's level lines tilt away from d and bunch up, so strokes
+ * cross the field. This filter integrates the field instead, once, on the CPU: the
+ * mapper then uses (u, v) like texture coordinates (vtkHatchingStyle's
+ * CurvatureAligned mode).
+ *
+ * Method: per triangle, the direction d_f is the mean of its corners' directions
+ * (sign-aligned: a line field has no sign) in the triangle's plane, and
+ * (d_f, n_f x d_f) the target gradients of (u, v). Per coordinate, a least squares
+ * over the triangles of its (piecewise linear) gradient G, area-weighted,
+ * DirectionWeight (G . a)^2 + (G . g - 1)^2 (g the target, a the direction of its
+ * level lines), solved by Jacobi-preconditioned conjugate gradients, gives
+ * coordinates whose level lines follow the field, with unit spacing (model units)
+ * where the field allows it: a field that is not a gradient, such as the parallels
+ * of a torus, keeps its direction and varies its spacing.
+ *
+ * Seams: a line field cannot always be given a consistent sign (around an umbilic of
+ * index 1/2), and a coordinate around a closed loop (the angle around a cylinder)
+ * is not single-valued. The filter orients the field along a spanning tree of the
+ * triangles and cuts the mesh along a seam: the edges where neighbouring triangles
+ * disagree in sign after that, and a cut graph (the edges not crossed by the tree,
+ * pruned of dangling branches) that opens every handle and every path between
+ * boundaries. Points on the seam are duplicated, so each side keeps its own
+ * coordinate; strokes are continuous everywhere else. The stroke family that
+ * crosses a seam may show a break there (the second family on a cylinder, whose
+ * coordinate jumps by the circumference); the first family is continuous.
+ *
+ * Input: a surface with a 3-component point array of tangent directions
+ * (DirectionArrayName, default "MaxCurvatureDirection"). Polygons are split into fans
+ * and strips into triangles; vertex and line cells are dropped (with a warning).
+ * Degenerate triangles and points that are not finite are skipped.
+ *
+ * Output: triangles only, the input's points first (same ids) followed by the
+ * duplicated seam points, all point arrays copied (cell arrays follow their
+ * triangles), plus the float point array OutputArrayName (default
+ * "CurvatureStrokeCoordinates", 2 components): u grows along the direction field, v
+ * across it (along n x d), so strokes at Angle 0 run along the field, and the second
+ * layer of a cross-hatching map (at 90 degrees) across it. Without a usable direction
+ * array the output is the input unchanged, with an error.
+ *
+ * @code
+ * vtkNew<vtkPrincipalCurvatureDirections> curvature;
+ * curvature->SetInputConnection(surface->GetOutputPort());
+ * vtkNew<vtkCurvatureStrokeCoordinates> strokes;
+ * strokes->SetInputConnection(curvature->GetOutputPort());
+ * mapper->SetInputConnection(strokes->GetOutputPort());
+ * mapper->GetStyle()->SetCoordinateModeToCurvatureAligned();
+ * @endcode
+ *
+ * @sa vtkPrincipalCurvatureDirections vtkHatchingPolyDataMapper vtkHatchingStyle
+ */
+
+#ifndef vtkCurvatureStrokeCoordinates_h
+#define vtkCurvatureStrokeCoordinates_h
+
+#include "vtkHatchingModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class VTKHATCHING_EXPORT vtkCurvatureStrokeCoordinates : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkCurvatureStrokeCoordinates* New();
+  vtkTypeMacro(vtkCurvatureStrokeCoordinates, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The point array of directions the strokes follow. Default "MaxCurvatureDirection"
+   * (vtkPrincipalCurvatureDirections's maximum direction: strokes around a cylinder).
+   */
+  vtkSetStringMacro(DirectionArrayName);
+  vtkGetStringMacro(DirectionArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * Name of the output coordinate array. Default "CurvatureStrokeCoordinates", the
+   * name vtkHatchingStyle looks for.
+   */
+  vtkSetStringMacro(OutputArrayName);
+  vtkGetStringMacro(OutputArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * How much more a coordinate's change along its level lines (strokes leaving the
+   * field) costs than an error in its spacing, in the least squares (>= 1). Where the
+   * field is not a gradient (the parallels of a torus), a large weight keeps the
+   * strokes on the field and lets their spacing vary instead; 1 is the plain Poisson
+   * fit of the gradient. Default 100.
+   */
+  vtkSetClampMacro(DirectionWeight, double, 1.0, 1e6);
+  vtkGetMacro(DirectionWeight, double);
+  ///@}
+
+  ///@{
+  /**
+   * Conjugate-gradient limits: at most MaximumIterations per coordinate, stopping when
+   * the residual falls below Tolerance times its start. Defaults 2000 and 1e-5.
+   */
+  vtkSetClampMacro(MaximumIterations, int, 1, 1000000);
+  vtkGetMacro(MaximumIterations, int);
+  vtkSetClampMacro(Tolerance, double, 1e-12, 1.0);
+  vtkGetMacro(Tolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * What the last update did: triangles used, seam edges (mesh cut there), points
+   * added on seams, conjugate-gradient iterations (the larger of the two
+   * coordinates) and the final relative residual.
+   */
+  vtkGetMacro(NumberOfTriangles, vtkIdType);
+  vtkGetMacro(NumberOfSeamEdges, vtkIdType);
+  vtkGetMacro(NumberOfSeamPoints, vtkIdType);
+  vtkGetMacro(NumberOfIterations, int);
+  vtkGetMacro(Residual, double);
+  ///@}
+
+protected:
+  vtkCurvatureStrokeCoordinates();
+  ~vtkCurvatureStrokeCoordinates() override;
+
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  char* DirectionArrayName = nullptr;
+  char* OutputArrayName = nullptr;
+  double DirectionWeight = 100.0;
+  int MaximumIterations = 2000;
+  double Tolerance = 1e-5;
+
+  vtkIdType NumberOfTriangles = 0;
+  vtkIdType NumberOfSeamEdges = 0;
+  vtkIdType NumberOfSeamPoints = 0;
+  int NumberOfIterations = 0;
+  double Residual = 0.0;
+
+private:
+  vtkCurvatureStrokeCoordinates(const vtkCurvatureStrokeCoordinates&) = delete;
+  void operator=(const vtkCurvatureStrokeCoordinates&) = delete;
+};
+
+#endif

@@ -1,0 +1,246 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Curvature-aligned strokes (vtkHatchingStyle::CurvatureAligned on the coordinates of
+// vtkCurvatureStrokeCoordinates):
+// 1. orientation measured on the GPU's pixels: a cylinder of irregular triangles seen
+//    from the side, unlit grey, line screen. At Angle 0 the strokes follow the maximum
+//    curvature direction, so they run around the cylinder (horizontal on the screen);
+//    at Angle 90 along its axis (vertical). The dominant orientation of the picture's
+//    luminance gradient (structure tensor over the middle of the cylinder) must be
+//    within 3 degrees of that and strongly oriented (coherence > 0.8).
+// 2. regression image: a lit torus, cross-hatched by the default stroke map: one
+//    family of strokes along the meridians, the other along the parallels.
+// 3. fallback: without the coordinate array the mapper warns, naming the filter to
+//    run, and draws exactly what object space (triplanar) draws.
+#include "vtkCurvatureStrokeCoordinates.h"
+#include "vtkHatchingPolyDataMapper.h"
+#include "vtkHatchingStyle.h"
+#include "vtkHatchingTestUtilities.h"
+#include "vtkPrincipalCurvatureDirections.h"
+
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCleanPolyData.h"
+#include "vtkLight.h"
+#include "vtkNew.h"
+#include "vtkParametricFunctionSource.h"
+#include "vtkParametricTorus.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkProperty.h"
+#include "vtkRegressionTestImage.h"
+#include "vtkTestErrorObserver.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <cmath>
+#include <cstdint>
+#include <sstream>
+
+using vtkHatchingTest::Check;
+using vtkHatchingTest::Num;
+
+namespace
+{
+const double Pi = 3.14159265358979323846;
+
+/// A cylinder of radius 1 about the y axis, y in [0, 3], irregular triangles.
+vtkSmartPointer<vtkPolyData> IrregularCylinder()
+{
+  const int around = 96;
+  const int along = 49;
+  std::uint64_t state = 5;
+  auto next = [&state]()
+  {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0);
+  };
+  vtkNew<vtkPoints> points;
+  for (int j = 0; j < along; ++j)
+  {
+    for (int i = 0; i < around; ++i)
+    {
+      const double jj = (j == 0 || j == along - 1) ? 0.0 : 0.6 * (next() - 0.5);
+      const double a = 2.0 * Pi * (i + 0.6 * (next() - 0.5)) / around;
+      points->InsertNextPoint(std::sin(a), 3.0 * (j + jj) / (along - 1), std::cos(a));
+    }
+  }
+  vtkNew<vtkCellArray> polys;
+  for (int j = 0; j + 1 < along; ++j)
+  {
+    for (int i = 0; i < around; ++i)
+    {
+      const vtkIdType a = j * around + i;
+      const vtkIdType b = j * around + (i + 1) % around;
+      const vtkIdType c = (j + 1) * around + (i + 1) % around;
+      const vtkIdType d = (j + 1) * around + i;
+      const bool flip = next() < 0.5;
+      const vtkIdType t1[3] = { a, b, flip ? c : d };
+      const vtkIdType t2[3] = { flip ? a : b, c, d };
+      polys->InsertNextCell(3, t1);
+      polys->InsertNextCell(3, t2);
+    }
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  return mesh;
+}
+
+/// Dominant orientation (degrees, 0 = horizontal, in (-90, 90]) of the luminance
+/// gradient inside [x0,x1) x [y0,y1), and its coherence in [0,1].
+void Orientation(
+  vtkImageData* image, int x0, int x1, int y0, int y1, double& angle, double& coherence)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  auto* rgb = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  const int n = rgb->GetNumberOfComponents();
+  auto lum = [&](int x, int y)
+  {
+    const unsigned char* p = rgb->GetPointer((static_cast<vtkIdType>(y) * dims[0] + x) * n);
+    return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+  };
+  double jxx = 0.0, jyy = 0.0, jxy = 0.0;
+  for (int y = y0; y < y1; ++y)
+  {
+    for (int x = x0; x < x1; ++x)
+    {
+      const double gx = lum(x + 1, y) - lum(x - 1, y);
+      const double gy = lum(x, y + 1) - lum(x, y - 1);
+      jxx += gx * gx;
+      jyy += gy * gy;
+      jxy += gx * gy;
+    }
+  }
+  angle = 0.5 * std::atan2(2.0 * jxy, jxx - jyy) * 180.0 / Pi;
+  const double trace = jxx + jyy;
+  coherence = trace > 0.0 ? std::sqrt((jxx - jyy) * (jxx - jyy) + 4.0 * jxy * jxy) / trace : 0.0;
+}
+
+/// Unsigned difference of two line orientations, degrees in [0, 90].
+double LineDifference(double a, double b)
+{
+  double d = std::fmod(std::fabs(a - b), 180.0);
+  return d > 90.0 ? 180.0 - d : d;
+}
+}
+
+int TestHatchingCurvatureAligned(int argc, char* argv[])
+{
+  bool ok = true;
+
+  // 1. orientation on a cylinder
+  vtkNew<vtkPolyDataNormals> cylinderNormals;
+  cylinderNormals->SetInputData(IrregularCylinder());
+  cylinderNormals->SplittingOff();
+  cylinderNormals->Update();
+  vtkPolyData* cylinder = cylinderNormals->GetOutput();
+  vtkNew<vtkPrincipalCurvatureDirections> curvature;
+  curvature->SetInputData(cylinder);
+  vtkNew<vtkCurvatureStrokeCoordinates> strokes;
+  strokes->SetInputConnection(curvature->GetOutputPort());
+  {
+    vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(nullptr);
+    vtkNew<vtkTest::ErrorObserver> warnings;
+    scene.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
+    scene.Mapper->SetInputConnection(strokes->GetOutputPort());
+    vtkHatchingStyle* style = scene.Mapper->GetStyle();
+    style->SetCoordinateModeToCurvatureAligned();
+    style->SetModeToHalftone();
+    style->SetScreenToLine();
+    style->SetStrokeScale(1.5);
+    scene.Actor->GetProperty()->LightingOff();
+    scene.Actor->GetProperty()->SetColor(0.5, 0.5, 0.5);
+    vtkCamera* camera = scene.Renderer->GetActiveCamera();
+    camera->ParallelProjectionOn();
+    camera->SetFocalPoint(0.0, 1.5, 0.0);
+    camera->SetPosition(0.0, 1.5, 10.0);
+    camera->SetViewUp(0.0, 1.0, 0.0);
+    camera->SetParallelScale(1.6);
+    scene.Renderer->ResetCameraClippingRange();
+    const double expected[2] = { 90.0, 0.0 }; // gradient across the strokes
+    const double angles[2] = { 0.0, 90.0 };
+    for (int k = 0; k < 2; ++k)
+    {
+      style->SetAngle(angles[k]);
+      scene.Window->Render();
+      auto image = vtkHatchingTest::Capture(scene.Window);
+      vtkHatchingTest::Save(image, argc, argv,
+        "TestHatchingCurvatureAligned-cylinder-" + std::to_string(static_cast<int>(angles[k])));
+      double angle = 0.0, coherence = 0.0;
+      // the middle of the cylinder: it spans x in [56, 244], y in [9, 291]
+      Orientation(image, 110, 190, 40, 260, angle, coherence);
+      const double ink = vtkHatchingTest::MeanInk(image, 110, 190, 40, 260);
+      std::ostringstream what;
+      what << "cylinder, Angle " << angles[k] << ": gradient orientation " << angle
+           << " deg (expected " << expected[k] << " +- 3), coherence " << coherence
+           << " (> 0.8), ink " << ink << " (0.5 +- 0.1)";
+      ok &= Check(
+        LineDifference(angle, expected[k]) < 3.0 && coherence > 0.8 && std::fabs(ink - 0.5) < 0.1,
+        what.str());
+    }
+    ok &= Check(
+      !warnings->GetWarning(), "cylinder: no warning (" + warnings->GetWarningMessage() + ")");
+
+    // 3. fallback: the plain cylinder has no coordinates; compare with object space
+    scene.Mapper->SetInputData(cylinder);
+    style->SetAngle(0.0);
+    scene.Window->Render();
+    ok &= vtkHatchingTest::Says(warnings, false, "vtkCurvatureStrokeCoordinates",
+      "no coordinate array: warning naming the filter to run");
+    auto fallback = vtkHatchingTest::Capture(scene.Window);
+    style->SetCoordinateModeToObjectSpace();
+    scene.Window->Render();
+    auto triplanar = vtkHatchingTest::Capture(scene.Window);
+    ok &= Check(vtkHatchingTest::DifferingBytes(fallback, triplanar) == 0 &&
+        vtkHatchingTest::MeanInk(fallback, 110, 190, 40, 260) > 0.3,
+      "no coordinate array: drawn exactly as object space, not blank");
+    warnings->Clear();
+  }
+
+  // 2. regression image: a lit torus, cross-hatched along both principal directions
+  vtkNew<vtkParametricTorus> torus;
+  torus->SetRingRadius(1.0);
+  torus->SetCrossSectionRadius(0.4);
+  vtkNew<vtkParametricFunctionSource> source;
+  source->SetParametricFunction(torus);
+  source->SetUResolution(120);
+  source->SetVResolution(48);
+  source->SetScalarModeToNone();
+  vtkNew<vtkCleanPolyData> clean; // merge the parametric seams
+  clean->SetInputConnection(source->GetOutputPort());
+  clean->SetTolerance(1e-9);
+  clean->ConvertPolysToLinesOff(); // drop the triangles that collapse
+  clean->ConvertLinesToPointsOff();
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputConnection(clean->GetOutputPort());
+  normals->SplittingOff();
+  vtkNew<vtkPrincipalCurvatureDirections> torusCurvature;
+  torusCurvature->SetInputConnection(normals->GetOutputPort());
+  vtkNew<vtkCurvatureStrokeCoordinates> torusStrokes;
+  torusStrokes->SetInputConnection(torusCurvature->GetOutputPort());
+
+  vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(torusStrokes->GetOutputPort());
+  vtkNew<vtkTest::ErrorObserver> warnings;
+  scene.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
+  scene.Mapper->GetStyle()->SetCoordinateModeToCurvatureAligned();
+  scene.Mapper->GetStyle()->SetStrokeScale(2.0);
+  // the default map's layers lie at +-45 degrees: turn them onto the two directions
+  scene.Mapper->GetStyle()->SetAngle(45.0);
+  scene.Actor->GetProperty()->SetSpecular(0.3);
+  scene.Actor->GetProperty()->SetSpecularPower(30.0);
+  scene.Renderer->GetActiveCamera()->Elevation(-55.0);
+  scene.Renderer->GetActiveCamera()->OrthogonalizeViewUp();
+  scene.Renderer->ResetCamera();
+  scene.Renderer->GetActiveCamera()->Zoom(1.4);
+  vtkNew<vtkLight> key;
+  key->SetLightTypeToCameraLight();
+  key->SetPosition(-1.0, 1.0, 1.0);
+  key->SetFocalPoint(0.0, 0.0, 0.0);
+  scene.Renderer->AddLight(key);
+  scene.Window->Render();
+  ok &= Check(!warnings->GetWarning(), "torus: no warning (" + warnings->GetWarningMessage() + ")");
+  ok &= vtkRegressionTestImage(scene.Window) != vtkTesting::FAILED;
+  return ok ? 0 : 1;
+}

@@ -1,0 +1,7 @@
+# Scientific surfaces (issue: surfaces): curvature-aligned strokes, the stroke
+# coordinates integrated from vtkPrincipalCurvatureDirections' field.
+
+vtkhatching_add_tests(surfaces
+  TestCurvatureStrokeCoordinates.cxx,NO_VALID
+  TestHatchingCurvatureAligned.cxx
+  )
