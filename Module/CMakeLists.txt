@@ -5,6 +5,7 @@ vtk_module_find_package(PACKAGE glm)
 set(classes
   vtkHatchingObjectFactory
   vtkHatchingPolyDataMapper
+  vtkHatchingRegionTable
   vtkHatchingStyle
   vtkPrincipalCurvatureDirections
   vtkStrokeMapSource)
@@ -18,6 +19,7 @@ set(nowrap_headers
 set(shader_files
   glsl/vtkHatchingCoordinatesFS.glsl
   glsl/vtkHatchingInkFS.glsl
+  glsl/vtkHatchingRegionsFS.glsl
   glsl/vtkHatchingToneFS.glsl)
 set(shader_sources)
 set(shader_headers)

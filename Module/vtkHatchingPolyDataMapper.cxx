@@ -1,15 +1,20 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHatchingPolyDataMapper.h"
 
+#include "vtkHatchingMath.h"
+#include "vtkHatchingRegionTable.h"
 #include "vtkHatchingStyle.h"
 
 #include "vtkActor.h"
 #include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLCellToVTKCellMap.h"
 #include "vtkOpenGLError.h" // also brings in the GL loader (glew in 9.1, glad in 9.4+)
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -21,14 +26,18 @@
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
+#include "vtkStringArray.h"
 #include "vtkTextureObject.h"
 
 // shader snippets, embedded at build time from glsl/*.glsl
 #include "vtkHatchingCoordinatesFS.h"
 #include "vtkHatchingInkFS.h"
+#include "vtkHatchingRegionsFS.h"
 #include "vtkHatchingToneFS.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -48,7 +57,10 @@ enum ShaderKeyBits
   KeyThresholdShift = 3,   // two bits
   KeyCoordinatesShift = 5, // two bits
   KeyToneShift = 7,        // two bits
-  KeyLineScreen = 1 << 9
+  KeyLineScreen = 1 << 9,
+  // per-cell attributes (vtkHatchingRegionsFS.glsl), kept apart from the bits above
+  KeyRegions = 1 << 20,
+  KeyCellTone = 1 << 21
 };
 }
 
@@ -92,6 +104,19 @@ void vtkHatchingPolyDataMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Style->ReleaseGraphicsResources(window);
   this->ActiveTexture = nullptr;
+  if (this->CellTexture)
+  {
+    this->CellTexture->ReleaseGraphicsResources(window);
+  }
+  if (this->CellBuffer)
+  {
+    this->CellBuffer->ReleaseGraphicsResources();
+  }
+  if (this->RegionScreens)
+  {
+    this->RegionScreens->ReleaseGraphicsResources(window);
+  }
+  this->CellAttributeTime.Modified(); // rebuild the cell buffer on the next render
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
@@ -168,6 +193,31 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
   key |= this->Coordinates << KeyCoordinatesShift;
   this->Tone = this->GetToneArray() ? style->GetToneSource() : vtkHatchingStyle::ToneFromLight;
   key |= this->Tone << KeyToneShift;
+  // per-cell attributes: tone from a cell array, regions
+  vtkDataArray* toneArray =
+    this->Tone != vtkHatchingStyle::ToneFromLight ? this->GetToneArray() : nullptr;
+  this->CellTone = toneArray &&
+    this->CurrentInput->GetPointData()->GetAbstractArray(style->GetToneArrayName()) != toneArray;
+  bool regionIsCell = false;
+  vtkAbstractArray* regionArray = this->GetRegionArray(&regionIsCell);
+  this->Regions = regionArray != nullptr;
+  key |= this->Regions ? KeyRegions : 0;
+  key |= this->CellTone ? KeyCellTone : 0;
+  std::ostringstream state;
+  if (this->CellTone)
+  {
+    state << "tone " << toneArray << " " << toneArray->GetMTime() << ";";
+  }
+  if (this->Regions)
+  {
+    state << "regions " << regionArray << " " << regionArray->GetMTime() << " " << regionIsCell
+          << ";";
+  }
+  if (state.str() != this->CellAttributeState)
+  {
+    this->CellAttributeState = state.str();
+    this->CellAttributeTime.Modified();
+  }
   key |= style->GetMode() == vtkHatchingStyle::Halftone &&
       style->GetScreen() == vtkHatchingStyle::LineScreen
     ? KeyLineScreen
@@ -185,6 +235,11 @@ vtkDataArray* vtkHatchingPolyDataMapper::GetToneArray()
   }
   vtkAbstractArray* array =
     this->CurrentInput->GetPointData()->GetAbstractArray(style->GetToneArrayName());
+  if (!array)
+  {
+    // a cell array: one flat tone per cell, through the per-cell buffer
+    array = this->CurrentInput->GetCellData()->GetAbstractArray(style->GetToneArrayName());
+  }
   vtkDataArray* data = vtkDataArray::SafeDownCast(array);
   const vtkMTimeType checked = std::max(this->CurrentInput->GetMTime(), style->GetToneMTime());
   if (!data && checked != this->WarnedToneTime)
@@ -196,18 +251,11 @@ vtkDataArray* vtkHatchingPolyDataMapper::GetToneArray()
                                          << array->GetClassName()
                                          << "); the light sets the tone instead.");
     }
-    else if (this->CurrentInput->GetCellData()->GetAbstractArray(style->GetToneArrayName()))
-    {
-      vtkWarningMacro("The tone array '"
-        << style->GetToneArrayName()
-        << "' is a cell array; tone from data takes point arrays (run vtkCellDataToPointData). "
-           "The light sets the tone instead.");
-    }
     else
     {
       vtkWarningMacro("The input has no point array '" << style->GetToneArrayName()
-                                                       << "' for the tone; the light sets the "
-                                                          "tone instead.");
+                                                       << "' (nor cell array) for the tone; the "
+                                                          "light sets the tone instead.");
     }
   }
   return data;
@@ -220,7 +268,8 @@ bool vtkHatchingPolyDataMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, 
   const bool rebuild = this->Superclass::GetNeedToRebuildBufferObjects(ren, act);
   return rebuild ||
     (this->Tone != vtkHatchingStyle::ToneFromLight &&
-      this->Style->GetToneMTime() > this->ToneBuildTime.GetMTime());
+      this->Style->GetToneMTime() > this->ToneBuildTime.GetMTime()) ||
+    ((this->Regions || this->CellTone) && this->CellAttributeTime > this->CellBuildTime);
 }
 
 //------------------------------------------------------------------------------
@@ -238,6 +287,18 @@ void vtkHatchingPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act
   if (this->Hatching)
   {
     this->UpdatePatternTexture(ren);
+  }
+  // per-cell attributes, built with the buffer objects above
+  this->CellTextureBound = false;
+  this->RegionScreensBound = false;
+  if (this->Hatching && (this->Regions || this->CellTone) && this->CellTexture)
+  {
+    this->CellTexture->Activate();
+    this->CellTextureBound = true;
+  }
+  if (this->Hatching && this->Regions)
+  {
+    this->UpdateRegionScreens(ren);
   }
 }
 
@@ -270,6 +331,16 @@ void vtkHatchingPolyDataMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* ac
   {
     this->ActiveTexture->Deactivate();
     this->ActiveTexture = nullptr;
+  }
+  if (this->CellTextureBound)
+  {
+    this->CellTexture->Deactivate();
+    this->CellTextureBound = false;
+  }
+  if (this->RegionScreensBound)
+  {
+    this->RegionScreens->Deactivate();
+    this->RegionScreensBound = false;
   }
   this->Superclass::RenderPieceFinish(ren, act);
 }
@@ -309,6 +380,7 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
     // Declarations go before VTK's lighting uniforms, which consume the tag.
     std::string fs = shaders[vtkShader::Fragment]->GetSource();
     std::ostringstream dec;
+    dec << this->GetCellAttributeDefines();
     switch (this->Style->GetEffectiveThreshold())
     {
       case vtkHatchingStyle::Seed:
@@ -354,6 +426,8 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
     }
     dec << vtkHatchingToneFS << "\n" << vtkHatchingCoordinatesFS << "\n//VTK::Light::Dec\n";
     vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", dec.str());
+    vtkShaderProgram::Substitute(
+      fs, "//VTK::Light::Dec", this->GetCellAttributeCode() + "//VTK::Light::Dec");
     shaders[vtkShader::Fragment]->SetSource(fs);
   }
 
@@ -383,7 +457,7 @@ void vtkHatchingPolyDataMapper::ReplaceShaderTCoord(
     std::string vsImpl;
     std::string gsDec;
     std::string gsImpl;
-    if (this->Tone != vtkHatchingStyle::ToneFromLight)
+    if (this->Tone != vtkHatchingStyle::ToneFromLight && !this->CellTone)
     {
       vsDec += "in float hatchToneMC;\nout float hatchToneVSOutput;\n";
       vsImpl += "hatchToneVSOutput = hatchToneMC;\n";
@@ -449,8 +523,9 @@ void vtkHatchingPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* a
   this->VBOs->CacheDataArray("hatchTCoordMC", tcoords, renWin->GetVBOCache(), VTK_FLOAT);
 
   // tone from data: the array through the tone function, once per change
-  vtkDataArray* toneArray =
-    this->Tone != vtkHatchingStyle::ToneFromLight ? this->GetToneArray() : nullptr;
+  vtkDataArray* toneArray = this->Tone != vtkHatchingStyle::ToneFromLight && !this->CellTone
+    ? this->GetToneArray()
+    : nullptr;
   vtkNew<vtkFloatArray> tone;
   if (toneArray)
   {
@@ -468,6 +543,10 @@ void vtkHatchingPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* a
     "hatchToneMC", toneArray ? tone.GetPointer() : nullptr, renWin->GetVBOCache(), VTK_FLOAT);
   this->ToneBuildTime.Modified();
   this->Superclass::BuildBufferObjects(ren, act);
+  if (this->Regions || this->CellTone)
+  {
+    this->BuildCellAttributes(ren, act);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -513,6 +592,14 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   program->SetUniformf("hatchSharpness", static_cast<float>(style->GetSharpness()));
   program->SetUniform3f("hatchInkColor", style->GetInkColor());
   program->SetUniform3f("hatchPaperColor", style->GetPaperColor());
+  if (this->CellTextureBound && program->IsUniformUsed("hatchCellData"))
+  {
+    program->SetUniformi("hatchCellData", this->CellTexture->GetTextureUnit());
+  }
+  if (this->Regions)
+  {
+    this->SetRegionParameters(program, unit);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -555,6 +642,472 @@ void vtkHatchingPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Hatching: " << (this->Hatching ? "On" : "Off") << "\n";
   os << indent << "PatternUploadCount: " << this->PatternUploadCount << "\n";
   os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
+  os << indent << "CellBufferUploadCount: " << this->CellBufferUploadCount << "\n";
   os << indent << "Style:\n";
   this->Style->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "RegionTable: " << this->RegionTable.GetPointer() << "\n";
+  if (this->RegionTable)
+  {
+    this->RegionTable->PrintSelf(os, indent.GetNextIndent());
+  }
+}
+
+//------------------------------------------------------------------------------
+// Per-cell attributes and regions (vtkHatchingRegionsFS.glsl)
+//------------------------------------------------------------------------------
+namespace
+{
+constexpr int RegionSlots = vtkHatchingRegionTable::MaximumNumberOfRegions;
+constexpr int RegionScreenSize = 64;
+
+// Stipple: 8 x 8 dots on a jittered grid per tile, the distance to the nearest dot
+// centre (wrapped), histogram-equalized so a threshold inks exactly 1 - I.
+std::vector<float> MakeStipple(int size)
+{
+  const int cells = 8;
+  const float cell = static_cast<float>(size) / cells;
+  std::vector<float> cx(cells * cells);
+  std::vector<float> cy(cells * cells);
+  unsigned int seed = 12345u;
+  auto random = [&seed]()
+  {
+    seed = seed * 1664525u + 1013904223u;
+    return static_cast<float>((seed >> 8) & 0xffffu) / 65535.0f;
+  };
+  for (int j = 0; j < cells; ++j)
+  {
+    for (int i = 0; i < cells; ++i)
+    {
+      cx[j * cells + i] = (i + 0.2f + 0.6f * random()) * cell;
+      cy[j * cells + i] = (j + 0.2f + 0.6f * random()) * cell;
+    }
+  }
+  std::vector<float> tile(static_cast<std::size_t>(size) * size);
+  for (int y = 0; y < size; ++y)
+  {
+    for (int x = 0; x < size; ++x)
+    {
+      const float px = x + 0.5f;
+      const float py = y + 0.5f;
+      const int ci = static_cast<int>(px / cell);
+      const int cj = static_cast<int>(py / cell);
+      float best = 1e30f;
+      for (int dj = -1; dj <= 1; ++dj)
+      {
+        for (int di = -1; di <= 1; ++di)
+        {
+          const int i = ((ci + di) % cells + cells) % cells;
+          const int j = ((cj + dj) % cells + cells) % cells;
+          // the neighbour's centre, moved by whole tiles to the nearest copy
+          float dx = cx[j * cells + i] - px;
+          float dy = cy[j * cells + i] - py;
+          dx -= size * std::round(dx / size);
+          dy -= size * std::round(dy / size);
+          best = std::min(best, dx * dx + dy * dy);
+        }
+      }
+      tile[static_cast<std::size_t>(y) * size + x] = std::sqrt(best);
+    }
+  }
+  vtkHatching::EqualizeHistogram(tile);
+  return tile;
+}
+
+bool IsInteger(double v)
+{
+  return std::isfinite(v) && v == std::floor(v);
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::SetRegionTable(vtkHatchingRegionTable* table)
+{
+  // not part of the mapper's time (as the style): the shader key and the cell
+  // attribute state pick the change up
+  this->RegionTable = table;
+}
+
+//------------------------------------------------------------------------------
+vtkHatchingRegionTable* vtkHatchingPolyDataMapper::GetRegionTable()
+{
+  return this->RegionTable;
+}
+
+//------------------------------------------------------------------------------
+vtkAbstractArray* vtkHatchingPolyDataMapper::GetRegionArray(bool* isCellArray)
+{
+  vtkHatchingRegionTable* table = this->RegionTable;
+  vtkPolyData* input = this->CurrentInput;
+  if (!table || !input || !this->Hatching)
+  {
+    return nullptr;
+  }
+  const std::string name = table->GetArrayName();
+  vtkAbstractArray* cell = input->GetCellData()->GetAbstractArray(name.c_str());
+  vtkAbstractArray* array = cell ? cell : input->GetPointData()->GetAbstractArray(name.c_str());
+  if (isCellArray)
+  {
+    *isCellArray = cell != nullptr;
+  }
+  const vtkMTimeType checked = std::max(input->GetMTime(), array ? array->GetMTime() : 0);
+  if (checked == this->RegionCheckedTime && name == this->RegionCheckedName)
+  {
+    return this->RegionArrayUsable ? array : nullptr;
+  }
+  this->RegionCheckedTime = checked;
+  this->RegionCheckedName = name;
+  this->RegionArrayUsable = false;
+  const char* fallback = "; the style's pattern is drawn everywhere instead.";
+  vtkDataArray* data = vtkDataArray::SafeDownCast(array);
+  if (!array)
+  {
+    vtkErrorMacro(
+      "The input has no cell or point array '" << name << "' for the regions" << fallback);
+  }
+  else if (vtkStringArray::SafeDownCast(array))
+  {
+    this->RegionArrayUsable = array->GetNumberOfComponents() == 1;
+    if (!this->RegionArrayUsable)
+    {
+      vtkErrorMacro("The region array '" << name << "' has " << array->GetNumberOfComponents()
+                                         << " components; region labels have one" << fallback);
+    }
+  }
+  else if (!data)
+  {
+    vtkErrorMacro("The region array '" << name << "' is neither numeric nor strings ("
+                                       << array->GetClassName() << ")" << fallback);
+  }
+  else if (data->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("The region array '" << name << "' has " << data->GetNumberOfComponents()
+                                       << " components; region ids have one" << fallback);
+  }
+  else
+  {
+    const vtkIdType n = data->GetNumberOfTuples();
+    vtkIdType bad = -1;
+    for (vtkIdType i = 0; i < n && bad < 0; ++i)
+    {
+      if (!IsInteger(data->GetComponent(i, 0)))
+      {
+        bad = i;
+      }
+    }
+    if (bad >= 0)
+    {
+      vtkErrorMacro("The region array '" << name << "' is not integer valued (value "
+                                         << data->GetComponent(bad, 0) << " at tuple " << bad
+                                         << "): regions take integer ids or strings" << fallback);
+    }
+    else
+    {
+      this->RegionArrayUsable = true;
+    }
+  }
+  return this->RegionArrayUsable ? array : nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::ComputeRegionSlots(
+  vtkAbstractArray* array, bool isCellArray, std::vector<float>& slots)
+{
+  vtkPolyData* input = this->CurrentInput;
+  const vtkIdType numCells = input->GetNumberOfCells();
+  slots.assign(static_cast<std::size_t>(numCells), 0.0f);
+  this->RegionSlotValues.clear();
+  this->RegionSlotLabels.clear();
+
+  // every tuple as a category: the value itself, or a string's rank among the strings
+  vtkStringArray* strings = vtkStringArray::SafeDownCast(array);
+  vtkDataArray* data = vtkDataArray::SafeDownCast(array);
+  const vtkIdType numTuples = array->GetNumberOfTuples();
+  std::vector<double> category(static_cast<std::size_t>(numTuples), 0.0);
+  std::vector<std::string> names; // sorted distinct strings
+  if (strings)
+  {
+    for (vtkIdType i = 0; i < numTuples; ++i)
+    {
+      names.push_back(strings->GetValue(i));
+    }
+    std::sort(names.begin(), names.end());
+    names.erase(std::unique(names.begin(), names.end()), names.end());
+    for (vtkIdType i = 0; i < numTuples; ++i)
+    {
+      category[static_cast<std::size_t>(i)] = static_cast<double>(
+        std::lower_bound(names.begin(), names.end(), strings->GetValue(i)) - names.begin());
+    }
+  }
+  else
+  {
+    for (vtkIdType i = 0; i < numTuples; ++i)
+    {
+      category[static_cast<std::size_t>(i)] = data->GetComponent(i, 0);
+    }
+  }
+
+  // the category of every cell: its own, or the one most of its points have
+  std::vector<double> cellCategory(static_cast<std::size_t>(numCells), 0.0);
+  if (isCellArray)
+  {
+    for (vtkIdType c = 0; c < numCells && c < numTuples; ++c)
+    {
+      cellCategory[static_cast<std::size_t>(c)] = category[static_cast<std::size_t>(c)];
+    }
+  }
+  else
+  {
+    vtkCellArray* prims[4] = { input->GetVerts(), input->GetLines(), input->GetPolys(),
+      input->GetStrips() };
+    vtkIdType c = 0;
+    std::map<double, int> votes;
+    for (vtkCellArray* cells : prims)
+    {
+      auto it = vtk::TakeSmartPointer(cells->NewIterator());
+      for (it->GoToFirstCell(); !it->IsDoneWithTraversal() && c < numCells; it->GoToNextCell(), ++c)
+      {
+        vtkIdType npts = 0;
+        const vtkIdType* pts = nullptr;
+        it->GetCurrentCell(npts, pts);
+        votes.clear();
+        for (vtkIdType k = 0; k < npts; ++k)
+        {
+          if (pts[k] >= 0 && pts[k] < numTuples)
+          {
+            ++votes[category[static_cast<std::size_t>(pts[k])]];
+          }
+        }
+        double best = 0.0;
+        int most = 0;
+        for (const auto& vote : votes) // in increasing order: ties go to the smallest
+        {
+          if (vote.second > most)
+          {
+            most = vote.second;
+            best = vote.first;
+          }
+        }
+        cellCategory[static_cast<std::size_t>(c)] = best;
+      }
+    }
+  }
+
+  // a slot per distinct category, in increasing order; the last slot takes the values
+  // past the maximum
+  std::map<double, int> slotOf;
+  for (double v : cellCategory)
+  {
+    slotOf.emplace(v, 0);
+  }
+  this->RegionOverflow = static_cast<int>(slotOf.size()) > RegionSlots;
+  if (this->RegionOverflow)
+  {
+    vtkWarningMacro("The region array '" << array->GetName() << "' has " << slotOf.size()
+                                         << " distinct values; the values past the first "
+                                         << RegionSlots - 1 << " are drawn with the default "
+                                         << "region pattern.");
+  }
+  int next = 0;
+  for (auto& item : slotOf)
+  {
+    item.second = std::min(next, RegionSlots - 1);
+    if (next < RegionSlots)
+    {
+      this->RegionSlotValues.push_back(item.first);
+      this->RegionSlotLabels.push_back(
+        strings && item.first < names.size() ? names[static_cast<std::size_t>(item.first)] : "");
+    }
+    ++next;
+  }
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    slots[static_cast<std::size_t>(c)] =
+      static_cast<float>(slotOf[cellCategory[static_cast<std::size_t>(c)]]);
+  }
+  if (!strings)
+  {
+    this->RegionSlotLabels.clear();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::BuildCellAttributes(vtkRenderer* ren, vtkActor* act)
+{
+  vtkPolyData* poly = this->CurrentInput;
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!poly || !renWin)
+  {
+    return;
+  }
+  const vtkIdType numCells = poly->GetNumberOfCells();
+  std::vector<float> tone(static_cast<std::size_t>(numCells), 1.0f);
+  std::vector<float> slots(static_cast<std::size_t>(numCells), 0.0f);
+  if (this->CellTone)
+  {
+    vtkDataArray* toneArray = this->GetToneArray();
+    if (toneArray)
+    {
+      std::vector<float> values;
+      const vtkIdType nans = this->Style->MapTone(toneArray, values);
+      if (nans > 0)
+      {
+        vtkWarningMacro("The tone array '" << toneArray->GetName() << "' has " << nans
+                                           << " NaN or infinite values; they are drawn as paper.");
+      }
+      std::copy_n(values.begin(), std::min(values.size(), tone.size()), tone.begin());
+    }
+  }
+  if (this->Regions)
+  {
+    bool isCell = false;
+    vtkAbstractArray* regions = this->GetRegionArray(&isCell);
+    if (regions)
+    {
+      this->ComputeRegionSlots(regions, isCell, slots);
+    }
+  }
+
+  // one texel per OpenGL primitive, through the superclass's cell map
+  vtkCellArray* prims[4] = { poly->GetVerts(), poly->GetLines(), poly->GetPolys(),
+    poly->GetStrips() };
+  this->CellCellMap->Update(prims, act->GetProperty()->GetRepresentation(), poly->GetPoints());
+  const std::size_t numPrimitives = this->CellCellMap->GetSize();
+  std::vector<float> texels(4 * std::max<std::size_t>(numPrimitives, 1), 0.0f);
+  for (std::size_t i = 0; i < numPrimitives; ++i)
+  {
+    const vtkIdType cell = this->CellCellMap->GetValue(i);
+    if (cell >= 0 && cell < numCells)
+    {
+      texels[4 * i + 0] = tone[static_cast<std::size_t>(cell)];
+      texels[4 * i + 1] = slots[static_cast<std::size_t>(cell)];
+    }
+  }
+  if (!this->CellTexture)
+  {
+    this->CellTexture = vtkSmartPointer<vtkTextureObject>::New();
+    this->CellBuffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    this->CellBuffer->SetType(vtkOpenGLBufferObject::TextureBuffer);
+  }
+  this->CellTexture->SetContext(renWin);
+  this->CellBuffer->Upload(texels, vtkOpenGLBufferObject::TextureBuffer);
+  this->CellTexture->CreateTextureBuffer(
+    static_cast<unsigned int>(texels.size() / 4), 4, VTK_FLOAT, this->CellBuffer);
+  vtkOpenGLCheckErrorMacro("failed after uploading the per-cell hatching attributes");
+  ++this->CellBufferUploadCount;
+  this->CellBuildTime.Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::UpdateRegionScreens(vtkRenderer* ren)
+{
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!renWin)
+  {
+    return;
+  }
+  if (!this->RegionScreens || !this->RegionScreens->GetHandle() ||
+    this->RegionScreens->GetContext() != renWin)
+  {
+    // the built-in screens as one RGBA texture, uploaded once per context
+    const int n = RegionScreenSize;
+    const std::vector<float> line = vtkHatching::MakeScreen(vtkHatching::Screen::Line, n);
+    const std::vector<float> dot = vtkHatching::MakeScreen(vtkHatching::Screen::Dot, n);
+    const std::vector<float> cross = vtkHatching::MakeScreen(vtkHatching::Screen::CrossHatch, n);
+    const std::vector<float> stipple = MakeStipple(n);
+    std::vector<float> texels(4 * static_cast<std::size_t>(n) * n);
+    for (std::size_t i = 0; i < line.size(); ++i)
+    {
+      texels[4 * i + 0] = line[i];
+      texels[4 * i + 1] = dot[i];
+      texels[4 * i + 2] = cross[i];
+      texels[4 * i + 3] = stipple[i];
+    }
+    this->RegionScreens = vtkSmartPointer<vtkTextureObject>::New();
+    this->RegionScreens->SetContext(renWin);
+    this->RegionScreens->SetWrapS(vtkTextureObject::Repeat);
+    this->RegionScreens->SetWrapT(vtkTextureObject::Repeat);
+    this->RegionScreens->SetMagnificationFilter(vtkTextureObject::Linear);
+    this->RegionScreens->SetMinificationFilter(vtkTextureObject::Linear);
+    this->RegionScreens->Create2DFromRaw(
+      static_cast<unsigned int>(n), static_cast<unsigned int>(n), 4, VTK_FLOAT, texels.data());
+    vtkOpenGLCheckErrorMacro("failed after uploading the region screens");
+  }
+  this->RegionScreens->Activate();
+  this->RegionScreensBound = true;
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::SetRegionParameters(vtkShaderProgram* program, double unit)
+{
+  if (!program->IsUniformUsed("hatchRegionParams"))
+  {
+    return;
+  }
+  if (this->RegionScreensBound)
+  {
+    program->SetUniformi("hatchRegionScreens", this->RegionScreens->GetTextureUnit());
+  }
+  vtkHatchingStyle* style = this->Style;
+  vtkHatchingRegionTable* table = this->RegionTable;
+  double mapUnits[2];
+  style->GetPatternTileUnits(mapUnits);
+  float matrices[RegionSlots][4] = {};
+  float params[RegionSlots][4] = {};
+  const int used = std::min<int>(RegionSlots, static_cast<int>(this->RegionSlotValues.size()));
+  for (int slot = 0; slot < used; ++slot)
+  {
+    int pattern = vtkHatchingRegionTable::Lines;
+    double angle = 0.0;
+    double spacing = 1.0;
+    double intensity = 0.5;
+    if (this->RegionOverflow && slot == RegionSlots - 1)
+    {
+      table->GetDefaultRegion(pattern, angle, spacing, intensity);
+    }
+    else if (!this->RegionSlotLabels.empty())
+    {
+      table->LookUpLabel(this->RegionSlotLabels[static_cast<std::size_t>(slot)], slot, pattern,
+        angle, spacing, intensity);
+    }
+    else
+    {
+      table->LookUp(
+        this->RegionSlotValues[static_cast<std::size_t>(slot)], pattern, angle, spacing, intensity);
+    }
+    // screens span 8 units per period, the style's map its own tile
+    const bool map = pattern == vtkHatchingRegionTable::StrokeMap;
+    const double a = (style->GetAngle() + angle) * M_PI / 180.0;
+    const double base = unit * style->GetStrokeScale() * spacing;
+    const double sx = 1.0 / (base * (map ? mapUnits[0] : 8.0));
+    const double sy = 1.0 / (base * (map ? mapUnits[1] : 8.0));
+    matrices[slot][0] = static_cast<float>(sx * std::cos(a));
+    matrices[slot][1] = static_cast<float>(sx * std::sin(a));
+    matrices[slot][2] = static_cast<float>(-sy * std::sin(a));
+    matrices[slot][3] = static_cast<float>(sy * std::cos(a));
+    params[slot][0] = static_cast<float>(pattern);
+    params[slot][1] = static_cast<float>(intensity);
+  }
+  program->SetUniform4fv("hatchRegionMatrix", RegionSlots, matrices);
+  program->SetUniform4fv("hatchRegionParams", RegionSlots, params);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkHatchingPolyDataMapper::GetCellAttributeDefines() const
+{
+  std::string defines;
+  if (this->Regions)
+  {
+    defines += "#define HATCH_REGIONS\n";
+  }
+  if (this->CellTone)
+  {
+    defines += "#define HATCH_CELL_TONE\n";
+  }
+  return defines;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkHatchingPolyDataMapper::GetCellAttributeCode() const
+{
+  return this->Regions || this->CellTone ? std::string(vtkHatchingRegionsFS) + "\n" : std::string();
 }

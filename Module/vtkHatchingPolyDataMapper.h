@@ -46,8 +46,14 @@
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkSmartPointer.h" // for members
 
+#include <string> // for region slots
+#include <vector> // for region slots
+
+class vtkAbstractArray;
 class vtkDataArray;
+class vtkHatchingRegionTable;
 class vtkHatchingStyle;
+class vtkOpenGLBufferObject;
 class vtkTextureObject;
 
 class VTKHATCHING_EXPORT vtkHatchingPolyDataMapper : public vtkOpenGLPolyDataMapper
@@ -65,6 +71,26 @@ public:
   void SetStyle(vtkHatchingStyle* style);
   vtkHatchingStyle* GetStyle();
   ///@}
+
+  ///@{
+  /**
+   * A pattern per region: the table names a categorical cell or point array of the
+   * input and the pattern of each of its values (see vtkHatchingRegionTable). Null
+   * (default): the style's pattern everywhere. A missing array, or one that is not
+   * integer valued (nor strings), gives an error once and the style's pattern.
+   * Like the style, the table is not part of the mapper's modification time: editing
+   * its entries changes uniforms only.
+   */
+  void SetRegionTable(vtkHatchingRegionTable* table);
+  vtkHatchingRegionTable* GetRegionTable();
+  ///@}
+
+  /**
+   * Number of uploads of the per-cell attribute buffer (cell tone and region slots),
+   * for tests: it is rebuilt when the input, the arrays or the tone function change,
+   * never for an unchanged frame.
+   */
+  vtkGetMacro(CellBufferUploadCount, int);
 
   ///@{
   /**
@@ -128,6 +154,24 @@ protected:
   /// Uniforms of the object-space (triplanar) coordinates.
   void SetObjectSpaceParameters(vtkShaderProgram* program);
 
+  ///@{
+  /**
+   * Per-cell attributes (tone from a cell array, region slots): one RGBA32F buffer
+   * texture with a texel per OpenGL primitive, indexed in the fragment shader by
+   * gl_PrimitiveID + PrimitiveIDOffset through the superclass's cell map, as VTK's
+   * mapper does cell scalars. See vtkHatchingRegionsFS.glsl.
+   */
+  /// The region array (cell array first, then point array), or null with an error once.
+  vtkAbstractArray* GetRegionArray(bool* isCellArray = nullptr);
+  /// Region slot of every VTK cell of the input; fills RegionSlotValues / Labels.
+  void ComputeRegionSlots(vtkAbstractArray* array, bool isCellArray, std::vector<float>& slots);
+  void BuildCellAttributes(vtkRenderer* ren, vtkActor* act);
+  void UpdateRegionScreens(vtkRenderer* ren);
+  void SetRegionParameters(vtkShaderProgram* program, double unit);
+  std::string GetCellAttributeDefines() const;
+  std::string GetCellAttributeCode() const;
+  ///@}
+
   /// Shader-affecting choices, packed; a change rebuilds the shaders.
   int ComputeShaderKey();
 
@@ -151,6 +195,26 @@ protected:
 
   // input checks, once per input change
   vtkMTimeType CheckedInputTime = 0;
+
+  // per-cell attributes and regions
+  vtkSmartPointer<vtkHatchingRegionTable> RegionTable;
+  vtkSmartPointer<vtkTextureObject> CellTexture;
+  vtkSmartPointer<vtkOpenGLBufferObject> CellBuffer;
+  vtkSmartPointer<vtkTextureObject> RegionScreens;
+  bool CellTone = false;         // the tone array is a cell array
+  bool Regions = false;          // a usable region array is drawn
+  bool CellTextureBound = false; // activated for this render
+  bool RegionScreensBound = false;
+  std::string CellAttributeState; // what the cell buffer holds; a change rebuilds it
+  vtkTimeStamp CellAttributeTime;
+  vtkTimeStamp CellBuildTime;
+  int CellBufferUploadCount = 0;
+  std::vector<double> RegionSlotValues;      // value of each slot (numeric arrays)
+  std::vector<std::string> RegionSlotLabels; // value of each slot (string arrays)
+  bool RegionOverflow = false;               // the last slot holds the extra values
+  vtkMTimeType RegionCheckedTime = 0;        // region array validated for this time
+  std::string RegionCheckedName;
+  bool RegionArrayUsable = false;
 
 private:
   vtkHatchingPolyDataMapper(const vtkHatchingPolyDataMapper&) = delete;

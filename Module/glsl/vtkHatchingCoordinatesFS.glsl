@@ -4,9 +4,16 @@
 // paper amount of this fragment at intensity I. New coordinate modes add a branch
 // here and their inputs in vtkHatchingPolyDataMapper.
 
+#if defined(HATCH_REGIONS)
+float hatchRegionPaperAt(vec2 p, float I); // vtkHatchingRegionsFS.glsl
+#endif
+
 // Paper amount of the pattern placed at 2D coordinates p (coordinate units).
 float hatchPaperAt(vec2 p, float I)
 {
+#if defined(HATCH_REGIONS)
+  return hatchRegionPaperAt(p, I); // a pattern per region instead of the style's
+#endif
   vec2 st = vec2(dot(hatchPatternMatrix.xy, p), dot(hatchPatternMatrix.zw, p)) + hatchPatternOffset;
 #if defined(HATCH_LINE_SCREEN)
   // the line screen computed instead of sampled: the same triangle wave as its

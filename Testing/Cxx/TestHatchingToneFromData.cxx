@@ -2,8 +2,8 @@
 // Tone from data: a point array through a transfer function sets the intensity. A
 // flat quad carries a known gradient (the array equals x, 0 to 1 across the window);
 // the ink measured in each column must follow the transfer function. Then the
-// default mapping (low values to paper, high to ink), data times light, and bad
-// arrays (missing, non-numeric, cell data, NaN values) that warn and fall back.
+// default mapping (low values to paper, high to ink), data times light, a cell array,
+// and bad arrays (missing, non-numeric, NaN values) that warn and fall back.
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTestUtilities.h"
@@ -143,16 +143,21 @@ int TestHatchingToneFromData(int, char*[])
     "non-numeric array: warning (" + warnings->GetWarningMessage() + ")");
   warnings->Clear();
 
-  // a cell array
+  // a cell array: one flat tone per cell (TestHatchingCellTone measures it)
   vtkNew<vtkDoubleArray> perCell;
   perCell->SetName("percell");
   perCell->SetNumberOfValues(quad->GetNumberOfCells());
-  perCell->Fill(1.0);
+  for (vtkIdType c = 0; c < quad->GetNumberOfCells(); ++c)
+  {
+    perCell->SetValue(c, c % 2); // default mapping: every other cell paper, then ink
+  }
   quad->GetCellData()->AddArray(perCell);
   style->SetToneArrayName("percell");
   scene.Window->Render();
-  ok &= Check(warnings->GetWarningMessage().find("cell array") != std::string::npos,
-    "cell array: warning (" + warnings->GetWarningMessage() + ")");
+  const double cellInk = vtkHatchingTest::MeanInk(vtkHatchingTest::Capture(scene.Window));
+  ok &= Check(!warnings->GetWarning() && std::abs(cellInk - 0.5) < 0.05,
+    "cell array: drawn with no warning, cells alternately paper and ink (mean ink " +
+      vtkHatchingTest::Num(cellInk) + ", expected 0.5)");
   warnings->Clear();
 
   // NaN values: warning, drawn as paper, the rest as before
