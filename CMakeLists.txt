@@ -40,6 +40,7 @@ set(vtkhatching_vtk_optional_components
   IOImage
   ImagingCore
   InteractionStyle
+  RenderingFreeType
   TestingCore
   TestingRendering)
 find_package(VTK 9.1 REQUIRED

@@ -5,6 +5,8 @@ vtk_module_find_package(PACKAGE glm)
 set(classes
   vtkHatchingObjectFactory
   vtkHatchingPolyDataMapper
+  vtkHatchingRegionBorders
+  vtkHatchingRegionLegendSource
   vtkHatchingRegionTable
   vtkHatchingStyle
   vtkPrincipalCurvatureDirections

@@ -818,79 +818,11 @@ void vtkHatchingPolyDataMapper::ComputeRegionSlots(
   this->RegionSlotValues.clear();
   this->RegionSlotLabels.clear();
 
-  // every tuple as a category: the value itself, or a string's rank among the strings
+  // the region of every cell: a value, or a string's rank among the strings
   vtkStringArray* strings = vtkStringArray::SafeDownCast(array);
-  vtkDataArray* data = vtkDataArray::SafeDownCast(array);
-  const vtkIdType numTuples = array->GetNumberOfTuples();
-  std::vector<double> category(static_cast<std::size_t>(numTuples), 0.0);
-  std::vector<std::string> names; // sorted distinct strings
-  if (strings)
-  {
-    for (vtkIdType i = 0; i < numTuples; ++i)
-    {
-      names.push_back(strings->GetValue(i));
-    }
-    std::sort(names.begin(), names.end());
-    names.erase(std::unique(names.begin(), names.end()), names.end());
-    for (vtkIdType i = 0; i < numTuples; ++i)
-    {
-      category[static_cast<std::size_t>(i)] = static_cast<double>(
-        std::lower_bound(names.begin(), names.end(), strings->GetValue(i)) - names.begin());
-    }
-  }
-  else
-  {
-    for (vtkIdType i = 0; i < numTuples; ++i)
-    {
-      category[static_cast<std::size_t>(i)] = data->GetComponent(i, 0);
-    }
-  }
-
-  // the category of every cell: its own, or the one most of its points have
-  std::vector<double> cellCategory(static_cast<std::size_t>(numCells), 0.0);
-  if (isCellArray)
-  {
-    for (vtkIdType c = 0; c < numCells && c < numTuples; ++c)
-    {
-      cellCategory[static_cast<std::size_t>(c)] = category[static_cast<std::size_t>(c)];
-    }
-  }
-  else
-  {
-    vtkCellArray* prims[4] = { input->GetVerts(), input->GetLines(), input->GetPolys(),
-      input->GetStrips() };
-    vtkIdType c = 0;
-    std::map<double, int> votes;
-    for (vtkCellArray* cells : prims)
-    {
-      auto it = vtk::TakeSmartPointer(cells->NewIterator());
-      for (it->GoToFirstCell(); !it->IsDoneWithTraversal() && c < numCells; it->GoToNextCell(), ++c)
-      {
-        vtkIdType npts = 0;
-        const vtkIdType* pts = nullptr;
-        it->GetCurrentCell(npts, pts);
-        votes.clear();
-        for (vtkIdType k = 0; k < npts; ++k)
-        {
-          if (pts[k] >= 0 && pts[k] < numTuples)
-          {
-            ++votes[category[static_cast<std::size_t>(pts[k])]];
-          }
-        }
-        double best = 0.0;
-        int most = 0;
-        for (const auto& vote : votes) // in increasing order: ties go to the smallest
-        {
-          if (vote.second > most)
-          {
-            most = vote.second;
-            best = vote.first;
-          }
-        }
-        cellCategory[static_cast<std::size_t>(c)] = best;
-      }
-    }
-  }
+  std::vector<double> cellCategory;
+  std::vector<std::string> names;
+  vtkHatchingRegionTable::ComputeCellRegions(input, array, isCellArray, cellCategory, names);
 
   // a slot per distinct category, in increasing order; the last slot takes the values
   // past the maximum

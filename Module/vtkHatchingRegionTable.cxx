@@ -1,10 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHatchingRegionTable.h"
 
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkDataArray.h"
 #include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 vtkStandardNewMacro(vtkHatchingRegionTable);
 
@@ -14,7 +20,8 @@ const char* PatternNames[] = { "Blank", "Lines", "CrossHatch", "Dots", "Stipple"
   "Solid" };
 
 // Eight patterns that stay apart in black and white: line directions differ by 45
-// degrees or more, and the tones alternate light and dark.
+// degrees or more, and the tones alternate lighter and darker; all are light enough
+// (15-50% ink under full light) for the light to still shade a 3D surface.
 struct Automatic
 {
   int Pattern;
@@ -22,14 +29,14 @@ struct Automatic
   double Intensity;
 };
 const Automatic AutomaticCycle[8] = {
-  { vtkHatchingRegionTable::Lines, 45.0, 0.6 },
-  { vtkHatchingRegionTable::CrossHatch, 0.0, 0.45 },
-  { vtkHatchingRegionTable::Dots, 0.0, 0.6 },
-  { vtkHatchingRegionTable::Lines, -45.0, 0.5 },
-  { vtkHatchingRegionTable::Stipple, 0.0, 0.65 },
-  { vtkHatchingRegionTable::Lines, 0.0, 0.4 },
-  { vtkHatchingRegionTable::CrossHatch, 45.0, 0.3 },
-  { vtkHatchingRegionTable::Lines, 90.0, 0.7 },
+  { vtkHatchingRegionTable::Lines, 45.0, 0.7 },
+  { vtkHatchingRegionTable::CrossHatch, 0.0, 0.6 },
+  { vtkHatchingRegionTable::Dots, 0.0, 0.75 },
+  { vtkHatchingRegionTable::Lines, -45.0, 0.65 },
+  { vtkHatchingRegionTable::Stipple, 0.0, 0.8 },
+  { vtkHatchingRegionTable::Lines, 0.0, 0.55 },
+  { vtkHatchingRegionTable::CrossHatch, 45.0, 0.5 },
+  { vtkHatchingRegionTable::Lines, 90.0, 0.85 },
 };
 }
 
@@ -272,6 +279,91 @@ bool vtkHatchingRegionTable::LookUpLabel(const std::string& label, int order, in
     this->Fill(this->Default, pattern, angle, spacing, intensity);
   }
   return false;
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingRegionTable::ComputeCellRegions(vtkPolyData* input, vtkAbstractArray* array,
+  bool isCellArray, std::vector<double>& cellCategory, std::vector<std::string>& names)
+{
+  const vtkIdType numCells = input ? input->GetNumberOfCells() : 0;
+  cellCategory.assign(static_cast<std::size_t>(numCells), 0.0);
+  names.clear();
+  if (!input || !array)
+  {
+    return;
+  }
+  // every tuple as a category: the value itself, or a string's rank among the strings
+  vtkStringArray* strings = vtkStringArray::SafeDownCast(array);
+  vtkDataArray* data = vtkDataArray::SafeDownCast(array);
+  const vtkIdType numTuples = array->GetNumberOfTuples();
+  std::vector<double> category(static_cast<std::size_t>(numTuples), 0.0);
+  if (strings)
+  {
+    for (vtkIdType i = 0; i < numTuples; ++i)
+    {
+      names.push_back(strings->GetValue(i));
+    }
+    std::sort(names.begin(), names.end());
+    names.erase(std::unique(names.begin(), names.end()), names.end());
+    for (vtkIdType i = 0; i < numTuples; ++i)
+    {
+      category[static_cast<std::size_t>(i)] = static_cast<double>(
+        std::lower_bound(names.begin(), names.end(), strings->GetValue(i)) - names.begin());
+    }
+  }
+  else if (data)
+  {
+    for (vtkIdType i = 0; i < numTuples; ++i)
+    {
+      category[static_cast<std::size_t>(i)] = data->GetComponent(i, 0);
+    }
+  }
+
+  // the category of every cell: its own, or the one most of its points have
+  cellCategory.assign(static_cast<std::size_t>(numCells), 0.0);
+  if (isCellArray)
+  {
+    for (vtkIdType c = 0; c < numCells && c < numTuples; ++c)
+    {
+      cellCategory[static_cast<std::size_t>(c)] = category[static_cast<std::size_t>(c)];
+    }
+  }
+  else
+  {
+    vtkCellArray* prims[4] = { input->GetVerts(), input->GetLines(), input->GetPolys(),
+      input->GetStrips() };
+    vtkIdType c = 0;
+    std::map<double, int> votes;
+    for (vtkCellArray* cells : prims)
+    {
+      auto it = vtk::TakeSmartPointer(cells->NewIterator());
+      for (it->GoToFirstCell(); !it->IsDoneWithTraversal() && c < numCells; it->GoToNextCell(), ++c)
+      {
+        vtkIdType npts = 0;
+        const vtkIdType* pts = nullptr;
+        it->GetCurrentCell(npts, pts);
+        votes.clear();
+        for (vtkIdType k = 0; k < npts; ++k)
+        {
+          if (pts[k] >= 0 && pts[k] < numTuples)
+          {
+            ++votes[category[static_cast<std::size_t>(pts[k])]];
+          }
+        }
+        double best = 0.0;
+        int most = 0;
+        for (const auto& vote : votes) // in increasing order: ties go to the smallest
+        {
+          if (vote.second > most)
+          {
+            most = vote.second;
+            best = vote.first;
+          }
+        }
+        cellCategory[static_cast<std::size_t>(c)] = best;
+      }
+    }
+  }
 }
 
 //------------------------------------------------------------------------------

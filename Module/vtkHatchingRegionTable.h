@@ -49,6 +49,9 @@
 #include <string> // for labels
 #include <vector> // for entries
 
+class vtkAbstractArray;
+class vtkPolyData;
+
 class VTKHATCHING_EXPORT vtkHatchingRegionTable : public vtkObject
 {
 public:
@@ -149,6 +152,16 @@ public:
   /// The automatic pattern for a value (the cycle of eight, by value modulo 8).
   static void GetAutomaticRegion(
     double value, int& pattern, double& angle, double& spacing, double& intensity);
+
+  /**
+   * The region of every cell of `input` from a categorical `array` (a cell array, or a
+   * point array when `isCellArray` is false: a cell takes the value most of its points
+   * have, ties the smallest). Numeric arrays give their values; string arrays the rank
+   * of the string among the sorted distinct strings, returned in `names`. Used by the
+   * mapper and by vtkHatchingRegionBorders, so both agree on every cell.
+   */
+  static void ComputeCellRegions(vtkPolyData* input, vtkAbstractArray* array, bool isCellArray,
+    std::vector<double>& cellRegions, std::vector<std::string>& names);
 
 protected:
   vtkHatchingRegionTable();

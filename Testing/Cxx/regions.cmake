@@ -3,5 +3,7 @@
 
 vtkhatching_add_tests(regions
   TestHatchingRegions.cxx,NO_VALID
+  TestHatchingRegionsSphere.cxx
+  TestHatchingRegionLegend.cxx,NO_VALID
   TestHatchingCellTone.cxx,NO_VALID
   )

@@ -6,6 +6,7 @@
 //
 // Without a bunny file the Stanford bunny of Debian's glmark2-data package is used
 // when it is installed (/usr/share/glmark2/models/bunny.obj).
+#include "RegionFigures.h"
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 
@@ -166,5 +167,6 @@ int main(int argc, char* argv[])
     Render(subject, false, folder);
     Render(subject, true, folder);
   }
+  RenderRegionFigures(folder); // a pattern per region: RegionFigures.cxx
   return 0;
 }
