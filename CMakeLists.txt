@@ -40,6 +40,7 @@ set(vtkhatching_vtk_optional_components
   IOImage
   ImagingCore
   InteractionStyle
+  RenderingFreeType
   TestingCore
   TestingRendering)
 # the command-line renderer's readers and filters (Utilities/vtkhatch)

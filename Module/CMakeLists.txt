@@ -7,6 +7,9 @@ set(classes
   vtkHatchingObjectFactory
   vtkHatchingOutlinePass
   vtkHatchingPolyDataMapper
+  vtkHatchingRegionBorders
+  vtkHatchingRegionLegendSource
+  vtkHatchingRegionTable
   vtkHatchingStyle
   vtkPrincipalCurvatureDirections
   vtkStrokeMapSource)
@@ -24,6 +27,7 @@ set(shader_files
   glsl/vtkHatchingToneCurveFS.glsl
   glsl/vtkHatchingOutlineCompositeFS.glsl
   glsl/vtkHatchingOutlineEdgeFS.glsl
+  glsl/vtkHatchingRegionsFS.glsl
   glsl/vtkHatchingToneFS.glsl)
 set(shader_sources)
 set(shader_headers)
