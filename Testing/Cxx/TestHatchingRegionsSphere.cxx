@@ -86,8 +86,10 @@ int TestHatchingRegionsSphere(int argc, char* argv[])
   image = vtkHatchingTest::Capture(scene.Window);
   left = vtkHatchingTest::MeanInk(image, 80, 148, 110, 190);
   right = vtkHatchingTest::MeanInk(image, 152, 220, 110, 190);
-  ok &= Check(left > 0.5 && right < 0.01,
-    "edges (geometry shader): the left half is still ink (" + Num(left) +
+  // the edges keep their (white) colour over the hatching (vtkHatchingPolyDataMapper's
+  // HATCH_EDGE_MIX), so the solid left half is ink between its many edges only
+  ok &= Check(left > 0.15 && right < 0.01,
+    "edges (geometry shader): the left half is still ink between the white edges (" + Num(left) +
       "), the right blank (" + Num(right) + ")");
   scene.Actor->GetProperty()->EdgeVisibilityOff();
 
