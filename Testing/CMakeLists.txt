@@ -5,6 +5,12 @@ if (X11_FOUND AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   add_library(vtkHatchingXOpenDisplayRetry MODULE XDisplayRetry/vtkHatchingXOpenDisplayRetry.c)
   target_include_directories(vtkHatchingXOpenDisplayRetry PRIVATE ${X11_INCLUDE_DIR})
   target_link_libraries(vtkHatchingXOpenDisplayRetry PRIVATE ${CMAKE_DL_LIBS})
+  if (CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+    # never instrumented (Scripts/sanitize.sh): it is preloaded into every process of a
+    # test, compilers and xauth included, which would abort on a sanitizer runtime
+    target_compile_options(vtkHatchingXOpenDisplayRetry PRIVATE -fno-sanitize=all)
+    target_link_options(vtkHatchingXOpenDisplayRetry PRIVATE -fno-sanitize=all)
+  endif ()
   set_target_properties(vtkHatchingXOpenDisplayRetry PROPERTIES
     PREFIX "lib"
     LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/lib")
