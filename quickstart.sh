@@ -4,7 +4,8 @@
 #   ./quickstart.sh test               run every test, headless
 #
 # Environment: BUILD_DIR (default ./build), VTK_DIR (a VTK other than Debian's),
-# JOBS (default: number of cores), SKIP_APT=1 to install nothing.
+# JOBS (default: number of cores), SKIP_APT=1 to install nothing,
+# SKIP_PARAVIEW=1 not to install ParaView (the `paraview` tests then report skipped).
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -27,9 +28,11 @@ install_packages() {
   command -v dpkg-query > /dev/null || { echo "quickstart: no dpkg; install VTK 9, GLM, cmake and Xvfb yourself (SKIP_APT=1)"; return 0; }
   local wanted=(cmake make g++ libglm-dev libosmesa6-dev libx11-dev xvfb xauth glmark2-data)
   [ -z "${VTK_DIR:-}" ] && wanted+=(libvtk9-dev)
+  # the ParaView plugin's tests: ParaView 5.11 (pvbatch, headers), MPI's mpiexec
+  [ "${SKIP_PARAVIEW:-0}" = 1 ] || wanted+=(paraview-dev openmpi-bin)
   local missing=()
   for p in "${wanted[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2> /dev/null | grep -q "install ok installed" || missing+=("$p")
+    dpkg-query -W -f='${Status}' "$p" 2> /dev/null | grep -q " ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
   local sudo=""
@@ -40,9 +43,37 @@ install_packages() {
 }
 install_packages
 
+# 1b. ParaView's Python modules (python3-paraview) conflict with python3-vtk9, which
+#     libvtk9-dev needs: unpack them into the build folder instead of installing them
+#     (the paraview tests point pvbatch and ParaView's CMake package at them).
+paraview_python=""
+unpack_paraview_python() {
+  [ "${SKIP_PARAVIEW:-0}" = 1 ] && return 0
+  command -v pvbatch > /dev/null || return 0
+  [ -f /usr/lib/python3/dist-packages/paraview/simple.py ] && return 0 # installed
+  local dest="$build/_paraview-python"
+  if [ ! -f "$dest/usr/lib/python3/dist-packages/paraview/simple.py" ]; then
+    [ "${SKIP_APT:-0}" = 1 ] && return 0
+    local version deb
+    version="$(dpkg-query -W -f='${Version}' paraview 2> /dev/null || true)"
+    [ -n "$version" ] || return 0
+    mkdir -p "$build/_downloads"
+    echo "quickstart: unpacking python3-paraview $version into $dest"
+    (cd "$build/_downloads" && { apt-get download -q "python3-paraview=$version" 2> /dev/null ||
+      { apt-get update -q && apt-get download -q "python3-paraview=$version"; }; }) || return 0
+    deb="$(ls "$build/_downloads"/python3-paraview_*.deb | head -n 1)"
+    rm -rf "$dest"
+    dpkg-deb -x "$deb" "$dest"
+  fi
+  paraview_python="$dest"
+}
+mkdir -p "$build"
+unpack_paraview_python
+
 # 2. configure and build
 cmake_args=(-S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release)
 [ -n "${VTK_DIR:-}" ] && cmake_args+=("-DVTK_DIR=$VTK_DIR")
+[ -n "$paraview_python" ] && cmake_args+=("-DVTKHATCHING_PARAVIEW_PYTHON=$paraview_python")
 cmake "${cmake_args[@]}"
 cmake --build "$build" -j "$jobs"
 

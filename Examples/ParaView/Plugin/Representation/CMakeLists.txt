@@ -1,0 +1,3 @@
+vtk_module_add_module(vtkHatching::ParaViewRepresentation
+  CLASSES vtkHatchedSurfaceRepresentation)
+paraview_add_server_manager_xmls(XMLS HatchedSurface.xml)

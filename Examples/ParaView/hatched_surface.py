@@ -1,0 +1,100 @@
+"""Hatched Surface in ParaView, headless: load the plugin, show a data set with the
+"Hatched Surface" representation, save a screenshot.
+
+    pvbatch hatched_surface.py --plugin <build>/lib/paraview-5.11/plugins/HatchedSurface/HatchedSurface.so \
+        --output hatched.png
+    mpiexec -n 2 pvbatch hatched_surface.py ...   # the same picture, the data split over 2 ranks
+
+The scene is an isosurface of ParaView's Wavelet source (vtkRTAnalyticSource): under
+MPI every rank generates and contours its own part of the volume, so each rank
+hatches one piece and IceT composites them. Options choose the hatching (see --help).
+pvpython works too (one process).
+"""
+import argparse
+import sys
+
+from paraview import servermanager, simple
+
+MODES = {"halftone": "Halftone screen", "strokemap": "Stroke map"}
+SCREENS = {"lines": "Lines", "dots": "Dots", "crosshatch": "Cross-hatching"}
+COORDINATES = {"texture": "Texture coordinates", "screen": "Screen space", "object": "Object space"}
+TONES = {"light": "Light", "data": "Data", "dataandlight": "Data and light"}
+
+
+def parse(argv):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--plugin", required=True, help="HatchedSurface.so")
+    parser.add_argument("--output", required=True, help="PNG to write")
+    parser.add_argument("--size", type=int, default=300, help="square picture size in pixels")
+    parser.add_argument("--mode", choices=MODES, default="strokemap")
+    parser.add_argument("--screen", choices=SCREENS, default="crosshatch")
+    parser.add_argument("--coordinates", choices=COORDINATES, default="object")
+    parser.add_argument("--tone", choices=TONES, default="light")
+    parser.add_argument("--stroke-scale", type=float, default=1.0)
+    parser.add_argument("--angle", type=float, default=0.0)
+    parser.add_argument("--sharpness", type=float, default=4.0)
+    parser.add_argument("--ink", type=float, nargs=3, default=[0.0, 0.0, 0.0])
+    parser.add_argument("--paper", type=float, default=[1.0, 1.0, 1.0], nargs=3)
+    parser.add_argument("--per-piece", action="store_true",
+                        help="scale strokes and tones by each rank's piece, not the whole data")
+    parser.add_argument("--representation", default="Hatched Surface",
+                        help="'Surface' draws the same scene without hatching")
+    return parser.parse_args(argv)
+
+
+def main(argv):
+    args = parse(argv)
+    # the client's proxy definitions, and the server's classes when there is a server
+    simple.LoadPlugin(args.plugin, remote=False, ns=globals())
+    if servermanager.ActiveConnection.IsRemote():
+        simple.LoadPlugin(args.plugin, remote=True, ns=globals())
+
+    # the volume is split by extent over the ranks; the isosurface of each piece is
+    # computed where the piece lives
+    wavelet = simple.Wavelet()
+    contour = simple.Contour(Input=wavelet, ContourBy=["POINTS", "RTData"], Isosurfaces=[157.0])
+    contour.ComputeNormals = 1
+    elevation = simple.Elevation(Input=contour, LowPoint=[-10.0, -10.0, -10.0], HighPoint=[10.0, 10.0, 10.0])
+    # which rank each point lives on (the filter's name changed in 5.11)
+    process_ids = getattr(simple, "ProcessIds", None) or simple.ProcessIdScalars
+    pieces = process_ids(Input=elevation)
+    pieces.UpdatePipeline()
+    ranks = pieces.PointData["ProcessId"].GetRange()
+    print("hatched_surface: ParaView %s, %d points, piece ids %d..%d"
+          % (simple.GetParaViewVersion(), pieces.GetDataInformation().GetNumberOfPoints(),
+             ranks[0], ranks[1]))
+
+    view = simple.CreateView("RenderView")
+    view.ViewSize = [args.size, args.size]
+    view.OrientationAxesVisibility = 0
+    if "UseColorPaletteForBackground" in view.ListProperties():
+        view.UseColorPaletteForBackground = 0
+    view.Background = list(args.paper)
+    view.CameraPosition = [30.0, 22.0, 48.0]
+    view.CameraFocalPoint = [0.0, 0.0, 0.0]
+    view.CameraViewUp = [0.0, 1.0, 0.0]
+    view.CameraViewAngle = 30.0
+
+    rep = simple.Show(elevation, view)
+    rep.SetRepresentationType(args.representation)
+    rep.ColorArrayName = ["POINTS", ""]
+    rep.DiffuseColor = [1.0, 1.0, 1.0]
+    rep.HatchingMode = MODES[args.mode]
+    rep.HatchingScreen = SCREENS[args.screen]
+    rep.HatchingCoordinateMode = COORDINATES[args.coordinates]
+    rep.HatchingToneSource = TONES[args.tone]
+    rep.HatchingToneArray = ["POINTS", "Elevation"]
+    rep.HatchingStrokeScale = args.stroke_scale
+    rep.HatchingAngle = args.angle
+    rep.HatchingSharpness = args.sharpness
+    rep.HatchingInkColor = list(args.ink)
+    rep.HatchingPaperColor = list(args.paper)
+    rep.HatchingReduceOverRanks = 0 if args.per_piece else 1
+
+    simple.Render(view)
+    simple.SaveScreenshot(args.output, view, ImageResolution=[args.size, args.size])
+    print("hatched_surface: wrote %s" % args.output)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

@@ -1,0 +1,128 @@
+# ParaView plugin tests (label `paraview`, issue 7). The plugin is a project of its
+# own, built against ParaView's VTK (Examples/ParaView); the main project never
+# loads ParaView's CMake package, whose VTK targets would clash with the VTK this
+# project builds against. So this file only locates ParaView, and the tests build
+# the plugin (paraview-PluginBuild, a fixture) and run pvbatch. Without ParaView the
+# tests are declared anyway and report themselves skipped.
+#
+# Debian 12: paraview-dev, and python3-paraview unpacked (it conflicts with
+# python3-vtk9, which libvtk9-dev needs); quickstart.sh sets both up.
+set(VTKHATCHING_PARAVIEW_DIR "" CACHE PATH
+  "Folder of paraview-config.cmake for the ParaView tests; empty: look for one under /usr")
+set(VTKHATCHING_PARAVIEW_PYTHON "" CACHE PATH
+  "python3-paraview unpacked with dpkg-deb -x (when ParaView's Python modules are not installed)")
+
+set(pv_dir "${VTKHATCHING_PARAVIEW_DIR}")
+if (NOT pv_dir)
+  file(GLOB pv_configs
+    "/usr/lib/*/cmake/paraview-*/paraview-config.cmake"
+    "/usr/lib/cmake/paraview-*/paraview-config.cmake"
+    "/usr/local/lib/cmake/paraview-*/paraview-config.cmake")
+  if (pv_configs)
+    list(GET pv_configs 0 pv_config)
+    get_filename_component(pv_dir "${pv_config}" DIRECTORY)
+  endif ()
+endif ()
+find_program(VTKHATCHING_PVBATCH pvbatch)
+find_program(VTKHATCHING_MPIEXEC NAMES mpiexec mpirun)
+find_program(VTKHATCHING_PYTHON NAMES python3 python)
+
+# ParaView's Python modules: installed next to pvbatch, or unpacked
+set(pv_unpacked "")
+set(pv_pythonpath "")
+set(pv_skip "")
+if (NOT pv_dir OR NOT EXISTS "${pv_dir}/paraview-config.cmake")
+  set(pv_skip "ParaView's CMake package (paraview-dev) not found; set VTKHATCHING_PARAVIEW_DIR")
+elseif (NOT VTKHATCHING_PVBATCH)
+  set(pv_skip "pvbatch not found")
+elseif (NOT VTKHATCHING_PYTHON)
+  set(pv_skip "python3 not found")
+elseif (VTKHATCHING_PARAVIEW_PYTHON AND
+    EXISTS "${VTKHATCHING_PARAVIEW_PYTHON}/usr/lib/python3/dist-packages/paraview/simple.py")
+  set(pv_unpacked "${VTKHATCHING_PARAVIEW_PYTHON}")
+  set(pv_pythonpath "${pv_unpacked}/usr/lib/python3/dist-packages")
+elseif (NOT EXISTS "${pv_dir}/../../../python3/dist-packages/paraview/simple.py" AND
+    NOT EXISTS "${pv_dir}/../../python3/dist-packages/paraview/simple.py")
+  set(pv_skip "ParaView's Python modules (python3-paraview) not found; set VTKHATCHING_PARAVIEW_PYTHON")
+endif ()
+
+set(pv_tests paraview-PluginBuild paraview-HatchedSurface paraview-Distributed
+  paraview-DistributedPerPiece)
+if (pv_skip)
+  message(STATUS "vtkHatching: the paraview tests will be skipped: ${pv_skip}")
+  foreach (test IN LISTS pv_tests)
+    add_test(NAME ${test} COMMAND sh -c "echo 'skipped: ${pv_skip}'; exit 125")
+    set_tests_properties(${test} PROPERTIES LABELS paraview SKIP_RETURN_CODE 125)
+  endforeach ()
+  return ()
+endif ()
+message(STATUS "vtkHatching: paraview tests with ${pv_dir}")
+
+set(pv_work "${CMAKE_BINARY_DIR}/Testing/ParaView")
+set(pv_source "${CMAKE_SOURCE_DIR}")
+get_filename_component(pv_source "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+add_test(NAME paraview-PluginBuild
+  COMMAND "${CMAKE_COMMAND}"
+    "-DSOURCE_DIR=${pv_source}" "-DWORK_DIR=${pv_work}" "-DPARAVIEW_DIR=${pv_dir}"
+    "-DUNPACKED=${pv_unpacked}" "-DPYTHON=${VTKHATCHING_PYTHON}"
+    -P "${pv_source}/Testing/ParaView/PluginBuild.cmake")
+set_tests_properties(paraview-PluginBuild PROPERTIES
+  LABELS paraview TIMEOUT 900 FIXTURES_SETUP paraview-plugin)
+
+set(pv_environment)
+if (pv_pythonpath)
+  list(APPEND pv_environment "PYTHONPATH=${pv_pythonpath}")
+endif ()
+if (_vtk_testing_ld_preload)
+  list(APPEND pv_environment "LD_PRELOAD=${_vtk_testing_ld_preload}")
+endif ()
+
+# vtkhatching_paraview_test(<name> <output> [args for RunHatchedSurface.cmake...])
+function (vtkhatching_paraview_test name output)
+  set(defines)
+  foreach (arg IN LISTS ARGN)
+    list(APPEND defines "-D${arg}")
+  endforeach ()
+  add_test(NAME ${name}
+    COMMAND "${CMAKE_COMMAND}"
+      "-DSOURCE_DIR=${pv_source}"
+      "-DPLUGIN_GLOB=${pv_work}/build/lib/*/HatchedSurface.so"
+      "-DPVBATCH=${VTKHATCHING_PVBATCH}" "-DMPIEXEC=${VTKHATCHING_MPIEXEC}"
+      "-DPYTHON=${VTKHATCHING_PYTHON}" "-DOUTPUT=${pv_work}/${output}"
+      ${defines}
+      -P "${pv_source}/Testing/ParaView/RunHatchedSurface.cmake")
+  set_tests_properties(${name} PROPERTIES
+    LABELS paraview TIMEOUT 600 FIXTURES_REQUIRED paraview-plugin
+    ENVIRONMENT "${pv_environment}")
+endfunction ()
+
+# The scene every test draws: hatched_surface.py's defaults (a stroke map in object
+# space, tone from the light).
+set(pv_scene "SCRIPT_ARGS=--size,300")
+
+# one rank: the picture the README shows, against its baseline; ink but no shading
+vtkhatching_paraview_test(paraview-HatchedSurface ParaViewHatchedSurface.png
+  "${pv_scene}"
+  COMPARE=same "REFERENCE=${pv_source}/Testing/Data/Baseline/ParaViewHatchedSurface.png"
+  LIMIT=0.02 "CHECK_ARGS=--min-ink,0.05,--max-ink,0.6,--max-grey,0.25")
+set_tests_properties(paraview-HatchedSurface PROPERTIES FIXTURES_SETUP paraview-one-rank)
+
+if (VTKHATCHING_MPIEXEC)
+  # two ranks, each hatching its piece, composited by IceT: the one-rank picture
+  vtkhatching_paraview_test(paraview-Distributed ParaViewDistributed.png
+    "${pv_scene}" RANKS=2 EXPECT_PIECES=0..1
+    COMPARE=same "REFERENCE=${pv_work}/ParaViewHatchedSurface.png" LIMIT=0.005)
+  # the same without the reduction over ranks: strokes and tones break at the piece
+  # border, so the comparison above would have caught a per-piece representation
+  vtkhatching_paraview_test(paraview-DistributedPerPiece ParaViewDistributedPerPiece.png
+    "SCRIPT_ARGS=--per-piece"
+    RANKS=2 EXPECT_PIECES=0..1
+    COMPARE=differ "REFERENCE=${pv_work}/ParaViewHatchedSurface.png" LIMIT=0.02)
+  set_tests_properties(paraview-Distributed paraview-DistributedPerPiece PROPERTIES
+    FIXTURES_REQUIRED "paraview-plugin;paraview-one-rank" PROCESSORS 2)
+else ()
+  foreach (test paraview-Distributed paraview-DistributedPerPiece)
+    add_test(NAME ${test} COMMAND sh -c "echo 'skipped: mpiexec not found (openmpi-bin)'; exit 125")
+    set_tests_properties(${test} PROPERTIES LABELS paraview SKIP_RETURN_CODE 125)
+  endforeach ()
+endif ()
