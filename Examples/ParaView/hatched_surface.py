@@ -54,7 +54,7 @@ def main(argv):
     wavelet = simple.Wavelet()
     contour = simple.Contour(Input=wavelet, ContourBy=["POINTS", "RTData"], Isosurfaces=[157.0])
     contour.ComputeNormals = 1
-    elevation = simple.Elevation(Input=contour, LowPoint=[-10.0, -10.0, -10.0], HighPoint=[10.0, 10.0, 10.0])
+    elevation = simple.Elevation(Input=contour, LowPoint=[0.0, -10.0, 0.0], HighPoint=[0.0, 10.0, 0.0])
     # which rank each point lives on (the filter's name changed in 5.11)
     process_ids = getattr(simple, "ProcessIds", None) or simple.ProcessIdScalars
     pieces = process_ids(Input=elevation)

@@ -47,7 +47,7 @@ elseif (NOT EXISTS "${pv_dir}/../../../python3/dist-packages/paraview/simple.py"
 endif ()
 
 set(pv_tests paraview-PluginBuild paraview-HatchedSurface paraview-Distributed
-  paraview-DistributedPerPiece)
+  paraview-DistributedPerPiece paraview-DistributedTone)
 if (pv_skip)
   message(STATUS "vtkHatching: the paraview tests will be skipped: ${pv_skip}")
   foreach (test IN LISTS pv_tests)
@@ -120,8 +120,16 @@ if (VTKHATCHING_MPIEXEC)
     COMPARE=differ "REFERENCE=${pv_work}/ParaViewHatchedSurface.png" LIMIT=0.02)
   set_tests_properties(paraview-Distributed paraview-DistributedPerPiece PROPERTIES
     FIXTURES_REQUIRED "paraview-plugin;paraview-one-rank" PROCESSORS 2)
+  # tone from a point array (elevation along y) on two ranks: the tone function spans
+  # the global range, so the picture is the one-rank baseline (drawn by
+  # `hatched_surface.py --tone data` on one rank)
+  vtkhatching_paraview_test(paraview-DistributedTone ParaViewDistributedTone.png
+    "SCRIPT_ARGS=--tone,data" RANKS=2 EXPECT_PIECES=0..1
+    COMPARE=same "REFERENCE=${pv_source}/Testing/Data/Baseline/ParaViewHatchedSurfaceToneData.png"
+    LIMIT=0.005 "CHECK_ARGS=--min-ink,0.1")
+  set_tests_properties(paraview-DistributedTone PROPERTIES PROCESSORS 2)
 else ()
-  foreach (test paraview-Distributed paraview-DistributedPerPiece)
+  foreach (test paraview-Distributed paraview-DistributedPerPiece paraview-DistributedTone)
     add_test(NAME ${test} COMMAND sh -c "echo 'skipped: mpiexec not found (openmpi-bin)'; exit 125")
     set_tests_properties(${test} PROPERTIES LABELS paraview SKIP_RETURN_CODE 125)
   endforeach ()
