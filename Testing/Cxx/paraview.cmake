@@ -60,7 +60,6 @@ endif ()
 message(STATUS "vtkHatching: paraview tests with ${pv_dir}")
 
 set(pv_work "${CMAKE_BINARY_DIR}/Testing/ParaView")
-set(pv_source "${CMAKE_SOURCE_DIR}")
 get_filename_component(pv_source "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
 add_test(NAME paraview-PluginBuild
   COMMAND "${CMAKE_COMMAND}"
