@@ -7,6 +7,7 @@ set(classes
   vtkHatchingOutlinePass
   vtkHatchingPolyDataMapper
   vtkHatchingStyle
+  vtkHatchingWindowToImageFilter
   vtkPrincipalCurvatureDirections
   vtkStrokeMapSource)
 

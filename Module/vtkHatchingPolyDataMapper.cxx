@@ -22,6 +22,7 @@
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
+#include "vtkWindow.h"
 
 // shader snippets, embedded at build time from glsl/*.glsl
 #include "vtkHatchingCoordinatesFS.h"
@@ -513,14 +514,54 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   const double s = std::sin(angle);
   const double sx = 1.0 / (unit * style->GetStrokeScale() * tileUnits[0]);
   const double sy = 1.0 / (unit * style->GetStrokeScale() * tileUnits[1]);
-  const float matrix[4] = { static_cast<float>(sx * c), static_cast<float>(sx * s),
+  float matrix[4] = { static_cast<float>(sx * c), static_cast<float>(sx * s),
     static_cast<float>(-sy * s), static_cast<float>(sy * c) };
+  float offset[2] = { 0.0f, 0.0f };
+  if (this->Coordinates == vtkHatchingStyle::ScreenSpace)
+  {
+    this->SetTileParameters(ren, matrix, offset);
+  }
   program->SetUniform4f("hatchPatternMatrix", matrix);
-  const float offset[2] = { 0.0f, 0.0f };
   program->SetUniform2f("hatchPatternOffset", offset);
   program->SetUniformf("hatchSharpness", static_cast<float>(style->GetSharpness()));
   program->SetUniform3f("hatchInkColor", style->GetInkColor());
   program->SetUniform3f("hatchPaperColor", style->GetPaperColor());
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::SetTileParameters(
+  vtkRenderer* ren, float matrix[4], float offset[2])
+{
+  // A magnified picture (vtkRenderLargeImage, vtkWindowToImageFilter::SetScale) is drawn
+  // in tiles: the window shows the tile whose lower left corner is at TileViewport times
+  // the picture's size (the window's size times the tile scale). Screen-space patterns are placed
+  // in the picture's pixels divided by the tile scale, so tiles join without seams and
+  // the picture looks like the window, magnified. On screen: no change.
+  vtkWindow* window = ren ? ren->GetVTKWindow() : nullptr;
+  if (!window)
+  {
+    return;
+  }
+  int scale[2];
+  window->GetTileScale(scale);
+  double tile[4];
+  window->GetTileViewport(tile);
+  const int* size = window->GetSize();
+  if (scale[0] < 1 || scale[1] < 1 ||
+    (scale[0] == 1 && scale[1] == 1 && tile[0] == 0.0 && tile[1] == 0.0))
+  {
+    return;
+  }
+  // GetSize() is the whole picture's size while tiling (window size times tile scale)
+  const double origin[2] = { std::round(tile[0] * size[0]), std::round(tile[1] * size[1]) };
+  for (int row = 0; row < 2; ++row)
+  {
+    matrix[2 * row] /= scale[0];
+    matrix[2 * row + 1] /= scale[1];
+    // the pattern repeats with period 1 in its coordinates: keep the offset small
+    const double st = matrix[2 * row] * origin[0] + matrix[2 * row + 1] * origin[1];
+    offset[row] = static_cast<float>(st - std::floor(st));
+  }
 }
 
 //------------------------------------------------------------------------------

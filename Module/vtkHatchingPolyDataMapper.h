@@ -128,6 +128,9 @@ protected:
   /// Uniforms of the object-space (triplanar) coordinates.
   void SetObjectSpaceParameters(vtkShaderProgram* program);
 
+  /// Screen-space pattern matrix and offset for tiled (magnified) rendering.
+  void SetTileParameters(vtkRenderer* ren, float matrix[4], float offset[2]);
+
   /// Shader-affecting choices, packed; a change rebuilds the shaders.
   int ComputeShaderKey();
 

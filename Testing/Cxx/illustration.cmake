@@ -15,6 +15,8 @@ vtkhatching_add_tests(illustration
   TestIllustrationOutline.cxx
   # shadows (vtkShadowMapPass)
   TestIllustrationShadows.cxx
+  # print export (vtkHatchingWindowToImageFilter)
+  TestIllustrationPrintExport.cxx,NO_VALID
   )
 # TestIllustrationSSAO reads GL errors itself (vtkHatchingTestGL.h)
 target_link_libraries(vtkHatchingTests-illustration PRIVATE VTK::opengl)
