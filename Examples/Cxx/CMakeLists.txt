@@ -18,3 +18,10 @@ target_link_libraries(vtkHatchingGallery PRIVATE vtkHatching::Hatching
   VTK::FiltersGeneral VTK::FiltersSources VTK::FiltersTexture VTK::IOGeometry VTK::IOImage
   VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS vtkHatchingGallery MODULES vtkHatching::Hatching VTK::RenderingOpenGL2)
+
+# an A5 page at 300 dpi, saved in tiles with stroke sizes in points
+add_executable(vtkHatchingPrintExport PrintExport/PrintExport.cxx)
+target_link_libraries(vtkHatchingPrintExport PRIVATE vtkHatching::Hatching
+  VTK::CommonComputationalGeometry VTK::CommonSystem VTK::FiltersSources VTK::IOImage
+  VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS vtkHatchingPrintExport MODULES vtkHatching::Hatching VTK::RenderingOpenGL2)
