@@ -3,6 +3,7 @@
 vtk_module_find_package(PACKAGE glm)
 
 set(classes
+  vtkHatchingCompositePolyDataMapper
   vtkHatchingObjectFactory
   vtkHatchingOutlinePass
   vtkHatchingPolyDataMapper

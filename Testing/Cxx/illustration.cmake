@@ -10,6 +10,7 @@ vtkhatching_add_tests(illustration
   TestIllustrationSSAO.cxx,NO_VALID
   TestIllustrationViewports.cxx,NO_VALID
   TestIllustrationEdgesLines.cxx,NO_VALID
+  TestIllustrationComposite.cxx,NO_VALID
   # outlines (vtkHatchingOutlinePass)
   TestIllustrationOutlineWidth.cxx,NO_VALID
   TestIllustrationOutline.cxx
