@@ -28,7 +28,7 @@
 #include "vtkProperty.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkTransform.h"
-#include "vtkTransformPolyDataFilter.h"
+#include "vtkTransformFilter.h"
 #include "vtkVersionMacros.h"
 
 #if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 5, 0)
@@ -51,12 +51,12 @@ vtkSmartPointer<vtkPolyData> Moved(vtkAlgorithm* source, double x, double y, dou
   vtkNew<vtkTransform> transform;
   transform->Translate(x, y, 0);
   transform->Scale(scale, scale, scale);
-  vtkNew<vtkTransformPolyDataFilter> filter;
+  vtkNew<vtkTransformFilter> filter;
   filter->SetInputConnection(source->GetOutputPort());
   filter->SetTransform(transform);
   filter->Update();
   auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->ShallowCopy(filter->GetOutput());
+  out->ShallowCopy(filter->GetOutputDataObject(0));
   return out;
 }
 
