@@ -18,6 +18,8 @@ vtkhatching_add_tests(illustration
   TestIllustrationShadows.cxx
   # print export (vtkHatchingWindowToImageFilter)
   TestIllustrationPrintExport.cxx,NO_VALID
+  # the seed's extensions: normal maps
+  TestIllustrationNormalMap.cxx
   )
 # TestIllustrationSSAO reads GL errors itself (vtkHatchingTestGL.h)
 target_link_libraries(vtkHatchingTests-illustration PRIVATE VTK::opengl)
