@@ -49,7 +49,8 @@ enum ShaderKeyBits
   KeyThresholdShift = 3,   // two bits
   KeyCoordinatesShift = 5, // two bits
   KeyToneShift = 7,        // two bits
-  KeyLineScreen = 1 << 9
+  KeyLineScreen = 1 << 9,
+  KeyInkFromColor = 1 << 10
 };
 }
 
@@ -173,6 +174,7 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
       style->GetScreen() == vtkHatchingStyle::LineScreen
     ? KeyLineScreen
     : 0;
+  key |= style->GetInkFromColor() ? KeyInkFromColor : 0;
   return key;
 }
 
@@ -353,6 +355,10 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
           << (fs.find("edgeOpacity") != std::string::npos ? "(emix * edgeOpacity)" : "emix")
           << "\n";
     }
+    if (this->Style->GetInkFromColor())
+    {
+      dec << "#define HATCH_INK_FROM_COLOR\n";
+    }
     if (this->Tone == vtkHatchingStyle::ToneFromData)
     {
       dec << "#define HATCH_TONE_DATA\n";
@@ -373,8 +379,11 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
     // After VTK's lighting code, which ends by writing gl_FragData[0] and re-appends
     // the tag; keep the tag for later passes.
     std::string fs = shaders[vtkShader::Fragment]->GetSource();
-    vtkShaderProgram::Substitute(
-      fs, "//VTK::Light::Impl", std::string(vtkHatchingInkFS) + "  //VTK::Light::Impl\n", false);
+    // VTK's lighting code (not the unlit one) declares `vec3 diffuse =`
+    const std::string lit =
+      fs.find("vec3 diffuse =") != std::string::npos ? "\n#define HATCH_LIT\n" : "";
+    vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
+      lit + std::string(vtkHatchingInkFS) + "  //VTK::Light::Impl\n", false);
     shaders[vtkShader::Fragment]->SetSource(fs);
   }
 }
@@ -486,7 +495,8 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
 
   vtkShaderProgram* program = cellBO.Program;
-  if (!program || !program->IsUniformUsed("hatchInkColor"))
+  // (the pattern matrix: the ink colour is unused when the ink comes from the colour)
+  if (!program || !program->IsUniformUsed("hatchPatternMatrix"))
   {
     return;
   }

@@ -216,6 +216,16 @@ void vtkHatchingStyle::SetInkColor(double r, double g, double b)
 }
 
 //------------------------------------------------------------------------------
+void vtkHatchingStyle::SetInkFromColor(bool on)
+{
+  if (on != this->InkFromColor)
+  {
+    this->InkFromColor = on;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkHatchingStyle::SetPaperColor(double r, double g, double b)
 {
   const double c[3] = { Clamp01(r), Clamp01(g), Clamp01(b) };
@@ -541,6 +551,7 @@ void vtkHatchingStyle::PrintSelf(ostream& os, vtkIndent indent)
      << this->InkColor[2] << ")\n";
   os << indent << "PaperColor: (" << this->PaperColor[0] << ", " << this->PaperColor[1] << ", "
      << this->PaperColor[2] << ")\n";
+  os << indent << "InkFromColor: " << (this->InkFromColor ? "On" : "Off") << "\n";
   os << indent << "StrokeMapData: " << this->StrokeMapData.GetPointer() << "\n";
   os << indent << "StrokeMapConnection: " << this->StrokeMapConnection.GetPointer() << "\n";
 }

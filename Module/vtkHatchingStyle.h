@@ -238,6 +238,19 @@ public:
 
   ///@{
   /**
+   * Draw the ink in the surface's own colour (the actor's colour or its scalar colours)
+   * instead of InkColor. The tone then comes from the light alone (the lit colour's
+   * luminance divided by the surface colour's), so a red and a blue region under the
+   * same light get the same amount of ink, in red and in blue. Unlit surfaces keep the
+   * tone of their colour. Default off.
+   */
+  void SetInkFromColor(bool on);
+  vtkGetMacro(InkFromColor, bool);
+  vtkBooleanMacro(InkFromColor, bool);
+  ///@}
+
+  ///@{
+  /**
    * The stroke map for the StrokeMap mode: a one-component image (any scalar type;
    * unsigned char maps 0..255 to 0..1, float and double are taken as 0..1), as made
    * by vtkStrokeMapSource. Either the data itself or a pipeline connection, which is
@@ -310,6 +323,7 @@ protected:
   vtkTimeStamp ToneTime;
   double InkColor[3] = { 0.0, 0.0, 0.0 };
   double PaperColor[3] = { 1.0, 1.0, 1.0 };
+  bool InkFromColor = false;
 
   vtkSmartPointer<vtkImageData> StrokeMapData;
   vtkSmartPointer<vtkAlgorithmOutput> StrokeMapConnection;

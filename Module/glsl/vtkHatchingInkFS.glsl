@@ -9,8 +9,17 @@
 #elif defined(HATCH_TONE_DATA_LIGHT)
     hatchI *= hatchToneVSOutput; // the data sets how dark, the light modulates it
 #endif
+    vec3 hatchInk = hatchInkColor;
+#if defined(HATCH_INK_FROM_COLOR)
+    // the surface's colour is the ink; under VTK's lighting the tone is the light's
+    // share of it (lit luminance over the colour's), so colours differ in hue only
+    hatchInk = clamp(ambientColor + diffuseColor, 0.0, 1.0);
+#if defined(HATCH_LIT) && !defined(HATCH_TONE_DATA)
+    hatchI = clamp(hatchI / max(hatchLuminance(hatchInk), 1e-3), 0.0, 1.0);
+#endif
+#endif
     float hatchPaper = hatchPaperAmount(hatchI);
-    gl_FragData[0].rgb = mix(hatchInkColor, hatchPaperColor, hatchPaper);
+    gl_FragData[0].rgb = mix(hatchInk, hatchPaperColor, hatchPaper);
 #if defined(HATCH_EDGE_MIX)
     gl_FragData[0].rgb = mix(gl_FragData[0].rgb, edgeColor, HATCH_EDGE_MIX);
 #endif

@@ -20,6 +20,8 @@ vtkhatching_add_tests(illustration
   TestIllustrationPrintExport.cxx,NO_VALID
   # the seed's extensions: normal maps
   TestIllustrationNormalMap.cxx
+  # coloured ink
+  TestIllustrationColorInk.cxx
   )
 # TestIllustrationSSAO reads GL errors itself (vtkHatchingTestGL.h)
 target_link_libraries(vtkHatchingTests-illustration PRIVATE VTK::opengl)
