@@ -143,6 +143,10 @@ void vtkHatchingOutlinePass::RenderDelegate(const vtkRenderState* s, int w, int 
   this->FrameBufferObject->ActivateDrawBuffers(1);
   this->FrameBufferObject->AddDepthAttachment(this->DepthTexture);
   this->FrameBufferObject->StartNonOrtho(w, h);
+  // the buffer starts at 0: a renderer's viewport and scissor box (its origin in the
+  // window) would clip it
+  ostate->vtkglViewport(0, 0, w, h);
+  ostate->vtkglScissor(0, 0, w, h);
 
   // transparent black, so a layered (transparent) renderer composites correctly; an
   // opaque renderer clears to its background in its camera pass
@@ -215,6 +219,8 @@ bool vtkHatchingOutlinePass::RenderEdges(
   this->FrameBufferObject->AddColorAttachment(0, this->EdgeTexture);
   this->FrameBufferObject->ActivateDrawBuffers(1);
   this->FrameBufferObject->StartNonOrtho(w, h);
+  ostate->vtkglViewport(0, 0, w, h);
+  ostate->vtkglScissor(0, 0, w, h);
   this->EdgeQuad->Render();
   this->FrameBufferObject->RemoveColorAttachments(1);
   ostate->PopFramebufferBindings();

@@ -162,5 +162,49 @@ int TestIllustrationOutlineWidth(int argc, char* argv[])
   scene.Renderer->SetPass(nullptr);
   scene.Window->Render();
   outline->ReleaseGraphicsResources(scene.Window);
+
+  // two viewports (left and right half), each outlined by its own pass: the lines sit at
+  // the quads' edges in each viewport (the pass works at the renderer's origin)
+  vtkNew<vtkRenderWindow> window;
+  window->SetMultiSamples(0);
+  window->SetSize(300, 150);
+  vtkNew<vtkPlaneSource> unit;
+  vtkHatchingOutlinePass* passes[2];
+  for (int v = 0; v < 2; ++v)
+  {
+    vtkNew<vtkRenderer> renderer;
+    renderer->SetBackground(1, 1, 1);
+    renderer->SetViewport(0.5 * v, 0, 0.5 * (v + 1), 1);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(unit->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->LightingOff();
+    renderer->AddActor(actor);
+    vtkHatchingTest::LookAtQuad(renderer, 1.0); // the quad spans the middle half
+    passes[v] = vtkHatchingOutlinePass::Install(renderer);
+    passes[v]->SetWidth(2.0);
+    window->AddRenderer(renderer);
+  }
+  window->Render();
+  auto halves = vtkHatchingTest::Capture(window);
+  vtkHatchingTest::Save(halves, argc, argv, "TestIllustrationOutlineViewports");
+  // quad x in [-0.5, 0.5] of a view spanning [-1, 1]: edges at 37.5 and 112.5 (+150)
+  for (int v = 0; v < 2; ++v)
+  {
+    const int edges[2] = { 37 + 150 * v, 112 + 150 * v };
+    for (int e = 0; e < 2; ++e)
+    {
+      const double measured = RowInk(halves, edges[e] - 8, edges[e] + 8, 70);
+      ok &= Check(std::abs(measured - 2.0) < 0.25,
+        "viewport " + Num(v) + ", edge at " + Num(edges[e]) + ": width " + Num(measured));
+    }
+    const double inside = vtkHatchingTest::MeanInk(halves, 150 * v + 50, 150 * v + 100, 50, 100);
+    ok &= Check(inside < 0.002, "viewport " + Num(v) + ": clean inside (" + Num(inside) + ")");
+  }
+  for (auto* pass : passes)
+  {
+    pass->ReleaseGraphicsResources(window);
+  }
   return ok ? 0 : 1;
 }
