@@ -4,6 +4,7 @@ vtk_module_find_package(PACKAGE glm)
 
 set(classes
   vtkCurvatureStrokeCoordinates
+  vtkHatchingCompositePolyDataMapper
   vtkHatchingObjectFactory
   vtkHatchingOutlinePass
   vtkHatchingPolyDataMapper
@@ -11,6 +12,7 @@ set(classes
   vtkHatchingRegionLegendSource
   vtkHatchingRegionTable
   vtkHatchingStyle
+  vtkHatchingWindowToImageFilter
   vtkPrincipalCurvatureDirections
   vtkStrokeMapSource)
 

@@ -28,6 +28,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkStringArray.h"
 #include "vtkTextureObject.h"
+#include "vtkWindow.h"
 
 // shader snippets, embedded at build time from glsl/*.glsl
 #include "vtkHatchingCoordinatesFS.h"
@@ -60,6 +61,7 @@ enum ShaderKeyBits
   KeyCoordinatesShift = 5, // two bits
   KeyToneShift = 7,        // two bits
   KeyLineScreen = 1 << 9,
+  KeyInkFromColor = 1 << 10,
   // per-cell attributes (vtkHatchingRegionsFS.glsl), kept apart from the bits above
   KeyRegions = 1 << 20,
   KeyCellTone = 1 << 21
@@ -231,6 +233,7 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
     ? KeyLineScreen
     : 0;
   key |= this->UseOctaves() ? KeyOctaves : 0;
+  key |= style->GetInkFromColor() ? KeyInkFromColor : 0;
   return key;
 }
 
@@ -470,6 +473,10 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
           << (fs.find("edgeOpacity") != std::string::npos ? "(emix * edgeOpacity)" : "emix")
           << "\n";
     }
+    if (this->Style->GetInkFromColor())
+    {
+      dec << "#define HATCH_INK_FROM_COLOR\n";
+    }
     if (this->Tone == vtkHatchingStyle::ToneFromData)
     {
       dec << "#define HATCH_TONE_DATA\n";
@@ -494,8 +501,11 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
     // After VTK's lighting code, which ends by writing gl_FragData[0] and re-appends
     // the tag; keep the tag for later passes.
     std::string fs = shaders[vtkShader::Fragment]->GetSource();
-    vtkShaderProgram::Substitute(
-      fs, "//VTK::Light::Impl", std::string(vtkHatchingInkFS) + "  //VTK::Light::Impl\n", false);
+    // VTK's lighting code (not the unlit one) declares `vec3 diffuse =`
+    const std::string lit =
+      fs.find("vec3 diffuse =") != std::string::npos ? "\n#define HATCH_LIT\n" : "";
+    vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
+      lit + std::string(vtkHatchingInkFS) + "  //VTK::Light::Impl\n", false);
     shaders[vtkShader::Fragment]->SetSource(fs);
   }
 }
@@ -626,7 +636,8 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
 
   vtkShaderProgram* program = cellBO.Program;
-  if (!program || !program->IsUniformUsed("hatchInkColor"))
+  // (the pattern matrix: the ink colour is unused when the ink comes from the colour)
+  if (!program || !program->IsUniformUsed("hatchPatternMatrix"))
   {
     return;
   }
@@ -659,10 +670,14 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   const double s = std::sin(angle);
   const double sx = 1.0 / (unit * style->GetStrokeScale() * tileUnits[0]);
   const double sy = 1.0 / (unit * style->GetStrokeScale() * tileUnits[1]);
-  const float matrix[4] = { static_cast<float>(sx * c), static_cast<float>(sx * s),
+  float matrix[4] = { static_cast<float>(sx * c), static_cast<float>(sx * s),
     static_cast<float>(-sy * s), static_cast<float>(sy * c) };
+  float offset[2] = { 0.0f, 0.0f };
+  if (this->Coordinates == vtkHatchingStyle::ScreenSpace)
+  {
+    this->SetTileParameters(ren, matrix, offset);
+  }
   program->SetUniform4f("hatchPatternMatrix", matrix);
-  const float offset[2] = { 0.0f, 0.0f };
   program->SetUniform2f("hatchPatternOffset", offset);
   program->SetUniformf("hatchSharpness", static_cast<float>(style->GetSharpness()));
   program->SetUniform3f("hatchInkColor", style->GetInkColor());
@@ -726,6 +741,42 @@ void vtkHatchingPolyDataMapper::SetCoherenceParameters(
   if (haveCurve && program->IsUniformUsed("hatchToneCurve"))
   {
     program->SetUniform1fv("hatchToneCurve", static_cast<int>(curve.size()), curve.data());
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::SetTileParameters(
+  vtkRenderer* ren, float matrix[4], float offset[2])
+{
+  // A magnified picture (vtkRenderLargeImage, vtkWindowToImageFilter::SetScale) is drawn
+  // in tiles: the window shows the tile whose lower left corner is at TileViewport times
+  // the picture's size (the window's size times the tile scale). Screen-space patterns are placed
+  // in the picture's pixels divided by the tile scale, so tiles join without seams and
+  // the picture looks like the window, magnified. On screen: no change.
+  vtkWindow* window = ren ? ren->GetVTKWindow() : nullptr;
+  if (!window)
+  {
+    return;
+  }
+  int scale[2];
+  window->GetTileScale(scale);
+  double tile[4];
+  window->GetTileViewport(tile);
+  const int* size = window->GetSize();
+  if (scale[0] < 1 || scale[1] < 1 ||
+    (scale[0] == 1 && scale[1] == 1 && tile[0] == 0.0 && tile[1] == 0.0))
+  {
+    return;
+  }
+  // GetSize() is the whole picture's size while tiling (window size times tile scale)
+  const double origin[2] = { std::round(tile[0] * size[0]), std::round(tile[1] * size[1]) };
+  for (int row = 0; row < 2; ++row)
+  {
+    matrix[2 * row] /= scale[0];
+    matrix[2 * row + 1] /= scale[1];
+    // the pattern repeats with period 1 in its coordinates: keep the offset small
+    const double st = matrix[2 * row] * origin[0] + matrix[2 * row + 1] * origin[1];
+    offset[row] = static_cast<float>(st - std::floor(st));
   }
 }
 

@@ -177,6 +177,8 @@ protected:
   std::string GetCellAttributeDefines() const;
   std::string GetCellAttributeCode() const;
   ///@}
+  /// Screen-space pattern matrix and offset for tiled (magnified) rendering.
+  void SetTileParameters(vtkRenderer* ren, float matrix[4], float offset[2]);
 
   /// Shader-affecting choices, packed; a change rebuilds the shaders.
   int ComputeShaderKey();

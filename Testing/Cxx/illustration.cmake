@@ -10,11 +10,18 @@ vtkhatching_add_tests(illustration
   TestIllustrationSSAO.cxx,NO_VALID
   TestIllustrationViewports.cxx,NO_VALID
   TestIllustrationEdgesLines.cxx,NO_VALID
+  TestIllustrationComposite.cxx,NO_VALID
   # outlines (vtkHatchingOutlinePass)
   TestIllustrationOutlineWidth.cxx,NO_VALID
   TestIllustrationOutline.cxx
   # shadows (vtkShadowMapPass)
   TestIllustrationShadows.cxx
+  # print export (vtkHatchingWindowToImageFilter)
+  TestIllustrationPrintExport.cxx,NO_VALID
+  # the seed's extensions: normal maps
+  TestIllustrationNormalMap.cxx
+  # coloured ink
+  TestIllustrationColorInk.cxx
   )
 # TestIllustrationSSAO reads GL errors itself (vtkHatchingTestGL.h)
 target_link_libraries(vtkHatchingTests-illustration PRIVATE VTK::opengl)
