@@ -5,4 +5,5 @@ vtkhatching_add_tests(coherence
   TestCoherenceZoom.cxx,NO_VALID
   TestCoherenceRotation.cxx,NO_VALID
   TestCoherenceMirror.cxx,NO_VALID
+  TestCoherenceAntialiasing.cxx,NO_VALID
   )
