@@ -144,6 +144,13 @@ int TestCoherenceToneCurve(int argc, char* argv[])
       s.Name, ink, [](double I) { return 1.0 - I; }, 0.05);
   }
 
+  // for the README's plot only (not checked): the stroke map without scale coherence,
+  // whose filtered texels draw mid tones up to 0.08 off
+  style->SetModeToStrokeMap();
+  style->SetScaleCoherence(false);
+  write("stroke map, ScaleCoherence off (not checked)", MeasureCurve(scene));
+  style->SetScaleCoherence(true);
+
   // the tone curve controls: a gamma, then a user function instead; uniforms only
   style->SetThreshold(aa);
   style->SetCoordinateMode(tc);

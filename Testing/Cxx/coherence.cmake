@@ -6,4 +6,5 @@ vtkhatching_add_tests(coherence
   TestCoherenceRotation.cxx,NO_VALID
   TestCoherenceMirror.cxx,NO_VALID
   TestCoherenceAntialiasing.cxx,NO_VALID
+  TestCoherenceZoomStrip.cxx,NO_VALID
   )
