@@ -7,7 +7,8 @@ set(classes
   vtkHatchingPolyDataMapper
   vtkHatchingStyle
   vtkPrincipalCurvatureDirections
-  vtkStrokeMapSource)
+  vtkStrokeMapSource
+  vtkTonalArtMapSource)
 
 # Not wrapped: the GLM mirror is C++ templates, and parsing GLM would only slow the
 # wrapping tools down (minutes) for nothing a wrapped language could call.

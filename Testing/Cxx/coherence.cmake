@@ -7,4 +7,5 @@ vtkhatching_add_tests(coherence
   TestCoherenceMirror.cxx,NO_VALID
   TestCoherenceAntialiasing.cxx,NO_VALID
   TestCoherenceZoomStrip.cxx,NO_VALID
+  TestCoherenceTonalArtMap.cxx,NO_VALID
   )
