@@ -492,7 +492,10 @@ struct Octave
 
 inline Octave OctaveOf(float rate, float target)
 {
-  const float L = glm::clamp(std::log2(target / std::max(rate, 1e-12f)), -40.0f, 40.0f);
+  float L = glm::clamp(std::log2(target / std::max(rate, 1e-12f)), -40.0f, 40.0f);
+  // at (about) the wanted size, octave k alone: screen space, exact zooms
+  const float n = std::floor(L + 0.5f);
+  L = std::abs(L - n) < 1e-3f ? n : L;
   Octave o;
   o.K = std::floor(L);
   o.F = L - o.K;

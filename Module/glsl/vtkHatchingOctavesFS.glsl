@@ -28,6 +28,9 @@ vec2 hatchOctaveOf(vec2 st)
 {
   float rate = max(length(dFdx(st)), length(dFdy(st)));
   float L = clamp(log2(hatchOctaveRate / max(rate, 1e-12)), -40.0, 40.0);
+  // at (about) the wanted size, octave k alone: screen space, exact zooms
+  float n = floor(L + 0.5);
+  L = abs(L - n) < 1e-3 ? n : L;
   float k = floor(L);
   return vec2(k, L - k);
 }
