@@ -648,7 +648,9 @@ inline double PredictMeanInkOctaves(const std::vector<float>& pattern, int width
   bool halftone, bool lineScreen, const float* table, float share, float I, bool antialiased,
   float sharpness, const glm::mat2& A, const glm::vec2& b, float target, int pixelsX, int pixelsY)
 {
-  const float rate = std::max(glm::length(A[0]), glm::length(A[1]));
+  // the line screen by the change across its lines, 2D patterns by the largest change
+  const float rate = lineScreen ? glm::length(glm::vec2(A[0].y, A[1].y))
+                                : std::max(glm::length(A[0]), glm::length(A[1]));
   const Octave o = OctaveOf(rate, target);
   const float s = std::exp2(o.K);
   const float f = o.F;

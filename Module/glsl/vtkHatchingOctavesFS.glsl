@@ -23,10 +23,16 @@ uniform float hatchOctaveRate;  // wanted pattern tiles per pixel
 uniform float hatchOctaveShare; // share of octave k + 1's strokes that octave k has
 uniform float hatchOctaveTable[HATCH_OCTAVE_ROWS * HATCH_OCTAVE_COLUMNS];
 
-// octave k (floor) and blend f (fract) of pattern coordinates st, from their derivatives
+// octave k (floor) and blend f (fract) of pattern coordinates st, from their derivatives:
+// the line screen by the change of st.y alone (across its lines; a stretch along them
+// does not show), 2D patterns by their most compressed direction
 vec2 hatchOctaveOf(vec2 st)
 {
+#if defined(HATCH_LINE_SCREEN)
+  float rate = length(vec2(dFdx(st.y), dFdy(st.y)));
+#else
   float rate = max(length(dFdx(st)), length(dFdy(st)));
+#endif
   float L = clamp(log2(hatchOctaveRate / max(rate, 1e-12)), -40.0, 40.0);
   // at (about) the wanted size, octave k alone: screen space, exact zooms
   float n = floor(L + 0.5);
