@@ -555,22 +555,21 @@ void vtkHatchingPolyDataMapper::SetCoherenceParameters(
   }
   if (program->IsUniformUsed("hatchOctaveShare"))
   {
-    std::vector<float> table;
     float share = 0.5f;
-    if (style->GetOctaveTable(table, share) && program->IsUniformUsed("hatchOctaveTable"))
+    const std::vector<float>* table = style->GetOctaveTable(share);
+    if (table && program->IsUniformUsed("hatchOctaveTable"))
     {
-      program->SetUniform1fv("hatchOctaveTable", static_cast<int>(table.size()), table.data());
+      program->SetUniform1fv("hatchOctaveTable", static_cast<int>(table->size()), table->data());
     }
     program->SetUniformf("hatchOctaveShare", share);
   }
   // tone curve: uniforms only (the style resamples the curve when it changes)
   program->SetUniformf("hatchToneGamma", static_cast<float>(style->GetToneGamma()));
-  std::vector<float> curve;
-  const bool haveCurve = style->GetToneCurveSamples(curve);
-  program->SetUniformi("hatchToneCurveOn", haveCurve ? 1 : 0);
-  if (haveCurve && program->IsUniformUsed("hatchToneCurve"))
+  const std::vector<float>* curve = style->GetToneCurveSamples();
+  program->SetUniformi("hatchToneCurveOn", curve ? 1 : 0);
+  if (curve && program->IsUniformUsed("hatchToneCurve"))
   {
-    program->SetUniform1fv("hatchToneCurve", static_cast<int>(curve.size()), curve.data());
+    program->SetUniform1fv("hatchToneCurve", static_cast<int>(curve->size()), curve->data());
   }
 }
 

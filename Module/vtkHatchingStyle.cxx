@@ -556,12 +556,13 @@ vtkPiecewiseFunction* vtkHatchingStyle::GetToneCurve()
 }
 
 //------------------------------------------------------------------------------
-bool vtkHatchingStyle::GetOctaveTable(std::vector<float>& table, float& share)
+const std::vector<float>* vtkHatchingStyle::GetOctaveTable(float& share)
 {
   const bool halftone = this->Mode == Halftone;
   if (halftone && this->Screen == LineScreen)
   {
-    return false;
+    share = 0.5f;
+    return nullptr;
   }
   const vtkMTimeType t = this->GetPatternMTime();
   const int mode = halftone ? this->Screen : -2;
@@ -581,17 +582,16 @@ bool vtkHatchingStyle::GetOctaveTable(std::vector<float>& table, float& share)
     this->OctaveTableTime = t;
     this->OctaveTableMode = mode;
   }
-  table = this->OctaveTable;
   share = this->OctaveTableShare;
-  return true;
+  return &this->OctaveTable;
 }
 
 //------------------------------------------------------------------------------
-bool vtkHatchingStyle::GetToneCurveSamples(std::vector<float>& samples)
+const std::vector<float>* vtkHatchingStyle::GetToneCurveSamples()
 {
   if (!this->ToneCurve)
   {
-    return false;
+    return nullptr;
   }
   const vtkMTimeType t = this->ToneCurve->GetMTime();
   if (t != this->ToneCurveSampledTime || this->ToneCurveSamples.empty())
@@ -607,8 +607,7 @@ bool vtkHatchingStyle::GetToneCurveSamples(std::vector<float>& samples)
     }
     this->ToneCurveSampledTime = t;
   }
-  samples = this->ToneCurveSamples;
-  return true;
+  return &this->ToneCurveSamples;
 }
 
 //------------------------------------------------------------------------------

@@ -326,16 +326,16 @@ public:
   /**
    * The octave table of the current pattern for scale coherence
    * (vtkHatching::OctaveCoverageTable) and the share of octave k + 1's strokes that
-   * octave k holds. False (nothing written) for the line screen, whose blend is exact
-   * without a table. Measured again only when the pattern changed. Used by the mapper.
+   * octave k holds. Null (share 1/2) for the line screen, whose blend is exact without
+   * a table. Measured again only when the pattern changed. Used by the mapper.
    */
-  bool GetOctaveTable(std::vector<float>& table, float& share);
+  const std::vector<float>* GetOctaveTable(float& share);
 
   /**
-   * The tone curve as the shader gets it: `samples` receives 65 values at I = i / 64,
-   * or nothing (false returned) without a curve. Resampled only when the curve changed.
+   * The tone curve as the shader gets it: 65 values at I = i / 64, or null without a
+   * curve. Resampled only when the curve changed.
    */
-  bool GetToneCurveSamples(std::vector<float>& samples);
+  const std::vector<float>* GetToneCurveSamples();
 
 protected:
   vtkHatchingStyle();

@@ -64,9 +64,8 @@ int TestCoherenceMirror(int, char*[])
     int w = 0;
     int h = 0;
     style->GetPatternTexels(texels, w, h);
-    std::vector<float> table;
     float share = 0.5f;
-    const bool haveTable = style->GetOctaveTable(table, share);
+    const std::vector<float>* table = style->GetOctaveTable(share);
     double tile[2];
     style->GetPatternTileUnits(tile);
     const bool halftone = c.Mode == vtkHatchingStyle::Halftone;
@@ -94,9 +93,8 @@ int TestCoherenceMirror(int, char*[])
         scene.Window->Render();
         const double gpu = vtkHatchingTest::MeanInk(vtkHatchingTest::Capture(scene.Window));
         const double cpu = vtkHatching::PredictMeanInkOctaves(texels, w, h, halftone, line,
-          haveTable ? table.data() : nullptr, share, I,
-          c.Threshold == vtkHatchingStyle::Antialiased, static_cast<float>(style->GetSharpness()),
-          A, b, target, size, size);
+          table ? table->data() : nullptr, share, I, c.Threshold == vtkHatchingStyle::Antialiased,
+          static_cast<float>(style->GetSharpness()), A, b, target, size, size);
         maxError = std::max(maxError, std::abs(gpu - cpu));
         if (std::abs(gpu - cpu) > 0.02)
         {

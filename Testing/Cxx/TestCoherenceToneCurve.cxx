@@ -14,10 +14,12 @@
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTestUtilities.h"
 
+#include "vtkCommand.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlaneSource.h"
 #include "vtkProperty.h"
+#include "vtkTestErrorObserver.h"
 #include "vtkTestUtilities.h"
 
 #include <cmath>
@@ -220,6 +222,18 @@ int TestCoherenceToneCurve(int argc, char* argv[])
     curve->AddPoint(0.3, 0.1 * frame);
     scene.Window->Render();
   }
+  // bad values: refused or clamped, with a message
+  vtkNew<vtkTest::ErrorObserver> observer;
+  style->AddObserver(vtkCommand::ErrorEvent, observer);
+  style->AddObserver(vtkCommand::WarningEvent, observer);
+  style->SetToneGamma(1.5);
+  style->SetToneGamma(std::nan(""));
+  ok &= vtkHatchingTest::Says(observer, true, "ToneGamma must be finite", "NaN gamma is refused");
+  ok &= Check(style->GetToneGamma() == 1.5, "a refused gamma keeps the old one");
+  style->SetToneGamma(100.0);
+  ok &= vtkHatchingTest::Says(observer, false, "outside [0.05, 20]", "gamma 100 warns");
+  ok &= Check(style->GetToneGamma() == 20.0, "gamma 100 is clamped to 20");
+  style->SetToneGamma(1.0);
   ok &= Check(scene.Mapper->GetShaderBuildCount() == built &&
       scene.Mapper->GetPatternUploadCount() == uploaded,
     "6 frames of changed ToneGamma and ToneCurve: no shader build, no upload");
