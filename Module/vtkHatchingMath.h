@@ -492,7 +492,10 @@ struct Octave
 
 inline Octave OctaveOf(float rate, float target)
 {
-  const float L = glm::clamp(std::log2(target / std::max(rate, 1e-12f)), -40.0f, 40.0f);
+  float L = glm::clamp(std::log2(target / std::max(rate, 1e-12f)), -40.0f, 40.0f);
+  // at (about) the wanted size, octave k alone: screen space, exact zooms
+  const float n = std::floor(L + 0.5f);
+  L = std::abs(L - n) < 1e-3f ? n : L;
   Octave o;
   o.K = std::floor(L);
   o.F = L - o.K;
@@ -645,7 +648,9 @@ inline double PredictMeanInkOctaves(const std::vector<float>& pattern, int width
   bool halftone, bool lineScreen, const float* table, float share, float I, bool antialiased,
   float sharpness, const glm::mat2& A, const glm::vec2& b, float target, int pixelsX, int pixelsY)
 {
-  const float rate = std::max(glm::length(A[0]), glm::length(A[1]));
+  // the line screen by the change across its lines, 2D patterns by the largest change
+  const float rate = lineScreen ? glm::length(glm::vec2(A[0].y, A[1].y))
+                                : std::max(glm::length(A[0]), glm::length(A[1]));
   const Octave o = OctaveOf(rate, target);
   const float s = std::exp2(o.K);
   const float f = o.F;
