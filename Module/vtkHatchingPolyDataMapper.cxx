@@ -299,6 +299,14 @@ void vtkHatchingPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act
   if (this->Hatching && this->Regions)
   {
     this->UpdateRegionScreens(ren);
+    // the shader samples only the patterns the regions use: a table edit that brings
+    // in another kind of pattern rebuilds it once (the buffers are built by now)
+    const int patterns = this->ComputeRegionPatterns();
+    if (patterns != this->RegionPatterns)
+    {
+      this->RegionPatterns = patterns;
+      this->ShaderKeyTime.Modified();
+    }
   }
 }
 
@@ -980,7 +988,6 @@ void vtkHatchingPolyDataMapper::SetRegionParameters(vtkShaderProgram* program, d
     program->SetUniformi("hatchRegionScreens", this->RegionScreens->GetTextureUnit());
   }
   vtkHatchingStyle* style = this->Style;
-  vtkHatchingRegionTable* table = this->RegionTable;
   double mapUnits[2];
   style->GetPatternTileUnits(mapUnits);
   float matrices[RegionSlots][4] = {};
@@ -992,20 +999,7 @@ void vtkHatchingPolyDataMapper::SetRegionParameters(vtkShaderProgram* program, d
     double angle = 0.0;
     double spacing = 1.0;
     double intensity = 0.5;
-    if (this->RegionOverflow && slot == RegionSlots - 1)
-    {
-      table->GetDefaultRegion(pattern, angle, spacing, intensity);
-    }
-    else if (!this->RegionSlotLabels.empty())
-    {
-      table->LookUpLabel(this->RegionSlotLabels[static_cast<std::size_t>(slot)], slot, pattern,
-        angle, spacing, intensity);
-    }
-    else
-    {
-      table->LookUp(
-        this->RegionSlotValues[static_cast<std::size_t>(slot)], pattern, angle, spacing, intensity);
-    }
+    this->LookUpRegionSlot(slot, pattern, angle, spacing, intensity);
     // screens span 8 units per period, the style's map its own tile
     const bool map = pattern == vtkHatchingRegionTable::StrokeMap;
     const double a = (style->GetAngle() + angle) * M_PI / 180.0;
@@ -1024,12 +1018,58 @@ void vtkHatchingPolyDataMapper::SetRegionParameters(vtkShaderProgram* program, d
 }
 
 //------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::LookUpRegionSlot(
+  int slot, int& pattern, double& angle, double& spacing, double& intensity)
+{
+  vtkHatchingRegionTable* table = this->RegionTable;
+  if (this->RegionOverflow && slot == RegionSlots - 1)
+  {
+    table->GetDefaultRegion(pattern, angle, spacing, intensity);
+  }
+  else if (!this->RegionSlotLabels.empty())
+  {
+    table->LookUpLabel(this->RegionSlotLabels[static_cast<std::size_t>(slot)], slot, pattern, angle,
+      spacing, intensity);
+  }
+  else
+  {
+    table->LookUp(
+      this->RegionSlotValues[static_cast<std::size_t>(slot)], pattern, angle, spacing, intensity);
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkHatchingPolyDataMapper::ComputeRegionPatterns()
+{
+  int patterns = 0;
+  const int used = std::min<int>(RegionSlots, static_cast<int>(this->RegionSlotValues.size()));
+  for (int slot = 0; slot < used; ++slot)
+  {
+    int pattern = vtkHatchingRegionTable::Lines;
+    double angle, spacing, intensity;
+    this->LookUpRegionSlot(slot, pattern, angle, spacing, intensity);
+    patterns |= 1 << pattern;
+  }
+  return patterns;
+}
+
+//------------------------------------------------------------------------------
 std::string vtkHatchingPolyDataMapper::GetCellAttributeDefines() const
 {
   std::string defines;
   if (this->Regions)
   {
     defines += "#define HATCH_REGIONS\n";
+    const int screens = (1 << vtkHatchingRegionTable::CrossHatch) |
+      (1 << vtkHatchingRegionTable::Dots) | (1 << vtkHatchingRegionTable::Stipple);
+    if (this->RegionPatterns & screens)
+    {
+      defines += "#define HATCH_REGION_SCREENS\n";
+    }
+    if (this->RegionPatterns & (1 << vtkHatchingRegionTable::StrokeMap))
+    {
+      defines += "#define HATCH_REGION_MAP\n";
+    }
   }
   if (this->CellTone)
   {

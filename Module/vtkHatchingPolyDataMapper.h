@@ -168,6 +168,10 @@ protected:
   void BuildCellAttributes(vtkRenderer* ren, vtkActor* act);
   void UpdateRegionScreens(vtkRenderer* ren);
   void SetRegionParameters(vtkShaderProgram* program, double unit);
+  /// The pattern of a region slot (its value's entry, the default past the last slot).
+  void LookUpRegionSlot(int slot, int& pattern, double& angle, double& spacing, double& intensity);
+  /// Which patterns (bit per vtkHatchingRegionTable::PatternType) the slots use.
+  int ComputeRegionPatterns();
   std::string GetCellAttributeDefines() const;
   std::string GetCellAttributeCode() const;
   ///@}
@@ -215,6 +219,7 @@ protected:
   vtkMTimeType RegionCheckedTime = 0;        // region array validated for this time
   std::string RegionCheckedName;
   bool RegionArrayUsable = false;
+  int RegionPatterns = 0; // patterns in use (the shader samples only what they need)
 
 private:
   vtkHatchingPolyDataMapper(const vtkHatchingPolyDataMapper&) = delete;

@@ -31,40 +31,51 @@ uniform vec4 hatchRegionMatrix[HATCH_MAX_REGIONS];
 // per region slot: x pattern (vtkHatchingRegionTable::PatternType), y intensity factor
 uniform vec4 hatchRegionParams[HATCH_MAX_REGIONS];
 
-// screen value T of pattern `kind` at pattern coordinates st, with st's derivatives
-float hatchRegionScreen(int kind, vec2 st, vec2 sx, vec2 sy)
+// the region slot of this fragment's cell, fetched once per fragment
+int hatchRegionSlotValue = -1;
+int hatchRegionSlot()
 {
-  if (kind == 1) // lines: the line screen's triangle wave
+  if (hatchRegionSlotValue < 0)
   {
-    return abs(2.0 * fract(st.y - 0.5 / 64.0) - 1.0);
+    hatchRegionSlotValue = clamp(int(hatchCellAttributes().g + 0.5), 0, HATCH_MAX_REGIONS - 1);
   }
-  if (kind == 2)
-  {
-    return textureGrad(hatchRegionScreens, st, sx, sy).b;
-  }
-  if (kind == 3)
-  {
-    return textureGrad(hatchRegionScreens, st, sx, sy).g;
-  }
-  if (kind == 4)
-  {
-    return textureGrad(hatchRegionScreens, st * 0.125, sx * 0.125, sy * 0.125).a;
-  }
-  return textureGrad(hatchPattern, st, sx, sy).r; // 5: the style's stroke map
+  return hatchRegionSlotValue;
 }
 
-// Paper amount of this fragment's region pattern at 2D hatch coordinates p. The pattern
-// coordinates' derivatives come from p's, which are continuous across cells, and each
-// fragment evaluates its own region's pattern only: border pixels are not blurred by
-// the neighbouring region's pattern (no fwidth across the border).
+// Paper amount of this fragment's region pattern at 2D hatch coordinates p. Each
+// fragment evaluates its own region's pattern only. Derivatives are taken within one
+// primitive's 2x2 pixel quad (helper pixels run with the same primitive, so the same
+// cell and region), never across a region border: border pixels keep their own
+// pattern's antialiasing width, and the branches on the pattern below are uniform
+// within every quad.
 float hatchRegionPaperAt(vec2 p, float I)
 {
-  vec2 dpx = dFdx(p);
-  vec2 dpy = dFdy(p);
-  int slot = clamp(int(hatchCellAttributes().g + 0.5), 0, HATCH_MAX_REGIONS - 1);
+  int slot = hatchRegionSlot();
   vec4 m = hatchRegionMatrix[slot];
   vec4 q = hatchRegionParams[slot];
   int kind = int(q.x + 0.5);
+  vec2 st = vec2(dot(m.xy, p), dot(m.zw, p)) + hatchPatternOffset;
+  // At most one lookup of the built-in screens (no mipmaps: a threshold cannot
+  // reproduce an averaged screen) and one of the style's map, and only when some region
+  // of the input uses them (the mapper defines HATCH_REGION_SCREENS / _MAP): a software
+  // rasterizer runs every branch, so fewer lookups beat branches here.
+#if defined(HATCH_REGION_SCREENS)
+  vec4 screens = textureLod(hatchRegionScreens, kind == 4 ? st * 0.125 : st, 0.0);
+#else
+  vec4 screens = vec4(1.0);
+#endif
+  float line = abs(2.0 * fract(st.y - 0.5 / 64.0) - 1.0); // the line screen, computed
+  float T = kind == 1 ? line : kind == 2 ? screens.b : kind == 3 ? screens.g : screens.a;
+#if defined(HATCH_REGION_MAP)
+  if (kind == 5)
+  {
+    T = textureGrad(hatchPattern, st, dFdx(st), dFdy(st)).r; // mipmapped
+  }
+#endif
+  T = kind == 0 || kind == 6 ? 1.0 : T;
+#if defined(HATCH_THRESHOLD_ANTIALIASED)
+  float w = fwidth(T);
+#endif
   if (kind == 0)
   {
     return 1.0; // blank paper
@@ -74,14 +85,7 @@ float hatchRegionPaperAt(vec2 p, float I)
     return 0.0; // solid ink
   }
   I = clamp(I * q.y, 0.0, 1.0);
-  vec2 st = vec2(dot(m.xy, p), dot(m.zw, p)) + hatchPatternOffset;
-  vec2 sx = vec2(dot(m.xy, dpx), dot(m.zw, dpx));
-  vec2 sy = vec2(dot(m.xy, dpy), dot(m.zw, dpy));
-  float T = hatchRegionScreen(kind, st, sx, sy);
 #if defined(HATCH_THRESHOLD_ANTIALIASED)
-  // the pattern's change across one pixel, from this region's pattern alone
-  float w = abs(hatchRegionScreen(kind, st + sx, sx, sy) - T) +
-    abs(hatchRegionScreen(kind, st + sy, sx, sy) - T);
   float edge = clamp(0.5 + (T + I - 1.0) / max(w, 1e-4), 0.0, 1.0);
   // screens finer than a pixel fade to the flat tone (as the halftone threshold does)
   return kind == 5 ? edge : mix(edge, I, smoothstep(0.5, 1.0, w));

@@ -293,6 +293,55 @@ bool TestUniformsOnly()
   ok &= Check(ax > 0.05 && ay < 0.02 && std::abs(ink - 0.7) < 0.05,
     "the edit shows: vertical lines (change along x " + Num(ax) + ", y " + Num(ay) + "), ink " +
       Num(ink));
+  // a kind of pattern no region used before: the shader, which samples only what the
+  // regions use, is rebuilt once; then nothing
+  f.Table->SetRegion(1, vtkHatchingRegionTable::StrokeMap, 0.0, 1.0, 0.5);
+  f.Scene.Window->Render();
+  const int rebuilt = f.Scene.Mapper->GetShaderBuildCount() - shaders;
+  f.Scene.Window->Render();
+  f.Scene.Window->Render();
+  ok &= Check(rebuilt >= 1 && f.Scene.Mapper->GetShaderBuildCount() - shaders == rebuilt &&
+      f.Scene.Mapper->GetCellBufferUploadCount() == uploads,
+    "a new kind of pattern rebuilds the shader once (" + Num(rebuilt) +
+      " programs), then nothing; the cell buffer stays");
+  const double mapInk =
+    vtkHatchingTest::MeanInk(vtkHatchingTest::Capture(f.Scene.Window), 8, 120, 8, 248);
+  ok &= Check(std::abs(mapInk - 0.5) < 0.08,
+    "the stroke map draws the region's tone (ink " + Num(mapInk) + ", expected 0.5)");
+  return ok;
+}
+
+bool TestManyValues()
+{
+  bool ok = true;
+  Fixture f;
+  // 48 distinct ids, 32 slots: a warning; the first 31 values get their own slot,
+  // the others share the last one, drawn with the default pattern (solid here)
+  f.Table->AutomaticDefaultsOff();
+  f.Table->SetDefaultRegion(vtkHatchingRegionTable::Solid, 0.0, 1.0, 0.5);
+  for (int v = 0; v < 48; ++v)
+  {
+    f.Table->SetRegion(v, vtkHatchingRegionTable::Blank);
+  }
+  // the cell column (0..15), plus 16 above y = 0 and 16 more above y = 0.25
+  auto grid = MakeGrid(16,
+    [](double x, double y)
+    {
+      const int column = static_cast<int>(std::floor((x + 0.5) * 16));
+      return column + (y > 0 ? 16 : 0) + (y > 0.25 ? 16 : 0);
+    });
+  auto image = f.Draw(grid);
+  ok &= vtkHatchingTest::Says(
+    f.Errors, false, "48 distinct values", "48 values in 32 slots: a warning");
+  // ids 0..30 are blank (all of y < 0, and y in (0, 0.25) but its last column, 31);
+  // 31..47 share the default: solid
+  const double lower = vtkHatchingTest::MeanInk(image, 0, 256, 0, 128);
+  const double band = vtkHatchingTest::MeanInk(image, 0, 240, 128, 192);
+  const double last = vtkHatchingTest::MeanInk(image, 240, 256, 128, 192);
+  const double top = vtkHatchingTest::MeanInk(image, 0, 256, 192, 256);
+  ok &= Check(lower < 0.01 && band < 0.01 && last > 0.99 && top > 0.99,
+    "48 values: the first 31 their own pattern, blank (ink " + Num(lower) + ", " + Num(band) +
+      "), the others the default, solid (ink " + Num(last) + ", " + Num(top) + ")");
   return ok;
 }
 
@@ -351,6 +400,7 @@ int TestHatchingRegions(int argc, char* argv[])
   ok &= TestDefaults();
   ok &= TestStringsAndPoints();
   ok &= TestUniformsOnly();
+  ok &= TestManyValues();
   ok &= TestBadArrays();
   return ok ? 0 : 1;
 }
