@@ -3,12 +3,16 @@
 vtk_module_find_package(PACKAGE glm)
 
 set(classes
+  vtkCurvatureStrokeCoordinates
+  vtkHatchingCompositePolyDataMapper
   vtkHatchingObjectFactory
+  vtkHatchingOutlinePass
   vtkHatchingPolyDataMapper
   vtkHatchingRegionBorders
   vtkHatchingRegionLegendSource
   vtkHatchingRegionTable
   vtkHatchingStyle
+  vtkHatchingWindowToImageFilter
   vtkPrincipalCurvatureDirections
   vtkStrokeMapSource)
 
@@ -21,6 +25,10 @@ set(nowrap_headers
 set(shader_files
   glsl/vtkHatchingCoordinatesFS.glsl
   glsl/vtkHatchingInkFS.glsl
+  glsl/vtkHatchingOctavesFS.glsl
+  glsl/vtkHatchingToneCurveFS.glsl
+  glsl/vtkHatchingOutlineCompositeFS.glsl
+  glsl/vtkHatchingOutlineEdgeFS.glsl
   glsl/vtkHatchingRegionsFS.glsl
   glsl/vtkHatchingToneFS.glsl)
 set(shader_sources)

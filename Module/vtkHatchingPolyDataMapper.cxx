@@ -28,11 +28,14 @@
 #include "vtkShaderProgram.h"
 #include "vtkStringArray.h"
 #include "vtkTextureObject.h"
+#include "vtkWindow.h"
 
 // shader snippets, embedded at build time from glsl/*.glsl
 #include "vtkHatchingCoordinatesFS.h"
 #include "vtkHatchingInkFS.h"
+#include "vtkHatchingOctavesFS.h"
 #include "vtkHatchingRegionsFS.h"
+#include "vtkHatchingToneCurveFS.h"
 #include "vtkHatchingToneFS.h"
 
 #include <algorithm>
@@ -58,10 +61,13 @@ enum ShaderKeyBits
   KeyCoordinatesShift = 5, // two bits
   KeyToneShift = 7,        // two bits
   KeyLineScreen = 1 << 9,
+  KeyInkFromColor = 1 << 10,
   // per-cell attributes (vtkHatchingRegionsFS.glsl), kept apart from the bits above
   KeyRegions = 1 << 20,
   KeyCellTone = 1 << 21
 };
+// issue coherence: octave blending (kept apart from the bits above)
+constexpr int KeyOctaves = 1 << 22;
 }
 
 //------------------------------------------------------------------------------
@@ -185,6 +191,10 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
   {
     this->Coordinates = vtkHatchingStyle::ScreenSpace;
   }
+  if (this->Coordinates == vtkHatchingStyle::CurvatureAligned && !this->GetCurvatureCoordinates())
+  {
+    this->Coordinates = vtkHatchingStyle::ObjectSpace; // warned: triplanar instead
+  }
   this->HaveNormals = this->CurrentInput && this->CurrentInput->GetPointData()->GetNormals();
   int key = KeyHatching;
   key |= style->GetMode() == vtkHatchingStyle::StrokeMap ? KeyStrokeMap : 0;
@@ -222,6 +232,8 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
       style->GetScreen() == vtkHatchingStyle::LineScreen
     ? KeyLineScreen
     : 0;
+  key |= this->UseOctaves() ? KeyOctaves : 0;
+  key |= style->GetInkFromColor() ? KeyInkFromColor : 0;
   return key;
 }
 
@@ -262,10 +274,43 @@ vtkDataArray* vtkHatchingPolyDataMapper::GetToneArray()
 }
 
 //------------------------------------------------------------------------------
+vtkDataArray* vtkHatchingPolyDataMapper::GetCurvatureCoordinates()
+{
+  if (!this->CurrentInput)
+  {
+    return nullptr;
+  }
+  const char* name = this->Style->GetCurvatureCoordinatesArrayName();
+  vtkAbstractArray* array = this->CurrentInput->GetPointData()->GetAbstractArray(name);
+  vtkDataArray* data = vtkDataArray::SafeDownCast(array);
+  if (data && data->GetNumberOfComponents() == 2)
+  {
+    return data;
+  }
+  if (this->Style->GetCoordinateMode() == vtkHatchingStyle::CurvatureAligned &&
+    (this->CurrentInput->GetMTime() != this->WarnedCurvatureTime ||
+      this->WarnedCurvatureName != name))
+  {
+    this->WarnedCurvatureTime = this->CurrentInput->GetMTime();
+    this->WarnedCurvatureName = name;
+    vtkWarningMacro("Curvature-aligned strokes need the 2-component numeric point array '"
+      << name << "'" << (array ? " (the input's has the wrong type or size)" : "")
+      << " made by vtkCurvatureStrokeCoordinates (after vtkPrincipalCurvatureDirections); "
+         "the strokes are placed in object space (triplanar) instead.");
+  }
+  return nullptr;
+}
+
+//------------------------------------------------------------------------------
 bool vtkHatchingPolyDataMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act)
 {
   // the tone attribute depends on the style's tone settings, not on the mapper's time
   const bool rebuild = this->Superclass::GetNeedToRebuildBufferObjects(ren, act);
+  // the curvature attribute is taken from the array the style names
+  if (this->CurvatureArrayBuilt != this->Style->GetCurvatureCoordinatesArrayName())
+  {
+    return true;
+  }
   return rebuild ||
     (this->Tone != vtkHatchingStyle::ToneFromLight &&
       this->Style->GetToneMTime() > this->ToneBuildTime.GetMTime()) ||
@@ -404,6 +449,10 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
     {
       dec << "#define HATCH_COORDINATES_TCOORD\n";
     }
+    else if (this->Coordinates == vtkHatchingStyle::CurvatureAligned)
+    {
+      dec << "#define HATCH_COORDINATES_CURVATURE\n";
+    }
     else if (this->Coordinates == vtkHatchingStyle::ObjectSpace)
     {
       dec << "#define HATCH_COORDINATES_OBJECT\n";
@@ -424,6 +473,18 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
         dec << "#define HATCH_LINE_SCREEN\n";
       }
     }
+    if (fs.find("float emix") != std::string::npos)
+    {
+      // surface with edges (VTK's edge code ran before this): the edges keep their
+      // colour over the hatching; 9.4+ also fade them by an edge opacity
+      dec << "#define HATCH_EDGE_MIX "
+          << (fs.find("edgeOpacity") != std::string::npos ? "(emix * edgeOpacity)" : "emix")
+          << "\n";
+    }
+    if (this->Style->GetInkFromColor())
+    {
+      dec << "#define HATCH_INK_FROM_COLOR\n";
+    }
     if (this->Tone == vtkHatchingStyle::ToneFromData)
     {
       dec << "#define HATCH_TONE_DATA\n";
@@ -432,7 +493,9 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
     {
       dec << "#define HATCH_TONE_DATA_LIGHT\n";
     }
-    dec << vtkHatchingToneFS << "\n" << vtkHatchingCoordinatesFS << "\n//VTK::Light::Dec\n";
+    dec << vtkHatchingToneFS << "\n";
+    this->AddCoherenceDeclarations(dec); // octaves and tone curve (issue coherence)
+    dec << vtkHatchingCoordinatesFS << "\n//VTK::Light::Dec\n";
     vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", dec.str());
     vtkShaderProgram::Substitute(
       fs, "//VTK::Light::Dec", this->GetCellAttributeCode() + "//VTK::Light::Dec");
@@ -446,8 +509,11 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
     // After VTK's lighting code, which ends by writing gl_FragData[0] and re-appends
     // the tag; keep the tag for later passes.
     std::string fs = shaders[vtkShader::Fragment]->GetSource();
-    vtkShaderProgram::Substitute(
-      fs, "//VTK::Light::Impl", std::string(vtkHatchingInkFS) + "  //VTK::Light::Impl\n", false);
+    // VTK's lighting code (not the unlit one) declares `vec3 diffuse =`
+    const std::string lit =
+      fs.find("vec3 diffuse =") != std::string::npos ? "\n#define HATCH_LIT\n" : "";
+    vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
+      lit + std::string(vtkHatchingInkFS) + "  //VTK::Light::Impl\n", false);
     shaders[vtkShader::Fragment]->SetSource(fs);
   }
 }
@@ -482,6 +548,14 @@ void vtkHatchingPolyDataMapper::ReplaceShaderTCoord(
       vsImpl += "hatchTCoordVSOutput = hatchTCoordMC;\n";
       gsDec += "in vec2 hatchTCoordVSOutput[];\nout vec2 hatchTCoordGSOutput;\n";
       gsImpl += "hatchTCoordGSOutput = hatchTCoordVSOutput[i];\n";
+    }
+    else if (this->Coordinates == vtkHatchingStyle::CurvatureAligned)
+    {
+      // vtkCurvatureStrokeCoordinates's (u, v), used like texture coordinates
+      vsDec += "in vec2 hatchCurvatureMC;\nout vec2 hatchCurvatureVSOutput;\n";
+      vsImpl += "hatchCurvatureVSOutput = hatchCurvatureMC;\n";
+      gsDec += "in vec2 hatchCurvatureVSOutput[];\nout vec2 hatchCurvatureGSOutput;\n";
+      gsImpl += "hatchCurvatureGSOutput = hatchCurvatureVSOutput[i];\n";
     }
     else
     {
@@ -530,6 +604,12 @@ void vtkHatchingPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* a
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   this->VBOs->CacheDataArray("hatchTCoordMC", tcoords, renWin->GetVBOCache(), VTK_FLOAT);
 
+  // curvature-aligned stroke coordinates, whatever the mode (a mode change then needs
+  // no rebuild); CurrentInput is the input being built
+  this->CurvatureArrayBuilt = this->Style->GetCurvatureCoordinatesArrayName();
+  this->VBOs->CacheDataArray(
+    "hatchCurvatureMC", this->GetCurvatureCoordinates(), renWin->GetVBOCache(), VTK_FLOAT);
+
   // tone from data: the array through the tone function, once per change
   vtkDataArray* toneArray = this->Tone != vtkHatchingStyle::ToneFromLight && !this->CellTone
     ? this->GetToneArray()
@@ -564,7 +644,10 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
 
   vtkShaderProgram* program = cellBO.Program;
-  if (!program || !program->IsUniformUsed("hatchInkColor"))
+  // (the pattern matrix: the ink colour is unused when the ink comes from the colour)
+  // (region patterns use their own matrices: hatchRegionParams)
+  if (!program ||
+    (!program->IsUniformUsed("hatchPatternMatrix") && !program->IsUniformUsed("hatchRegionParams")))
   {
     return;
   }
@@ -587,15 +670,24 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
     unit = 1.0; // the shader converts model lengths to units (hatchObjectScale)
     this->SetObjectSpaceParameters(program);
   }
+  else if (this->Coordinates == vtkHatchingStyle::CurvatureAligned)
+  {
+    unit = 1.0; // as in object space
+    this->SetCurvatureParameters(program);
+  }
   const double angle = style->GetAngle() * M_PI / 180.0;
   const double c = std::cos(angle);
   const double s = std::sin(angle);
   const double sx = 1.0 / (unit * style->GetStrokeScale() * tileUnits[0]);
   const double sy = 1.0 / (unit * style->GetStrokeScale() * tileUnits[1]);
-  const float matrix[4] = { static_cast<float>(sx * c), static_cast<float>(sx * s),
+  float matrix[4] = { static_cast<float>(sx * c), static_cast<float>(sx * s),
     static_cast<float>(-sy * s), static_cast<float>(sy * c) };
+  float offset[2] = { 0.0f, 0.0f };
+  if (this->Coordinates == vtkHatchingStyle::ScreenSpace)
+  {
+    this->SetTileParameters(ren, matrix, offset);
+  }
   program->SetUniform4f("hatchPatternMatrix", matrix);
-  const float offset[2] = { 0.0f, 0.0f };
   program->SetUniform2f("hatchPatternOffset", offset);
   program->SetUniformf("hatchSharpness", static_cast<float>(style->GetSharpness()));
   program->SetUniform3f("hatchInkColor", style->GetInkColor());
@@ -607,6 +699,94 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   if (this->Regions)
   {
     this->SetRegionParameters(program, unit);
+  }
+  this->SetCoherenceParameters(program, tileUnits);
+}
+
+//------------------------------------------------------------------------------
+bool vtkHatchingPolyDataMapper::UseOctaves() const
+{
+  // in screen space the pattern has the wanted size already (octave 0 alone), but the
+  // octave code also corrects the tone of filtered stroke maps
+  return this->Style->GetScaleCoherence();
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::AddCoherenceDeclarations(std::ostream& dec)
+{
+  if (this->UseOctaves())
+  {
+    dec << "#define HATCH_OCTAVES\n" << vtkHatchingOctavesFS << "\n";
+  }
+  dec << vtkHatchingToneCurveFS << "\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::SetCoherenceParameters(
+  vtkShaderProgram* program, const double tileUnits[2])
+{
+  vtkHatchingStyle* style = this->Style;
+  if (program->IsUniformUsed("hatchOctaveRate"))
+  {
+    // octaves: one tile spans StrokeScale * tileUnits pixels, as in screen space
+    const double tile = 0.5 * (tileUnits[0] + tileUnits[1]);
+    program->SetUniformf(
+      "hatchOctaveRate", static_cast<float>(1.0 / (style->GetStrokeScale() * tile)));
+  }
+  if (program->IsUniformUsed("hatchOctaveShare"))
+  {
+    std::vector<float> table;
+    float share = 0.5f;
+    if (style->GetOctaveTable(table, share) && program->IsUniformUsed("hatchOctaveTable"))
+    {
+      program->SetUniform1fv("hatchOctaveTable", static_cast<int>(table.size()), table.data());
+    }
+    program->SetUniformf("hatchOctaveShare", share);
+  }
+  // tone curve: uniforms only (the style resamples the curve when it changes)
+  program->SetUniformf("hatchToneGamma", static_cast<float>(style->GetToneGamma()));
+  std::vector<float> curve;
+  const bool haveCurve = style->GetToneCurveSamples(curve);
+  program->SetUniformi("hatchToneCurveOn", haveCurve ? 1 : 0);
+  if (haveCurve && program->IsUniformUsed("hatchToneCurve"))
+  {
+    program->SetUniform1fv("hatchToneCurve", static_cast<int>(curve.size()), curve.data());
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::SetTileParameters(
+  vtkRenderer* ren, float matrix[4], float offset[2])
+{
+  // A magnified picture (vtkRenderLargeImage, vtkWindowToImageFilter::SetScale) is drawn
+  // in tiles: the window shows the tile whose lower left corner is at TileViewport times
+  // the picture's size (the window's size times the tile scale). Screen-space patterns are placed
+  // in the picture's pixels divided by the tile scale, so tiles join without seams and
+  // the picture looks like the window, magnified. On screen: no change.
+  vtkWindow* window = ren ? ren->GetVTKWindow() : nullptr;
+  if (!window)
+  {
+    return;
+  }
+  int scale[2];
+  window->GetTileScale(scale);
+  double tile[4];
+  window->GetTileViewport(tile);
+  const int* size = window->GetSize();
+  if (scale[0] < 1 || scale[1] < 1 ||
+    (scale[0] == 1 && scale[1] == 1 && tile[0] == 0.0 && tile[1] == 0.0))
+  {
+    return;
+  }
+  // GetSize() is the whole picture's size while tiling (window size times tile scale)
+  const double origin[2] = { std::round(tile[0] * size[0]), std::round(tile[1] * size[1]) };
+  for (int row = 0; row < 2; ++row)
+  {
+    matrix[2 * row] /= scale[0];
+    matrix[2 * row + 1] /= scale[1];
+    // the pattern repeats with period 1 in its coordinates: keep the offset small
+    const double st = matrix[2 * row] * origin[0] + matrix[2 * row + 1] * origin[1];
+    offset[row] = static_cast<float>(st - std::floor(st));
   }
 }
 
@@ -629,6 +809,25 @@ void vtkHatchingPolyDataMapper::SetObjectSpaceParameters(vtkShaderProgram* progr
   program->SetUniform3f("hatchVertexShift", shift);
   program->SetUniform3f("hatchVertexScale", scale);
 
+  double length = this->Style->GetObjectUnit();
+  if (length <= 0.0)
+  {
+    double bounds[6];
+    this->CurrentInput->GetBounds(bounds);
+    const double dx = bounds[1] - bounds[0];
+    const double dy = bounds[3] - bounds[2];
+    const double dz = bounds[5] - bounds[4];
+    const double diagonal = std::sqrt(dx * dx + dy * dy + dz * dz);
+    length = (std::isfinite(diagonal) && diagonal > 0.0 ? diagonal : 1.0) / 512.0;
+  }
+  program->SetUniformf("hatchObjectScale", static_cast<float>(1.0 / length));
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::SetCurvatureParameters(vtkShaderProgram* program)
+{
+  // the stroke coordinates are model lengths: one unit is ObjectUnit, as in object
+  // space (0: 1/512 of the bounds' diagonal)
   double length = this->Style->GetObjectUnit();
   if (length <= 0.0)
   {

@@ -46,7 +46,7 @@
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkSmartPointer.h" // for members
 
-#include <string> // for region slots
+#include <string> // for members
 #include <vector> // for region slots
 
 class vtkAbstractArray;
@@ -154,6 +154,12 @@ protected:
   /// Uniforms of the object-space (triplanar) coordinates.
   void SetObjectSpaceParameters(vtkShaderProgram* program);
 
+  /// The point array of curvature-aligned stroke coordinates, or null (with a warning
+  /// once per input or name change) when the input has none.
+  vtkDataArray* GetCurvatureCoordinates();
+
+  /// Uniforms of the curvature-aligned coordinates.
+  void SetCurvatureParameters(vtkShaderProgram* program);
   ///@{
   /**
    * Per-cell attributes (tone from a cell array, region slots): one RGBA32F buffer
@@ -175,9 +181,19 @@ protected:
   std::string GetCellAttributeDefines() const;
   std::string GetCellAttributeCode() const;
   ///@}
+  /// Screen-space pattern matrix and offset for tiled (magnified) rendering.
+  void SetTileParameters(vtkRenderer* ren, float matrix[4], float offset[2]);
 
   /// Shader-affecting choices, packed; a change rebuilds the shaders.
   int ComputeShaderKey();
+
+  ///@{
+  /// Scale coherence (octave blending) and the tone curve (issue coherence): whether
+  /// the shader blends octaves, its declarations, its uniforms.
+  bool UseOctaves() const;
+  void AddCoherenceDeclarations(std::ostream& dec);
+  void SetCoherenceParameters(vtkShaderProgram* program, const double tileUnits[2]);
+  ///@}
 
   vtkSmartPointer<vtkHatchingStyle> Style;
   bool Hatching = true;
@@ -200,6 +216,10 @@ protected:
   // input checks, once per input change
   vtkMTimeType CheckedInputTime = 0;
 
+  // curvature-aligned coordinates: the array name in the buffers, and the last warning
+  std::string CurvatureArrayBuilt;
+  vtkMTimeType WarnedCurvatureTime = 0;
+  std::string WarnedCurvatureName;
   // per-cell attributes and regions
   vtkSmartPointer<vtkHatchingRegionTable> RegionTable;
   vtkSmartPointer<vtkTextureObject> CellTexture;

@@ -25,3 +25,10 @@ if (TARGET VTK::RenderingFreeType)
   list(APPEND vtkhatching_gallery_autoinit VTK::RenderingFreeType)
 endif ()
 vtk_module_autoinit(TARGETS vtkHatchingGallery MODULES ${vtkhatching_gallery_autoinit})
+
+# an A5 page at 300 dpi, saved in tiles with stroke sizes in points
+add_executable(vtkHatchingPrintExport PrintExport/PrintExport.cxx)
+target_link_libraries(vtkHatchingPrintExport PRIVATE vtkHatching::Hatching
+  VTK::CommonComputationalGeometry VTK::CommonSystem VTK::FiltersSources VTK::IOImage
+  VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS vtkHatchingPrintExport MODULES vtkHatching::Hatching VTK::RenderingOpenGL2)

@@ -15,6 +15,10 @@ float hatchPaperAt(vec2 p, float I)
   return hatchRegionPaperAt(p, I); // a pattern per region instead of the style's
 #endif
   vec2 st = vec2(dot(hatchPatternMatrix.xy, p), dot(hatchPatternMatrix.zw, p)) + hatchPatternOffset;
+#if defined(HATCH_OCTAVES)
+  // scale coherence: octaves blended to keep the strokes' size on screen
+  return hatchOctavePaper(st, I);
+#endif
 #if defined(HATCH_LINE_SCREEN)
   // the line screen computed instead of sampled: the same triangle wave as its
   // 64-texel tile (vtkHatching::MakeScreen), without the texture lookup's cost
@@ -65,6 +69,15 @@ float hatchPaperAmount(float I)
   float y = hatchPaperAt(p.zx, I);
   float z = hatchPaperAt(p.xy, I);
   return w.x * x + w.y * y + w.z * z;
+}
+#elif defined(HATCH_COORDINATES_CURVATURE)
+// curvature-aligned: the stroke coordinates (u, v) of vtkCurvatureStrokeCoordinates, in
+// model units; their level lines follow the principal directions
+in vec2 hatchCurvatureVSOutput;
+uniform float hatchObjectScale; // model units -> coordinate units
+float hatchPaperAmount(float I)
+{
+  return hatchPaperAt(hatchCurvatureVSOutput * hatchObjectScale, I);
 }
 #else
 // screen space: the pattern is fixed to the paper, in pixels
