@@ -25,7 +25,7 @@ esac
 install_packages() {
   [ "${SKIP_APT:-0}" = 1 ] && return 0
   command -v dpkg-query > /dev/null || { echo "quickstart: no dpkg; install VTK 9, GLM, cmake and Xvfb yourself (SKIP_APT=1)"; return 0; }
-  local wanted=(cmake make g++ libglm-dev libosmesa6-dev libx11-dev xvfb xauth glmark2-data)
+  local wanted=(cmake make g++ libglm-dev libosmesa6-dev libx11-dev xvfb xauth glmark2-data mricron-data)
   # python3-vtk9: the Python package and its tests (libvtk9-dev depends on it today)
   [ -z "${VTK_DIR:-}" ] && wanted+=(libvtk9-dev python3-vtk9)
   local missing=()
@@ -68,7 +68,9 @@ case "$what" in
   gallery)
     folder="$(realpath -m "${2:-$here/gallery}")"
     mkdir -p "$folder"
-    "${headless[@]}" "$build/bin/vtkHatchingGallery" "$folder"
+    # the gallery program, then real data files drawn by vtkhatch, under one display
+    "${headless[@]}" bash -c '"$1" "$2" && { [ ! -x "$4" ] || "$3" "$4" "$2"; }' gallery \
+      "$build/bin/vtkHatchingGallery" "$folder" "$here/Utilities/vtkhatch/gallery.sh" "$build/bin/vtkhatch"
     echo "quickstart: gallery in $folder"
     ;;
   test)

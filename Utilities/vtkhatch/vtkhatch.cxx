@@ -107,8 +107,10 @@ Tone:
 Volumes:
   --iso VALUE                  isosurface value (default: middle of the scalar range)
 
-View:
-  --azimuth DEG --elevation DEG  turn the camera around the model (default 0 0)
+View (the model is always fitted into the picture):
+  --view +z|-z|+x|-x|+y|-y    look from that side of the model (default +z; view up
+                               is +y for the z sides, +z for the others)
+  --azimuth DEG --elevation DEG  then turn the camera around the model (default 0 0)
   --zoom F                     zoom after fitting the model into view (default 1)
   --size WxH                   picture size in pixels (default 800x800)
   --dpi DPI                    print resolution: DPI/96 times the pixels with strokes
@@ -233,6 +235,8 @@ struct Options
   double Specular = 0.3;
   bool HasIso = false;
   double Iso = 0.0;
+  int ViewAxis = 2; // look from +z
+  int ViewSign = 1;
   double Azimuth = 0.0;
   double Elevation = 0.0;
   double Zoom = 1.0;
@@ -290,7 +294,7 @@ int ParseArguments(int argc, char* argv[], Options& o)
     }
     static const char* const known[] = { "--style", "--screen", "--coords", "--stroke-scale",
       "--angle", "--ink", "--paper", "--tone", "--tone-array", "--light", "--specular", "--iso",
-      "--azimuth", "--elevation", "--zoom", "--size", "--dpi" };
+      "--view", "--azimuth", "--elevation", "--zoom", "--size", "--dpi" };
     if (std::find_if(std::begin(known), std::end(known),
           [&](const char* k) { return name == k; }) == std::end(known))
     {
@@ -379,6 +383,13 @@ int ParseArguments(int argc, char* argv[], Options& o)
       {
         return bad("expected X,Y,Z (not all zero) or headlight");
       }
+    }
+    else if (name == "--view")
+    {
+      if (v.size() != 2 || (v[0] != '+' && v[0] != '-') || v[1] < 'x' || v[1] > 'z')
+        return bad("expected +x, -x, +y, -y, +z or -z");
+      o.ViewSign = v[0] == '+' ? 1 : -1;
+      o.ViewAxis = v[1] - 'x';
     }
     else if (name == "--size")
     {
@@ -897,8 +908,13 @@ int main(int argc, char* argv[])
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(o.Paper[0], o.Paper[1], o.Paper[2]);
   renderer->AddActor(actor);
-  renderer->ResetCamera();
   vtkCamera* camera = renderer->GetActiveCamera();
+  double eye[3] = { 0.0, 0.0, 0.0 };
+  eye[o.ViewAxis] = o.ViewSign;
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetPosition(eye);
+  camera->SetViewUp(0.0, o.ViewAxis == 2 ? 1.0 : 0.0, o.ViewAxis == 2 ? 0.0 : 1.0);
+  renderer->ResetCamera();
   camera->Azimuth(o.Azimuth);
   camera->Elevation(o.Elevation);
   camera->OrthogonalizeViewUp();

@@ -86,6 +86,8 @@ vtkhatch_test(options-colours EXIT 0 INK 0.02 0.6
   ARGS ${small} --ink navy --paper cream --light headlight "${d}/sphere.ply" @OUT@)
 vtkhatch_test(options-dpi EXIT 0 SIZE 400x400 INK 0.02 0.6 MATCH "wrote .* \\(400x400"
   ARGS --size 200x200 --dpi 192 "${d}/sphere.stl" @OUT@)
+vtkhatch_test(options-view EXIT 0 INK 0.02 0.6
+  ARGS ${small} --view -x --elevation 10 --style halftone --screen cross "${d}/ball.vti" @OUT@)
 vtkhatch_test(help EXIT 0 MATCH "usage: vtkhatch.*--iso VALUE.*Exit status" ARGS --help)
 # real data from Debian packages, when installed
 vtkhatch_test(bunny EXIT 0 INK 0.02 0.6 REQUIRE /usr/share/glmark2/models/bunny.obj
@@ -119,6 +121,8 @@ vtkhatch_test(error-option EXIT 2 MATCH "unknown option --colour.*vtkhatch --hel
   ARGS --colour red "${d}/sphere.vtp" @OUT@)
 vtkhatch_test(error-value EXIT 2 MATCH "bad value 'big' for --size"
   ARGS --size big "${d}/sphere.vtp" @OUT@)
+vtkhatch_test(error-view EXIT 2 MATCH "bad value 'side' for --view: expected \\+x"
+  ARGS --view side "${d}/sphere.vtp" @OUT@)
 vtkhatch_test(error-output-name EXIT 2 MATCH "must end in \\.png" ARGS "${d}/sphere.vtp" "${d}/out.jpg")
 vtkhatch_test(error-no-output EXIT 2 MATCH "no output file" ARGS "${d}/sphere.vtp")
 vtkhatch_test(error-write EXIT 3 MATCH "cannot write .*no-such-folder"
