@@ -95,5 +95,6 @@ add_test(NAME vtkHatching-Python-InstalledImport
 set_tests_properties(vtkHatching-Python-Render vtkHatching-Python-Import
   PROPERTIES LABELS python TIMEOUT 120 ENVIRONMENT "${vtkhatching_python_env}")
 set_tests_properties(vtkHatching-Python-InstalledImport PROPERTIES LABELS python TIMEOUT 300
+  ENVIRONMENT "${vtkhatching_python_env}"
   # installs into its own prefix: not at the same time as the other install tests
   RESOURCE_LOCK vtkhatching-install)

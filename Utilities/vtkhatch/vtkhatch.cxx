@@ -39,7 +39,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkTimerLog.h"
 #include "vtkTransform.h"
-#include "vtkTransformPolyDataFilter.h"
+#include "vtkTransformFilter.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLImageDataReader.h"
@@ -746,11 +746,11 @@ int MakeSurface(const Options& o, vtkDataObject* data, vtkMatrix4x4* niftiMatrix
       // NIfTI: voxel to patient (RAS) coordinates, so the anatomy is the right way round
       vtkNew<vtkTransform> transform;
       transform->SetMatrix(niftiMatrix);
-      vtkNew<vtkTransformPolyDataFilter> place;
+      vtkNew<vtkTransformFilter> place;
       place->SetInputData(poly);
       place->SetTransform(transform);
       place->Update();
-      poly = place->GetOutput();
+      poly = vtkPolyData::SafeDownCast(place->GetOutput());
     }
   }
   else if (vtkPolyData* p = vtkPolyData::SafeDownCast(data))
