@@ -856,6 +856,15 @@ int main(int argc, char* argv[])
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
 
+  // before any work: a VTK that renders through X cannot draw without a display
+  vtkNew<vtkRenderWindow> window;
+  if (std::strcmp(window->GetClassName(), "vtkXOpenGLRenderWindow") == 0 &&
+    !(std::getenv("DISPLAY") && *std::getenv("DISPLAY")))
+  {
+    return Fail(ExitRenderFailed,
+      "this VTK renders through X and DISPLAY is not set: run under `xvfb-run -a vtkhatch ...`");
+  }
+
   vtkSmartPointer<vtkDataObject> data;
   vtkMatrix4x4* niftiMatrix = nullptr;
   vtkSmartPointer<vtkAlgorithm> reader;
@@ -929,13 +938,6 @@ int main(int argc, char* argv[])
     renderer->AddLight(light);
   }
 
-  vtkNew<vtkRenderWindow> window;
-  if (std::strcmp(window->GetClassName(), "vtkXOpenGLRenderWindow") == 0 &&
-    !(std::getenv("DISPLAY") && *std::getenv("DISPLAY")))
-  {
-    return Fail(ExitRenderFailed,
-      "this VTK renders through X and DISPLAY is not set: run under `xvfb-run -a vtkhatch ...`");
-  }
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
   window->SetSize(o.Size[0], o.Size[1]);

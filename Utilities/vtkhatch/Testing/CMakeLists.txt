@@ -29,7 +29,7 @@ set_tests_properties(vtkhatch-data-write PROPERTIES LABELS cli
 # With INK, the last argument is the output picture and is checked; `@OUT@` in ARGS
 # stands for the test's own output picture.
 function (vtkhatch_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 t "" "EXIT;MATCH;SIZE;REQUIRE" "INK;ARGS")
+  cmake_parse_arguments(PARSE_ARGV 1 t "NO_DISPLAY" "EXIT;MATCH;SIZE;REQUIRE" "INK;ARGS")
   set(out "${vtkhatch_test_dir}/${name}.png")
   string(REPLACE "@OUT@" "${out}" args "${t_ARGS}")
   string(REPLACE ";" "\\;" args "${args}")
@@ -50,6 +50,9 @@ function (vtkhatch_test name)
   endif ()
   if (t_REQUIRE)
     list(APPEND defs "-DREQUIRE_FILE=${t_REQUIRE}")
+  endif ()
+  if (t_NO_DISPLAY)
+    list(APPEND defs "-DNO_DISPLAY=1")
   endif ()
   add_test(NAME vtkhatch-${name}
     COMMAND "${CMAKE_COMMAND}" ${defs} -P "${CMAKE_CURRENT_SOURCE_DIR}/RunVtkhatch.cmake")
@@ -125,5 +128,10 @@ vtkhatch_test(error-view EXIT 2 MATCH "bad value 'side' for --view: expected \\+
   ARGS --view side "${d}/sphere.vtp" @OUT@)
 vtkhatch_test(error-output-name EXIT 2 MATCH "must end in \\.png" ARGS "${d}/sphere.vtp" "${d}/out.jpg")
 vtkhatch_test(error-no-output EXIT 2 MATCH "no output file" ARGS "${d}/sphere.vtp")
+if (VTK_VERSION VERSION_LESS "9.4" AND NOT APPLE AND NOT WIN32)
+  # VTK before 9.4 on Linux renders through X only: no DISPLAY, a clear message
+  vtkhatch_test(error-no-display EXIT 3 NO_DISPLAY MATCH "DISPLAY is not set: run under `xvfb-run"
+    ARGS ${small} "${d}/sphere.vtp" @OUT@)
+endif ()
 vtkhatch_test(error-write EXIT 3 MATCH "cannot write .*no-such-folder"
   ARGS ${small} "${d}/sphere.vtp" "${d}/no-such-folder/out.png")

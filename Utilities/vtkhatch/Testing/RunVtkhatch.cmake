@@ -2,7 +2,7 @@
 #
 #   cmake -DVTKHATCH=<exe> "-DARGS=<;-list>" -DEXPECT_RC=<code> [-DEXPECT_REGEX=<regex>]
 #         [-DPNG=<file> -DINK=<exe> -DSIZE=WxH -DMIN_DARK=<share> -DMAX_DARK=<share>]
-#         [-DNO_PNG=<file>] [-DREQUIRE_FILE=<file>] -P RunVtkhatch.cmake
+#         [-DNO_PNG=<file>] [-DREQUIRE_FILE=<file>] [-DNO_DISPLAY=1] -P RunVtkhatch.cmake
 #
 # EXPECT_REGEX must match what vtkhatch printed (stdout and stderr). With PNG, the
 # picture must exist, have the size and a dark share in [MIN_DARK, MAX_DARK] (vtkhatchInk).
@@ -14,7 +14,11 @@ endif ()
 foreach (f IN ITEMS ${PNG} ${NO_PNG})
   file(REMOVE "${f}")
 endforeach ()
-execute_process(COMMAND "${VTKHATCH}" ${ARGS}
+set(launcher)
+if (NO_DISPLAY)
+  set(launcher "${CMAKE_COMMAND}" -E env --unset=DISPLAY)
+endif ()
+execute_process(COMMAND ${launcher} "${VTKHATCH}" ${ARGS}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 string(REPLACE ";" " " shown "${ARGS}")
 message("vtkhatch ${shown}\n-> exit ${rc}\n${out}${err}")
