@@ -8,10 +8,10 @@ if (NOT VTKHATCHING_WRAP_PYTHON)
   return ()
 endif ()
 list(APPEND vtkhatching_vtk_optional_components Python WrappingPythonCore)
-# Debian's VTK (found under /usr) is built for Debian's /usr/bin/python3; for any other
+# Debian's VTK (found under /usr/lib) is built for Debian's /usr/bin/python3; for any other
 # VTK, pass -DPython3_EXECUTABLE=<its python> when the first python3 on PATH is not it.
 if (NOT DEFINED Python3_EXECUTABLE AND EXISTS "/usr/bin/python3" AND
-    (NOT DEFINED VTK_DIR OR VTK_DIR MATCHES "^/usr/"))
+    (NOT DEFINED VTK_DIR OR VTK_DIR MATCHES "^/usr/lib/"))
   set(Python3_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH
     "The Python interpreter VTK's Python modules are built for")
 endif ()

@@ -14,6 +14,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
@@ -786,6 +787,14 @@ int MakeSurface(const Options& o, vtkDataObject* data, vtkMatrix4x4* niftiMatrix
     return Fail(ExitBadInput, msg.str());
   }
 
+  if (!o.ToneArray.empty() && !poly->GetPointData()->GetArray(o.ToneArray.c_str()) &&
+    poly->GetCellData()->GetArray(o.ToneArray.c_str()))
+  {
+    return Fail(ExitBadInput,
+      "'" + o.ToneArray + "' in " + o.Input +
+        " is a cell array; the tone comes from point arrays only (convert it with "
+        "vtkCellDataToPointData first)");
+  }
   if (!o.ToneArray.empty() && !poly->GetPointData()->GetArray(o.ToneArray.c_str()))
   {
     std::string names;

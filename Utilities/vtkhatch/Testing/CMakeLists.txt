@@ -120,6 +120,8 @@ vtkhatch_test(error-iso-empty EXIT 1 MATCH "isosurface at 300 .* is empty: choos
   ARGS --iso 300 "${d}/ball.vti" @OUT@)
 vtkhatch_test(error-tone-array EXIT 1 MATCH "no point array 'Pressure' .*point arrays: .*Height"
   ARGS --tone-array Pressure "${d}/sphere.vtp" @OUT@)
+vtkhatch_test(error-tone-cell-array EXIT 1 MATCH "'CellValue' in .* is a cell array"
+  ARGS --tone-array CellValue "${d}/sphere.vtp" @OUT@)
 vtkhatch_test(error-option EXIT 2 MATCH "unknown option --colour.*vtkhatch --help"
   ARGS --colour red "${d}/sphere.vtp" @OUT@)
 vtkhatch_test(error-value EXIT 2 MATCH "bad value 'big' for --size"

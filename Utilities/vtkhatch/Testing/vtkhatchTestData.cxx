@@ -9,6 +9,7 @@
 // .nii, .nii.gz and a legacy .vtk image. Broken: garbage bytes, an empty file, a text
 // file named .nii, polydata with lines only.
 #include "vtkAppendFilter.h"
+#include "vtkCellData.h"
 #include "vtkDataSetWriter.h"
 #include "vtkDoubleArray.h"
 #include "vtkElevationFilter.h"
@@ -68,6 +69,13 @@ int main(int argc, char* argv[])
   height->Update();
   vtkPolyData* surface = vtkPolyData::SafeDownCast(height->GetOutput());
   surface->GetPointData()->GetScalars()->SetName("Height");
+
+  // a cell array too: the tone needs point arrays
+  vtkNew<vtkDoubleArray> cellValues;
+  cellValues->SetName("CellValue");
+  cellValues->SetNumberOfTuples(surface->GetNumberOfCells());
+  cellValues->Fill(1.0);
+  surface->GetCellData()->AddArray(cellValues);
 
   vtkNew<vtkXMLPolyDataWriter> vtp;
   vtp->SetInputData(surface);
