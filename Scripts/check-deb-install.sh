@@ -49,8 +49,10 @@ headless=()
 if [ -z "${DISPLAY:-}" ] && [ -z "${VTK_DEFAULT_OPENGL_WINDOW:-}" ]; then
   headless=(xvfb-run -a -s "-screen 0 1280x1024x24")
 fi
-ldd /usr/bin/vtkhatch | grep -Eq "libvtkHatching.so[^ ]* => /usr/(bin/\.\./)?lib/" ||
-  { say "FAILED: /usr/bin/vtkhatch does not load /usr/lib/libvtkHatching"; exit 1; }
+# (ldd's output in a variable: `ldd | grep -q` fails under pipefail when grep stops early)
+libs="$(ldd /usr/bin/vtkhatch)"
+grep -Eq "libvtkHatching.so[^ ]* => /usr/(bin/\.\./)?lib/" <<< "$libs" ||
+  { say "FAILED: /usr/bin/vtkhatch does not load /usr/lib/libvtkHatching:"; echo "$libs"; exit 1; }
 (cd / && env -u LD_LIBRARY_PATH "${headless[@]}" /usr/bin/vtkhatch --size 200x200 "$work/sphere.ply" "$work/sphere.png")
 "$build/bin/vtkhatchInk" "$work/sphere.png" 200 200 0.02 0.6
 
