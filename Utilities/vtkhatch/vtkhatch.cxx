@@ -109,7 +109,7 @@ Volumes:
   --iso VALUE                  isosurface value (default: middle of the scalar range)
 
 View (the model is always fitted into the picture):
-  --view +z|-z|+x|-x|+y|-y    look from that side of the model (default +z; view up
+  --view +z|-z|+x|-x|+y|-y     look from that side of the model (default +z; view up
                                is +y for the z sides, +z for the others)
   --azimuth DEG --elevation DEG  then turn the camera around the model (default 0 0)
   --zoom F                     zoom after fitting the model into view (default 1)
