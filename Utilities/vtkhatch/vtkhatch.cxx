@@ -100,7 +100,8 @@ Tone:
   --tone light|data|data-light what sets the darkness: the light (default), a point
                                array, or the array times the light
   --tone-array NAME            the point array (implies --tone data-light unless
-                               --tone is given); its range goes from paper to ink
+                               --tone is given); its range goes from paper to ink;
+                               of a volume: another array, carried onto the isosurface
   --light X,Y,Z                key light direction relative to the camera
                                (default -1,1,1: from the upper left), or `headlight`
   --specular S                 specular highlight strength (default 0.3)
@@ -727,6 +728,8 @@ int MakeSurface(const Options& o, vtkDataObject* data, vtkMatrix4x4* niftiMatrix
     contour->SetValue(0, iso);
     contour->ComputeNormalsOn();
     contour->ComputeScalarsOff();
+    // the volume's other point arrays onto the surface, for --tone-array
+    contour->SetInterpolateAttributes(!o.ToneArray.empty());
     errors.Watch(contour);
     progress.Watch(contour, "isosurface");
     contour->Update();

@@ -85,6 +85,8 @@ vtkhatch_test(options-halftone EXIT 0 INK 0.02 0.6
     --elevation 20 --zoom 1.2 "${d}/sphere.vtp" @OUT@)
 vtkhatch_test(options-tone-array EXIT 0 INK 0.02 0.6
   ARGS ${small} --tone-array Height --tone data "${d}/sphere.vtp" @OUT@)
+vtkhatch_test(options-volume-tone EXIT 0 INK 0.02 0.6 MATCH "isosurface at 128"
+  ARGS ${small} --iso 128 --tone-array Ramp --tone data "${d}/ball-ramp.vti" @OUT@)
 vtkhatch_test(options-colours EXIT 0 INK 0.02 0.6
   ARGS ${small} --ink navy --paper cream --light headlight "${d}/sphere.ply" @OUT@)
 vtkhatch_test(options-dpi EXIT 0 SIZE 400x400 INK 0.02 0.6 MATCH "wrote .* \\(400x400"

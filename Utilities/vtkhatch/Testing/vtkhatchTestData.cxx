@@ -134,6 +134,22 @@ int main(int argc, char* argv[])
     ok &= Check(nii->GetErrorCode() == 0, name);
   }
 
+  // the same volume with a second point array, "Ramp" (x), for tone from data
+  vtkNew<vtkImageData> withRamp;
+  withRamp->DeepCopy(bytes->GetOutput());
+  vtkNew<vtkDoubleArray> ramp;
+  ramp->SetName("Ramp");
+  ramp->SetNumberOfTuples(withRamp->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < withRamp->GetNumberOfPoints(); ++i)
+  {
+    ramp->SetValue(i, withRamp->GetPoint(i)[0]);
+  }
+  withRamp->GetPointData()->AddArray(ramp);
+  vtkNew<vtkXMLImageDataWriter> vtiRamp;
+  vtiRamp->SetInputData(withRamp);
+  vtiRamp->SetFileName((dir + "ball-ramp.vti").c_str());
+  ok &= Check(vtiRamp->Write() == 1, "ball-ramp.vti");
+
   vtkNew<vtkDataSetWriter> legacyImage;
   legacyImage->SetInputConnection(bytes->GetOutputPort());
   legacyImage->SetFileName((dir + "ball-image.vtk").c_str());
