@@ -123,7 +123,8 @@ Other:
   --help                       this text;  --version  the version
 
 Exit status: 0 written, 1 bad or unreadable input file, 2 bad command line,
-3 rendering or writing failed. Progress goes to stderr.
+3 rendering or writing failed, or nothing would be drawn (blank paper: no file is
+written). Progress goes to stderr.
 )";
 
 bool Quiet = false;
@@ -457,6 +458,10 @@ int ParseArguments(int argc, char* argv[], Options& o)
   {
     return Fail(ExitUsage, "the output file must end in .png: " + o.Output);
   }
+  if (std::equal(o.Ink, o.Ink + 3, o.Paper))
+  {
+    return Fail(ExitUsage, "--ink and --paper are the same colour: nothing would show");
+  }
   const double factor = o.Dpi / 96.0;
   for (int i = 0; i < 2; ++i)
   {
@@ -571,8 +576,8 @@ std::string Describe(const std::vector<std::string>& messages)
 }
 
 // Reads the file into a data set; returns an exit code (ExitOk on success).
-int Read(const Options& o, vtkSmartPointer<vtkDataObject>& data, vtkMatrix4x4*& niftiMatrix,
-  vtkSmartPointer<vtkAlgorithm>& keepReader)
+int Read(const Options& o, vtkRenderWindow* window, vtkSmartPointer<vtkDataObject>& data,
+  vtkMatrix4x4*& niftiMatrix, vtkSmartPointer<vtkAlgorithm>& keepReader)
 {
   struct stat info;
   if (stat(o.Input.c_str(), &info) != 0)
@@ -674,6 +679,15 @@ int Read(const Options& o, vtkSmartPointer<vtkDataObject>& data, vtkMatrix4x4*& 
   if (!valid)
   {
     return Fail(ExitBadInput, "cannot read " + o.Input + ": not a valid " + kind + " file");
+  }
+
+  // the file looks right; before the real work: a VTK that renders through X cannot
+  // draw without a display
+  if (std::strcmp(window->GetClassName(), "vtkXOpenGLRenderWindow") == 0 &&
+    !(std::getenv("DISPLAY") && *std::getenv("DISPLAY")))
+  {
+    return Fail(ExitRenderFailed,
+      "this VTK renders through X and DISPLAY is not set: run under `xvfb-run -a vtkhatch ...`");
   }
 
   Progress("reading " + o.Input);
@@ -867,20 +881,12 @@ int main(int argc, char* argv[])
   }
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
-
-  // before any work: a VTK that renders through X cannot draw without a display
   vtkNew<vtkRenderWindow> window;
-  if (std::strcmp(window->GetClassName(), "vtkXOpenGLRenderWindow") == 0 &&
-    !(std::getenv("DISPLAY") && *std::getenv("DISPLAY")))
-  {
-    return Fail(ExitRenderFailed,
-      "this VTK renders through X and DISPLAY is not set: run under `xvfb-run -a vtkhatch ...`");
-  }
 
   vtkSmartPointer<vtkDataObject> data;
   vtkMatrix4x4* niftiMatrix = nullptr;
   vtkSmartPointer<vtkAlgorithm> reader;
-  int code = Read(o, data, niftiMatrix, reader);
+  int code = Read(o, window, data, niftiMatrix, reader);
   if (code != ExitOk)
   {
     return code;
@@ -975,6 +981,23 @@ int main(int argc, char* argv[])
     return Fail(ExitRenderFailed, "rendering failed: " + Describe(renderErrors.Errors));
   }
   const double ink = InkShare(picture, o.Ink, o.Paper);
+  if (ink == 0.0)
+  {
+    // blank paper is never the drawing someone asked for: say so instead of writing it
+    return Fail(
+      ExitRenderFailed,
+      "nothing was drawn, the picture is blank paper: the model is out of view "
+      "(--view, --zoom) or its points are far apart or broken (bounds " +
+        [&]()
+        {
+          std::ostringstream b;
+          const double* bounds = surface->GetBounds();
+          b << bounds[0] << ".." << bounds[1] << ", " << bounds[2] << ".." << bounds[3] << ", "
+            << bounds[4] << ".." << bounds[5];
+          return b.str();
+        }() +
+        "); no file written");
+  }
 
   vtkNew<vtkPNGWriter> writer;
   writer->SetInputData(picture);
@@ -993,9 +1016,5 @@ int main(int argc, char* argv[])
   std::snprintf(summary, sizeof(summary), "wrote %s (%dx%d, %.1f%% ink, %.2f s)", o.Output.c_str(),
     o.Size[0], o.Size[1], 100.0 * ink, timer->GetElapsedTime());
   Progress(summary);
-  if (ink == 0.0)
-  {
-    Progress("warning: the picture has no ink (is the model out of view?)");
-  }
   return ExitOk;
 }

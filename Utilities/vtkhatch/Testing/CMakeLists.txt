@@ -124,6 +124,12 @@ vtkhatch_test(error-tone-array EXIT 1 MATCH "no point array 'Pressure' .*point a
   ARGS --tone-array Pressure "${d}/sphere.vtp" @OUT@)
 vtkhatch_test(error-tone-cell-array EXIT 1 MATCH "'CellValue' in .* is a cell array"
   ARGS --tone-array CellValue "${d}/sphere.vtp" @OUT@)
+vtkhatch_test(error-blank EXIT 3 MATCH "nothing was drawn, the picture is blank paper.*no file written"
+  ARGS ${small} "${d}/far.stl" @OUT@)
+vtkhatch_test(error-not-stl EXIT 1 MATCH "cannot read .*text\\.stl as STL .*Expecting 'solid'"
+  ARGS "${d}/text.stl" @OUT@)
+vtkhatch_test(error-same-colours EXIT 2 MATCH "--ink and --paper are the same colour"
+  ARGS --ink white "${d}/sphere.vtp" @OUT@)
 vtkhatch_test(error-option EXIT 2 MATCH "unknown option --colour.*vtkhatch --help"
   ARGS --colour red "${d}/sphere.vtp" @OUT@)
 vtkhatch_test(error-value EXIT 2 MATCH "bad value 'big' for --size"

@@ -175,6 +175,24 @@ int main(int argc, char* argv[])
   lines->SetFileName((dir + "lines.vtp").c_str());
   ok &= Check(lines->Write() == 1, "lines.vtp");
 
+  // a binary STL of two small triangles 1e30 apart: fitting both into view leaves each
+  // far below a pixel, nothing to see
+  {
+    std::ofstream far(dir + "far.stl", std::ios::binary);
+    const std::string header(80, ' ');
+    far.write(header.data(), 80);
+    const unsigned int count = 2;
+    far.write(reinterpret_cast<const char*>(&count), 4);
+    const float triangles[2][12] = { { 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0 },
+      { 0, 0, 1, 1e30f, 1e30f, 0, 1.000001e30f, 1e30f, 0, 1e30f, 1.000001e30f, 0 } };
+    for (const auto& t : triangles)
+    {
+      far.write(reinterpret_cast<const char*>(t), sizeof(t));
+      const unsigned short attributes = 0;
+      far.write(reinterpret_cast<const char*>(&attributes), 2);
+    }
+  }
+
   // broken files
   {
     std::ofstream garbage(dir + "garbage.vtp", std::ios::binary);
@@ -198,6 +216,10 @@ int main(int argc, char* argv[])
   {
     std::ofstream picture(dir + "picture.png", std::ios::binary);
     picture << "\x89PNG\r\n\x1a\n";
+  }
+  {
+    std::ofstream text(dir + "text.stl");
+    text << "this is not an stl file\n";
   }
   {
     std::ofstream text(dir + "text.ply");
