@@ -35,6 +35,10 @@ checks = [
 style = vtkHatchingStyle()
 style.SetSharpness(5000.0)  # clamped to [1, 1000]
 checks.append((style.GetSharpness() == 1000.0, "Sharpness clamped to 1000"))
+style.SetInkColor(0.25, 0.5, 0.75)
+checks.append((tuple(style.GetInkColor()) == (0.25, 0.5, 0.75), "InkColor round trip"))
+style.SetToneArrayName("Height")
+checks.append((style.GetToneArrayName() == "Height", "ToneArrayName round trip"))
 strokes = vtkStrokeMapSource()
 strokes.AddLayer(0.0, 10.0, 2.0)
 checks.append((strokes.GetNumberOfLayers() == 1, "vtkStrokeMapSource.AddLayer"))
