@@ -3,8 +3,13 @@
 vtk_module_find_package(PACKAGE glm)
 
 set(classes
+  vtkCurvatureStrokeCoordinates
   vtkHatchingObjectFactory
+  vtkHatchingOutlinePass
   vtkHatchingPolyDataMapper
+  vtkHatchingRegionBorders
+  vtkHatchingRegionLegendSource
+  vtkHatchingRegionTable
   vtkHatchingStyle
   vtkPrincipalCurvatureDirections
   vtkStrokeMapSource)
@@ -18,6 +23,11 @@ set(nowrap_headers
 set(shader_files
   glsl/vtkHatchingCoordinatesFS.glsl
   glsl/vtkHatchingInkFS.glsl
+  glsl/vtkHatchingOctavesFS.glsl
+  glsl/vtkHatchingToneCurveFS.glsl
+  glsl/vtkHatchingOutlineCompositeFS.glsl
+  glsl/vtkHatchingOutlineEdgeFS.glsl
+  glsl/vtkHatchingRegionsFS.glsl
   glsl/vtkHatchingToneFS.glsl)
 set(shader_sources)
 set(shader_headers)

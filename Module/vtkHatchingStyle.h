@@ -27,7 +27,7 @@
  * halftone period spans 8 units and one stroke-map texel spans 1 unit, where a unit is
  * a pixel for screen coordinates, 1/256 of the texture-coordinate range for the mesh's
  * own texture coordinates, and ObjectUnit (by default 1/512 of the bounding-box
- * diagonal) for object-space (triplanar) coordinates.
+ * diagonal) for object-space (triplanar) and curvature-aligned coordinates.
  *
  * @sa vtkHatchingPolyDataMapper vtkStrokeMapSource
  */
@@ -87,7 +87,11 @@ public:
     ScreenSpace = 1,
     /// Triplanar: three axis-aligned projections of the model coordinates blended by
     /// the normal. Needs no texture coordinates; strokes stay on the surface.
-    ObjectSpace = 2
+    ObjectSpace = 2,
+    /// Strokes along the principal curvature directions: the point array
+    /// CurvatureCoordinatesArrayName (made by vtkCurvatureStrokeCoordinates), in model
+    /// units scaled by ObjectUnit; ObjectSpace, with a warning, when the input has none.
+    CurvatureAligned = 3
   };
 
   ///@{
@@ -127,11 +131,26 @@ public:
   /**
    * Where the pattern is placed. Default TextureCoordinates.
    */
-  vtkSetClampMacro(CoordinateMode, int, TextureCoordinates, ObjectSpace);
+  vtkSetClampMacro(CoordinateMode, int, TextureCoordinates, CurvatureAligned);
   vtkGetMacro(CoordinateMode, int);
   void SetCoordinateModeToTextureCoordinates() { this->SetCoordinateMode(TextureCoordinates); }
   void SetCoordinateModeToScreenSpace() { this->SetCoordinateMode(ScreenSpace); }
   void SetCoordinateModeToObjectSpace() { this->SetCoordinateMode(ObjectSpace); }
+  void SetCoordinateModeToCurvatureAligned() { this->SetCoordinateMode(CurvatureAligned); }
+  ///@}
+
+  ///@{
+  /**
+   * The 2-component point array of stroke coordinates for CurvatureAligned: (u, v) in
+   * model units, u along the principal direction the strokes follow, v across it, as
+   * vtkCurvatureStrokeCoordinates makes them. Default "CurvatureStrokeCoordinates".
+   * The strokes of the pattern at Angle 0 follow u (lines of constant v).
+   */
+  void SetCurvatureCoordinatesArrayName(const char* name);
+  const char* GetCurvatureCoordinatesArrayName() const
+  {
+    return this->CurvatureCoordinatesArrayName.c_str();
+  }
   ///@}
 
   ///@{
@@ -287,6 +306,56 @@ public:
    */
   int GetEffectiveThreshold() const;
 
+  ///@{
+  /**
+   * Tone curve (issue coherence): the target intensity I is remapped to
+   * `ToneCurve(I ^ ToneGamma)` before the pattern is thresholded, so a flat patch of
+   * intensity I draws `1 - ToneCurve(I ^ ToneGamma)` ink. ToneGamma above 1 darkens the
+   * mid tones, below 1 lightens them; default 1 (the calibrated `1 - I`). Clamped to
+   * [0.05, 20] with a warning; NaN and infinity are refused with an error. ToneCurve,
+   * a vtkPiecewiseFunction from [0,1] to [0,1] (values clamped), is sampled at 65
+   * points whenever it changes; null (default) is the identity. Both are uniforms:
+   * changing them rebuilds no shader and uploads no texture.
+   */
+  void SetToneGamma(double gamma);
+  vtkGetMacro(ToneGamma, double);
+  void SetToneCurve(vtkPiecewiseFunction* curve);
+  vtkPiecewiseFunction* GetToneCurve();
+  ///@}
+
+  ///@{
+  /**
+   * Scale coherence (issue coherence): on surface-attached coordinates (texture
+   * coordinates, object space) the pattern is drawn at the power-of-two multiple of its
+   * frequency that keeps one tile about StrokeScale * tile units pixels wide on screen,
+   * blended with the next octave (Freudenberg's octave blending, Praun's nesting), so
+   * strokes keep their width and spacing in pixels at any zoom while staying on the
+   * surface, and the strokes of the next octave fade in between the old ones. The
+   * blend keeps the tone, and the octave table also corrects the tone of filtered
+   * stroke maps (within 0.05 of 1 - I, measured), in every coordinate mode (screen
+   * space keeps octave 0, its size already). Off (default for now, so existing
+   * pictures stay as they were): the pattern scales with the surface (one unit is a
+   * fixed share of the coordinates). Changing it rebuilds the shader.
+   */
+  vtkSetMacro(ScaleCoherence, bool);
+  vtkGetMacro(ScaleCoherence, bool);
+  vtkBooleanMacro(ScaleCoherence, bool);
+  ///@}
+
+  /**
+   * The octave table of the current pattern for scale coherence
+   * (vtkHatching::OctaveCoverageTable) and the share of octave k + 1's strokes that
+   * octave k holds. False (nothing written) for the line screen, whose blend is exact
+   * without a table. Measured again only when the pattern changed. Used by the mapper.
+   */
+  bool GetOctaveTable(std::vector<float>& table, float& share);
+
+  /**
+   * The tone curve as the shader gets it: `samples` receives 65 values at I = i / 64,
+   * or nothing (false returned) without a curve. Resampled only when the curve changed.
+   */
+  bool GetToneCurveSamples(std::vector<float>& samples);
+
 protected:
   vtkHatchingStyle();
   ~vtkHatchingStyle() override;
@@ -303,6 +372,7 @@ protected:
   double Sharpness = 4.0;
   double StrokeScale = 1.0;
   double ObjectUnit = 0.0;
+  std::string CurvatureCoordinatesArrayName = "CurvatureStrokeCoordinates";
   double Angle = 0.0;
   int ToneSource = ToneFromLight;
   std::string ToneArrayName;
@@ -328,6 +398,17 @@ protected:
     int Mode = -1;
   };
   std::vector<std::pair<vtkOpenGLRenderWindow*, PatternTextureEntry>> PatternTextures;
+
+  // scale coherence and tone curve (issue coherence)
+  bool ScaleCoherence = false;
+  std::vector<float> OctaveTable;
+  float OctaveTableShare = 0.0f;
+  vtkMTimeType OctaveTableTime = 0;
+  int OctaveTableMode = -1;
+  double ToneGamma = 1.0;
+  vtkSmartPointer<vtkPiecewiseFunction> ToneCurve;
+  std::vector<float> ToneCurveSamples;
+  vtkMTimeType ToneCurveSampledTime = 0;
 
 private:
   vtkHatchingStyle(const vtkHatchingStyle&) = delete;
