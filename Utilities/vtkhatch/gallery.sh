@@ -20,6 +20,7 @@ else
 fi
 if [ -f "$bunny" ]; then
   "$vtkhatch" --size 400x400 --zoom 1.3 --ink sepia --paper cream "$bunny" "$folder/cli-bunny-sepia.png"
+  "$vtkhatch" --size 400x400 --zoom 1.3 --outline "$bunny" "$folder/cli-bunny-outline.png"
 else
   echo "gallery.sh: no $bunny (apt-get install glmark2-data); skipping the bunny"
 fi

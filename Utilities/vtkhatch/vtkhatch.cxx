@@ -6,6 +6,7 @@
 // cells through their outer surface); images (.vti, .nii, .nii.gz, and legacy .vtk
 // structured points) through an isosurface. Exit codes: 0 written, 1 bad input file,
 // 2 bad command line, 3 rendering or writing failed.
+#include "vtkHatchingOutlinePass.h"
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 
@@ -95,6 +96,8 @@ Style:
   --angle DEG                  rotation of the pattern (default 0)
   --ink COLOR --paper COLOR    colours: black, white, sepia, cream, navy, #rrggbb or
                                r,g,b in [0,1] (default black on white)
+  --outline                    silhouette and crease lines in ink (vtkHatchingOutlinePass)
+  --outline-width PX           their width in pixels (default 2; implies --outline)
 
 Tone:
   --tone light|data|data-light what sets the darkness: the light (default), a point
@@ -236,6 +239,8 @@ struct Options
   bool Headlight = false;
   double Light[3] = { -1.0, 1.0, 1.0 };
   double Specular = 0.3;
+  bool Outline = false;
+  double OutlineWidth = 2.0;
   bool HasIso = false;
   double Iso = 0.0;
   int ViewAxis = 2; // look from +z
@@ -270,6 +275,11 @@ int ParseArguments(int argc, char* argv[], Options& o)
       Quiet = true;
       continue;
     }
+    if (arg == "--outline")
+    {
+      o.Outline = true;
+      continue;
+    }
     if (arg.size() < 2 || arg.compare(0, 2, "--") != 0 || arg == "--")
     {
       if (arg == "--")
@@ -297,7 +307,7 @@ int ParseArguments(int argc, char* argv[], Options& o)
     }
     static const char* const known[] = { "--style", "--screen", "--coords", "--stroke-scale",
       "--angle", "--ink", "--paper", "--tone", "--tone-array", "--light", "--specular", "--iso",
-      "--view", "--azimuth", "--elevation", "--zoom", "--size", "--dpi" };
+      "--outline-width", "--view", "--azimuth", "--elevation", "--zoom", "--size", "--dpi" };
     if (std::find_if(std::begin(known), std::end(known),
           [&](const char* k) { return name == k; }) == std::end(known))
     {
@@ -417,6 +427,13 @@ int ParseArguments(int argc, char* argv[], Options& o)
     }
     else if (name == "--angle")
       o.Angle = number;
+    else if (name == "--outline-width")
+    {
+      if (number < 0.5 || number > 32.0)
+        return bad("expected a width in pixels in [0.5, 32]");
+      o.Outline = true;
+      o.OutlineWidth = number;
+    }
     else if (name == "--specular")
     {
       if (number < 0.0 || number > 1.0)
@@ -473,6 +490,7 @@ int ParseArguments(int argc, char* argv[], Options& o)
     o.Size[i] = static_cast<int>(std::max(16.0, s));
   }
   o.StrokeScale *= factor;
+  o.OutlineWidth = std::min(32.0, o.OutlineWidth * factor);
   if (o.Tone < 0)
   {
     o.Tone = o.ToneArray.empty() ? vtkHatchingStyle::ToneFromLight
@@ -956,6 +974,13 @@ int main(int argc, char* argv[])
     renderer->AddLight(light);
   }
 
+  if (o.Outline)
+  {
+    // lines where the depth jumps or turns, over every actor, in the ink colour
+    vtkHatchingOutlinePass* outline = vtkHatchingOutlinePass::Install(renderer);
+    outline->SetWidth(o.OutlineWidth);
+    outline->SetColor(o.Ink[0], o.Ink[1], o.Ink[2]);
+  }
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
   window->SetSize(o.Size[0], o.Size[1]);
@@ -966,6 +991,10 @@ int main(int argc, char* argv[])
   std::ostringstream what;
   what << "rendering " << surface->GetNumberOfPolys() + surface->GetNumberOfStrips()
        << " polygons at " << o.Size[0] << "x" << o.Size[1];
+  if (o.Outline)
+  {
+    what << " with " << o.OutlineWidth << " px outlines";
+  }
   Progress(what.str());
   window->Render();
 

@@ -29,7 +29,7 @@ set_tests_properties(vtkhatch-data-write PROPERTIES LABELS cli
 # With INK, the last argument is the output picture and is checked; `@OUT@` in ARGS
 # stands for the test's own output picture.
 function (vtkhatch_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 t "NO_DISPLAY" "EXIT;MATCH;SIZE;REQUIRE" "INK;ARGS")
+  cmake_parse_arguments(PARSE_ARGV 1 t "NO_DISPLAY" "EXIT;MATCH;SIZE;REQUIRE" "INK;ARGS;MORE_INK_THAN")
   set(out "${vtkhatch_test_dir}/${name}.png")
   string(REPLACE "@OUT@" "${out}" args "${t_ARGS}")
   string(REPLACE ";" "\\;" args "${args}")
@@ -53,6 +53,10 @@ function (vtkhatch_test name)
   endif ()
   if (t_NO_DISPLAY)
     list(APPEND defs "-DNO_DISPLAY=1")
+  endif ()
+  if (t_MORE_INK_THAN)
+    string(REPLACE ";" "\\;" more "${t_MORE_INK_THAN}")
+    list(APPEND defs "-DMORE_INK_THAN=${more}")
   endif ()
   add_test(NAME vtkhatch-${name}
     COMMAND "${CMAKE_COMMAND}" ${defs} -P "${CMAKE_CURRENT_SOURCE_DIR}/RunVtkhatch.cmake")
@@ -93,6 +97,10 @@ vtkhatch_test(options-dpi EXIT 0 SIZE 400x400 INK 0.02 0.6 MATCH "wrote .* \\(40
   ARGS --size 200x200 --dpi 192 "${d}/sphere.stl" @OUT@)
 vtkhatch_test(options-view EXIT 0 INK 0.02 0.6
   ARGS ${small} --view -x --elevation 10 --style halftone --screen cross "${d}/ball.vti" @OUT@)
+# outlines: the same drawing without them has less ink
+vtkhatch_test(options-outline EXIT 0 INK 0.02 0.6 MATCH "with 3 px outlines"
+  ARGS ${small} --outline-width 3 "${d}/ball.vtu" @OUT@
+  MORE_INK_THAN ${small} "${d}/ball.vtu")
 vtkhatch_test(help EXIT 0 MATCH "usage: vtkhatch.*--iso VALUE.*Exit status" ARGS --help)
 # real data from Debian packages, when installed
 vtkhatch_test(bunny EXIT 0 INK 0.02 0.6 REQUIRE /usr/share/glmark2/models/bunny.obj
@@ -130,6 +138,8 @@ vtkhatch_test(error-not-stl EXIT 1 MATCH "cannot read .*text\\.stl as STL .*Expe
   ARGS "${d}/text.stl" @OUT@)
 vtkhatch_test(error-same-colours EXIT 2 MATCH "--ink and --paper are the same colour"
   ARGS --ink white "${d}/sphere.vtp" @OUT@)
+vtkhatch_test(error-outline-width EXIT 2 MATCH "bad value '40' for --outline-width"
+  ARGS --outline-width 40 "${d}/sphere.vtp" @OUT@)
 vtkhatch_test(error-option EXIT 2 MATCH "unknown option --colour.*vtkhatch --help"
   ARGS --colour red "${d}/sphere.vtp" @OUT@)
 vtkhatch_test(error-value EXIT 2 MATCH "bad value 'big' for --size"
