@@ -6,6 +6,7 @@
 // cells through their outer surface); images (.vti, .nii, .nii.gz, and legacy .vtk
 // structured points) through an isosurface. Exit codes: 0 written, 1 bad input file,
 // 2 bad command line, 3 rendering or writing failed.
+#include "vtkHatchingOutlinePass.h"
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 
@@ -14,6 +15,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
@@ -39,7 +41,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkTimerLog.h"
 #include "vtkTransform.h"
-#include "vtkTransformPolyDataFilter.h"
+#include "vtkTransformFilter.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLImageDataReader.h"
@@ -94,12 +96,15 @@ Style:
   --angle DEG                  rotation of the pattern (default 0)
   --ink COLOR --paper COLOR    colours: black, white, sepia, cream, navy, #rrggbb or
                                r,g,b in [0,1] (default black on white)
+  --outline                    silhouette and crease lines in ink (vtkHatchingOutlinePass)
+  --outline-width PX           their width in pixels (default 2; implies --outline)
 
 Tone:
   --tone light|data|data-light what sets the darkness: the light (default), a point
                                array, or the array times the light
   --tone-array NAME            the point array (implies --tone data-light unless
-                               --tone is given); its range goes from paper to ink
+                               --tone is given); its range goes from paper to ink;
+                               of a volume: another array, carried onto the isosurface
   --light X,Y,Z                key light direction relative to the camera
                                (default -1,1,1: from the upper left), or `headlight`
   --specular S                 specular highlight strength (default 0.3)
@@ -107,8 +112,10 @@ Tone:
 Volumes:
   --iso VALUE                  isosurface value (default: middle of the scalar range)
 
-View:
-  --azimuth DEG --elevation DEG  turn the camera around the model (default 0 0)
+View (the model is always fitted into the picture):
+  --view +z|-z|+x|-x|+y|-y     look from that side of the model (default +z; view up
+                               is +y for the z sides, +z for the others)
+  --azimuth DEG --elevation DEG  then turn the camera around the model (default 0 0)
   --zoom F                     zoom after fitting the model into view (default 1)
   --size WxH                   picture size in pixels (default 800x800)
   --dpi DPI                    print resolution: DPI/96 times the pixels with strokes
@@ -119,7 +126,8 @@ Other:
   --help                       this text;  --version  the version
 
 Exit status: 0 written, 1 bad or unreadable input file, 2 bad command line,
-3 rendering or writing failed. Progress goes to stderr.
+3 rendering or writing failed, or nothing would be drawn (blank paper: no file is
+written). Progress goes to stderr.
 )";
 
 bool Quiet = false;
@@ -231,8 +239,12 @@ struct Options
   bool Headlight = false;
   double Light[3] = { -1.0, 1.0, 1.0 };
   double Specular = 0.3;
+  bool Outline = false;
+  double OutlineWidth = 2.0;
   bool HasIso = false;
   double Iso = 0.0;
+  int ViewAxis = 2; // look from +z
+  int ViewSign = 1;
   double Azimuth = 0.0;
   double Elevation = 0.0;
   double Zoom = 1.0;
@@ -263,6 +275,11 @@ int ParseArguments(int argc, char* argv[], Options& o)
       Quiet = true;
       continue;
     }
+    if (arg == "--outline")
+    {
+      o.Outline = true;
+      continue;
+    }
     if (arg.size() < 2 || arg.compare(0, 2, "--") != 0 || arg == "--")
     {
       if (arg == "--")
@@ -290,7 +307,7 @@ int ParseArguments(int argc, char* argv[], Options& o)
     }
     static const char* const known[] = { "--style", "--screen", "--coords", "--stroke-scale",
       "--angle", "--ink", "--paper", "--tone", "--tone-array", "--light", "--specular", "--iso",
-      "--azimuth", "--elevation", "--zoom", "--size", "--dpi" };
+      "--outline-width", "--view", "--azimuth", "--elevation", "--zoom", "--size", "--dpi" };
     if (std::find_if(std::begin(known), std::end(known),
           [&](const char* k) { return name == k; }) == std::end(known))
     {
@@ -380,6 +397,13 @@ int ParseArguments(int argc, char* argv[], Options& o)
         return bad("expected X,Y,Z (not all zero) or headlight");
       }
     }
+    else if (name == "--view")
+    {
+      if (v.size() != 2 || (v[0] != '+' && v[0] != '-') || v[1] < 'x' || v[1] > 'z')
+        return bad("expected +x, -x, +y, -y, +z or -z");
+      o.ViewSign = v[0] == '+' ? 1 : -1;
+      o.ViewAxis = v[1] - 'x';
+    }
     else if (name == "--size")
     {
       const size_t x = v.find('x');
@@ -403,6 +427,13 @@ int ParseArguments(int argc, char* argv[], Options& o)
     }
     else if (name == "--angle")
       o.Angle = number;
+    else if (name == "--outline-width")
+    {
+      if (number < 0.5 || number > 32.0)
+        return bad("expected a width in pixels in [0.5, 32]");
+      o.Outline = true;
+      o.OutlineWidth = number;
+    }
     else if (name == "--specular")
     {
       if (number < 0.0 || number > 1.0)
@@ -444,6 +475,10 @@ int ParseArguments(int argc, char* argv[], Options& o)
   {
     return Fail(ExitUsage, "the output file must end in .png: " + o.Output);
   }
+  if (std::equal(o.Ink, o.Ink + 3, o.Paper))
+  {
+    return Fail(ExitUsage, "--ink and --paper are the same colour: nothing would show");
+  }
   const double factor = o.Dpi / 96.0;
   for (int i = 0; i < 2; ++i)
   {
@@ -455,6 +490,7 @@ int ParseArguments(int argc, char* argv[], Options& o)
     o.Size[i] = static_cast<int>(std::max(16.0, s));
   }
   o.StrokeScale *= factor;
+  o.OutlineWidth = std::min(32.0, o.OutlineWidth * factor);
   if (o.Tone < 0)
   {
     o.Tone = o.ToneArray.empty() ? vtkHatchingStyle::ToneFromLight
@@ -558,8 +594,8 @@ std::string Describe(const std::vector<std::string>& messages)
 }
 
 // Reads the file into a data set; returns an exit code (ExitOk on success).
-int Read(const Options& o, vtkSmartPointer<vtkDataObject>& data, vtkMatrix4x4*& niftiMatrix,
-  vtkSmartPointer<vtkAlgorithm>& keepReader)
+int Read(const Options& o, vtkRenderWindow* window, vtkSmartPointer<vtkDataObject>& data,
+  vtkMatrix4x4*& niftiMatrix, vtkSmartPointer<vtkAlgorithm>& keepReader)
 {
   struct stat info;
   if (stat(o.Input.c_str(), &info) != 0)
@@ -663,6 +699,15 @@ int Read(const Options& o, vtkSmartPointer<vtkDataObject>& data, vtkMatrix4x4*& 
     return Fail(ExitBadInput, "cannot read " + o.Input + ": not a valid " + kind + " file");
   }
 
+  // the file looks right; before the real work: a VTK that renders through X cannot
+  // draw without a display
+  if (std::strcmp(window->GetClassName(), "vtkXOpenGLRenderWindow") == 0 &&
+    !(std::getenv("DISPLAY") && *std::getenv("DISPLAY")))
+  {
+    return Fail(ExitRenderFailed,
+      "this VTK renders through X and DISPLAY is not set: run under `xvfb-run -a vtkhatch ...`");
+  }
+
   Progress("reading " + o.Input);
   ErrorCollector errors;
   errors.Watch(reader);
@@ -715,6 +760,8 @@ int MakeSurface(const Options& o, vtkDataObject* data, vtkMatrix4x4* niftiMatrix
     contour->SetValue(0, iso);
     contour->ComputeNormalsOn();
     contour->ComputeScalarsOff();
+    // the volume's other point arrays onto the surface, for --tone-array
+    contour->SetInterpolateAttributes(!o.ToneArray.empty());
     errors.Watch(contour);
     progress.Watch(contour, "isosurface");
     contour->Update();
@@ -735,11 +782,11 @@ int MakeSurface(const Options& o, vtkDataObject* data, vtkMatrix4x4* niftiMatrix
       // NIfTI: voxel to patient (RAS) coordinates, so the anatomy is the right way round
       vtkNew<vtkTransform> transform;
       transform->SetMatrix(niftiMatrix);
-      vtkNew<vtkTransformPolyDataFilter> place;
+      vtkNew<vtkTransformFilter> place;
       place->SetInputData(poly);
       place->SetTransform(transform);
       place->Update();
-      poly = place->GetOutput();
+      poly = vtkPolyData::SafeDownCast(place->GetOutput());
     }
   }
   else if (vtkPolyData* p = vtkPolyData::SafeDownCast(data))
@@ -775,6 +822,14 @@ int MakeSurface(const Options& o, vtkDataObject* data, vtkMatrix4x4* niftiMatrix
     return Fail(ExitBadInput, msg.str());
   }
 
+  if (!o.ToneArray.empty() && !poly->GetPointData()->GetArray(o.ToneArray.c_str()) &&
+    poly->GetCellData()->GetArray(o.ToneArray.c_str()))
+  {
+    return Fail(ExitBadInput,
+      "'" + o.ToneArray + "' in " + o.Input +
+        " is a cell array; the tone comes from point arrays only (convert it with "
+        "vtkCellDataToPointData first)");
+  }
   if (!o.ToneArray.empty() && !poly->GetPointData()->GetArray(o.ToneArray.c_str()))
   {
     std::string names;
@@ -844,11 +899,12 @@ int main(int argc, char* argv[])
   }
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
+  vtkNew<vtkRenderWindow> window;
 
   vtkSmartPointer<vtkDataObject> data;
   vtkMatrix4x4* niftiMatrix = nullptr;
   vtkSmartPointer<vtkAlgorithm> reader;
-  int code = Read(o, data, niftiMatrix, reader);
+  int code = Read(o, window, data, niftiMatrix, reader);
   if (code != ExitOk)
   {
     return code;
@@ -897,8 +953,13 @@ int main(int argc, char* argv[])
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(o.Paper[0], o.Paper[1], o.Paper[2]);
   renderer->AddActor(actor);
-  renderer->ResetCamera();
   vtkCamera* camera = renderer->GetActiveCamera();
+  double eye[3] = { 0.0, 0.0, 0.0 };
+  eye[o.ViewAxis] = o.ViewSign;
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetPosition(eye);
+  camera->SetViewUp(0.0, o.ViewAxis == 2 ? 1.0 : 0.0, o.ViewAxis == 2 ? 0.0 : 1.0);
+  renderer->ResetCamera();
   camera->Azimuth(o.Azimuth);
   camera->Elevation(o.Elevation);
   camera->OrthogonalizeViewUp();
@@ -913,12 +974,12 @@ int main(int argc, char* argv[])
     renderer->AddLight(light);
   }
 
-  vtkNew<vtkRenderWindow> window;
-  if (std::strcmp(window->GetClassName(), "vtkXOpenGLRenderWindow") == 0 &&
-    !(std::getenv("DISPLAY") && *std::getenv("DISPLAY")))
+  if (o.Outline)
   {
-    return Fail(ExitRenderFailed,
-      "this VTK renders through X and DISPLAY is not set: run under `xvfb-run -a vtkhatch ...`");
+    // lines where the depth jumps or turns, over every actor, in the ink colour
+    vtkHatchingOutlinePass* outline = vtkHatchingOutlinePass::Install(renderer);
+    outline->SetWidth(o.OutlineWidth);
+    outline->SetColor(o.Ink[0], o.Ink[1], o.Ink[2]);
   }
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
@@ -930,6 +991,10 @@ int main(int argc, char* argv[])
   std::ostringstream what;
   what << "rendering " << surface->GetNumberOfPolys() + surface->GetNumberOfStrips()
        << " polygons at " << o.Size[0] << "x" << o.Size[1];
+  if (o.Outline)
+  {
+    what << " with " << o.OutlineWidth << " px outlines";
+  }
   Progress(what.str());
   window->Render();
 
@@ -945,6 +1010,23 @@ int main(int argc, char* argv[])
     return Fail(ExitRenderFailed, "rendering failed: " + Describe(renderErrors.Errors));
   }
   const double ink = InkShare(picture, o.Ink, o.Paper);
+  if (ink == 0.0)
+  {
+    // blank paper is never the drawing someone asked for: say so instead of writing it
+    return Fail(
+      ExitRenderFailed,
+      "nothing was drawn, the picture is blank paper: the model is out of view "
+      "(--view, --zoom) or its points are far apart or broken (bounds " +
+        [&]()
+        {
+          std::ostringstream b;
+          const double* bounds = surface->GetBounds();
+          b << bounds[0] << ".." << bounds[1] << ", " << bounds[2] << ".." << bounds[3] << ", "
+            << bounds[4] << ".." << bounds[5];
+          return b.str();
+        }() +
+        "); no file written");
+  }
 
   vtkNew<vtkPNGWriter> writer;
   writer->SetInputData(picture);
@@ -963,9 +1045,5 @@ int main(int argc, char* argv[])
   std::snprintf(summary, sizeof(summary), "wrote %s (%dx%d, %.1f%% ink, %.2f s)", o.Output.c_str(),
     o.Size[0], o.Size[1], 100.0 * ink, timer->GetElapsedTime());
   Progress(summary);
-  if (ink == 0.0)
-  {
-    Progress("warning: the picture has no ink (is the model out of view?)");
-  }
   return ExitOk;
 }

@@ -29,7 +29,7 @@ set_tests_properties(vtkhatch-data-write PROPERTIES LABELS cli
 # With INK, the last argument is the output picture and is checked; `@OUT@` in ARGS
 # stands for the test's own output picture.
 function (vtkhatch_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 t "" "EXIT;MATCH;SIZE;REQUIRE" "INK;ARGS")
+  cmake_parse_arguments(PARSE_ARGV 1 t "NO_DISPLAY" "EXIT;MATCH;SIZE;REQUIRE" "INK;ARGS;MORE_INK_THAN")
   set(out "${vtkhatch_test_dir}/${name}.png")
   string(REPLACE "@OUT@" "${out}" args "${t_ARGS}")
   string(REPLACE ";" "\\;" args "${args}")
@@ -50,6 +50,13 @@ function (vtkhatch_test name)
   endif ()
   if (t_REQUIRE)
     list(APPEND defs "-DREQUIRE_FILE=${t_REQUIRE}")
+  endif ()
+  if (t_NO_DISPLAY)
+    list(APPEND defs "-DNO_DISPLAY=1")
+  endif ()
+  if (t_MORE_INK_THAN)
+    string(REPLACE ";" "\\;" more "${t_MORE_INK_THAN}")
+    list(APPEND defs "-DMORE_INK_THAN=${more}")
   endif ()
   add_test(NAME vtkhatch-${name}
     COMMAND "${CMAKE_COMMAND}" ${defs} -P "${CMAKE_CURRENT_SOURCE_DIR}/RunVtkhatch.cmake")
@@ -82,10 +89,18 @@ vtkhatch_test(options-halftone EXIT 0 INK 0.02 0.6
     --elevation 20 --zoom 1.2 "${d}/sphere.vtp" @OUT@)
 vtkhatch_test(options-tone-array EXIT 0 INK 0.02 0.6
   ARGS ${small} --tone-array Height --tone data "${d}/sphere.vtp" @OUT@)
+vtkhatch_test(options-volume-tone EXIT 0 INK 0.02 0.6 MATCH "isosurface at 128"
+  ARGS ${small} --iso 128 --tone-array Ramp --tone data "${d}/ball-ramp.vti" @OUT@)
 vtkhatch_test(options-colours EXIT 0 INK 0.02 0.6
   ARGS ${small} --ink navy --paper cream --light headlight "${d}/sphere.ply" @OUT@)
 vtkhatch_test(options-dpi EXIT 0 SIZE 400x400 INK 0.02 0.6 MATCH "wrote .* \\(400x400"
   ARGS --size 200x200 --dpi 192 "${d}/sphere.stl" @OUT@)
+vtkhatch_test(options-view EXIT 0 INK 0.02 0.6
+  ARGS ${small} --view -x --elevation 10 --style halftone --screen cross "${d}/ball.vti" @OUT@)
+# outlines: the same drawing without them has less ink
+vtkhatch_test(options-outline EXIT 0 INK 0.02 0.6 MATCH "with 3 px outlines"
+  ARGS ${small} --outline-width 3 "${d}/ball.vtu" @OUT@
+  MORE_INK_THAN ${small} "${d}/ball.vtu")
 vtkhatch_test(help EXIT 0 MATCH "usage: vtkhatch.*--iso VALUE.*Exit status" ARGS --help)
 # real data from Debian packages, when installed
 vtkhatch_test(bunny EXIT 0 INK 0.02 0.6 REQUIRE /usr/share/glmark2/models/bunny.obj
@@ -115,11 +130,28 @@ vtkhatch_test(error-iso-empty EXIT 1 MATCH "isosurface at 300 .* is empty: choos
   ARGS --iso 300 "${d}/ball.vti" @OUT@)
 vtkhatch_test(error-tone-array EXIT 1 MATCH "no point array 'Pressure' .*point arrays: .*Height"
   ARGS --tone-array Pressure "${d}/sphere.vtp" @OUT@)
+vtkhatch_test(error-tone-cell-array EXIT 1 MATCH "'CellValue' in .* is a cell array"
+  ARGS --tone-array CellValue "${d}/sphere.vtp" @OUT@)
+vtkhatch_test(error-blank EXIT 3 MATCH "nothing was drawn, the picture is blank paper.*no file written"
+  ARGS ${small} "${d}/far.stl" @OUT@)
+vtkhatch_test(error-not-stl EXIT 1 MATCH "cannot read .*text\\.stl as STL .*Expecting 'solid'"
+  ARGS "${d}/text.stl" @OUT@)
+vtkhatch_test(error-same-colours EXIT 2 MATCH "--ink and --paper are the same colour"
+  ARGS --ink white "${d}/sphere.vtp" @OUT@)
+vtkhatch_test(error-outline-width EXIT 2 MATCH "bad value '40' for --outline-width"
+  ARGS --outline-width 40 "${d}/sphere.vtp" @OUT@)
 vtkhatch_test(error-option EXIT 2 MATCH "unknown option --colour.*vtkhatch --help"
   ARGS --colour red "${d}/sphere.vtp" @OUT@)
 vtkhatch_test(error-value EXIT 2 MATCH "bad value 'big' for --size"
   ARGS --size big "${d}/sphere.vtp" @OUT@)
+vtkhatch_test(error-view EXIT 2 MATCH "bad value 'side' for --view: expected \\+x"
+  ARGS --view side "${d}/sphere.vtp" @OUT@)
 vtkhatch_test(error-output-name EXIT 2 MATCH "must end in \\.png" ARGS "${d}/sphere.vtp" "${d}/out.jpg")
 vtkhatch_test(error-no-output EXIT 2 MATCH "no output file" ARGS "${d}/sphere.vtp")
+if (VTK_VERSION VERSION_LESS "9.4" AND NOT APPLE AND NOT WIN32)
+  # VTK before 9.4 on Linux renders through X only: no DISPLAY, a clear message
+  vtkhatch_test(error-no-display EXIT 3 NO_DISPLAY MATCH "DISPLAY is not set: run under `xvfb-run"
+    ARGS ${small} "${d}/sphere.vtp" @OUT@)
+endif ()
 vtkhatch_test(error-write EXIT 3 MATCH "cannot write .*no-such-folder"
   ARGS ${small} "${d}/sphere.vtp" "${d}/no-such-folder/out.png")

@@ -9,6 +9,7 @@
 // .nii, .nii.gz and a legacy .vtk image. Broken: garbage bytes, an empty file, a text
 // file named .nii, polydata with lines only.
 #include "vtkAppendFilter.h"
+#include "vtkCellData.h"
 #include "vtkDataSetWriter.h"
 #include "vtkDoubleArray.h"
 #include "vtkElevationFilter.h"
@@ -69,6 +70,13 @@ int main(int argc, char* argv[])
   vtkPolyData* surface = vtkPolyData::SafeDownCast(height->GetOutput());
   surface->GetPointData()->GetScalars()->SetName("Height");
 
+  // a cell array too: the tone needs point arrays
+  vtkNew<vtkDoubleArray> cellValues;
+  cellValues->SetName("CellValue");
+  cellValues->SetNumberOfTuples(surface->GetNumberOfCells());
+  cellValues->Fill(1.0);
+  surface->GetCellData()->AddArray(cellValues);
+
   vtkNew<vtkXMLPolyDataWriter> vtp;
   vtp->SetInputData(surface);
   vtp->SetFileName((dir + "sphere.vtp").c_str());
@@ -126,6 +134,22 @@ int main(int argc, char* argv[])
     ok &= Check(nii->GetErrorCode() == 0, name);
   }
 
+  // the same volume with a second point array, "Ramp" (x), for tone from data
+  vtkNew<vtkImageData> withRamp;
+  withRamp->DeepCopy(bytes->GetOutput());
+  vtkNew<vtkDoubleArray> ramp;
+  ramp->SetName("Ramp");
+  ramp->SetNumberOfTuples(withRamp->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < withRamp->GetNumberOfPoints(); ++i)
+  {
+    ramp->SetValue(i, withRamp->GetPoint(i)[0]);
+  }
+  withRamp->GetPointData()->AddArray(ramp);
+  vtkNew<vtkXMLImageDataWriter> vtiRamp;
+  vtiRamp->SetInputData(withRamp);
+  vtiRamp->SetFileName((dir + "ball-ramp.vti").c_str());
+  ok &= Check(vtiRamp->Write() == 1, "ball-ramp.vti");
+
   vtkNew<vtkDataSetWriter> legacyImage;
   legacyImage->SetInputConnection(bytes->GetOutputPort());
   legacyImage->SetFileName((dir + "ball-image.vtk").c_str());
@@ -151,6 +175,24 @@ int main(int argc, char* argv[])
   lines->SetFileName((dir + "lines.vtp").c_str());
   ok &= Check(lines->Write() == 1, "lines.vtp");
 
+  // a binary STL of two small triangles 1e30 apart: fitting both into view leaves each
+  // far below a pixel, nothing to see
+  {
+    std::ofstream far(dir + "far.stl", std::ios::binary);
+    const std::string header(80, ' ');
+    far.write(header.data(), 80);
+    const unsigned int count = 2;
+    far.write(reinterpret_cast<const char*>(&count), 4);
+    const float triangles[2][12] = { { 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0 },
+      { 0, 0, 1, 1e30f, 1e30f, 0, 1.000001e30f, 1e30f, 0, 1e30f, 1.000001e30f, 0 } };
+    for (const auto& t : triangles)
+    {
+      far.write(reinterpret_cast<const char*>(t), sizeof(t));
+      const unsigned short attributes = 0;
+      far.write(reinterpret_cast<const char*>(&attributes), 2);
+    }
+  }
+
   // broken files
   {
     std::ofstream garbage(dir + "garbage.vtp", std::ios::binary);
@@ -174,6 +216,10 @@ int main(int argc, char* argv[])
   {
     std::ofstream picture(dir + "picture.png", std::ios::binary);
     picture << "\x89PNG\r\n\x1a\n";
+  }
+  {
+    std::ofstream text(dir + "text.stl");
+    text << "this is not an stl file\n";
   }
   {
     std::ofstream text(dir + "text.ply");
