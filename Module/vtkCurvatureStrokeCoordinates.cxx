@@ -118,17 +118,28 @@ struct Sparse
   }
 };
 
-/// Jacobi-preconditioned conjugate gradients from x = 0; returns the iterations used.
+/// Jacobi-preconditioned conjugate gradients from the given x (same size as b);
+/// returns the iterations used, `residual` relative to |b|.
 int SolveCG(const Sparse& A, const std::vector<double>& b, std::vector<double>& x, int maxIter,
   double tolerance, double& residual)
 {
   const std::size_t n = b.size();
-  x.assign(n, 0.0);
-  std::vector<double> r(b);
+  std::vector<double> r(n);
   std::vector<double> z(n), p(n), q(n);
   const double bnorm = std::sqrt(std::inner_product(b.begin(), b.end(), b.begin(), 0.0));
   residual = 0.0;
   if (!(bnorm > 0.0))
+  {
+    x.assign(n, 0.0);
+    return 0;
+  }
+  A.Multiply(x, q);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    r[i] = b[i] - q[i];
+  }
+  residual = std::sqrt(std::inner_product(r.begin(), r.end(), r.begin(), 0.0)) / bnorm;
+  if (residual < tolerance)
   {
     return 0;
   }
@@ -139,7 +150,6 @@ int SolveCG(const Sparse& A, const std::vector<double>& b, std::vector<double>& 
   p = z;
   double rz = std::inner_product(r.begin(), r.end(), z.begin(), 0.0);
   int it = 0;
-  residual = 1.0;
   while (it < maxIter)
   {
     A.Multiply(p, q);
@@ -174,6 +184,9 @@ int SolveCG(const Sparse& A, const std::vector<double>& b, std::vector<double>& 
   }
   return it;
 }
+
+/// Triangles of lower shape quality are fitted on their edges (see RequestData).
+const double SliverQuality = 0.1;
 
 struct Entry
 {
@@ -589,75 +602,112 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
   this->NumberOfSeamPoints = static_cast<vtkIdType>(origin.size());
 
   // least squares per triangle on the coordinate's gradient G: for u,
-  // alpha (G . a)^2 + (G . g - 1)^2 with g = d_f (the direction it grows along) and
-  // a = n_f x d_f (along its level lines); for v the same with g and a swapped.
-  // alpha = DirectionWeight > 1 keeps the level lines on the field where it is not
-  // a gradient and lets the spacing give instead. Triangles without a direction add
-  // a plain Laplacian (smooth interpolation).
-  const double alpha = this->DirectionWeight;
-  std::vector<double> diagU(static_cast<std::size_t>(nOut), 0.0);
-  std::vector<double> diagV(static_cast<std::size_t>(nOut), 0.0);
-  std::vector<Entry> entriesU, entriesV;
-  entriesU.reserve(static_cast<std::size_t>(6 * nTris));
-  entriesV.reserve(static_cast<std::size_t>(6 * nTris));
-  std::vector<double> bu(static_cast<std::size_t>(nOut), 0.0);
-  std::vector<double> bv(static_cast<std::size_t>(nOut), 0.0);
-  for (vtkIdType f = 0; f < nTris; ++f)
+  // area (alpha (G . a)^2 + (G . g - 1)^2) with g = d_f (the direction u grows along)
+  // and a = n_f x d_f (along its level lines), alpha = DirectionWeight; for v the same
+  // with g and a swapped. A large alpha keeps the level lines on the field where it
+  // is not a gradient and lets the spacing give instead. Slivers use the edge form
+  // of the same fit instead (bounded weights).
+  auto assemble = [&](double alpha, int fam, std::vector<double>& rhs)
   {
-    const auto& t = tris[f];
-    const V3 n = faceN[f];
-    const double area = 0.5 * Norm(Cross(P[t[1]] - P[t[0]], P[t[2]] - P[t[0]]));
-    V3 grad[3]; // gradients of the barycentric coordinates
-    for (int k = 0; k < 3; ++k)
+    std::vector<double> diag(static_cast<std::size_t>(nOut), 0.0);
+    std::vector<Entry> entries;
+    entries.reserve(static_cast<std::size_t>(6 * nTris));
+    rhs.assign(static_cast<std::size_t>(nOut), 0.0);
+    for (vtkIdType f = 0; f < nTris; ++f)
     {
-      grad[k] = (0.5 / area) * Cross(n, P[t[(k + 2) % 3]] - P[t[(k + 1) % 3]]);
-    }
-    const V3 d = faceD[f];
-    const bool directed = Norm(d) > 0.5;
-    const V3 c = Cross(n, d);
-    for (int fam = 0; fam < 2; ++fam)
-    {
+      const auto& t = tris[f];
+      const V3 n = faceN[f];
+      const V3 d = faceD[f];
+      const bool directed = Norm(d) > 0.5;
+      const V3 c = Cross(n, d);
       const V3& g = fam == 0 ? d : c;     // grows along
       const V3& along = fam == 0 ? c : d; // constant along
-      std::vector<double>& diag = fam == 0 ? diagU : diagV;
-      std::vector<Entry>& entries = fam == 0 ? entriesU : entriesV;
-      std::vector<double>& rhs = fam == 0 ? bu : bv;
-      double gg[3], aa[3];
-      for (int k = 0; k < 3; ++k)
+      const V3 e[3] = { P[t[2]] - P[t[1]], P[t[0]] - P[t[2]], P[t[1]] - P[t[0]] };
+      const double area = 0.5 * Norm(Cross(e[2], P[t[2]] - P[t[0]]));
+      const double lengths = Dot(e[0], e[0]) + Dot(e[1], e[1]) + Dot(e[2], e[2]);
+      // shape quality, 1 for an equilateral triangle, 0 for a sliver
+      const double quality = 4.0 * std::sqrt(3.0) * area / lengths;
+      if (quality > SliverQuality)
       {
-        gg[k] = Dot(grad[k], g);
-        aa[k] = Dot(grad[k], along);
-      }
-      for (int i = 0; i < 3; ++i)
-      {
-        const vtkIdType I = cornerPoint[3 * f + i];
-        rhs[I] += directed ? area * gg[i] : 0.0;
-        for (int j = 0; j < 3; ++j)
+        // the gradient G of the linear coordinate: area (alpha (G.a)^2 + (G.g - 1)^2),
+        // or area |G|^2 (smooth interpolation) without a direction
+        double gg[3], aa[3];
+        V3 grad[3];
+        for (int k = 0; k < 3; ++k)
         {
-          const double k = directed ? area * (alpha * aa[i] * aa[j] + gg[i] * gg[j])
-                                    : area * Dot(grad[i], grad[j]);
-          if (i == j)
+          grad[k] = (0.5 / area) * Cross(n, e[k]); // of the barycentric coordinate k
+          gg[k] = Dot(grad[k], g);
+          aa[k] = Dot(grad[k], along);
+        }
+        for (int i = 0; i < 3; ++i)
+        {
+          const vtkIdType I = cornerPoint[3 * f + i];
+          rhs[I] += directed ? area * gg[i] : 0.0;
+          for (int j = 0; j < 3; ++j)
           {
-            diag[I] += k;
-          }
-          else
-          {
-            entries.push_back({ I, cornerPoint[3 * f + j], k });
+            const double k = directed ? area * (alpha * aa[i] * aa[j] + gg[i] * gg[j])
+                                      : area * Dot(grad[i], grad[j]);
+            if (i == j)
+            {
+              diag[I] += k;
+            }
+            else
+            {
+              entries.push_back({ I, cornerPoint[3 * f + j], k });
+            }
           }
         }
+        continue;
+      }
+      // slivers: the same on the edges, whose weights stay bounded (a sliver's
+      // gradient terms would grow without bound and stall the solver)
+      for (int k = 0; k < 3; ++k)
+      {
+        const int l = (k + 1) % 3;
+        const vtkIdType I = cornerPoint[3 * f + k];
+        const vtkIdType J = cornerPoint[3 * f + l];
+        const V3 edge = P[t[l]] - P[t[k]];
+        const double target = Dot(g, edge); // zero without a direction
+        const double cosine = Dot(Normalized(edge), along);
+        const double w = 1.0 + (alpha - 1.0) * cosine * cosine;
+        diag[I] += w;
+        diag[J] += w;
+        entries.push_back({ I, J, -w });
+        entries.push_back({ J, I, -w });
+        rhs[I] -= w * target;
+        rhs[J] += w * target;
       }
     }
+    return Assemble(entries, diag, nOut);
+  };
+  // continuation: the Poisson fit (weight 1) converges fast and starts the fit at
+  // DirectionWeight from a smooth approximation
+  std::vector<double> solution[2];
+  this->NumberOfIterations = 0;
+  this->Residual = 0.0;
+  for (int fam = 0; fam < 2; ++fam)
+  {
+    solution[fam].assign(static_cast<std::size_t>(nOut), 0.0);
+    double alpha = 1.0;
+    int iterations = 0;
+    double residual = 0.0;
+    while (true)
+    {
+      std::vector<double> rhs;
+      const Sparse A = assemble(alpha, fam, rhs);
+      iterations +=
+        SolveCG(A, rhs, solution[fam], this->MaximumIterations, this->Tolerance, residual);
+      if (alpha >= this->DirectionWeight)
+      {
+        break;
+      }
+      alpha = this->DirectionWeight;
+    }
+    this->NumberOfIterations = std::max(this->NumberOfIterations, iterations);
+    this->Residual = std::max(this->Residual, residual);
   }
-  Sparse AU = Assemble(entriesU, diagU, nOut);
-  Sparse AV = Assemble(entriesV, diagV, nOut);
-  entriesU.clear();
-  entriesV.clear();
-  std::vector<double> u, v;
-  double ru = 0.0, rv = 0.0;
-  const int iu = SolveCG(AU, bu, u, this->MaximumIterations, this->Tolerance, ru);
-  const int iv = SolveCG(AV, bv, v, this->MaximumIterations, this->Tolerance, rv);
-  this->NumberOfIterations = std::max(iu, iv);
-  this->Residual = std::max(ru, rv);
+  const std::vector<double>& u = solution[0];
+  const std::vector<double>& v = solution[1];
   if (this->Residual > this->Tolerance && nTris > 0)
   {
     vtkWarningMacro("The stroke coordinates did not converge in "

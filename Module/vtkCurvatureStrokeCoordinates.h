@@ -19,7 +19,8 @@
  * (d_f, n_f x d_f) the target gradients of (u, v). Per coordinate, a least squares
  * over the triangles of its (piecewise linear) gradient G, area-weighted,
  * DirectionWeight (G . a)^2 + (G . g - 1)^2 (g the target, a the direction of its
- * level lines), solved by Jacobi-preconditioned conjugate gradients, gives
+ * level lines; slivers are fitted on their edges instead, which keeps the system
+ * well conditioned), solved by Jacobi-preconditioned conjugate gradients, gives
  * coordinates whose level lines follow the field, with unit spacing (model units)
  * where the field allows it: a field that is not a gradient, such as the parallels
  * of a torus, keeps its direction and varies its spacing.
@@ -105,8 +106,11 @@ public:
 
   ///@{
   /**
-   * Conjugate-gradient limits: at most MaximumIterations per coordinate, stopping when
-   * the residual falls below Tolerance times its start. Defaults 2000 and 1e-5.
+   * Conjugate-gradient limits: at most MaximumIterations per coordinate and stage
+   * (a fit at weight 1, which converges fast, starts the fit at DirectionWeight),
+   * stopping when the residual falls below Tolerance
+   * times the right-hand side. Defaults 1000 and 1e-3 (the error left is smooth,
+   * a slow drift of the strokes, not a change of their direction).
    */
   vtkSetClampMacro(MaximumIterations, int, 1, 1000000);
   vtkGetMacro(MaximumIterations, int);
@@ -137,8 +141,8 @@ protected:
   char* DirectionArrayName = nullptr;
   char* OutputArrayName = nullptr;
   double DirectionWeight = 100.0;
-  int MaximumIterations = 2000;
-  double Tolerance = 1e-5;
+  int MaximumIterations = 1000;
+  double Tolerance = 1e-3;
 
   vtkIdType NumberOfTriangles = 0;
   vtkIdType NumberOfSeamEdges = 0;
