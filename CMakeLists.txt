@@ -28,6 +28,7 @@ set(vtkhatching_vtk_components
   CommonExecutionModel
   CommonSystem
   RenderingCore
+  RenderingFreeType
   RenderingOpenGL2)
 set(vtkhatching_vtk_optional_components
   CommonComputationalGeometry

@@ -25,7 +25,7 @@ esac
 install_packages() {
   [ "${SKIP_APT:-0}" = 1 ] && return 0
   command -v dpkg-query > /dev/null || { echo "quickstart: no dpkg; install VTK 9, GLM, cmake and Xvfb yourself (SKIP_APT=1)"; return 0; }
-  local wanted=(cmake make g++ libglm-dev libosmesa6-dev libx11-dev xvfb xauth glmark2-data)
+  local wanted=(cmake make g++ libglm-dev libosmesa6-dev libx11-dev xvfb xauth glmark2-data mricron-data)
   [ -z "${VTK_DIR:-}" ] && wanted+=(libvtk9-dev)
   local missing=()
   for p in "${wanted[@]}"; do

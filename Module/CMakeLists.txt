@@ -4,6 +4,7 @@ vtk_module_find_package(PACKAGE glm)
 
 set(classes
   vtkCurvatureStrokeCoordinates
+  vtkHatchingLegendActor
   vtkHatchingObjectFactory
   vtkHatchingPolyDataMapper
   vtkHatchingStyle

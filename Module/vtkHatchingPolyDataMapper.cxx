@@ -119,7 +119,7 @@ void vtkHatchingPolyDataMapper::CheckInput()
     vtkWarningMacro("The input has no normals: the light, and so the hatching, is "
                     "computed per facet. Run vtkPolyDataNormals for smooth tone.");
   }
-  if (this->Style->GetCoordinateMode() == vtkHatchingStyle::TextureCoordinates &&
+  if (this->GetRequestedCoordinateMode() == vtkHatchingStyle::TextureCoordinates &&
     !input->GetPointData()->GetTCoords())
   {
     vtkWarningMacro("The input has no texture coordinates: the pattern is drawn in "
@@ -155,7 +155,7 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
     this->CurrentInput ? this->CurrentInput->GetPointData()->GetTCoords() : nullptr;
   const bool haveTCoords =
     tcoords && (tcoords->GetNumberOfComponents() == 2 || tcoords->GetNumberOfComponents() == 3);
-  this->Coordinates = style->GetCoordinateMode();
+  this->Coordinates = this->GetRequestedCoordinateMode();
   if (this->Coordinates == vtkHatchingStyle::TextureCoordinates && !haveTCoords)
   {
     this->Coordinates = vtkHatchingStyle::ScreenSpace;
@@ -218,6 +218,13 @@ vtkDataArray* vtkHatchingPolyDataMapper::GetToneArray()
 }
 
 //------------------------------------------------------------------------------
+int vtkHatchingPolyDataMapper::GetRequestedCoordinateMode()
+{
+  return this->CoordinateModeOverride >= 0 ? this->CoordinateModeOverride
+                                           : this->Style->GetCoordinateMode();
+}
+
+//------------------------------------------------------------------------------
 vtkDataArray* vtkHatchingPolyDataMapper::GetCurvatureCoordinates()
 {
   if (!this->CurrentInput)
@@ -231,7 +238,7 @@ vtkDataArray* vtkHatchingPolyDataMapper::GetCurvatureCoordinates()
   {
     return data;
   }
-  if (this->Style->GetCoordinateMode() == vtkHatchingStyle::CurvatureAligned &&
+  if (this->GetRequestedCoordinateMode() == vtkHatchingStyle::CurvatureAligned &&
     (this->CurrentInput->GetMTime() != this->WarnedCurvatureTime ||
       this->WarnedCurvatureName != name))
   {
@@ -632,6 +639,7 @@ void vtkHatchingPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Hatching: " << (this->Hatching ? "On" : "Off") << "\n";
+  os << indent << "CoordinateModeOverride: " << this->CoordinateModeOverride << "\n";
   os << indent << "PatternUploadCount: " << this->PatternUploadCount << "\n";
   os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
   os << indent << "Style:\n";

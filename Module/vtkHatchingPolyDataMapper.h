@@ -78,6 +78,17 @@ public:
   vtkBooleanMacro(Hatching, bool);
   ///@}
 
+  ///@{
+  /**
+   * Coordinate mode that takes precedence over the style's (a
+   * vtkHatchingStyle::CoordinateModeType), or -1 (default) for the style's. Lets one
+   * style serve geometry that needs other coordinates: vtkHatchingLegendActor draws
+   * its flat strip in screen space with the scene's style.
+   */
+  vtkSetClampMacro(CoordinateModeOverride, int, -1, 3);
+  vtkGetMacro(CoordinateModeOverride, int);
+  ///@}
+
   /**
    * Release the pattern texture together with the superclass's resources.
    */
@@ -160,6 +171,11 @@ protected:
 
   // input checks, once per input change
   vtkMTimeType CheckedInputTime = 0;
+
+  int CoordinateModeOverride = -1;
+
+  /// The coordinate mode asked for: the override, else the style's.
+  int GetRequestedCoordinateMode();
 
   // curvature-aligned coordinates: the array name in the buffers, and the last warning
   std::string CurvatureArrayBuilt;
