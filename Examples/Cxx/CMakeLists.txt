@@ -1,6 +1,6 @@
 set(vtkhatching_example_components
   FiltersCore FiltersSources FiltersGeneral FiltersTexture IOGeometry IOImage CommonComputationalGeometry
-  CommonTransforms)
+  CommonTransforms ImagingCore RenderingFreeType)
 set(vtkhatching_examples_ok TRUE)
 foreach (component IN LISTS vtkhatching_example_components)
   if (NOT TARGET VTK::${component})
@@ -16,5 +16,6 @@ add_executable(vtkHatchingGallery Gallery/Gallery.cxx)
 target_link_libraries(vtkHatchingGallery PRIVATE vtkHatching::Hatching
   VTK::CommonComputationalGeometry VTK::CommonSystem VTK::CommonTransforms VTK::FiltersCore
   VTK::FiltersGeneral VTK::FiltersSources VTK::FiltersTexture VTK::IOGeometry VTK::IOImage
+  VTK::ImagingCore VTK::RenderingFreeType VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS vtkHatchingGallery MODULES vtkHatching::Hatching VTK::RenderingFreeType
   VTK::RenderingOpenGL2)
-vtk_module_autoinit(TARGETS vtkHatchingGallery MODULES vtkHatching::Hatching VTK::RenderingOpenGL2)

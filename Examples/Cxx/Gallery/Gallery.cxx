@@ -2,24 +2,37 @@
 // Renders the example gallery: a few surfaces, each as a halftone line drawing and
 // as a cross-hatched stroke-map drawing, written as PNG files.
 //
-//   vtkHatchingGallery <output folder> [bunny.obj]
+//   vtkHatchingGallery <output folder> [bunny.obj [ch2bet.nii.gz]]
 //
-// Without a bunny file the Stanford bunny of Debian's glmark2-data package is used
-// when it is installed (/usr/share/glmark2/models/bunny.obj).
+// Real data from Debian packages, drawn when installed: the Stanford bunny of
+// glmark2-data (/usr/share/glmark2/models/bunny.obj, triplanar strokes) and the
+// brain of mricron-data (/usr/share/mricron/templates/ch2bet.nii.gz, strokes along
+// its principal curvature directions). A synthetic field (an isosurface of
+// vtkRTAnalyticSource toned by a second scalar) comes with its hatched legend.
+#include "vtkCurvatureStrokeCoordinates.h"
+#include "vtkHatchingLegendActor.h"
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
+#include "vtkPrincipalCurvatureDirections.h"
 
 #include "vtkActor.h"
+#include "vtkArrayCalculator.h"
 #include "vtkCamera.h"
 #include "vtkDirectory.h"
+#include "vtkFlyingEdges3D.h"
+#include "vtkImageResample.h"
+#include "vtkImageShrink3D.h"
 #include "vtkLight.h"
+#include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
 #include "vtkPNGWriter.h"
 #include "vtkParametricFunctionSource.h"
 #include "vtkParametricRandomHills.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkProperty.h"
+#include "vtkRTAnalyticSource.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
@@ -27,6 +40,7 @@
 #include "vtkTransform.h"
 #include "vtkTransformFilter.h"
 #include "vtkWindowToImageFilter.h"
+#include "vtkWindowedSincPolyDataFilter.h"
 
 #include <fstream>
 #include <iostream>
@@ -36,19 +50,49 @@ namespace
 {
 struct Subject
 {
+  Subject(const std::string& name, vtkAlgorithm* source, int coordinates, double azimuth,
+    double elevation, double zoom)
+    : Name(name)
+    , Source(source)
+    , Coordinates(coordinates)
+    , Azimuth(azimuth)
+    , Elevation(elevation)
+    , Zoom(zoom)
+  {
+  }
   std::string Name;
   vtkSmartPointer<vtkAlgorithm> Source;
   int Coordinates; // vtkHatchingStyle::CoordinateModeType
   double Azimuth;
   double Elevation;
   double Zoom;
+  double Angle = 0.0;       // of the pattern; 45 puts the default map's layers on u, v
+  double StrokeScale = 1.0; // of the pattern
+  // tone from data, with a legend
+  std::string ToneArray;
+  vtkSmartPointer<vtkPiecewiseFunction> ToneFunction;
+  std::string LegendTitle;
+  // where the camera looks from (a direction from the centre) and its view up, when
+  // not the default view down -z
+  double ViewFrom[3] = { 0.0, 0.0, 0.0 };
+  double ViewUp[3] = { 0.0, 1.0, 0.0 };
 };
 
 void Render(const Subject& subject, bool strokeMap, const std::string& folder)
 {
   vtkNew<vtkHatchingPolyDataMapper> mapper;
   mapper->SetInputConnection(subject.Source->GetOutputPort());
+  mapper->ScalarVisibilityOff(); // ink from the light (and the tone array), not colours
   mapper->GetStyle()->SetCoordinateMode(subject.Coordinates);
+  mapper->GetStyle()->SetAngle(subject.Angle);
+  mapper->GetStyle()->SetStrokeScale(subject.StrokeScale);
+  if (!subject.ToneArray.empty())
+  {
+    // density from the data, modulated by the light
+    mapper->GetStyle()->SetToneSourceToDataAndLight();
+    mapper->GetStyle()->SetToneArrayName(subject.ToneArray.c_str());
+    mapper->GetStyle()->SetToneFunction(subject.ToneFunction);
+  }
   if (strokeMap)
   {
     mapper->GetStyle()->SetModeToStrokeMap(); // the default cross-hatching map
@@ -68,11 +112,29 @@ void Render(const Subject& subject, bool strokeMap, const std::string& folder)
   renderer->SetBackground(1.0, 1.0, 1.0); // paper
   renderer->AddActor(actor);
   renderer->ResetCamera();
+  if (subject.ViewFrom[0] != 0.0 || subject.ViewFrom[1] != 0.0 || subject.ViewFrom[2] != 0.0)
+  {
+    vtkCamera* camera = renderer->GetActiveCamera();
+    const double* f = camera->GetFocalPoint();
+    camera->SetPosition(
+      f[0] + subject.ViewFrom[0], f[1] + subject.ViewFrom[1], f[2] + subject.ViewFrom[2]);
+    camera->SetViewUp(subject.ViewUp);
+    renderer->ResetCamera();
+  }
   renderer->GetActiveCamera()->Azimuth(subject.Azimuth);
   renderer->GetActiveCamera()->Elevation(subject.Elevation);
   renderer->GetActiveCamera()->OrthogonalizeViewUp();
   renderer->ResetCamera();
   renderer->GetActiveCamera()->Zoom(subject.Zoom);
+  vtkNew<vtkHatchingLegendActor> legend;
+  if (!subject.LegendTitle.empty())
+  {
+    legend->SetStyle(mapper->GetStyle()); // the same strokes, the same tone function
+    legend->SetTitle(subject.LegendTitle.c_str());
+    legend->SetPosition(0.8, 0.15);
+    legend->SetSize(0.05, 0.7);
+    renderer->AddViewProp(legend);
+  }
 
   // a key light from the upper left instead of the headlight
   vtkNew<vtkLight> light;
@@ -115,6 +177,7 @@ int main(int argc, char* argv[])
     return 1;
   }
   std::string bunnyPath = argc > 2 ? argv[2] : "/usr/share/glmark2/models/bunny.obj";
+  std::string brainPath = argc > 3 ? argv[3] : "/usr/share/mricron/templates/ch2bet.nii.gz";
 
   std::vector<Subject> subjects;
 
@@ -127,7 +190,8 @@ int main(int argc, char* argv[])
   vtkNew<vtkTransformFilter> sphereUp;
   sphereUp->SetInputConnection(sphere->GetOutputPort());
   sphereUp->SetTransform(poleUp);
-  subjects.push_back({ "sphere", sphereUp, vtkHatchingStyle::TextureCoordinates, 0.0, 0.0, 1.4 });
+  subjects.push_back(
+    Subject("sphere", sphereUp, vtkHatchingStyle::TextureCoordinates, 0.0, 0.0, 1.4));
 
   // a synthetic surface: random hills, a terrain-like height field with its own
   // texture coordinates, seen from above at an angle
@@ -142,7 +206,7 @@ int main(int argc, char* argv[])
   hillsSource->GenerateTextureCoordinatesOn();
   hillsSource->SetScalarModeToNone();
   subjects.push_back(
-    { "hills", hillsSource, vtkHatchingStyle::TextureCoordinates, 0.0, -55.0, 1.15 });
+    Subject("hills", hillsSource, vtkHatchingStyle::TextureCoordinates, 0.0, -55.0, 1.15));
 
   // the bunny has neither normals nor texture coordinates: compute normals and place
   // the strokes in object space (triplanar), which needs no coordinates at all
@@ -153,12 +217,110 @@ int main(int argc, char* argv[])
     vtkNew<vtkPolyDataNormals> normals;
     normals->SetInputConnection(reader->GetOutputPort());
     normals->SplittingOff();
-    subjects.push_back({ "bunny", normals, vtkHatchingStyle::ObjectSpace, 0.0, 0.0, 1.4 });
+    subjects.push_back(Subject("bunny", normals, vtkHatchingStyle::ObjectSpace, 0.0, 0.0, 1.4));
   }
   else
   {
     std::cout << "no bunny at " << bunnyPath
               << " (apt-get install glmark2-data); drawing the others" << std::endl;
+  }
+
+  // the brain (Colin 27, skull stripped) at 2 mm: isosurface, smoothed (the voxel
+  // steps would be its curvature), normals, principal directions, stroke coordinates
+  if (std::ifstream(brainPath).good())
+  {
+    vtkNew<vtkNIFTIImageReader> reader;
+    reader->SetFileName(brainPath.c_str());
+    reader->Update();
+    double range[2];
+    reader->GetOutput()->GetScalarRange(range);
+    vtkNew<vtkImageShrink3D> shrink;
+    shrink->SetInputConnection(reader->GetOutputPort());
+    shrink->SetShrinkFactors(2, 2, 2);
+    shrink->AveragingOn();
+    vtkNew<vtkFlyingEdges3D> iso;
+    iso->SetInputConnection(shrink->GetOutputPort());
+    iso->SetValue(0, range[0] + 0.25 * (range[1] - range[0]));
+    iso->ComputeNormalsOff();
+    iso->ComputeGradientsOff();
+    iso->ComputeScalarsOff();
+    vtkNew<vtkWindowedSincPolyDataFilter> smooth;
+    smooth->SetInputConnection(iso->GetOutputPort());
+    smooth->SetNumberOfIterations(30);
+    smooth->SetPassBand(0.02);
+    smooth->NormalizeCoordinatesOn();
+    smooth->NonManifoldSmoothingOn();
+    vtkNew<vtkPolyDataNormals> normals;
+    normals->SetInputConnection(smooth->GetOutputPort());
+    normals->SplittingOff();
+    vtkNew<vtkPrincipalCurvatureDirections> curvature;
+    curvature->SetInputConnection(normals->GetOutputPort());
+    curvature->SetSmoothingIterations(8);
+    vtkNew<vtkCurvatureStrokeCoordinates> strokes;
+    strokes->SetInputConnection(curvature->GetOutputPort());
+    strokes->Update();
+    Subject brain("brain", strokes, vtkHatchingStyle::CurvatureAligned, 0.0, 0.0, 1.45);
+    brain.Angle = 45.0;
+    brain.StrokeScale = 1.0;
+    brain.ViewFrom[0] = -1.0; // seen from the left, superior up
+    brain.ViewUp[1] = 0.0;
+    brain.ViewUp[2] = 1.0;
+    subjects.push_back(brain);
+  }
+  else
+  {
+    std::cout << "no brain at " << brainPath
+              << " (apt-get install mricron-data); drawing the others" << std::endl;
+  }
+
+  // a synthetic field: an isosurface of VTK's wavelet source, its ink density set by
+  // a second scalar (a smooth wave over the model coordinates), with the legend
+  {
+    vtkNew<vtkRTAnalyticSource> wavelet;
+    vtkNew<vtkImageResample> fine; // 21^3 samples would give a faceted surface
+    fine->SetInputConnection(wavelet->GetOutputPort());
+    fine->SetMagnificationFactors(4.0, 4.0, 4.0);
+    fine->SetInterpolationModeToCubic();
+    vtkNew<vtkFlyingEdges3D> iso;
+    iso->SetInputConnection(fine->GetOutputPort());
+    iso->SetValue(0, 160.0);
+    iso->ComputeNormalsOff();
+    iso->ComputeScalarsOff();
+    vtkNew<vtkPolyDataNormals> isoNormals; // outward, whichever way the gradient points
+    isoNormals->SetInputConnection(iso->GetOutputPort());
+    isoNormals->SplittingOff();
+    isoNormals->AutoOrientNormalsOn();
+    vtkNew<vtkArrayCalculator> field;
+    field->SetInputConnection(isoNormals->GetOutputPort());
+    field->AddCoordinateScalarVariable("x", 0);
+    field->AddCoordinateScalarVariable("z", 2);
+    field->SetFunction("50 + 50 * sin(x / 3) * cos(z / 4)");
+    field->SetResultArrayName("Concentration");
+    vtkNew<vtkPiecewiseFunction> tone; // Concentration -> intensity
+    tone->AddPoint(0.0, 1.0);
+    tone->AddPoint(40.0, 0.85);
+    tone->AddPoint(100.0, 0.15);
+    // the same isosurface, lit, in the three placements that need no texture
+    // coordinates (the README compares them)
+    vtkNew<vtkPrincipalCurvatureDirections> curvature;
+    curvature->SetInputConnection(isoNormals->GetOutputPort());
+    curvature->SetSmoothingIterations(8);
+    vtkNew<vtkCurvatureStrokeCoordinates> strokes;
+    strokes->SetInputConnection(curvature->GetOutputPort());
+    subjects.push_back(
+      Subject("iso-screen", isoNormals, vtkHatchingStyle::ScreenSpace, 30.0, 20.0, 1.2));
+    subjects.push_back(
+      Subject("iso-object", isoNormals, vtkHatchingStyle::ObjectSpace, 30.0, 20.0, 1.2));
+    Subject aligned("iso-curvature", strokes, vtkHatchingStyle::CurvatureAligned, 30.0, 20.0, 1.2);
+    aligned.Angle = 45.0;
+    subjects.push_back(aligned);
+
+    Subject wave("field", field, vtkHatchingStyle::ObjectSpace, 30.0, 20.0, 1.2);
+    wave.ToneArray = "Concentration";
+    wave.ToneFunction = tone;
+    wave.LegendTitle = "Concentration";
+    wave.StrokeScale = 1.2;
+    subjects.push_back(wave);
   }
 
   for (const Subject& subject : subjects)
