@@ -122,9 +122,10 @@ void vtkHatchingPolyDataMapper::CheckInput()
   if (this->GetRequestedCoordinateMode() == vtkHatchingStyle::TextureCoordinates &&
     !input->GetPointData()->GetTCoords())
   {
-    vtkWarningMacro("The input has no texture coordinates: the pattern is drawn in "
-                    "screen space (fixed to the paper). Generate coordinates (e.g. "
-                    "vtkTextureMapToSphere) to attach the strokes to the surface.");
+    vtkWarningMacro("The input has no texture coordinates: the strokes are placed in "
+                    "object space (triplanar) instead. Choose that mode "
+                    "(SetCoordinateModeToObjectSpace) to silence this, or generate "
+                    "coordinates (e.g. vtkTextureMapToSphere).");
   }
 }
 
@@ -158,7 +159,7 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
   this->Coordinates = this->GetRequestedCoordinateMode();
   if (this->Coordinates == vtkHatchingStyle::TextureCoordinates && !haveTCoords)
   {
-    this->Coordinates = vtkHatchingStyle::ScreenSpace;
+    this->Coordinates = vtkHatchingStyle::ObjectSpace; // what suits isosurfaces best
   }
   if (this->Coordinates == vtkHatchingStyle::CurvatureAligned && !this->GetCurvatureCoordinates())
   {

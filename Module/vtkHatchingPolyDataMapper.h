@@ -23,8 +23,9 @@
  * surfaces drawn as wireframe or points, are drawn as the stock mapper draws them.
  *
  * Texture coordinates: in TextureCoordinates mode the mesh's own coordinates place the
- * pattern on the surface; when the input has none, the mapper warns once and draws the
- * pattern in screen space instead.
+ * pattern on the surface; when the input has none (an isosurface, a scan), the mapper
+ * warns once and places the strokes in object space (triplanar) instead: they stay on
+ * the surface, with an even density, and need no preprocessing.
  *
  * @code
  * vtkNew<vtkHatchingPolyDataMapper> mapper;
@@ -161,7 +162,7 @@ protected:
   int ShaderKey = -1;
   vtkTimeStamp ShaderKeyTime;
   // coordinates the shader uses (vtkHatchingStyle::CoordinateModeType): the style's,
-  // or screen space when it asks for texture coordinates the input does not have
+  // or object space when it asks for texture coordinates the input does not have
   int Coordinates = 1;
   bool HaveNormals = false;
   bool UseNormalMC = false; // set while a shader is built

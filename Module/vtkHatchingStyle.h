@@ -81,7 +81,7 @@ public:
 
   enum CoordinateModeType
   {
-    /// The mesh's own texture coordinates; screen space when it has none.
+    /// The mesh's own texture coordinates; object space (triplanar) when it has none.
     TextureCoordinates = 0,
     /// Fixed to the paper, in pixels: strokes do not follow the surface.
     ScreenSpace = 1,

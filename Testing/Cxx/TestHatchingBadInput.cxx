@@ -148,7 +148,7 @@ int TestHatchingBadInput(int, char*[])
     ok &= Says(observer, false, "no normals", "mesh without normals: warning");
   }
 
-  // no texture coordinates: a warning, the pattern in screen space
+  // no texture coordinates: a warning, the strokes in object space (triplanar)
   {
     vtkNew<vtkSphereSource> sphere;
     sphere->SetThetaResolution(48);
@@ -159,7 +159,7 @@ int TestHatchingBadInput(int, char*[])
     scene.Renderer->ResetCamera();
     ok &= DrawsHatching(scene, "mesh without texture coordinates");
     ok &= Says(observer, false, "no texture coordinates",
-      "mesh without texture coordinates: warning (screen-space fallback)");
+      "mesh without texture coordinates: warning (object-space fallback)");
     // warned once per input, not every frame
     scene.Window->Render();
     ok &= Check(!observer->GetWarning(), "the warning is not repeated every frame");

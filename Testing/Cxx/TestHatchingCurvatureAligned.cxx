@@ -10,7 +10,8 @@
 // 2. regression image: a lit torus, cross-hatched by the default stroke map: one
 //    family of strokes along the meridians, the other along the parallels.
 // 3. fallback: without the coordinate array the mapper warns, naming the filter to
-//    run, and draws exactly what object space (triplanar) draws.
+//    run, and draws exactly what object space (triplanar) draws; so does the default
+//    mode (texture coordinates) on a mesh that has none.
 #include "vtkCurvatureStrokeCoordinates.h"
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
@@ -197,6 +198,18 @@ int TestHatchingCurvatureAligned(int argc, char* argv[])
         vtkHatchingTest::MeanInk(fallback, 110, 190, 40, 260) > 0.3,
       "no coordinate array: drawn exactly as object space, not blank");
     warnings->Clear();
+    // the default mode on a mesh without texture coordinates (an isosurface) is
+    // object space too
+    style->SetCoordinateModeToTextureCoordinates();
+    scene.Mapper->SetInputData(nullptr);
+    scene.Mapper->SetInputData(cylinder);
+    cylinder->Modified(); // a new input time: the mapper checks it again
+    scene.Window->Render();
+    ok &= vtkHatchingTest::Says(
+      warnings, false, "no texture coordinates", "no texture coordinates: warning");
+    auto fallbackTCoords = vtkHatchingTest::Capture(scene.Window);
+    ok &= Check(vtkHatchingTest::DifferingBytes(fallbackTCoords, triplanar) == 0,
+      "no texture coordinates: drawn exactly as object space");
   }
 
   // 2. regression image: a lit torus, cross-hatched along both principal directions
