@@ -35,6 +35,7 @@
 #include "vtkTestErrorObserver.h"
 #include "vtkWindowedSincPolyDataFilter.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -172,7 +173,10 @@ int TestHatchingBrain(int argc, char* argv[])
 
   vtkNew<vtkImageShrink3D> shrink;
   shrink->SetInputConnection(reader->GetOutputPort());
-  shrink->SetShrinkFactors(3, 3, 3);
+  // VTKHATCHING_BRAIN_SHRINK (1-4) times other resolutions (the baseline is at 3)
+  const char* factor = std::getenv("VTKHATCHING_BRAIN_SHRINK");
+  const int f = factor ? std::max(1, std::min(4, std::atoi(factor))) : 3;
+  shrink->SetShrinkFactors(f, f, f);
   shrink->AveragingOn();
   vtkNew<vtkFlyingEdges3D> iso;
   iso->SetInputConnection(shrink->GetOutputPort());
