@@ -8,7 +8,8 @@
 //    luminance gradient (structure tensor over the middle of the cylinder) must be
 //    within 3 degrees of that and strongly oriented (coherence > 0.8).
 // 2. regression image: a lit torus, cross-hatched by the default stroke map: one
-//    family of strokes along the meridians, the other along the parallels.
+//    family of strokes along the meridians, the other along the parallels; and the
+//    PBR and geometry-shader (edges) paths hatch in this mode too.
 // 3. fallback: without the coordinate array the mapper warns, naming the filter to
 //    run, and draws exactly what object space (triplanar) draws; so does the default
 //    mode (texture coordinates) on a mesh that has none.
@@ -37,6 +38,7 @@
 #include <cmath>
 #include <cstdint>
 #include <sstream>
+#include <string>
 
 using vtkHatchingTest::Check;
 using vtkHatchingTest::Num;
@@ -210,6 +212,13 @@ int TestHatchingCurvatureAligned(int argc, char* argv[])
     auto fallbackTCoords = vtkHatchingTest::Capture(scene.Window);
     ok &= Check(vtkHatchingTest::DifferingBytes(fallbackTCoords, triplanar) == 0,
       "no texture coordinates: drawn exactly as object space");
+    // an array of the wrong size under the style's name: a warning saying so
+    style->SetCoordinateModeToCurvatureAligned();
+    style->SetCurvatureCoordinatesArrayName("Normals");
+    scene.Window->Render();
+    ok &= vtkHatchingTest::Says(
+      warnings, false, "wrong type or size", "a 3-component coordinate array: warning");
+    style->SetCurvatureCoordinatesArrayName("CurvatureStrokeCoordinates");
   }
 
   // 2. regression image: a lit torus, cross-hatched along both principal directions
@@ -233,6 +242,35 @@ int TestHatchingCurvatureAligned(int argc, char* argv[])
   torusCurvature->SetInputConnection(normals->GetOutputPort());
   vtkNew<vtkCurvatureStrokeCoordinates> torusStrokes;
   torusStrokes->SetInputConnection(torusCurvature->GetOutputPort());
+
+  // other shader paths hatch too: physically based lighting and edge visibility (a
+  // geometry shader, through which the stroke coordinates must pass)
+  for (int path = 0; path < 2; ++path)
+  {
+    vtkHatchingTest::Scene other =
+      vtkHatchingTest::MakeScene(torusStrokes->GetOutputPort(), 200, 200);
+    other.Mapper->GetStyle()->SetCoordinateModeToCurvatureAligned();
+    other.Mapper->GetStyle()->SetModeToHalftone();
+    vtkProperty* property = other.Actor->GetProperty();
+    if (path == 0)
+    {
+      property->SetInterpolationToPBR();
+      property->SetMetallic(0.0);
+      property->SetRoughness(0.6);
+    }
+    else
+    {
+      property->EdgeVisibilityOn();
+      property->SetEdgeColor(0.0, 0.0, 0.0);
+    }
+    other.Window->Render();
+    auto image = vtkHatchingTest::Capture(other.Window);
+    const double ink = vtkHatchingTest::MeanInk(image);
+    const double grey = vtkHatchingTest::GreyShare(image);
+    ok &= Check(ink > 0.05 && ink < 0.8 && grey < 0.3,
+      std::string(path == 0 ? "PBR" : "edges") + ", curvature-aligned: hatched (ink " + Num(ink) +
+        ", grey share " + Num(grey) + ")");
+  }
 
   vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(torusStrokes->GetOutputPort());
   vtkNew<vtkTest::ErrorObserver> warnings;
