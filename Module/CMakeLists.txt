@@ -6,7 +6,11 @@ set(classes
   vtkCurvatureStrokeCoordinates
   vtkHatchingLegendActor
   vtkHatchingObjectFactory
+  vtkHatchingOutlinePass
   vtkHatchingPolyDataMapper
+  vtkHatchingRegionBorders
+  vtkHatchingRegionLegendSource
+  vtkHatchingRegionTable
   vtkHatchingStyle
   vtkPrincipalCurvatureDirections
   vtkStrokeMapSource)
@@ -20,6 +24,11 @@ set(nowrap_headers
 set(shader_files
   glsl/vtkHatchingCoordinatesFS.glsl
   glsl/vtkHatchingInkFS.glsl
+  glsl/vtkHatchingOctavesFS.glsl
+  glsl/vtkHatchingToneCurveFS.glsl
+  glsl/vtkHatchingOutlineCompositeFS.glsl
+  glsl/vtkHatchingOutlineEdgeFS.glsl
+  glsl/vtkHatchingRegionsFS.glsl
   glsl/vtkHatchingToneFS.glsl)
 set(shader_sources)
 set(shader_headers)

@@ -265,8 +265,9 @@ bool vtkHatchingLegendActor::Update(vtkRenderer* renderer)
   const vtkMTimeType toneTime = style->GetToneMTime();
   if (style->GetToneSource() == vtkHatchingStyle::ToneFromLight || !*style->GetToneArrayName())
   {
-    if (toneTime != this->WarnedTime)
+    if (!this->Warned || toneTime != this->WarnedTime)
     {
+      this->Warned = true;
       this->WarnedTime = toneTime;
       vtkWarningMacro("The style's tone comes from the light"
         << (style->GetToneSource() == vtkHatchingStyle::ToneFromLight ? ""
@@ -279,8 +280,9 @@ bool vtkHatchingLegendActor::Update(vtkRenderer* renderer)
   this->GetEffectiveRange(range);
   if (!(range[0] != range[1]) || !std::isfinite(range[0]) || !std::isfinite(range[1]))
   {
-    if (std::max(toneTime, this->GetMTime()) != this->WarnedTime)
+    if (!this->Warned || std::max(toneTime, this->GetMTime()) != this->WarnedTime)
     {
+      this->Warned = true;
       this->WarnedTime = std::max(toneTime, this->GetMTime());
       vtkWarningMacro("The legend has no range (set Range to the data's range, or give the "
                       "style a tone function); it shows 0 to 1.");

@@ -175,7 +175,8 @@ protected:
   vtkMTimeType BuiltTime = 0;
   double BuiltRange[2] = { 0.0, 0.0 };
   std::string BuiltArrayName;
-  vtkMTimeType WarnedTime = static_cast<vtkMTimeType>(-1); // none yet
+  vtkMTimeType WarnedTime = 0;
+  bool Warned = false; // WarnedTime is set
 
 private:
   vtkHatchingLegendActor(const vtkHatchingLegendActor&) = delete;

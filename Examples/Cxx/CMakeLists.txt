@@ -12,10 +12,12 @@ if (NOT vtkhatching_examples_ok)
   return ()
 endif ()
 
-add_executable(vtkHatchingGallery Gallery/Gallery.cxx)
+add_executable(vtkHatchingGallery Gallery/Gallery.cxx Gallery/RegionFigures.cxx)
 target_link_libraries(vtkHatchingGallery PRIVATE vtkHatching::Hatching
   VTK::CommonComputationalGeometry VTK::CommonSystem VTK::CommonTransforms VTK::FiltersCore
   VTK::FiltersGeneral VTK::FiltersSources VTK::FiltersTexture VTK::IOGeometry VTK::IOImage
   VTK::ImagingCore VTK::RenderingFreeType VTK::RenderingOpenGL2)
+# text rendering (the legends' labels): required by the module too
+target_compile_definitions(vtkHatchingGallery PRIVATE VTKHATCHING_GALLERY_LABELS)
 vtk_module_autoinit(TARGETS vtkHatchingGallery MODULES vtkHatching::Hatching VTK::RenderingFreeType
   VTK::RenderingOpenGL2)

@@ -9,6 +9,7 @@
 // brain of mricron-data (/usr/share/mricron/templates/ch2bet.nii.gz, strokes along
 // its principal curvature directions). A synthetic field (an isosurface of
 // vtkRTAnalyticSource toned by a second scalar) comes with its hatched legend.
+#include "RegionFigures.h"
 #include "vtkCurvatureStrokeCoordinates.h"
 #include "vtkHatchingLegendActor.h"
 #include "vtkHatchingPolyDataMapper.h"
@@ -167,7 +168,8 @@ int main(int argc, char* argv[])
 {
   if (argc < 2)
   {
-    std::cerr << "usage: " << argv[0] << " <output folder> [bunny.obj]" << std::endl;
+    std::cerr << "usage: " << argv[0] << " <output folder> [bunny.obj [ch2bet.nii.gz]]"
+              << std::endl;
     return 2;
   }
   const std::string folder = argv[1];
@@ -328,5 +330,6 @@ int main(int argc, char* argv[])
     Render(subject, false, folder);
     Render(subject, true, folder);
   }
+  RenderRegionFigures(folder); // a pattern per region: RegionFigures.cxx
   return 0;
 }
