@@ -28,6 +28,7 @@ set(vtkhatching_vtk_components
   CommonExecutionModel
   CommonSystem
   RenderingCore
+  RenderingFreeType
   RenderingOpenGL2)
 set(vtkhatching_vtk_optional_components
   CommonComputationalGeometry
@@ -40,7 +41,6 @@ set(vtkhatching_vtk_optional_components
   IOImage
   ImagingCore
   InteractionStyle
-  RenderingFreeType
   TestingCore
   TestingRendering)
 # the command-line renderer's readers and filters (Utilities/vtkhatch)

@@ -5,6 +5,7 @@ vtk_module_find_package(PACKAGE glm)
 set(classes
   vtkCurvatureStrokeCoordinates
   vtkHatchingCompositePolyDataMapper
+  vtkHatchingLegendActor
   vtkHatchingObjectFactory
   vtkHatchingOutlinePass
   vtkHatchingPolyDataMapper

@@ -150,12 +150,13 @@ void vtkHatchingPolyDataMapper::CheckInput()
     vtkWarningMacro("The input has no normals: the light, and so the hatching, is "
                     "computed per facet. Run vtkPolyDataNormals for smooth tone.");
   }
-  if (this->Style->GetCoordinateMode() == vtkHatchingStyle::TextureCoordinates &&
+  if (this->GetRequestedCoordinateMode() == vtkHatchingStyle::TextureCoordinates &&
     !input->GetPointData()->GetTCoords())
   {
-    vtkWarningMacro("The input has no texture coordinates: the pattern is drawn in "
-                    "screen space (fixed to the paper). Generate coordinates (e.g. "
-                    "vtkTextureMapToSphere) to attach the strokes to the surface.");
+    vtkWarningMacro("The input has no texture coordinates: the strokes are placed in "
+                    "object space (triplanar) instead. Choose that mode "
+                    "(SetCoordinateModeToObjectSpace) to silence this, or generate "
+                    "coordinates (e.g. vtkTextureMapToSphere).");
   }
 }
 
@@ -186,10 +187,10 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
     this->CurrentInput ? this->CurrentInput->GetPointData()->GetTCoords() : nullptr;
   const bool haveTCoords =
     tcoords && (tcoords->GetNumberOfComponents() == 2 || tcoords->GetNumberOfComponents() == 3);
-  this->Coordinates = style->GetCoordinateMode();
+  this->Coordinates = this->GetRequestedCoordinateMode();
   if (this->Coordinates == vtkHatchingStyle::TextureCoordinates && !haveTCoords)
   {
-    this->Coordinates = vtkHatchingStyle::ScreenSpace;
+    this->Coordinates = vtkHatchingStyle::ObjectSpace; // what suits isosurfaces best
   }
   if (this->Coordinates == vtkHatchingStyle::CurvatureAligned && !this->GetCurvatureCoordinates())
   {
@@ -274,6 +275,13 @@ vtkDataArray* vtkHatchingPolyDataMapper::GetToneArray()
 }
 
 //------------------------------------------------------------------------------
+int vtkHatchingPolyDataMapper::GetRequestedCoordinateMode()
+{
+  return this->CoordinateModeOverride >= 0 ? this->CoordinateModeOverride
+                                           : this->Style->GetCoordinateMode();
+}
+
+//------------------------------------------------------------------------------
 vtkDataArray* vtkHatchingPolyDataMapper::GetCurvatureCoordinates()
 {
   if (!this->CurrentInput)
@@ -287,7 +295,7 @@ vtkDataArray* vtkHatchingPolyDataMapper::GetCurvatureCoordinates()
   {
     return data;
   }
-  if (this->Style->GetCoordinateMode() == vtkHatchingStyle::CurvatureAligned &&
+  if (this->GetRequestedCoordinateMode() == vtkHatchingStyle::CurvatureAligned &&
     (this->CurrentInput->GetMTime() != this->WarnedCurvatureTime ||
       this->WarnedCurvatureName != name))
   {
@@ -846,6 +854,7 @@ void vtkHatchingPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Hatching: " << (this->Hatching ? "On" : "Off") << "\n";
+  os << indent << "CoordinateModeOverride: " << this->CoordinateModeOverride << "\n";
   os << indent << "PatternUploadCount: " << this->PatternUploadCount << "\n";
   os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
   os << indent << "CellBufferUploadCount: " << this->CellBufferUploadCount << "\n";

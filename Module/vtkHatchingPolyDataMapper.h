@@ -23,8 +23,9 @@
  * surfaces drawn as wireframe or points, are drawn as the stock mapper draws them.
  *
  * Texture coordinates: in TextureCoordinates mode the mesh's own coordinates place the
- * pattern on the surface; when the input has none, the mapper warns once and draws the
- * pattern in screen space instead.
+ * pattern on the surface; when the input has none (an isosurface, a scan), the mapper
+ * warns once and places the strokes in object space (triplanar) instead: they stay on
+ * the surface, with an even density, and need no preprocessing.
  *
  * @code
  * vtkNew<vtkHatchingPolyDataMapper> mapper;
@@ -100,6 +101,17 @@ public:
   void SetHatching(bool on);
   vtkGetMacro(Hatching, bool);
   vtkBooleanMacro(Hatching, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Coordinate mode that takes precedence over the style's (a
+   * vtkHatchingStyle::CoordinateModeType), or -1 (default) for the style's. Lets one
+   * style serve geometry that needs other coordinates: vtkHatchingLegendActor draws
+   * its flat strip in screen space with the scene's style.
+   */
+  vtkSetClampMacro(CoordinateModeOverride, int, -1, 3);
+  vtkGetMacro(CoordinateModeOverride, int);
   ///@}
 
   /**
@@ -205,7 +217,7 @@ protected:
   int ShaderKey = -1;
   vtkTimeStamp ShaderKeyTime;
   // coordinates the shader uses (vtkHatchingStyle::CoordinateModeType): the style's,
-  // or screen space when it asks for texture coordinates the input does not have
+  // or object space when it asks for texture coordinates the input does not have
   int Coordinates = 1;
   bool HaveNormals = false;
   bool UseNormalMC = false; // set while a shader is built
@@ -215,6 +227,11 @@ protected:
 
   // input checks, once per input change
   vtkMTimeType CheckedInputTime = 0;
+
+  int CoordinateModeOverride = -1;
+
+  /// The coordinate mode asked for: the override, else the style's.
+  int GetRequestedCoordinateMode();
 
   // curvature-aligned coordinates: the array name in the buffers, and the last warning
   std::string CurvatureArrayBuilt;

@@ -1,6 +1,6 @@
 set(vtkhatching_example_components
   FiltersCore FiltersSources FiltersGeneral FiltersTexture IOGeometry IOImage CommonComputationalGeometry
-  CommonTransforms)
+  CommonTransforms ImagingCore RenderingFreeType)
 set(vtkhatching_examples_ok TRUE)
 foreach (component IN LISTS vtkhatching_example_components)
   if (NOT TARGET VTK::${component})
@@ -16,15 +16,11 @@ add_executable(vtkHatchingGallery Gallery/Gallery.cxx Gallery/RegionFigures.cxx)
 target_link_libraries(vtkHatchingGallery PRIVATE vtkHatching::Hatching
   VTK::CommonComputationalGeometry VTK::CommonSystem VTK::CommonTransforms VTK::FiltersCore
   VTK::FiltersGeneral VTK::FiltersSources VTK::FiltersTexture VTK::IOGeometry VTK::IOImage
+  VTK::ImagingCore VTK::RenderingFreeType VTK::RenderingOpenGL2)
+# text rendering (the legends' labels): required by the module too
+target_compile_definitions(vtkHatchingGallery PRIVATE VTKHATCHING_GALLERY_LABELS)
+vtk_module_autoinit(TARGETS vtkHatchingGallery MODULES vtkHatching::Hatching VTK::RenderingFreeType
   VTK::RenderingOpenGL2)
-set(vtkhatching_gallery_autoinit vtkHatching::Hatching VTK::RenderingOpenGL2)
-# the region figure's legend labels need text rendering (optional)
-if (TARGET VTK::RenderingFreeType)
-  target_compile_definitions(vtkHatchingGallery PRIVATE VTKHATCHING_GALLERY_LABELS)
-  target_link_libraries(vtkHatchingGallery PRIVATE VTK::RenderingFreeType)
-  list(APPEND vtkhatching_gallery_autoinit VTK::RenderingFreeType)
-endif ()
-vtk_module_autoinit(TARGETS vtkHatchingGallery MODULES ${vtkhatching_gallery_autoinit})
 
 # an A5 page at 300 dpi, saved in tiles with stroke sizes in points
 add_executable(vtkHatchingPrintExport PrintExport/PrintExport.cxx)
