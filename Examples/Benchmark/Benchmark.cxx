@@ -19,6 +19,7 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCurvatureStrokeCoordinates.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
@@ -33,6 +34,7 @@
 #include "vtkPNGWriter.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
+#include "vtkPrincipalCurvatureDirections.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -170,7 +172,8 @@ struct Options
     "brain" };
   std::vector<Size> Sizes{ { 1280, 720 }, { 1920, 1080 }, { 3840, 2160 } };
   std::vector<std::string> Modes{ "stock-b", "halftone-tcoord", "halftone-screen",
-    "strokemap-tcoord", "strokemap-screen" };
+    "strokemap-tcoord", "strokemap-screen", "halftone-object", "strokemap-object",
+    "halftone-curvature", "strokemap-curvature" };
   int Rounds = 8;
   int Frames = 10;
   int MinRounds = 3;
@@ -185,6 +188,7 @@ struct Options
   std::string SnapshotDir;
   std::string Bunny = "/usr/share/glmark2/models/bunny.obj";
   std::string Brain = "/usr/share/mricron/templates/ch2bet.nii.gz";
+  vtkIdType MaxCurvatureTriangles = 200000; // -curvature modes skipped on larger scenes
   double BrainIso = 60.0;
 };
 
@@ -199,7 +203,9 @@ void Usage(const char* program)
     << "                       (hatching mapper, SetHatching(false)) halftone-tcoord\n"
     << "                       halftone-screen strokemap-tcoord strokemap-screen\n"
     << "                       halftone-object strokemap-object (triplanar, when the\n"
-    << "                       style has vtkHatchingStyle::ObjectSpace); append\n"
+    << "                       style has vtkHatchingStyle::ObjectSpace)\n"
+    << "                       halftone-curvature strokemap-curvature (stroke\n"
+    << "                       coordinates from vtkCurvatureStrokeCoordinates); append\n"
     << "                       -calibrated for the Calibrated threshold (no fwidth);\n"
     << "                       probe-procedural probe-r8 probe-r32f: the stock shader\n"
     << "                       plus a screen-space threshold on a procedural line\n"
@@ -219,6 +225,7 @@ void Usage(const char* program)
     << "  --brain F            brain NIfTI volume, Debian's mricron-data (default\n"
     << "                       /usr/share/mricron/templates/ch2bet.nii.gz)\n"
     << "  --brain-iso V        its isosurface value (default 60)\n"
+    << "  --max-curvature N    skip -curvature modes on scenes of more triangles (200000)\n"
     << "  --snapshot DIR       only render each mode once per scene and write PNGs\n"
     << "  --quick              sphere10k,sphere130k,bunny at 1280x720,1920x1080,\n"
     << "                       4 rounds of 5 frames, --case-budget 20, unchanged\n"
@@ -348,6 +355,10 @@ bool ParseOptions(int argc, char* argv[], Options& options)
     {
       options.Brain = text;
     }
+    else if (arg == "--max-curvature" && value(text))
+    {
+      options.MaxCurvatureTriangles = std::atoll(text.c_str());
+    }
     else if (arg == "--brain-iso" && value(text))
     {
       options.BrainIso = std::atof(text.c_str());
@@ -469,6 +480,24 @@ vtkSmartPointer<vtkPolyData> MakeScene(const std::string& name, const Options& o
     return MakeBrain(options.Brain, options.BrainIso);
   }
   return nullptr;
+}
+
+// The scene with curvature stroke coordinates for the -curvature modes (a CPU solve,
+// seconds per 100k triangles, done once per scene; seam points are duplicated)
+vtkSmartPointer<vtkPolyData> AddCurvatureCoordinates(vtkPolyData* data)
+{
+  const auto solved = std::chrono::steady_clock::now();
+  vtkNew<vtkPrincipalCurvatureDirections> directions;
+  directions->SetInputData(data);
+  vtkNew<vtkCurvatureStrokeCoordinates> strokes;
+  strokes->SetInputConnection(directions->GetOutputPort());
+  strokes->Update();
+  vtkSmartPointer<vtkPolyData> result = vtkSmartPointer<vtkPolyData>::New();
+  result->ShallowCopy(strokes->GetOutput());
+  std::cout << "curvature stroke coordinates in "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - solved).count()
+            << " s (" << result->GetNumberOfPoints() << " points with the seams)" << std::endl;
+  return result;
 }
 
 vtkIdType CountTriangles(vtkPolyData* data)
@@ -677,6 +706,11 @@ bool MakeMode(const std::string& name, vtkPolyData* data, Mode& mode)
     {
       style->SetCoordinateModeToScreenSpace();
     }
+    else if (name.find("-curvature") != std::string::npos)
+    {
+      // the scene carries stroke coordinates from vtkCurvatureStrokeCoordinates
+      style->SetCoordinateModeToCurvatureAligned();
+    }
     else if (name.find("-object") != std::string::npos)
     {
       // object space (triplanar) is new: set it by number so that this builds against
@@ -866,6 +900,14 @@ int Snapshots(const Options& options)
     if (!data)
     {
       continue;
+    }
+    for (const std::string& name : options.Modes)
+    {
+      if (name.find("-curvature") != std::string::npos)
+      {
+        data = AddCurvatureCoordinates(data);
+        break;
+      }
     }
     std::vector<std::string> names{ "stock" };
     names.insert(names.end(), options.Modes.begin(), options.Modes.end());
@@ -1152,11 +1194,36 @@ int main(int argc, char* argv[])
               << data->GetNumberOfPoints() << " points, made in " << std::fixed
               << std::setprecision(0) << MsSince(made) << " ms" << std::endl;
 
-    std::vector<Mode> modes(1 + options.Modes.size());
-    MakeMode("stock", data, modes[0]);
-    for (std::size_t m = 0; m < options.Modes.size(); ++m)
+    // curvature-aligned modes need the stroke coordinates, made once per scene (a CPU
+    // solve: seconds per 100k triangles); every mode then draws the same polydata
+    std::vector<std::string> sceneModes;
+    bool curvature = false;
+    for (const std::string& name : options.Modes)
     {
-      MakeMode(options.Modes[m], data, modes[m + 1]);
+      if (name.find("-curvature") == std::string::npos)
+      {
+        sceneModes.push_back(name);
+      }
+      else if (triangles <= options.MaxCurvatureTriangles)
+      {
+        sceneModes.push_back(name);
+        curvature = true;
+      }
+      else
+      {
+        std::cout << "mode " << name << " skipped on " << sceneName << " (more than "
+                  << options.MaxCurvatureTriangles << " triangles: --max-curvature)" << std::endl;
+      }
+    }
+    if (curvature)
+    {
+      data = AddCurvatureCoordinates(data);
+    }
+    std::vector<Mode> modes(1 + sceneModes.size());
+    MakeMode("stock", data, modes[0]);
+    for (std::size_t m = 0; m < sceneModes.size(); ++m)
+    {
+      MakeMode(sceneModes[m], data, modes[m + 1]);
     }
     stage.Actor->SetMapper(modes[0].Mapper);
     stage.FrameScene();
