@@ -7,6 +7,7 @@
 #include "vtkHatchingTestUtilities.h"
 #include "vtkStrokeMapSource.h"
 
+#include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -102,9 +103,11 @@ int TestHatchingBadInput(int, char*[])
     vtkNew<vtkImageData> a;
     a->SetDimensions(16, 16, 1);
     a->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+    a->GetPointData()->GetScalars()->Fill(255.0); // defined texels (valgrind)
     vtkNew<vtkImageData> b;
     b->SetDimensions(8, 16, 1);
     b->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+    b->GetPointData()->GetScalars()->Fill(255.0);
     vtkNew<vtkStrokeMapSource> source;
     source->AddObserver(vtkCommand::ErrorEvent, observer);
     source->AddInputData(a);
@@ -122,6 +125,7 @@ int TestHatchingBadInput(int, char*[])
     vtkNew<vtkImageData> rgb;
     rgb->SetDimensions(32, 32, 1);
     rgb->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+    rgb->GetPointData()->GetScalars()->Fill(255.0);
     scene.Mapper->GetStyle()->SetStrokeMapData(rgb);
     scene.Mapper->GetStyle()->AddObserver(vtkCommand::ErrorEvent, observer);
     ok &= DrawsHatching(scene, "RGB stroke map");
