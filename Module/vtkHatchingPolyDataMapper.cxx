@@ -681,7 +681,7 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   else if (this->Coordinates == vtkHatchingStyle::CurvatureAligned)
   {
     unit = 1.0; // as in object space
-    this->SetCurvatureParameters(program);
+    this->SetObjectUnitParameters(program);
   }
   const double angle = style->GetAngle() * M_PI / 180.0;
   const double c = std::cos(angle);
@@ -815,23 +815,11 @@ void vtkHatchingPolyDataMapper::SetObjectSpaceParameters(vtkShaderProgram* progr
   }
   program->SetUniform3f("hatchVertexShift", shift);
   program->SetUniform3f("hatchVertexScale", scale);
-
-  double length = this->Style->GetObjectUnit();
-  if (length <= 0.0)
-  {
-    double bounds[6];
-    this->CurrentInput->GetBounds(bounds);
-    const double dx = bounds[1] - bounds[0];
-    const double dy = bounds[3] - bounds[2];
-    const double dz = bounds[5] - bounds[4];
-    const double diagonal = std::sqrt(dx * dx + dy * dy + dz * dz);
-    length = (std::isfinite(diagonal) && diagonal > 0.0 ? diagonal : 1.0) / 512.0;
-  }
-  program->SetUniformf("hatchObjectScale", static_cast<float>(1.0 / length));
+  this->SetObjectUnitParameters(program);
 }
 
 //------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::SetCurvatureParameters(vtkShaderProgram* program)
+void vtkHatchingPolyDataMapper::SetObjectUnitParameters(vtkShaderProgram* program)
 {
   // the stroke coordinates are model lengths: one unit is ObjectUnit, as in object
   // space (0: 1/512 of the bounds' diagonal)

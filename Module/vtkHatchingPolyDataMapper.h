@@ -170,8 +170,9 @@ protected:
   /// once per input or name change) when the input has none.
   vtkDataArray* GetCurvatureCoordinates();
 
-  /// Uniforms of the curvature-aligned coordinates.
-  void SetCurvatureParameters(vtkShaderProgram* program);
+  /// The model length of one pattern unit (ObjectUnit, or 1/512 of the bounds' diagonal),
+  /// shared by object-space and curvature-aligned coordinates.
+  void SetObjectUnitParameters(vtkShaderProgram* program);
   ///@{
   /**
    * Per-cell attributes (tone from a cell array, region slots): one RGBA32F buffer
