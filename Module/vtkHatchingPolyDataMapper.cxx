@@ -68,6 +68,8 @@ enum ShaderKeyBits
 };
 // issue coherence: octave blending (kept apart from the bits above)
 constexpr int KeyOctaves = 1 << 22;
+// issue benchmark: the tone curve's code (gamma and curve)
+constexpr int KeyToneCurve = 1 << 29;
 }
 
 //------------------------------------------------------------------------------
@@ -235,6 +237,13 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
     : 0;
   key |= this->UseOctaves() ? KeyOctaves : 0;
   key |= style->GetInkFromColor() ? KeyInkFromColor : 0;
+  // The tone curve is uniforms, but llvmpipe runs both sides of every branch: its pow and
+  // table lookups cost about half of the halftone's per-pixel work even when off. So the
+  // code is compiled in from the first frame with a gamma or a curve, and then kept:
+  // one build at first use, none for later changes (turning them off included).
+  this->ToneCurveCompiled = this->ToneCurveCompiled || style->GetToneGamma() != 1.0 ||
+    style->GetToneCurveSamples() != nullptr;
+  key |= this->ToneCurveCompiled ? KeyToneCurve : 0;
   return key;
 }
 
@@ -726,6 +735,10 @@ void vtkHatchingPolyDataMapper::AddCoherenceDeclarations(std::ostream& dec)
   {
     dec << "#define HATCH_OCTAVES\n" << vtkHatchingOctavesFS << "\n";
   }
+  if (this->ToneCurveCompiled)
+  {
+    dec << "#define HATCH_TONE_CURVE\n";
+  }
   dec << vtkHatchingToneCurveFS << "\n";
 }
 
@@ -751,7 +764,12 @@ void vtkHatchingPolyDataMapper::SetCoherenceParameters(
     }
     program->SetUniformf("hatchOctaveShare", share);
   }
-  // tone curve: uniforms only (the style resamples the curve when it changes)
+  // tone curve: uniforms only (the style resamples the curve when it changes); none
+  // until it is first used (ComputeShaderKey)
+  if (!program->IsUniformUsed("hatchToneGamma") && !program->IsUniformUsed("hatchToneCurveOn"))
+  {
+    return;
+  }
   program->SetUniformf("hatchToneGamma", static_cast<float>(style->GetToneGamma()));
   const std::vector<float>* curve = style->GetToneCurveSamples();
   program->SetUniformi("hatchToneCurveOn", curve ? 1 : 0);

@@ -217,6 +217,9 @@ protected:
 
   int ShaderKey = -1;
   vtkTimeStamp ShaderKeyTime;
+  // the tone curve's code is in the shader from the first frame with a gamma or a curve
+  // on, and stays (see ComputeShaderKey)
+  bool ToneCurveCompiled = false;
   // coordinates the shader uses (vtkHatchingStyle::CoordinateModeType): the style's,
   // or object space when it asks for texture coordinates the input does not have
   int Coordinates = 1;

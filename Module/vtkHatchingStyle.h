@@ -328,7 +328,9 @@ public:
    * [0.05, 20] with a warning; NaN and infinity are refused with an error. ToneCurve,
    * a vtkPiecewiseFunction from [0,1] to [0,1] (values clamped), is sampled at 65
    * points whenever it changes; null (default) is the identity. Both are uniforms:
-   * changing them rebuilds no shader and uploads no texture.
+   * changing them rebuilds no shader and uploads no texture, except that a mapper
+   * builds its shader once when it first draws with a gamma other than 1 or a curve
+   * (until then the shader has no tone-curve code, which costs on llvmpipe even unused).
    */
   void SetToneGamma(double gamma);
   vtkGetMacro(ToneGamma, double);

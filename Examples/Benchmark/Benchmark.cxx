@@ -87,29 +87,42 @@ void* operator new[](std::size_t size)
   return operator new(size);
 }
 
-void operator delete(void* p) noexcept
+namespace
+{
+// out of line, so that no inlined delete shows the compiler a free() of a new'd block
+__attribute__((noinline)) void ReleaseBlock(void* p) noexcept
 {
   std::free(p);
+}
+}
+
+void operator delete(void* p) noexcept
+{
+  ReleaseBlock(p);
 }
 
 void operator delete[](void* p) noexcept
 {
-  std::free(p);
+  ReleaseBlock(p);
 }
 
 void operator delete(void* p, std::size_t) noexcept
 {
-  std::free(p);
+  ReleaseBlock(p);
 }
 
 void operator delete[](void* p, std::size_t) noexcept
 {
-  std::free(p);
+  ReleaseBlock(p);
 }
 
 namespace
 {
 using Clock = std::chrono::steady_clock;
+
+// --shader-dir: where each mode's fragment shader is written (<mode>.frag.dump) and,
+// when <mode>.frag exists there, read back instead (variants timed without a rebuild)
+std::string ShaderDir;
 
 double MsSince(Clock::time_point start)
 {
@@ -227,6 +240,9 @@ void Usage(const char* program)
     << "  --brain-iso V        its isosurface value (default 60)\n"
     << "  --max-curvature N    skip -curvature modes on scenes of more triangles (200000)\n"
     << "  --snapshot DIR       only render each mode once per scene and write PNGs\n"
+    << "  --shader-dir DIR     write each mode's fragment shader to DIR/<mode>.frag.dump;\n"
+    << "                       use DIR/<mode>.frag instead where it exists (a mode name\n"
+    << "                       may end in @tag to time variants of one mode side by side)\n"
     << "  --quick              sphere10k,sphere130k,bunny at 1280x720,1920x1080,\n"
     << "                       4 rounds of 5 frames, --case-budget 20, unchanged\n"
     << "                       frames at 1280x720 (options after it override it)\n";
@@ -366,6 +382,10 @@ bool ParseOptions(int argc, char* argv[], Options& options)
     else if (arg == "--bunny" && value(text))
     {
       options.Bunny = text;
+    }
+    else if (arg == "--shader-dir" && value(text))
+    {
+      ShaderDir = text;
     }
     else if (arg == "--snapshot" && value(text))
     {
@@ -510,6 +530,57 @@ vtkIdType CountTriangles(vtkPolyData* data)
   triangles += strips->GetNumberOfConnectivityIds() - 2 * strips->GetNumberOfCells();
   return triangles;
 }
+
+//------------------------------------------------------------------------------
+// The final fragment shader of a mapper (after every replacement): written out, or
+// replaced by a file, to see and time what costs where (--shader-dir).
+template <class Base>
+class vtkBenchmarkShaderHook : public Base
+{
+public:
+  static vtkBenchmarkShaderHook* New()
+  {
+    vtkBenchmarkShaderHook* result = new vtkBenchmarkShaderHook;
+    result->InitializeObjectBase();
+    return result;
+  }
+  std::string HookName;
+
+protected:
+  vtkBenchmarkShaderHook() = default;
+  ~vtkBenchmarkShaderHook() override = default;
+
+  void BuildShaders(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override
+  {
+    this->Base::BuildShaders(shaders, ren, act);
+    if (ShaderDir.empty() || this->HookName.empty())
+    {
+      return;
+    }
+    const bool surface = !this->DrawingVertices &&
+      (this->LastBoundBO == &this->Primitives[Base::PrimitiveTris] ||
+        this->LastBoundBO == &this->Primitives[Base::PrimitiveTriStrips]);
+    if (!surface)
+    {
+      return;
+    }
+    const std::string path = ShaderDir + "/" + this->HookName + ".frag";
+    std::ofstream(path + ".dump") << shaders[vtkShader::Fragment]->GetSource();
+    std::ifstream replacement(path);
+    if (replacement)
+    {
+      std::stringstream text;
+      text << replacement.rdbuf();
+      shaders[vtkShader::Fragment]->SetSource(text.str());
+      std::cout << "(" << this->HookName << ": fragment shader from " << path << ")" << std::endl;
+    }
+  }
+
+private:
+  vtkBenchmarkShaderHook(const vtkBenchmarkShaderHook&) = delete;
+  void operator=(const vtkBenchmarkShaderHook&) = delete;
+};
 
 //------------------------------------------------------------------------------
 // Probes that isolate what a hatching shader costs on llvmpipe: the stock shader plus
@@ -659,12 +730,15 @@ struct Mode
   int UnchangedFrames = 0;
 };
 
-bool MakeMode(const std::string& name, vtkPolyData* data, Mode& mode)
+bool MakeMode(const std::string& fullName, vtkPolyData* data, Mode& mode)
 {
-  mode.Name = name;
+  mode.Name = fullName;
+  const std::string name = fullName.substr(0, fullName.find('@')); // @tag: a variant
   if (name == "stock" || name == "stock-b")
   {
-    mode.Mapper = vtkSmartPointer<vtkOpenGLPolyDataMapper>::New();
+    auto stock = vtkSmartPointer<vtkBenchmarkShaderHook<vtkOpenGLPolyDataMapper>>::New();
+    stock->HookName = fullName;
+    mode.Mapper = stock;
   }
   else if (name == "probe-procedural" || name == "probe-r8" || name == "probe-r32f")
   {
@@ -677,8 +751,9 @@ bool MakeMode(const std::string& name, vtkPolyData* data, Mode& mode)
   }
   else
   {
-    vtkSmartPointer<vtkHatchingPolyDataMapper> hatching =
-      vtkSmartPointer<vtkHatchingPolyDataMapper>::New();
+    auto hooked = vtkSmartPointer<vtkBenchmarkShaderHook<vtkHatchingPolyDataMapper>>::New();
+    hooked->HookName = fullName;
+    vtkSmartPointer<vtkHatchingPolyDataMapper> hatching = hooked.GetPointer();
     vtkHatchingStyle* style = hatching->GetStyle();
     if (name == "hatch-off")
     {
