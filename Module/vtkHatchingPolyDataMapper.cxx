@@ -592,6 +592,26 @@ void vtkHatchingPolyDataMapper::ReplaceShaderTCoord(
         gsImpl += "hatchNormalGSOutput = hatchNormalVSOutput[i];\n";
       }
     }
+    // per-draw constants: the vertex shader passes its uniforms on as flat inputs of the
+    // fragment shader (vtkHatchingToneFS.glsl), cheaper there on llvmpipe
+    std::vector<std::pair<const char*, const char*>> constants{ { "vec4", "hatchPatternMatrix" },
+      { "vec2", "hatchPatternOffset" }, { "float", "hatchSharpness" }, { "vec3", "hatchInkColor" },
+      { "vec3", "hatchPaperColor" } };
+    if (this->Coordinates == vtkHatchingStyle::ObjectSpace ||
+      this->Coordinates == vtkHatchingStyle::CurvatureAligned)
+    {
+      constants.emplace_back("float", "hatchObjectScale");
+    }
+    for (const auto& constant : constants)
+    {
+      const std::string type = constant.first;
+      const std::string name = constant.second;
+      vsDec += "uniform " + type + " " + name + ";\nflat out " + type + " " + name + "VSOutput;\n";
+      vsImpl += name + "VSOutput = " + name + ";\n";
+      gsDec += "flat in " + type + " " + name + "VSOutput[];\nflat out " + type + " " + name +
+        "GSOutput;\n";
+      gsImpl += name + "GSOutput = " + name + "VSOutput[i];\n";
+    }
     std::string vs = shaders[vtkShader::Vertex]->GetSource();
     vtkShaderProgram::Substitute(vs, "//VTK::TCoord::Dec", vsDec + "//VTK::TCoord::Dec");
     vtkShaderProgram::Substitute(vs, "//VTK::TCoord::Impl", vsImpl + "//VTK::TCoord::Impl");

@@ -50,6 +50,10 @@
 #include "vtkWindowToImageFilter.h"
 
 #include <sys/resource.h>
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h> // --callgrind: no-ops unless run under callgrind
+#define HATCH_BENCH_CALLGRIND 1
+#endif
 
 #include <algorithm>
 #include <atomic>
@@ -120,9 +124,11 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
-// --shader-dir: where each mode's fragment shader is written (<mode>.frag.dump) and,
-// when <mode>.frag exists there, read back instead (variants timed without a rebuild)
+// --shader-dir: where each mode's shaders are written (<mode>.vert.dump, .frag.dump) and,
+// when <mode>.vert or .frag exists there, read back instead (variants without a rebuild)
 std::string ShaderDir;
+// --callgrind N: instructions of N unchanged frames per mode, counted by callgrind
+int CallgrindFrames = 0;
 
 double MsSince(Clock::time_point start)
 {
@@ -219,7 +225,8 @@ void Usage(const char* program)
     << "                       style has vtkHatchingStyle::ObjectSpace)\n"
     << "                       halftone-curvature strokemap-curvature (stroke\n"
     << "                       coordinates from vtkCurvatureStrokeCoordinates); append\n"
-    << "                       -calibrated for the Calibrated threshold (no fwidth);\n"
+    << "                       -calibrated for the Calibrated threshold (no fwidth),\n"
+    << "                       -octaves / -nooctaves for ScaleCoherence on / off;\n"
     << "                       probe-procedural probe-r8 probe-r32f: the stock shader\n"
     << "                       plus a screen-space threshold on a procedural line\n"
     << "                       screen or an 8x8 texture stored as R8 or R32F\n"
@@ -240,9 +247,13 @@ void Usage(const char* program)
     << "  --brain-iso V        its isosurface value (default 60)\n"
     << "  --max-curvature N    skip -curvature modes on scenes of more triangles (200000)\n"
     << "  --snapshot DIR       only render each mode once per scene and write PNGs\n"
-    << "  --shader-dir DIR     write each mode's fragment shader to DIR/<mode>.frag.dump;\n"
-    << "                       use DIR/<mode>.frag instead where it exists (a mode name\n"
+    << "  --shader-dir DIR     write each mode's vertex and fragment shaders to\n"
+    << "                       DIR/<mode>.{vert,frag}.dump; use DIR/<mode>.vert or .frag\n"
+    << "                       instead where they exist (a mode name\n"
     << "                       may end in @tag to time variants of one mode side by side)\n"
+    << "  --callgrind N        under valgrind --tool=callgrind --collect-atstart=no: count\n"
+    << "                       the instructions of N unchanged frames per mode (all threads;\n"
+    << "                       one dump per mode, named by it), then skip the timing\n"
     << "  --quick              sphere10k,sphere130k,bunny at 1280x720,1920x1080,\n"
     << "                       4 rounds of 5 frames, --case-budget 20, unchanged\n"
     << "                       frames at 1280x720 (options after it override it)\n";
@@ -386,6 +397,10 @@ bool ParseOptions(int argc, char* argv[], Options& options)
     else if (arg == "--shader-dir" && value(text))
     {
       ShaderDir = text;
+    }
+    else if (arg == "--callgrind" && value(text))
+    {
+      CallgrindFrames = std::atoi(text.c_str());
     }
     else if (arg == "--snapshot" && value(text))
     {
@@ -565,15 +580,20 @@ protected:
     {
       return;
     }
-    const std::string path = ShaderDir + "/" + this->HookName + ".frag";
-    std::ofstream(path + ".dump") << shaders[vtkShader::Fragment]->GetSource();
-    std::ifstream replacement(path);
-    if (replacement)
+    const std::pair<vtkShader::Type, const char*> stages[] = { { vtkShader::Vertex, ".vert" },
+      { vtkShader::Fragment, ".frag" } };
+    for (const auto& stage : stages)
     {
-      std::stringstream text;
-      text << replacement.rdbuf();
-      shaders[vtkShader::Fragment]->SetSource(text.str());
-      std::cout << "(" << this->HookName << ": fragment shader from " << path << ")" << std::endl;
+      const std::string path = ShaderDir + "/" + this->HookName + stage.second;
+      std::ofstream(path + ".dump") << shaders[stage.first]->GetSource();
+      std::ifstream replacement(path);
+      if (replacement)
+      {
+        std::stringstream text;
+        text << replacement.rdbuf();
+        shaders[stage.first]->SetSource(text.str());
+        std::cout << "(" << this->HookName << ": shader from " << path << ")" << std::endl;
+      }
     }
   }
 
@@ -776,6 +796,15 @@ bool MakeMode(const std::string& fullName, vtkPolyData* data, Mode& mode)
     if (name.find("-calibrated") != std::string::npos)
     {
       style->SetThresholdToCalibrated(); // no fwidth() in the shader
+    }
+    // scale coherence (octave blending) on or off, whatever the style's default
+    if (name.find("-nooctaves") != std::string::npos)
+    {
+      style->SetScaleCoherence(false);
+    }
+    else if (name.find("-octaves") != std::string::npos)
+    {
+      style->SetScaleCoherence(true);
     }
     if (name.find("-screen") != std::string::npos)
     {
@@ -1067,6 +1096,30 @@ void RunCase(Stage& stage, const std::string& sceneName, vtkIdType triangles,
     mode.WarmMs = stage.Frame();
     roundMs += options.Frames * mode.WarmMs * (&mode == &modes[0] ? modes.size() : 1);
   }
+#ifdef HATCH_BENCH_CALLGRIND
+  if (CallgrindFrames > 0)
+  {
+    // deterministic per-frame work, whatever else the machine runs
+    for (Mode& mode : modes)
+    {
+      stage.Actor->SetMapper(mode.Mapper);
+      stage.Frame();
+      CALLGRIND_ZERO_STATS;
+      CALLGRIND_START_INSTRUMENTATION;
+      for (int i = 0; i < CallgrindFrames; ++i)
+      {
+        stage.Frame();
+      }
+      CALLGRIND_STOP_INSTRUMENTATION;
+      const std::string name = sceneName + " " + std::to_string(size.Width) + "x" +
+        std::to_string(size.Height) + " " + mode.Name;
+      CALLGRIND_DUMP_STATS_AT(name.c_str());
+    }
+    stage.Actor->SetMapper(nullptr);
+    primer.Mapper->ReleaseGraphicsResources(window);
+    return;
+  }
+#endif
   int rounds = options.Rounds;
   if (options.CaseBudget > 0.0 && roundMs > 0.0)
   {

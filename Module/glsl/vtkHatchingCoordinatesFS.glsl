@@ -50,7 +50,8 @@ in vec3 hatchPositionVSOutput;
 #if defined(HATCH_HAVE_NORMALS)
 in vec3 hatchNormalVSOutput;
 #endif
-uniform float hatchObjectScale; // model units -> coordinate units
+flat in float hatchObjectScaleVSOutput; // model units -> coordinate units (flat: see vtkHatchingToneFS)
+#define hatchObjectScale hatchObjectScaleVSOutput
 float hatchPaperAmount(float I)
 {
   vec3 p = hatchPositionVSOutput * hatchObjectScale;
@@ -74,7 +75,8 @@ float hatchPaperAmount(float I)
 // curvature-aligned: the stroke coordinates (u, v) of vtkCurvatureStrokeCoordinates, in
 // model units; their level lines follow the principal directions
 in vec2 hatchCurvatureVSOutput;
-uniform float hatchObjectScale; // model units -> coordinate units
+flat in float hatchObjectScaleVSOutput; // model units -> coordinate units (flat: see vtkHatchingToneFS)
+#define hatchObjectScale hatchObjectScaleVSOutput
 float hatchPaperAmount(float I)
 {
   return hatchPaperAt(hatchCurvatureVSOutput * hatchObjectScale, I);

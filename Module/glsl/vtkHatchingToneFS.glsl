@@ -7,12 +7,21 @@
 // Each threshold returns the paper amount of the pixel (ink is 1 - that).
 
 uniform sampler2D hatchPattern;
+// Per-draw constants: uniforms of these names in the vertex shader, passed on as flat
+// inputs (vtkHatchingPolyDataMapper::ReplaceShaderTCoord). llvmpipe (Mesa 22) reads a
+// uniform in a fragment shader at several instructions per pixel and scalar, a flat
+// input at about the cost of a constant; the values are the same bits.
 // hatch coordinates -> pattern texture coordinates: st = (dot(m.xy, p), dot(m.zw, p)) + offset
-uniform vec4 hatchPatternMatrix;
-uniform vec2 hatchPatternOffset;
-uniform float hatchSharpness;
-uniform vec3 hatchInkColor;
-uniform vec3 hatchPaperColor;
+flat in vec4 hatchPatternMatrixVSOutput;
+#define hatchPatternMatrix hatchPatternMatrixVSOutput
+flat in vec2 hatchPatternOffsetVSOutput;
+#define hatchPatternOffset hatchPatternOffsetVSOutput
+flat in float hatchSharpnessVSOutput;
+#define hatchSharpness hatchSharpnessVSOutput
+flat in vec3 hatchInkColorVSOutput;
+#define hatchInkColor hatchInkColorVSOutput
+flat in vec3 hatchPaperColorVSOutput;
+#define hatchPaperColor hatchPaperColorVSOutput
 #if defined(HATCH_TONE_DATA) || defined(HATCH_TONE_DATA_LIGHT)
 in float hatchToneVSOutput; // intensity from a data array, mapped on the CPU
 #endif
