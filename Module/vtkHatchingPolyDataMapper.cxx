@@ -602,6 +602,11 @@ void vtkHatchingPolyDataMapper::ReplaceShaderTCoord(
     {
       constants.emplace_back("float", "hatchObjectScale");
     }
+    if (this->UseOctaves())
+    {
+      constants.emplace_back("float", "hatchOctaveRate");
+      constants.emplace_back("float", "hatchOctaveShare");
+    }
     for (const auto& constant : constants)
     {
       const std::string type = constant.first;

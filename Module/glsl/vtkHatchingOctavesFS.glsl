@@ -19,8 +19,11 @@
 
 #define HATCH_OCTAVE_ROWS 9     // f = 0, 1/8, ..., 1
 #define HATCH_OCTAVE_COLUMNS 17 // c = 0, 1/16, ..., 1
-uniform float hatchOctaveRate;  // wanted pattern tiles per pixel
-uniform float hatchOctaveShare; // share of octave k + 1's strokes that octave k has
+// (flat inputs from the vertex shader's uniforms of the same names: see vtkHatchingToneFS)
+flat in float hatchOctaveRateVSOutput;  // wanted pattern tiles per pixel
+#define hatchOctaveRate hatchOctaveRateVSOutput
+flat in float hatchOctaveShareVSOutput; // share of octave k + 1's strokes that octave k has
+#define hatchOctaveShare hatchOctaveShareVSOutput
 uniform float hatchOctaveTable[HATCH_OCTAVE_ROWS * HATCH_OCTAVE_COLUMNS];
 
 // octave k (floor) and blend f (fract) of pattern coordinates st, from their derivatives:
