@@ -112,6 +112,7 @@ void vtkHatchingPolyDataMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Style->ReleaseGraphicsResources(window);
   this->ActiveTexture = nullptr;
+  this->PatternTextureBound = false;
   if (this->CellTexture)
   {
     this->CellTexture->ReleaseGraphicsResources(window);
@@ -388,20 +389,19 @@ void vtkHatchingPolyDataMapper::UpdatePatternTexture(vtkRenderer* ren)
   {
     ++this->PatternUploadCount;
   }
-  if (this->ActiveTexture)
-  {
-    this->ActiveTexture->Activate();
-  }
+  // activated in SetMapperShaderParameters, only for shaders that sample it
+  this->PatternTextureBound = false;
 }
 
 //------------------------------------------------------------------------------
 void vtkHatchingPolyDataMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* act)
 {
-  if (this->ActiveTexture)
+  if (this->ActiveTexture && this->PatternTextureBound)
   {
     this->ActiveTexture->Deactivate();
-    this->ActiveTexture = nullptr;
   }
+  this->ActiveTexture = nullptr;
+  this->PatternTextureBound = false;
   if (this->CellTextureBound)
   {
     this->CellTexture->Deactivate();
@@ -696,6 +696,13 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   vtkHatchingStyle* style = this->Style;
   if (this->ActiveTexture && program->IsUniformUsed("hatchPattern"))
   {
+    // bound only when sampled (the line screen is computed): every activation costs an
+    // allocation in VTK's texture-unit bookkeeping (vtkOpenGLState::ActivateTexture)
+    if (!this->PatternTextureBound)
+    {
+      this->ActiveTexture->Activate();
+      this->PatternTextureBound = true;
+    }
     program->SetUniformi("hatchPattern", this->ActiveTexture->GetTextureUnit());
   }
 

@@ -212,6 +212,7 @@ protected:
   bool Hatching = true;
 
   vtkTextureObject* ActiveTexture = nullptr; // the style's, bound while drawing
+  bool PatternTextureBound = false;          // activated for this render (sampled)
   int PatternUploadCount = 0;
   int ShaderBuildCount = 0;
 

@@ -49,7 +49,10 @@
 #include "vtkTransformFilter.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <execinfo.h>
+#include <fcntl.h>
 #include <sys/resource.h>
+#include <unistd.h>
 #if __has_include(<valgrind/callgrind.h>)
 #include <valgrind/callgrind.h> // --callgrind: no-ops unless run under callgrind
 #define HATCH_BENCH_CALLGRIND 1
@@ -74,11 +77,33 @@
 namespace
 {
 std::atomic<long long> NewCount(0);
+// --trace-allocations FILE: the call stack of every C++ allocation while set
+int TraceFd = -1;
+std::atomic<bool> TraceNew(false);
+thread_local bool InTrace = false;
+
+void TraceAllocation(std::size_t size)
+{
+  InTrace = true;
+  void* stack[24];
+  const int n = backtrace(stack, 24);
+  const std::string head = "new " + std::to_string(size) + "\n";
+  if (write(TraceFd, head.data(), head.size()) < 0)
+  {
+    TraceNew = false;
+  }
+  backtrace_symbols_fd(stack, n, TraceFd);
+  InTrace = false;
+}
 }
 
 void* operator new(std::size_t size)
 {
   NewCount.fetch_add(1, std::memory_order_relaxed);
+  if (TraceNew.load(std::memory_order_relaxed) && !InTrace)
+  {
+    TraceAllocation(size);
+  }
   if (void* p = std::malloc(size ? size : 1))
   {
     return p;
@@ -129,6 +154,7 @@ using Clock = std::chrono::steady_clock;
 std::string ShaderDir;
 // --callgrind N: instructions of N unchanged frames per mode, counted by callgrind
 int CallgrindFrames = 0;
+std::string TraceFile;
 
 double MsSince(Clock::time_point start)
 {
@@ -251,6 +277,8 @@ void Usage(const char* program)
     << "                       DIR/<mode>.{vert,frag}.dump; use DIR/<mode>.vert or .frag\n"
     << "                       instead where they exist (a mode name\n"
     << "                       may end in @tag to time variants of one mode side by side)\n"
+    << "  --trace-allocations F  append the call stack of every C++ allocation in one\n"
+    << "                       unchanged frame per mode to F, then skip the timing\n"
     << "  --callgrind N        under valgrind --tool=callgrind --collect-atstart=no: count\n"
     << "                       the instructions of N unchanged frames per mode (all threads;\n"
     << "                       one dump per mode, named by it), then skip the timing\n"
@@ -397,6 +425,10 @@ bool ParseOptions(int argc, char* argv[], Options& options)
     else if (arg == "--shader-dir" && value(text))
     {
       ShaderDir = text;
+    }
+    else if (arg == "--trace-allocations" && value(text))
+    {
+      TraceFile = text;
     }
     else if (arg == "--callgrind" && value(text))
     {
@@ -1095,6 +1127,33 @@ void RunCase(Stage& stage, const std::string& sceneName, vtkIdType triangles,
     stage.Frame();
     mode.WarmMs = stage.Frame();
     roundMs += options.Frames * mode.WarmMs * (&mode == &modes[0] ? modes.size() : 1);
+  }
+  if (!TraceFile.empty())
+  {
+    TraceFd = open(TraceFile.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    void* warm[4];
+    backtrace(warm, 4); // loads what backtrace needs before tracing
+    for (Mode& mode : modes)
+    {
+      stage.Actor->SetMapper(mode.Mapper);
+      stage.Frame();
+      stage.Frame();
+      const std::string head = "== " + sceneName + " " + mode.Name + "\n";
+      if (write(TraceFd, head.data(), head.size()) < 0)
+      {
+        break;
+      }
+      const long long before = NewCount.load();
+      TraceNew = true;
+      stage.Frame();
+      TraceNew = false;
+      std::cout << mode.Name << ": " << NewCount.load() - before << " C++ allocations in one frame"
+                << std::endl;
+    }
+    close(TraceFd);
+    stage.Actor->SetMapper(nullptr);
+    primer.Mapper->ReleaseGraphicsResources(window);
+    return;
   }
 #ifdef HATCH_BENCH_CALLGRIND
   if (CallgrindFrames > 0)
