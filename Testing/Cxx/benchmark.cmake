@@ -1,0 +1,6 @@
+# The benchmark's checks (issue benchmark; label core): in a group of their own, as the
+# allocation test replaces operator new for its whole executable.
+
+vtkhatching_add_tests(core
+  TestBenchmarkAllocations.cxx,NO_VALID
+  )
