@@ -8,6 +8,7 @@ set(classes
   vtkHatchingLegendActor
   vtkHatchingObjectFactory
   vtkHatchingOutlinePass
+  vtkHatchingPaperSource
   vtkHatchingPolyDataMapper
   vtkHatchingRegionBorders
   vtkHatchingRegionLegendSource
@@ -26,6 +27,7 @@ set(nowrap_headers
 # GLSL snippets live as files and are embedded at build time.
 set(shader_files
   glsl/vtkHatchingCoordinatesFS.glsl
+  glsl/vtkHatchingIllustrationFS.glsl
   glsl/vtkHatchingInkFS.glsl
   glsl/vtkHatchingOctavesFS.glsl
   glsl/vtkHatchingToneCurveFS.glsl

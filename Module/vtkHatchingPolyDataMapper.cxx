@@ -11,6 +11,7 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLBufferObject.h"
@@ -32,6 +33,7 @@
 
 // shader snippets, embedded at build time from glsl/*.glsl
 #include "vtkHatchingCoordinatesFS.h"
+#include "vtkHatchingIllustrationFS.h"
 #include "vtkHatchingInkFS.h"
 #include "vtkHatchingOctavesFS.h"
 #include "vtkHatchingRegionsFS.h"
@@ -68,6 +70,10 @@ enum ShaderKeyBits
 };
 // issue coherence: octave blending (kept apart from the bits above)
 constexpr int KeyOctaves = 1 << 22;
+// issue illustration: lightmap (point array or image), paper image
+constexpr int KeyLightmapArray = 1 << 26;
+constexpr int KeyLightmapImage = 1 << 27;
+constexpr int KeyPaperImage = 1 << 28;
 }
 
 //------------------------------------------------------------------------------
@@ -122,6 +128,15 @@ void vtkHatchingPolyDataMapper::ReleaseGraphicsResources(vtkWindow* window)
   {
     this->RegionScreens->ReleaseGraphicsResources(window);
   }
+  for (vtkTextureObject* texture : { this->LightmapTexture.Get(), this->PaperTexture.Get() })
+  {
+    if (texture)
+    {
+      texture->ReleaseGraphicsResources(window);
+    }
+  }
+  this->LightmapUploaded = nullptr;
+  this->PaperUploaded = nullptr;
   this->CellAttributeTime.Modified(); // rebuild the cell buffer on the next render
   this->Superclass::ReleaseGraphicsResources(window);
 }
@@ -235,6 +250,10 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
     : 0;
   key |= this->UseOctaves() ? KeyOctaves : 0;
   key |= style->GetInkFromColor() ? KeyInkFromColor : 0;
+  this->ResolveIllustration(haveTCoords);
+  key |= this->Lightmap == 1 ? KeyLightmapArray : 0;
+  key |= this->Lightmap == 2 ? KeyLightmapImage : 0;
+  key |= this->PaperImage ? KeyPaperImage : 0;
   return key;
 }
 
@@ -319,6 +338,11 @@ bool vtkHatchingPolyDataMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, 
   {
     return true;
   }
+  // the lightmap attribute is taken from the array the style names
+  if (this->LightmapArrayBuilt != (this->Lightmap == 1 ? this->Style->GetLightmapArrayName() : ""))
+  {
+    return true;
+  }
   return rebuild ||
     (this->Tone != vtkHatchingStyle::ToneFromLight &&
       this->Style->GetToneMTime() > this->ToneBuildTime.GetMTime()) ||
@@ -329,9 +353,10 @@ bool vtkHatchingPolyDataMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, 
 void vtkHatchingPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act)
 {
   const int key = this->ComputeShaderKey();
-  if (key != this->ShaderKey)
+  if (key != this->ShaderKey || this->PaperOnSurface != this->PaperOnSurfaceBuilt)
   {
     this->ShaderKey = key;
+    this->PaperOnSurfaceBuilt = this->PaperOnSurface;
     this->ShaderKeyTime.Modified();
   }
 
@@ -340,6 +365,7 @@ void vtkHatchingPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act
   if (this->Hatching)
   {
     this->UpdatePatternTexture(ren);
+    this->UpdateIllustrationTextures(ren);
   }
   // per-cell attributes, built with the buffer objects above
   this->CellTextureBound = false;
@@ -402,6 +428,16 @@ void vtkHatchingPolyDataMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* ac
   {
     this->RegionScreens->Deactivate();
     this->RegionScreensBound = false;
+  }
+  if (this->LightmapBound)
+  {
+    this->LightmapTexture->Deactivate();
+    this->LightmapBound = false;
+  }
+  if (this->PaperBound)
+  {
+    this->PaperTexture->Deactivate();
+    this->PaperBound = false;
   }
   this->Superclass::RenderPieceFinish(ren, act);
 }
@@ -502,7 +538,8 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
       dec << "#define HATCH_TONE_DATA_LIGHT\n";
     }
     dec << vtkHatchingToneFS << "\n";
-    this->AddCoherenceDeclarations(dec); // octaves and tone curve (issue coherence)
+    this->AddIllustrationDeclarations(dec); // lightmap and paper (issue illustration)
+    this->AddCoherenceDeclarations(dec);    // octaves and tone curve (issue coherence)
     dec << vtkHatchingCoordinatesFS << "\n//VTK::Light::Dec\n";
     vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", dec.str());
     vtkShaderProgram::Substitute(
@@ -545,6 +582,26 @@ void vtkHatchingPolyDataMapper::ReplaceShaderTCoord(
       vsImpl += "hatchToneVSOutput = hatchToneMC;\n";
       gsDec += "in float hatchToneVSOutput[];\nout float hatchToneGSOutput;\n";
       gsImpl += "hatchToneGSOutput = hatchToneVSOutput[i];\n";
+    }
+    // issue illustration: the lightmap's values, the texture coordinates of a lightmap
+    // image or of paper on the surface
+    if (this->Lightmap == 1)
+    {
+      vsDec += "in float hatchLightmapMC;\nout float hatchLightmapVSOutput;\n";
+      vsImpl += "hatchLightmapVSOutput = hatchLightmapMC;\n";
+      gsDec += "in float hatchLightmapVSOutput[];\nout float hatchLightmapGSOutput;\n";
+      gsImpl += "hatchLightmapGSOutput = hatchLightmapVSOutput[i];\n";
+    }
+    if (this->Lightmap == 2 || (this->PaperImage && this->PaperOnSurface))
+    {
+      if (this->Coordinates != vtkHatchingStyle::TextureCoordinates)
+      {
+        vsDec += "in vec2 hatchTCoordMC;\n"; // else declared below
+      }
+      vsDec += "out vec2 hatchSurfaceTCoordVSOutput;\n";
+      vsImpl += "hatchSurfaceTCoordVSOutput = hatchTCoordMC;\n";
+      gsDec += "in vec2 hatchSurfaceTCoordVSOutput[];\nout vec2 hatchSurfaceTCoordGSOutput;\n";
+      gsImpl += "hatchSurfaceTCoordGSOutput = hatchSurfaceTCoordVSOutput[i];\n";
     }
     if (this->Coordinates == vtkHatchingStyle::ScreenSpace)
     {
@@ -637,6 +694,10 @@ void vtkHatchingPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* a
   }
   this->VBOs->CacheDataArray(
     "hatchToneMC", toneArray ? tone.GetPointer() : nullptr, renWin->GetVBOCache(), VTK_FLOAT);
+  // issue illustration: the lightmap's point array
+  vtkDataArray* lightmap = this->Lightmap == 1 ? this->GetLightmapArray() : nullptr;
+  this->LightmapArrayBuilt = lightmap ? this->Style->GetLightmapArrayName() : "";
+  this->VBOs->CacheDataArray("hatchLightmapMC", lightmap, renWin->GetVBOCache(), VTK_FLOAT);
   this->ToneBuildTime.Modified();
   this->Superclass::BuildBufferObjects(ren, act);
   if (this->Regions || this->CellTone)
@@ -709,6 +770,7 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
     this->SetRegionParameters(program, unit);
   }
   this->SetCoherenceParameters(program, tileUnits);
+  this->SetIllustrationParameters(program, ren);
 }
 
 //------------------------------------------------------------------------------
@@ -1277,4 +1339,332 @@ std::string vtkHatchingPolyDataMapper::GetCellAttributeDefines() const
 std::string vtkHatchingPolyDataMapper::GetCellAttributeCode() const
 {
   return this->Regions || this->CellTone ? std::string(vtkHatchingRegionsFS) + "\n" : std::string();
+}
+
+//------------------------------------------------------------------------------
+// Lightmap and paper texture (issue illustration, vtkHatchingIllustrationFS.glsl)
+//------------------------------------------------------------------------------
+namespace
+{
+// The texels of an image's first slice, in [0,1]: unsigned char and unsigned short
+// scaled to [0,1], other types taken as they are (clamped). `rgba`: colour (grey
+// repeated) and in alpha the luminance normalized to the image's own range; else one
+// channel, the luminance (the first component of grey images).
+bool ImageTexels(vtkImageData* image, bool rgba, std::vector<float>& texels, int size[2])
+{
+  vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+  if (!scalars || scalars->GetNumberOfComponents() < 1 || scalars->GetNumberOfComponents() > 4)
+  {
+    return false;
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  if (dims[0] < 1 || dims[1] < 1 || scalars->GetNumberOfTuples() < vtkIdType(dims[0]) * dims[1])
+  {
+    return false;
+  }
+  size[0] = dims[0];
+  size[1] = dims[1];
+  const int type = scalars->GetDataType();
+  const double scale = type == VTK_UNSIGNED_CHAR ? 1.0 / 255.0
+    : type == VTK_UNSIGNED_SHORT                 ? 1.0 / 65535.0
+                                                 : 1.0;
+  const int comps = scalars->GetNumberOfComponents();
+  const std::size_t n = static_cast<std::size_t>(dims[0]) * dims[1];
+  texels.assign(n * (rgba ? 4 : 1), 0.0f);
+  float lo = 1.0f;
+  float hi = 0.0f;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    double rgb[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      const double v = scalars->GetComponent(static_cast<vtkIdType>(i), comps >= 3 ? c : 0);
+      rgb[c] = std::isfinite(v) ? std::min(1.0, std::max(0.0, v * scale)) : 0.0;
+    }
+    const float lum = static_cast<float>(0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]);
+    if (rgba)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        texels[4 * i + c] = static_cast<float>(rgb[c]);
+      }
+      texels[4 * i + 3] = lum;
+      lo = std::min(lo, lum);
+      hi = std::max(hi, lum);
+    }
+    else
+    {
+      texels[i] = lum;
+    }
+  }
+  if (rgba)
+  {
+    const float span = hi - lo;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      texels[4 * i + 3] = span > 0.0f ? (texels[4 * i + 3] - lo) / span : 0.0f;
+    }
+  }
+  return true;
+}
+
+// Upload (again) when the image, its contents or the context changed.
+bool UpdateImageTexture(vtkSmartPointer<vtkTextureObject>& texture, vtkOpenGLRenderWindow* renWin,
+  vtkImageData* image, bool rgba, vtkImageData*& uploaded, vtkMTimeType& time, int size[2])
+{
+  if (texture && texture->GetHandle() && texture->GetContext() == renWin && uploaded == image &&
+    time == image->GetMTime())
+  {
+    return false;
+  }
+  std::vector<float> texels;
+  if (!ImageTexels(image, rgba, texels, size))
+  {
+    return false;
+  }
+  if (!texture)
+  {
+    texture = vtkSmartPointer<vtkTextureObject>::New();
+  }
+  texture->SetContext(renWin);
+  texture->SetWrapS(vtkTextureObject::Repeat);
+  texture->SetWrapT(vtkTextureObject::Repeat);
+  texture->SetMagnificationFilter(vtkTextureObject::Linear);
+  texture->SetMinificationFilter(vtkTextureObject::Linear);
+  texture->Create2DFromRaw(static_cast<unsigned int>(size[0]), static_cast<unsigned int>(size[1]),
+    rgba ? 4 : 1, VTK_FLOAT, texels.data());
+  vtkOpenGLCheckErrorMacro("failed after uploading a lightmap or paper image");
+  uploaded = image;
+  time = image->GetMTime();
+  return true;
+}
+
+bool IsUsableImage(vtkImageData* image)
+{
+  vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+  return scalars && image->GetNumberOfPoints() > 0 && scalars->GetNumberOfComponents() >= 1 &&
+    scalars->GetNumberOfComponents() <= 4;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkDataArray* vtkHatchingPolyDataMapper::GetLightmapArray()
+{
+  const std::string name = this->Style->GetLightmapArrayName();
+  if (name.empty() || !this->CurrentInput)
+  {
+    return nullptr;
+  }
+  vtkDataArray* data =
+    vtkDataArray::SafeDownCast(this->CurrentInput->GetPointData()->GetAbstractArray(name.c_str()));
+  return data && data->GetNumberOfComponents() == 1 ? data : nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::ResolveIllustration(bool haveTCoords)
+{
+  vtkHatchingStyle* style = this->Style;
+  vtkPolyData* input = this->CurrentInput;
+  vtkImageData* lightmapImage = style->GetEffectiveLightmapImage();
+  vtkImageData* paperImage = style->GetEffectivePaperImage();
+  const std::string name = style->GetLightmapArrayName();
+  vtkAbstractArray* array =
+    input && !name.empty() ? input->GetPointData()->GetAbstractArray(name.c_str()) : nullptr;
+
+  // errors once per change of what is checked
+  std::ostringstream state;
+  state << input << " " << (input ? input->GetMTime() : 0) << " " << haveTCoords << " " << name
+        << " " << lightmapImage << " " << (lightmapImage ? lightmapImage->GetMTime() : 0) << " "
+        << paperImage << " " << (paperImage ? paperImage->GetMTime() : 0) << " "
+        << style->GetPaperPlacement();
+  const bool report = state.str() != this->IllustrationChecked;
+  this->IllustrationChecked = state.str();
+
+  this->Lightmap = 0;
+  const char* fallback = "; drawing without a lightmap (full detail) instead.";
+  if (lightmapImage)
+  {
+    if (!IsUsableImage(lightmapImage))
+    {
+      if (report)
+      {
+        vtkErrorMacro(
+          "The lightmap image is empty or has no scalars of 1 to 4 components" << fallback);
+      }
+    }
+    else if (!haveTCoords)
+    {
+      if (report)
+      {
+        vtkErrorMacro("A lightmap image is placed by the texture coordinates, and the input has "
+                      "none (use a point array for the lightmap, or generate coordinates)"
+          << fallback);
+      }
+    }
+    else
+    {
+      this->Lightmap = 2;
+    }
+  }
+  else if (!name.empty() && input)
+  {
+    vtkDataArray* data = vtkDataArray::SafeDownCast(array);
+    if (!array)
+    {
+      if (report)
+      {
+        vtkErrorMacro("The input has no point array '" << name << "' for the lightmap" << fallback);
+      }
+    }
+    else if (!data)
+    {
+      if (report)
+      {
+        vtkErrorMacro("The lightmap array '" << name << "' is not numeric ("
+                                             << array->GetClassName() << ")" << fallback);
+      }
+    }
+    else if (data->GetNumberOfComponents() != 1)
+    {
+      if (report)
+      {
+        vtkErrorMacro("The lightmap array '" << name << "' has " << data->GetNumberOfComponents()
+                                             << " components; the detail has one" << fallback);
+      }
+    }
+    else
+    {
+      this->Lightmap = 1;
+    }
+  }
+
+  this->PaperImage = false;
+  this->PaperOnSurface = false;
+  if (paperImage)
+  {
+    if (!IsUsableImage(paperImage))
+    {
+      if (report)
+      {
+        vtkErrorMacro("The paper image is empty or has no scalars of 1 to 4 components; drawing "
+                      "the flat paper colour instead.");
+      }
+    }
+    else
+    {
+      this->PaperImage = true;
+      this->PaperOnSurface = style->GetPaperPlacement() == vtkHatchingStyle::PaperOnSurface;
+      if (this->PaperOnSurface && !haveTCoords)
+      {
+        this->PaperOnSurface = false;
+        if (report)
+        {
+          vtkWarningMacro("Paper on the surface is placed by the texture coordinates, and the "
+                          "input has none; the paper is placed on screen instead.");
+        }
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::AddIllustrationDeclarations(std::ostream& dec)
+{
+  if (this->Lightmap == 0 && !this->PaperImage)
+  {
+    return; // nothing compiled in
+  }
+  dec << (this->Lightmap == 1 ? "#define HATCH_LIGHTMAP_ARRAY\n" : "")
+      << (this->Lightmap == 2 ? "#define HATCH_LIGHTMAP_IMAGE\n" : "")
+      << (this->PaperImage ? "#define HATCH_PAPER_IMAGE\n" : "")
+      << (this->PaperImage && this->PaperOnSurface ? "#define HATCH_PAPER_SURFACE\n" : "")
+      << vtkHatchingIllustrationFS << "\n";
+  if (this->Lightmap != 0 && !this->UseOctaves())
+  {
+    // the detail is an octave shift: the octave code at the pattern's own size
+    dec << "#define HATCH_OCTAVES\n#define HATCH_OCTAVE_FIXED\n" << vtkHatchingOctavesFS << "\n";
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::UpdateIllustrationTextures(vtkRenderer* ren)
+{
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  this->LightmapBound = false;
+  this->PaperBound = false;
+  if (!renWin)
+  {
+    return;
+  }
+  int size[2] = { 1, 1 };
+  if (this->Lightmap == 2)
+  {
+    if (UpdateImageTexture(this->LightmapTexture, renWin, this->Style->GetEffectiveLightmapImage(),
+          false, this->LightmapUploaded, this->LightmapUploadTime, size))
+    {
+      ++this->ImageUploadCount;
+    }
+    if (this->LightmapTexture && this->LightmapTexture->GetHandle())
+    {
+      this->LightmapTexture->Activate();
+      this->LightmapBound = true;
+    }
+  }
+  if (this->PaperImage)
+  {
+    if (UpdateImageTexture(this->PaperTexture, renWin, this->Style->GetEffectivePaperImage(), true,
+          this->PaperUploaded, this->PaperUploadTime, size))
+    {
+      ++this->ImageUploadCount;
+      this->PaperSize[0] = size[0];
+      this->PaperSize[1] = size[1];
+    }
+    if (this->PaperTexture && this->PaperTexture->GetHandle())
+    {
+      this->PaperTexture->Activate();
+      this->PaperBound = true;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::SetIllustrationParameters(
+  vtkShaderProgram* program, vtkRenderer* ren)
+{
+  vtkHatchingStyle* style = this->Style;
+  if (program->IsUniformUsed("hatchLightmapOctaves"))
+  {
+    program->SetUniformf("hatchLightmapOctaves", static_cast<float>(style->GetLightmapOctaves()));
+  }
+  if (this->LightmapBound && program->IsUniformUsed("hatchLightmap"))
+  {
+    program->SetUniformi("hatchLightmap", this->LightmapTexture->GetTextureUnit());
+  }
+  if (!program->IsUniformUsed("hatchPaperImage"))
+  {
+    return;
+  }
+  if (this->PaperBound)
+  {
+    program->SetUniformi("hatchPaperImage", this->PaperTexture->GetTextureUnit());
+  }
+  const double scale = style->GetPaperScale();
+  float matrix[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+  float offset[2] = { 0.0f, 0.0f };
+  if (this->PaperOnSurface)
+  {
+    // one image spans PaperScale texture-coordinate units
+    matrix[0] = matrix[3] = static_cast<float>(1.0 / scale);
+  }
+  else
+  {
+    // one texel spans PaperScale pixels, in the whole picture's pixels when tiled
+    matrix[0] = static_cast<float>(1.0 / (scale * this->PaperSize[0]));
+    matrix[3] = static_cast<float>(1.0 / (scale * this->PaperSize[1]));
+    this->SetTileParameters(ren, matrix, offset);
+  }
+  program->SetUniform4f("hatchPaperMatrix", matrix);
+  program->SetUniform2f("hatchPaperOffset", offset);
+  program->SetUniformf("hatchPaperGrain", static_cast<float>(style->GetPaperGrain()));
 }

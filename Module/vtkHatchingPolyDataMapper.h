@@ -54,6 +54,7 @@ class vtkAbstractArray;
 class vtkDataArray;
 class vtkHatchingRegionTable;
 class vtkHatchingStyle;
+class vtkImageData;
 class vtkOpenGLBufferObject;
 class vtkTextureObject;
 
@@ -135,6 +136,12 @@ public:
   vtkGetMacro(ShaderBuildCount, int);
   ///@}
 
+  /**
+   * Number of uploads of the lightmap and paper images (issue illustration): once per
+   * image change and context, never for an unchanged frame.
+   */
+  vtkGetMacro(ImageUploadCount, int);
+
 protected:
   vtkHatchingPolyDataMapper();
   ~vtkHatchingPolyDataMapper() override;
@@ -206,6 +213,33 @@ protected:
   bool UseOctaves() const;
   void AddCoherenceDeclarations(std::ostream& dec);
   void SetCoherenceParameters(vtkShaderProgram* program, const double tileUnits[2]);
+  ///@}
+
+  ///@{
+  /// Lightmap and paper texture (issue illustration, vtkHatchingIllustrationFS.glsl):
+  /// which the input can use (errors once per change otherwise), their shader code,
+  /// textures and uniforms.
+  void ResolveIllustration(bool haveTCoords);
+  vtkDataArray* GetLightmapArray();
+  void AddIllustrationDeclarations(std::ostream& dec);
+  void UpdateIllustrationTextures(vtkRenderer* ren);
+  void SetIllustrationParameters(vtkShaderProgram* program, vtkRenderer* ren);
+  int Lightmap = 0;            // 0 none, 1 point array, 2 image
+  bool PaperImage = false;     // a paper image is drawn
+  bool PaperOnSurface = false; // placed by the texture coordinates
+  bool PaperOnSurfaceBuilt = false;
+  std::string IllustrationChecked; // what was last checked (errors once per change)
+  std::string LightmapArrayBuilt;  // the array in the buffers
+  vtkSmartPointer<vtkTextureObject> LightmapTexture;
+  vtkSmartPointer<vtkTextureObject> PaperTexture;
+  vtkImageData* LightmapUploaded = nullptr; // image and time of the uploads
+  vtkMTimeType LightmapUploadTime = 0;
+  vtkImageData* PaperUploaded = nullptr;
+  vtkMTimeType PaperUploadTime = 0;
+  bool LightmapBound = false;
+  bool PaperBound = false;
+  int PaperSize[2] = { 1, 1 };
+  int ImageUploadCount = 0;
   ///@}
 
   vtkSmartPointer<vtkHatchingStyle> Style;

@@ -13,6 +13,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkTexture.h"
 #include "vtkTextureObject.h"
 
 #include <algorithm>
@@ -663,4 +664,120 @@ void vtkHatchingStyle::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ScaleCoherence: " << (this->ScaleCoherence ? "On" : "Off") << "\n";
   os << indent << "ToneGamma: " << this->ToneGamma << "\n";
   os << indent << "ToneCurve: " << this->ToneCurve.GetPointer() << "\n";
+  os << indent << "LightmapArrayName: " << this->LightmapArrayName << "\n";
+  os << indent << "LightmapImage: " << this->LightmapImage.GetPointer() << "\n";
+  os << indent << "LightmapTexture: " << this->LightmapTexture.GetPointer() << "\n";
+  os << indent << "LightmapOctaves: " << this->LightmapOctaves << "\n";
+  os << indent << "PaperImage: " << this->PaperImage.GetPointer() << "\n";
+  os << indent << "PaperTexture: " << this->PaperTexture.GetPointer() << "\n";
+  os << indent << "PaperPlacement: " << (this->PaperPlacement ? "Surface" : "Screen") << "\n";
+  os << indent << "PaperScale: " << this->PaperScale << "\n";
+  os << indent << "PaperGrain: " << this->PaperGrain << "\n";
+}
+
+//------------------------------------------------------------------------------
+// Lightmap and paper texture (issue illustration)
+//------------------------------------------------------------------------------
+void vtkHatchingStyle::SetLightmapArrayName(const char* name)
+{
+  const std::string value = name ? name : "";
+  if (value != this->LightmapArrayName)
+  {
+    this->LightmapArrayName = value; // the mapper re-reads the array
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingStyle::SetLightmapImage(vtkImageData* image)
+{
+  if (image != this->LightmapImage)
+  {
+    this->LightmapImage = image;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkHatchingStyle::GetLightmapImage()
+{
+  return this->LightmapImage;
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingStyle::SetLightmapTexture(vtkTexture* texture)
+{
+  if (texture != this->LightmapTexture)
+  {
+    this->LightmapTexture = texture;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkTexture* vtkHatchingStyle::GetLightmapTexture()
+{
+  return this->LightmapTexture;
+}
+
+namespace
+{
+// the image of a texture, its pipeline updated
+vtkImageData* TextureImage(vtkTexture* texture)
+{
+  if (!texture)
+  {
+    return nullptr;
+  }
+  if (texture->GetInputAlgorithm())
+  {
+    texture->GetInputAlgorithm()->Update();
+  }
+  return texture->GetInput();
+}
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkHatchingStyle::GetEffectiveLightmapImage()
+{
+  return this->LightmapImage ? this->LightmapImage.GetPointer()
+                             : TextureImage(this->LightmapTexture);
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingStyle::SetPaperImage(vtkImageData* image)
+{
+  if (image != this->PaperImage)
+  {
+    this->PaperImage = image;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkHatchingStyle::GetPaperImage()
+{
+  return this->PaperImage;
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingStyle::SetPaperTexture(vtkTexture* texture)
+{
+  if (texture != this->PaperTexture)
+  {
+    this->PaperTexture = texture;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkTexture* vtkHatchingStyle::GetPaperTexture()
+{
+  return this->PaperTexture;
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkHatchingStyle::GetEffectivePaperImage()
+{
+  return this->PaperImage ? this->PaperImage.GetPointer() : TextureImage(this->PaperTexture);
 }

@@ -49,6 +49,7 @@ class vtkDataArray;
 class vtkOpenGLRenderWindow;
 class vtkPiecewiseFunction;
 class vtkStrokeMapSource;
+class vtkTexture;
 class vtkTextureObject;
 class vtkWindow;
 
@@ -369,6 +370,106 @@ public:
    */
   const std::vector<float>* GetToneCurveSamples();
 
+  ///@{
+  /**
+   * Lightmap (issue illustration, the seed's "lightmaps to vary the amount of detail"):
+   * a detail value d in [0,1] per fragment, independent of the tone, from a
+   * one-component point array (LightmapArrayName; values clamped to [0,1]) or from an
+   * image placed by the mesh's texture coordinates (SetLightmapImage / Texture:
+   * unsigned char and unsigned short scaled to [0,1], other types taken as [0,1]; the
+   * luminance of RGB images). The image wins when both are set. d = 1 draws the full
+   * pattern at its spacing; d = 0 draws it LightmapOctaves octaves coarser (at
+   * 2^-LightmapOctaves of its frequency): fewer strokes, as much wider, on a stroke map
+   * its layers at twice the size, so the same ink is laid in fewer, bolder strokes.
+   * In between the two octaves are blended as scale coherence blends them (the next
+   * octave's strokes fade in between the coarse ones, each thresholded on its own and
+   * united at shares that keep the tone), so a flat patch of intensity I draws 1 - I
+   * ink at every d (within 0.05, measured). Why octaves: they are the only change of
+   * detail that keeps both the tone and the pen-and-ink look (no grey strokes, no
+   * bent strokes where d varies), the octave code and its tone table exist already and
+   * cost two pattern lookups, and the strokes of the coarse level are a subset of
+   * those of the fine one (nesting), so detail grows without strokes jumping. The
+   * lightmap code is compiled in only when a lightmap is set; a missing array, one of
+   * several components, or an image on a mesh without texture coordinates gives an
+   * error and no lightmap. With ScaleCoherence on, d shifts the octave chosen for the
+   * zoom. Region patterns (vtkHatchingRegionTable) ignore the lightmap.
+   */
+  void SetLightmapArrayName(const char* name);
+  const char* GetLightmapArrayName() const { return this->LightmapArrayName.c_str(); }
+  void SetLightmapImage(vtkImageData* image);
+  vtkImageData* GetLightmapImage();
+  void SetLightmapTexture(vtkTexture* texture);
+  vtkTexture* GetLightmapTexture();
+  ///@}
+
+  ///@{
+  /**
+   * Octaves between full detail (d = 1) and the least (d = 0), in [0, 4]; default 1
+   * (d = 0: half the frequency, twice the spacing). A uniform: no shader rebuild.
+   */
+  vtkSetClampMacro(LightmapOctaves, double, 0.0, 4.0);
+  vtkGetMacro(LightmapOctaves, double);
+  ///@}
+
+  /**
+   * The lightmap image in use (the image, else the texture's input, updated), or null.
+   */
+  vtkImageData* GetEffectiveLightmapImage();
+
+  enum PaperPlacementType
+  {
+    /// fixed to the paper: the image tiles the window in pixels
+    PaperOnScreen = 0,
+    /// on the surface, placed by the mesh's texture coordinates (on screen without them)
+    PaperOnSurface = 1
+  };
+
+  ///@{
+  /**
+   * Paper texture (issue illustration): an image (grey or RGB, any scalar type as for
+   * the lightmap) that replaces the flat paper colour; it is multiplied by PaperColor
+   * (white by default: the image itself). Null (default): flat PaperColor, and no
+   * paper code in the shader. vtkHatchingPaperSource makes tileable grain.
+   */
+  void SetPaperImage(vtkImageData* image);
+  vtkImageData* GetPaperImage();
+  void SetPaperTexture(vtkTexture* texture);
+  vtkTexture* GetPaperTexture();
+  /// The paper image in use (the image, else the texture's input, updated), or null.
+  vtkImageData* GetEffectivePaperImage();
+  ///@}
+
+  ///@{
+  /**
+   * Where the paper image is placed. Default PaperOnScreen.
+   */
+  vtkSetClampMacro(PaperPlacement, int, PaperOnScreen, PaperOnSurface);
+  vtkGetMacro(PaperPlacement, int);
+  void SetPaperPlacementToScreen() { this->SetPaperPlacement(PaperOnScreen); }
+  void SetPaperPlacementToSurface() { this->SetPaperPlacement(PaperOnSurface); }
+  ///@}
+
+  ///@{
+  /**
+   * Size of the paper image: on screen, the pixels one texel spans (default 1: the
+   * image tiles the window texel for pixel); on the surface, the texture-coordinate
+   * length one image spans. Clamped to [1e-3, 1e3]. A uniform.
+   */
+  vtkSetClampMacro(PaperScale, double, 1e-3, 1e3);
+  vtkGetMacro(PaperScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * How much the paper's grain breaks the ink, like a pen on rough paper: ink turns to
+   * paper where the image's luminance (normalized to its own range) lies in the
+   * brightest `PaperGrain` share of that range, with a soft edge. 0 (default): the ink
+   * stays unbroken; clamped to [0,1]. A uniform.
+   */
+  vtkSetClampMacro(PaperGrain, double, 0.0, 1.0);
+  vtkGetMacro(PaperGrain, double);
+  ///@}
+
 protected:
   vtkHatchingStyle();
   ~vtkHatchingStyle() override;
@@ -423,6 +524,17 @@ protected:
   vtkSmartPointer<vtkPiecewiseFunction> ToneCurve;
   std::vector<float> ToneCurveSamples;
   vtkMTimeType ToneCurveSampledTime = 0;
+
+  // lightmap and paper texture (issue illustration)
+  std::string LightmapArrayName;
+  vtkSmartPointer<vtkImageData> LightmapImage;
+  vtkSmartPointer<vtkTexture> LightmapTexture;
+  double LightmapOctaves = 1.0;
+  vtkSmartPointer<vtkImageData> PaperImage;
+  vtkSmartPointer<vtkTexture> PaperTexture;
+  int PaperPlacement = PaperOnScreen;
+  double PaperScale = 1.0;
+  double PaperGrain = 0.0;
 
 private:
   vtkHatchingStyle(const vtkHatchingStyle&) = delete;

@@ -18,8 +18,17 @@
     hatchI = clamp(hatchI / max(hatchLuminance(hatchInk), 1e-3), 0.0, 1.0);
 #endif
 #endif
+#if defined(HATCH_LIGHTMAP)
+    hatchDetailShift = hatchLightmapShift(); // coarser strokes where d < 1
+#endif
     float hatchPaper = hatchPaperAmount(hatchApplyToneCurve(hatchI));
-    gl_FragData[0].rgb = mix(hatchInk, hatchPaperColor, hatchPaper);
+    vec3 hatchPaperRGB = hatchPaperColor;
+#if defined(HATCH_PAPER_IMAGE)
+    vec4 hatchPaperTex = hatchPaperTexel();
+    hatchPaperRGB *= hatchPaperTex.rgb;
+    hatchPaper = max(hatchPaper, hatchPaperTex.a); // rough paper breaks the ink
+#endif
+    gl_FragData[0].rgb = mix(hatchInk, hatchPaperRGB, hatchPaper);
 #if defined(HATCH_EDGE_MIX)
     gl_FragData[0].rgb = mix(gl_FragData[0].rgb, edgeColor, HATCH_EDGE_MIX);
 #endif

@@ -28,12 +28,19 @@ uniform float hatchOctaveTable[HATCH_OCTAVE_ROWS * HATCH_OCTAVE_COLUMNS];
 // does not show), 2D patterns by their most compressed direction
 vec2 hatchOctaveOf(vec2 st)
 {
+#if !defined(HATCH_OCTAVE_FIXED)
 #if defined(HATCH_LINE_SCREEN)
   float rate = length(vec2(dFdx(st.y), dFdy(st.y)));
 #else
   float rate = max(length(dFdx(st)), length(dFdy(st)));
 #endif
   float L = clamp(log2(hatchOctaveRate / max(rate, 1e-12)), -40.0, 40.0);
+#else
+  float L = 0.0; // a lightmap without scale coherence: the pattern's own size
+#endif
+#if defined(HATCH_LIGHTMAP)
+  L += hatchDetailShift; // issue illustration: coarser where the lightmap asks less detail
+#endif
   // at (about) the wanted size, octave k alone: screen space, exact zooms
   float n = floor(L + 0.5);
   L = abs(L - n) < 1e-3 ? n : L;

@@ -1,0 +1,224 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Lightmap (the seed's "lightmaps to vary the amount of detail"): the detail d changes
+// how many strokes draw a tone, not the tone.
+//
+// A flat, unlit quad fills a 300x300 window with a grey colour I (so the intensity is
+// I at every pixel). For the halftone line screen and the default stroke map, at
+// I = 0.2 ... 0.8 and d = 0, 0.5, 1 (a constant point array):
+// - the mean ink stays within 0.05 of the ink without a lightmap (line screen); on the
+//   stroke map within 0.05 of 1 - I, which the lightmap's octave code (with its tone
+//   table) reproduces better than the plain filtered map (0.865 at I = 0.2), and 0.08
+//   of the plain map;
+// - the number of strokes crossed along the middle column and row (ink runs) at d = 0
+//   is at most 0.65 of that at d = 1 (one octave coarser: half as many strokes), and at
+//   d = 1 on the line screen it is that of the picture without a lightmap within 15%.
+// A lightmap image (constant d = 0, placed by the texture coordinates) draws what the
+// point array does. Changing LightmapOctaves changes uniforms only (no shader build,
+// no upload). Bad input: a missing array, a 3-component array, an image on a mesh
+// without texture coordinates each give an error and exactly the picture without a
+// lightmap.
+#include "vtkHatchingPolyDataMapper.h"
+#include "vtkHatchingStyle.h"
+#include "vtkHatchingTestUtilities.h"
+
+#include "vtkCommand.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkTestErrorObserver.h"
+#include "vtkTexture.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <cmath>
+#include <iostream>
+
+using vtkHatchingTest::Check;
+using vtkHatchingTest::Num;
+using vtkHatchingTest::Says;
+
+namespace
+{
+// ink runs crossed along the middle column and the middle row (a run: ink above 1/2)
+int CountStrokes(vtkImageData* image)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  auto* rgb = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  auto inked = [&](int x, int y) { return rgb->GetValue(3 * (y * dims[0] + x) + 1) < 128; };
+  int runs = 0;
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    bool before = false;
+    for (int i = 2; i < (pass ? dims[0] : dims[1]) - 2; ++i)
+    {
+      const bool now = pass ? inked(i, dims[1] / 2) : inked(dims[0] / 2, i);
+      runs += now && !before ? 1 : 0;
+      before = now;
+    }
+  }
+  return runs;
+}
+
+void SetDetail(vtkPolyData* quad, double d)
+{
+  auto* detail = vtkFloatArray::SafeDownCast(quad->GetPointData()->GetArray("detail"));
+  for (vtkIdType i = 0; i < detail->GetNumberOfTuples(); ++i)
+  {
+    detail->SetValue(i, static_cast<float>(d));
+  }
+  detail->Modified();
+  quad->Modified();
+}
+}
+
+int TestIllustrationLightmapDetail(int, char*[])
+{
+  bool ok = true;
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetResolution(4, 4);
+  plane->Update();
+  vtkNew<vtkPolyData> quad;
+  quad->DeepCopy(plane->GetOutput());
+  vtkNew<vtkFloatArray> detail;
+  detail->SetName("detail");
+  detail->SetNumberOfTuples(quad->GetNumberOfPoints());
+  quad->GetPointData()->AddArray(detail);
+  SetDetail(quad, 1.0);
+
+  vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(nullptr);
+  scene.Mapper->SetInputData(quad);
+  scene.Actor->GetProperty()->LightingOff();
+  vtkHatchingTest::LookAtQuad(scene.Renderer, 0.5);
+  vtkHatchingStyle* style = scene.Mapper->GetStyle();
+
+  for (int mode = 0; mode < 2; ++mode)
+  {
+    const std::string name = mode == 0 ? "line screen" : "stroke map";
+    if (mode == 0)
+    {
+      style->SetModeToHalftone();
+      style->SetCoordinateModeToScreenSpace();
+    }
+    else
+    {
+      style->SetModeToStrokeMap();
+      style->SetCoordinateModeToTextureCoordinates();
+      style->SetStrokeScale(0.6);
+    }
+    for (double I : { 0.2, 0.4, 0.6, 0.8 })
+    {
+      scene.Actor->GetProperty()->SetColor(I, I, I);
+      style->SetLightmapArrayName(nullptr);
+      scene.Window->Render();
+      auto plain = vtkHatchingTest::Capture(scene.Window);
+      const double ink0 = vtkHatchingTest::MeanInk(plain);
+      const int strokes0 = CountStrokes(plain);
+      style->SetLightmapArrayName("detail");
+      int strokes[3] = { 0, 0, 0 };
+      for (int k = 0; k < 3; ++k)
+      {
+        const double d = 0.5 * k;
+        SetDetail(quad, d);
+        scene.Window->Render();
+        auto image = vtkHatchingTest::Capture(scene.Window);
+        const double ink = vtkHatchingTest::MeanInk(image);
+        strokes[k] = CountStrokes(image);
+        std::cout << name << " I " << I << " d " << d << ": ink " << ink << " (no lightmap " << ink0
+                  << "), strokes " << strokes[k] << " (no lightmap " << strokes0 << ")\n";
+        if (mode == 0)
+        {
+          ok &= Check(std::abs(ink - ink0) < 0.05,
+            name + ", I " + Num(I) + ", d " + Num(d) + ": ink " + Num(ink) +
+              " within 0.05 of the ink without a lightmap, " + Num(ink0));
+        }
+        else
+        {
+          // the octave code's table calibrates the filtered map: 1 - I, where the plain
+          // map is up to 0.07 off
+          ok &= Check(std::abs(ink - (1.0 - I)) < 0.05 && std::abs(ink - ink0) < 0.08,
+            name + ", I " + Num(I) + ", d " + Num(d) + ": ink " + Num(ink) +
+              " within 0.05 of 1 - I (and 0.08 of the plain map's " + Num(ink0) + ")");
+        }
+      }
+      ok &= Check(strokes[0] <= 0.65 * strokes[2],
+        name + ", I " + Num(I) + ": fewer strokes at d = 0 (" + Num(strokes[0]) +
+          ") than at d = 1 (" + Num(strokes[2]) + ")");
+      ok &= Check(mode == 1 || std::abs(strokes[2] - strokes0) <= 0.15 * strokes0,
+        name + ", I " + Num(I) + ": d = 1 draws as many strokes (" + Num(strokes[2]) +
+          ") as no lightmap (" + Num(strokes0) + ")");
+    }
+  }
+
+  // a lightmap image draws what the point array does; uniforms only for the octaves
+  scene.Actor->GetProperty()->SetColor(0.5, 0.5, 0.5);
+  SetDetail(quad, 0.0);
+  scene.Window->Render();
+  auto fromArray = vtkHatchingTest::Capture(scene.Window);
+  vtkNew<vtkImageData> map;
+  map->SetDimensions(4, 4, 1);
+  map->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  std::fill_n(static_cast<unsigned char*>(map->GetScalarPointer()), 16, 0);
+  vtkNew<vtkTexture> texture;
+  texture->SetInputData(map);
+  style->SetLightmapTexture(texture);
+  scene.Window->Render();
+  auto fromImage = vtkHatchingTest::Capture(scene.Window);
+  const double difference = vtkHatchingTest::MeanDifference(fromArray, fromImage);
+  ok &= Check(difference < 0.01,
+    "a lightmap image at d = 0 draws as the point array does (difference " + Num(difference) + ")");
+  const int builds = scene.Mapper->GetShaderBuildCount();
+  const int uploads = scene.Mapper->GetImageUploadCount();
+  style->SetLightmapOctaves(2.0);
+  scene.Window->Render();
+  style->SetLightmapOctaves(1.0);
+  scene.Window->Render();
+  ok &= Check(scene.Mapper->GetShaderBuildCount() == builds &&
+      scene.Mapper->GetImageUploadCount() == uploads && uploads == 1,
+    "LightmapOctaves changes uniforms only (shader builds " +
+      Num(scene.Mapper->GetShaderBuildCount() - builds) + ", image uploads " + Num(uploads) + ")");
+
+  // bad input: an error and the picture without a lightmap
+  vtkNew<vtkTest::ErrorObserver> observer;
+  scene.Mapper->AddObserver(vtkCommand::ErrorEvent, observer);
+  scene.Mapper->AddObserver(vtkCommand::WarningEvent, observer);
+  style->SetLightmapTexture(nullptr);
+  style->SetLightmapArrayName(nullptr);
+  scene.Window->Render();
+  auto reference = vtkHatchingTest::Capture(scene.Window);
+  style->SetLightmapArrayName("no such array");
+  scene.Window->Render();
+  ok &= Says(observer, true, "no point array 'no such array'", "a missing lightmap array");
+  ok &=
+    Check(vtkHatchingTest::DifferingBytes(reference, vtkHatchingTest::Capture(scene.Window)) == 0,
+      "a missing lightmap array draws without a lightmap");
+  scene.Window->Render();
+  ok &= Check(!observer->GetError(), "the error comes once, not every frame");
+  vtkNew<vtkFloatArray> vectors;
+  vectors->SetName("vectors");
+  vectors->SetNumberOfComponents(3);
+  vectors->SetNumberOfTuples(quad->GetNumberOfPoints());
+  vectors->Fill(0.0);
+  quad->GetPointData()->AddArray(vectors);
+  style->SetLightmapArrayName("vectors");
+  scene.Window->Render();
+  ok &= Says(observer, true, "has 3 components", "a 3-component lightmap array");
+  ok &=
+    Check(vtkHatchingTest::DifferingBytes(reference, vtkHatchingTest::Capture(scene.Window)) == 0,
+      "a 3-component lightmap array draws without a lightmap");
+  style->SetLightmapArrayName(nullptr);
+  quad->GetPointData()->SetTCoords(nullptr);
+  quad->Modified();
+  scene.Window->Render();
+  reference = vtkHatchingTest::Capture(scene.Window);
+  style->SetLightmapImage(map);
+  scene.Window->Render();
+  ok &= Says(observer, true, "texture coordinates", "a lightmap image without texture coordinates");
+  ok &=
+    Check(vtkHatchingTest::DifferingBytes(reference, vtkHatchingTest::Capture(scene.Window)) == 0,
+      "a lightmap image without texture coordinates draws without a lightmap");
+  return ok ? 0 : 1;
+}

@@ -1,0 +1,7 @@
+# A complete illustration (issue 5): the seed's lightmap (detail independent of tone)
+# and a paper texture. Measured properties, and regression images.
+
+vtkhatching_add_tests(illustration
+  TestIllustrationLightmapDetail.cxx,NO_VALID
+  TestIllustrationLightmap.cxx
+  )
