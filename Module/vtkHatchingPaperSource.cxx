@@ -117,7 +117,7 @@ int vtkHatchingPaperSource::RequestData(
     const double y = random.Next() * n;
     const double angle = random.Next() * M_PI;
     const double length = (0.1 + 0.2 * random.Next()) * n;
-    const double depth = 0.3 + 0.3 * random.Next();
+    const double depth = 0.25 + 0.25 * random.Next();
     const int steps = static_cast<int>(length * 2.0);
     for (int s = 0; s < steps; ++s)
     {

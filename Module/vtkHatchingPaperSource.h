@@ -42,7 +42,7 @@ public:
   ///@{
   /**
    * Size of the coarsest grain in texels (rounded so that it divides the tile).
-   * Default 8.
+   * Default 4.
    */
   vtkSetClampMacro(GrainSize, int, 1, 4096);
   vtkGetMacro(GrainSize, int);
@@ -50,7 +50,7 @@ public:
 
   ///@{
   /**
-   * Darkness of the grain's valleys: the luminance spans [1 - Contrast, 1]. Default 0.15.
+   * Darkness of the grain's valleys: the luminance spans [1 - Contrast, 1]. Default 0.12.
    */
   vtkSetClampMacro(Contrast, double, 0.0, 1.0);
   vtkGetMacro(Contrast, double);
@@ -58,7 +58,7 @@ public:
 
   ///@{
   /**
-   * Number of fibres per tile. Default 24.
+   * Number of fibres per tile. Default 16.
    */
   vtkSetClampMacro(NumberOfFibres, int, 0, 10000);
   vtkGetMacro(NumberOfFibres, int);
@@ -88,9 +88,9 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Size = 128;
-  int GrainSize = 8;
-  double Contrast = 0.15;
-  int NumberOfFibres = 24;
+  int GrainSize = 4;
+  double Contrast = 0.12;
+  int NumberOfFibres = 16;
   double Color[3] = { 1.0, 1.0, 1.0 };
   unsigned int Seed = 1;
 

@@ -4,4 +4,5 @@
 vtkhatching_add_tests(illustration
   TestIllustrationLightmapDetail.cxx,NO_VALID
   TestIllustrationLightmap.cxx
+  TestIllustrationPaper.cxx
   )
