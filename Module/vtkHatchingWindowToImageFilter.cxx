@@ -60,6 +60,7 @@ vtkTypeBool vtkHatchingWindowToImageFilter::ProcessRequest(
 
   // every style and outline pass once, with the size to restore
   std::map<vtkHatchingStyle*, double> styles;
+  std::map<vtkHatchingStyle*, double> papers; // paper texel sizes, as the strokes
   std::map<vtkHatchingOutlinePass*, double> outlines;
   vtkRendererCollection* renderers = window->GetRenderers();
   renderers->InitTraversal();
@@ -78,6 +79,7 @@ vtkTypeBool vtkHatchingWindowToImageFilter::ProcessRequest(
       if (mapper)
       {
         styles.emplace(mapper->GetStyle(), mapper->GetStyle()->GetStrokeScale());
+        papers.emplace(mapper->GetStyle(), mapper->GetStyle()->GetPaperScale());
       }
     }
   }
@@ -87,6 +89,10 @@ vtkTypeBool vtkHatchingWindowToImageFilter::ProcessRequest(
   {
     keep.emplace_back(style.first);
     style.first->SetStrokeScale(style.second * factor);
+    if (style.first->GetPaperPlacement() == vtkHatchingStyle::PaperOnScreen)
+    {
+      style.first->SetPaperScale(papers[style.first] * factor);
+    }
   }
   for (auto& outline : outlines)
   {
@@ -97,6 +103,7 @@ vtkTypeBool vtkHatchingWindowToImageFilter::ProcessRequest(
   for (auto& style : styles)
   {
     style.first->SetStrokeScale(style.second);
+    style.first->SetPaperScale(papers[style.first]);
   }
   for (auto& outline : outlines)
   {

@@ -18,7 +18,8 @@
  *
  * While the picture is rendered, the StrokeScale of every hatching style in the
  * window's renderers and the width of their vtkHatchingOutlinePass are multiplied by
- * the factor this implies (1, 1/Scale, DPI / (72 Scale)) and restored afterwards:
+ * the factor this implies (1, 1/Scale, DPI / (72 Scale)) and restored afterwards (and
+ * the PaperScale of a paper image on screen, so its texels follow the same units):
  * the styles' numbers are uniforms, so this rebuilds no shader and uploads no texture.
  * Other props (text, line widths of stock mappers) are saved as vtkWindowToImageFilter
  * saves them. FixBoundary is on by default (tiles overlap by a few pixels), so

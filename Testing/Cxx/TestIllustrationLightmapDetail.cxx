@@ -12,6 +12,7 @@
 // - the number of strokes crossed along the middle column and row (ink runs) at d = 0
 //   is at most 0.65 of that at d = 1 (one octave coarser: half as many strokes), and at
 //   d = 1 on the line screen it is that of the picture without a lightmap within 15%.
+// The same with scale coherence, object space and edges (a geometry shader).
 // A lightmap image (constant d = 0, placed by the texture coordinates) draws what the
 // point array does. Changing LightmapOctaves changes uniforms only (no shader build,
 // no upload). Bad input: a missing array, a 3-component array, an image on a mesh
@@ -42,7 +43,7 @@ using vtkHatchingTest::Says;
 
 namespace
 {
-// ink runs crossed along the middle column and the middle row (a run: ink above 1/2)
+// ink runs crossed along a column and a row near the middle (a run: ink above 1/2)
 int CountStrokes(vtkImageData* image)
 {
   int dims[3];
@@ -55,7 +56,8 @@ int CountStrokes(vtkImageData* image)
     bool before = false;
     for (int i = 2; i < (pass ? dims[0] : dims[1]) - 2; ++i)
     {
-      const bool now = pass ? inked(i, dims[1] / 2) : inked(dims[0] / 2, i);
+      // off the cell edges of the 4x4 quad (drawn when edges are on)
+      const bool now = pass ? inked(i, dims[1] / 2 + 20) : inked(dims[0] / 2 + 20, i);
       runs += now && !before ? 1 : 0;
       before = now;
     }
@@ -152,6 +154,43 @@ int TestIllustrationLightmapDetail(int, char*[])
           ") as no lightmap (" + Num(strokes0) + ")");
     }
   }
+
+  // other shader paths with a lightmap: scale coherence (d shifts the octave chosen
+  // for the zoom), object space (three projections), edges (a geometry shader)
+  style->SetModeToHalftone();
+  style->SetStrokeScale(1.0);
+  for (int path = 0; path < 3; ++path)
+  {
+    const char* names[] = { "scale coherence", "object space", "edges (geometry shader)" };
+    style->SetCoordinateModeToScreenSpace();
+    style->SetScaleCoherence(path == 0);
+    if (path == 1)
+    {
+      style->SetCoordinateModeToObjectSpace();
+    }
+    scene.Actor->GetProperty()->SetEdgeVisibility(path == 2);
+    scene.Actor->GetProperty()->SetColor(0.5, 0.5, 0.5);
+    style->SetLightmapArrayName(nullptr);
+    scene.Window->Render();
+    auto plain = vtkHatchingTest::Capture(scene.Window);
+    style->SetLightmapArrayName("detail");
+    SetDetail(quad, 0.0);
+    scene.Window->Render();
+    auto coarse = vtkHatchingTest::Capture(scene.Window);
+    SetDetail(quad, 1.0);
+    scene.Window->Render();
+    auto fine = vtkHatchingTest::Capture(scene.Window);
+    const double ink0 = vtkHatchingTest::MeanInk(plain);
+    const double ink = vtkHatchingTest::MeanInk(coarse);
+    ok &= Check(ink0 > 0.3 && std::abs(ink - ink0) < 0.05,
+      std::string(names[path]) + ": ink at d = 0 " + Num(ink) + " within 0.05 of " + Num(ink0));
+    ok &= Check(CountStrokes(coarse) <= 0.65 * CountStrokes(fine),
+      std::string(names[path]) + ": fewer strokes at d = 0 (" + Num(CountStrokes(coarse)) +
+        ") than at d = 1 (" + Num(CountStrokes(fine)) + ")");
+  }
+  style->SetScaleCoherence(false);
+  style->SetCoordinateModeToScreenSpace();
+  scene.Actor->GetProperty()->SetEdgeVisibility(false);
 
   // a lightmap image draws what the point array does; uniforms only for the octaves
   scene.Actor->GetProperty()->SetColor(0.5, 0.5, 0.5);

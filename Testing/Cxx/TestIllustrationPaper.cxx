@@ -10,15 +10,18 @@
 //    paper pixels follow the image sampled bilinearly at the pixel's coordinates.
 // 3. PaperGrain 0.25 and 0.5 break the ink (less ink, monotonic) and leave the paper
 //    as it was; changing it rebuilds no shader and uploads nothing.
-// 4. Bad input: an empty image gives an error and the flat paper; on the surface of a
+// 4. A print export at 3x in output pixels (vtkHatchingWindowToImageFilter, tiled):
+//    every paper pixel of the 900x900 picture is the texel under it (within 2/255).
+// 5. Bad input: an empty image gives an error and the flat paper; on the surface of a
 //    mesh without texture coordinates a warning and the paper on screen.
-// 5. Regression image: a lit sphere (stroke map, grain 0.2) over a stock textured quad
+// 6. Regression image: a lit sphere (stroke map, grain 0.2) over a stock textured quad
 //    showing the same paper tile, one texel per pixel: fixed to the paper, the sphere's
 //    paper joins the background's without a seam.
 #include "vtkHatchingPaperSource.h"
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTestUtilities.h"
+#include "vtkHatchingWindowToImageFilter.h"
 
 #include "vtkCommand.h"
 #include "vtkFloatArray.h"
@@ -184,7 +187,41 @@ int TestIllustrationPaper(int argc, char* argv[])
     "the grain is a uniform (no shader build, no upload)");
   style->SetPaperGrain(0.0);
 
-  // 4. bad input
+  // 4. a print export at 3x with the stroke sizes in output pixels: tiled, the paper
+  // keeps one texel per pixel of the picture, across the tile borders
+  vtkNew<vtkHatchingWindowToImageFilter> print;
+  print->SetInput(scene.Window);
+  print->SetScale(3);
+  print->SetStrokeUnitsToOutputPixels();
+  print->Update();
+  vtkImageData* printed = print->GetOutput();
+  {
+    auto* rgb = vtkUnsignedCharArray::SafeDownCast(printed->GetPointData()->GetScalars());
+    double worst = 0.0;
+    long paperPixels = 0;
+    for (int y = 0; y < 900; ++y)
+    {
+      for (int x = 0; x < 900; ++x)
+      {
+        const vtkIdType n = 3 * (static_cast<vtkIdType>(y) * 900 + x);
+        // paper: as light as the paper there (the line screen's ink is black)
+        const double expected = Texel(paper, x, y, 1);
+        if (rgb->GetValue(n + 1) + 3 >= expected)
+        {
+          ++paperPixels;
+          for (int ch = 0; ch < 3; ++ch)
+          {
+            worst = std::max(worst, std::abs(rgb->GetValue(n + ch) - Texel(paper, x, y, ch)));
+          }
+        }
+      }
+    }
+    ok &= Check(paperPixels > 200000 && worst <= 2.0,
+      "3x print in output pixels: " + Num(paperPixels) +
+        " paper pixels follow the texel under them (largest difference " + Num(worst) + ")");
+  }
+
+  // 5. bad input
   vtkNew<vtkTest::ErrorObserver> observer;
   scene.Mapper->AddObserver(vtkCommand::ErrorEvent, observer);
   scene.Mapper->AddObserver(vtkCommand::WarningEvent, observer);
@@ -207,7 +244,7 @@ int TestIllustrationPaper(int argc, char* argv[])
       "paper on a surface without coordinates is placed on screen");
   scene.Mapper->RemoveAllObservers();
 
-  // 5. the picture: a lit sphere on a sheet of the same paper
+  // 6. the picture: a lit sphere on a sheet of the same paper
   auto sphere = vtkHatchingTest::MakeSphere(96);
   scene.Mapper->SetInputConnection(sphere->GetOutputPort());
   scene.Actor->GetProperty()->LightingOn();
