@@ -17,6 +17,7 @@ if os.path.dirname(where) != folder:
 
 from vtkhatching import (  # noqa: E402
     vtkHatchingObjectFactory,
+    vtkHatchingPaperSource,
     vtkHatchingPolyDataMapper,
     vtkHatchingStyle,
     vtkPrincipalCurvatureDirections,
@@ -39,6 +40,18 @@ style.SetInkColor(0.25, 0.5, 0.75)
 checks.append((tuple(style.GetInkColor()) == (0.25, 0.5, 0.75), "InkColor round trip"))
 style.SetToneArrayName("Height")
 checks.append((style.GetToneArrayName() == "Height", "ToneArrayName round trip"))
+# lightmap and paper texture (issue illustration)
+style.SetLightmapArrayName("Detail")
+style.SetLightmapOctaves(9.0)  # clamped to [0, 4]
+checks.append((style.GetLightmapArrayName() == "Detail" and style.GetLightmapOctaves() == 4.0,
+               "lightmap settings"))
+paper = vtkHatchingPaperSource()
+paper.SetSize(16)
+paper.Update()
+style.SetPaperImage(paper.GetOutput())
+style.SetPaperPlacementToSurface()
+checks.append((style.GetPaperImage().GetDimensions() == (16, 16, 1) and
+               style.GetPaperPlacement() == vtkHatchingStyle.PaperOnSurface, "paper image"))
 strokes = vtkStrokeMapSource()
 strokes.AddLayer(0.0, 10.0, 2.0)
 checks.append((strokes.GetNumberOfLayers() == 1, "vtkStrokeMapSource.AddLayer"))
