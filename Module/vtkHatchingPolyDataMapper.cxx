@@ -908,6 +908,7 @@ void vtkHatchingPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PatternUploadCount: " << this->PatternUploadCount << "\n";
   os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
   os << indent << "CellBufferUploadCount: " << this->CellBufferUploadCount << "\n";
+  os << indent << "ImageUploadCount: " << this->ImageUploadCount << "\n";
   os << indent << "Style:\n";
   this->Style->PrintSelf(os, indent.GetNextIndent());
   os << indent << "RegionTable: " << this->RegionTable.GetPointer() << "\n";
@@ -1432,8 +1433,20 @@ bool UpdateImageTexture(vtkSmartPointer<vtkTextureObject>& texture, vtkOpenGLRen
   texture->SetWrapT(vtkTextureObject::Repeat);
   texture->SetMagnificationFilter(vtkTextureObject::Linear);
   texture->SetMinificationFilter(vtkTextureObject::Linear);
-  texture->Create2DFromRaw(static_cast<unsigned int>(size[0]), static_cast<unsigned int>(size[1]),
-    rgba ? 4 : 1, VTK_FLOAT, texels.data());
+  if (rgba)
+  {
+    // paper: 8 bits per channel are enough, and much cheaper to filter than floats
+    std::vector<unsigned char> bytes(texels.size());
+    std::transform(texels.begin(), texels.end(), bytes.begin(),
+      [](float v) { return static_cast<unsigned char>(std::lround(v * 255.0f)); });
+    texture->Create2DFromRaw(static_cast<unsigned int>(size[0]), static_cast<unsigned int>(size[1]),
+      4, VTK_UNSIGNED_CHAR, bytes.data());
+  }
+  else
+  {
+    texture->Create2DFromRaw(static_cast<unsigned int>(size[0]), static_cast<unsigned int>(size[1]),
+      1, VTK_FLOAT, texels.data());
+  }
   vtkOpenGLCheckErrorMacro("failed after uploading a lightmap or paper image");
   uploaded = image;
   time = image->GetMTime();
