@@ -377,7 +377,8 @@ public:
    * one-component point array (LightmapArrayName; values clamped to [0,1]) or from an
    * image placed by the mesh's texture coordinates (SetLightmapImage / Texture:
    * unsigned char and unsigned short scaled to [0,1], other types taken as [0,1]; the
-   * luminance of RGB images). The image wins when both are set. d = 1 draws the full
+   * luminance of RGB images; of a vtkTexture only its image is used). The image wins
+   * when both are set. d = 1 draws the full
    * pattern at its spacing; d = 0 draws it LightmapOctaves octaves coarser (at
    * 2^-LightmapOctaves of its frequency): fewer strokes, as much wider, on a stroke map
    * its layers at twice the size, so the same ink is laid in fewer, bolder strokes.
@@ -429,7 +430,9 @@ public:
    * Paper texture (issue illustration): an image (grey or RGB, any scalar type as for
    * the lightmap) that replaces the flat paper colour; it is multiplied by PaperColor
    * (white by default: the image itself). Null (default): flat PaperColor, and no
-   * paper code in the shader. vtkHatchingPaperSource makes tileable grain.
+   * paper code in the shader. vtkHatchingPaperSource makes tileable grain. Of a
+   * vtkTexture only the image is used (it is tiled and filtered linearly; the
+   * texture's own settings do not apply); the image wins when both are set.
    */
   void SetPaperImage(vtkImageData* image);
   vtkImageData* GetPaperImage();

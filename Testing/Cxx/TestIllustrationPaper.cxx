@@ -2,6 +2,7 @@
 // Paper texture: an image replaces the flat paper colour, on screen or on the surface,
 // and its grain can break the ink.
 //
+// 0. vtkHatchingPaperSource is deterministic for a seed and tiles without a seam.
 // 1. A flat, unlit quad (I = 0.5, line screen in screen space) fills a 300x300 window.
 //    Against the picture without a paper image: every pixel that was paper now has the
 //    colour of the texel under it (a 64x64 cream vtkHatchingPaperSource tile, one texel
@@ -128,6 +129,35 @@ int TestIllustrationPaper(int argc, char* argv[])
   source->SetColor(1.0, 0.94, 0.82);
   source->Update();
   vtkImageData* paper = source->GetOutput();
+
+  // 0. the paper source: the same for a seed, another for another seed, and tileable
+  // (across the wrap the grain changes as little as between neighbours inside)
+  {
+    vtkNew<vtkHatchingPaperSource> same;
+    same->SetSize(64);
+    same->SetContrast(0.15);
+    same->SetColor(1.0, 0.94, 0.82);
+    same->Update();
+    ok &= Check(vtkHatchingTest::DifferingBytes(paper, same->GetOutput()) == 0,
+      "the paper source is deterministic");
+    same->SetSeed(2);
+    same->Update();
+    ok &= Check(vtkHatchingTest::DifferingBytes(paper, same->GetOutput()) > 1000,
+      "another seed, another paper");
+    double inside = 0.0;
+    double across = 0.0;
+    for (int j = 0; j < 64; ++j)
+    {
+      for (int i = 0; i < 63; ++i)
+      {
+        inside += std::abs(Texel(paper, i + 1, j, 1) - Texel(paper, i, j, 1)) / 63.0;
+      }
+      across += std::abs(Texel(paper, 0, j, 1) - Texel(paper, 63, j, 1));
+    }
+    ok &= Check(across < 2.0 * inside + 64.0,
+      "the paper tiles (change across the wrap " + Num(across / 64) + ", inside " +
+        Num(inside / 64) + " per texel)");
+  }
 
   vtkNew<vtkPlaneSource> plane;
   vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(plane->GetOutputPort());
