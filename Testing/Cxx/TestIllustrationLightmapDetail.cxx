@@ -15,9 +15,9 @@
 // The same with scale coherence, object space and edges (a geometry shader).
 // A lightmap image (constant d = 0, placed by the texture coordinates) draws what the
 // point array does. Changing LightmapOctaves changes uniforms only (no shader build,
-// no upload). Bad input: a missing array, a 3-component array, an image on a mesh
-// without texture coordinates each give an error and exactly the picture without a
-// lightmap.
+// no upload). Bad input: a missing array, a 3-component array, a string array, an
+// empty image, an image on a mesh without texture coordinates each give an error and
+// exactly the picture without a lightmap.
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTestUtilities.h"
@@ -30,6 +30,7 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
+#include "vtkStringArray.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkTexture.h"
 #include "vtkUnsignedCharArray.h"
@@ -248,6 +249,24 @@ int TestIllustrationLightmapDetail(int, char*[])
   ok &=
     Check(vtkHatchingTest::DifferingBytes(reference, vtkHatchingTest::Capture(scene.Window)) == 0,
       "a 3-component lightmap array draws without a lightmap");
+  vtkNew<vtkStringArray> words;
+  words->SetName("words");
+  words->SetNumberOfValues(quad->GetNumberOfPoints());
+  quad->GetPointData()->AddArray(words);
+  style->SetLightmapArrayName("words");
+  scene.Window->Render();
+  ok &= Says(observer, true, "is not numeric", "a string lightmap array");
+  ok &=
+    Check(vtkHatchingTest::DifferingBytes(reference, vtkHatchingTest::Capture(scene.Window)) == 0,
+      "a string lightmap array draws without a lightmap");
+  vtkNew<vtkImageData> empty;
+  style->SetLightmapImage(empty);
+  scene.Window->Render();
+  ok &= Says(observer, true, "lightmap image is empty", "an empty lightmap image");
+  ok &=
+    Check(vtkHatchingTest::DifferingBytes(reference, vtkHatchingTest::Capture(scene.Window)) == 0,
+      "an empty lightmap image draws without a lightmap");
+  style->SetLightmapImage(nullptr);
   style->SetLightmapArrayName(nullptr);
   quad->GetPointData()->SetTCoords(nullptr);
   quad->Modified();
