@@ -13,9 +13,9 @@
 //   is at most 0.65 of that at d = 1 (one octave coarser: half as many strokes), and at
 //   d = 1 on the line screen it is that of the picture without a lightmap within 15%.
 // The same with scale coherence, object space and edges (a geometry shader).
-// A lightmap image (constant d = 0, placed by the texture coordinates) draws what the
-// point array does. Changing LightmapOctaves changes uniforms only (no shader build,
-// no upload). Bad input: a missing array, a 3-component array, a string array, an
+// A lightmap image (constant d = 0, and a ramp along u, placed by the texture
+// coordinates) draws what the point array does. Changing LightmapOctaves changes uniforms only (no
+// shader build, no upload). Bad input: a missing array, a 3-component array, a string array, an
 // empty image, an image on a mesh without texture coordinates each give an error and
 // exactly the picture without a lightmap.
 #include "vtkHatchingPolyDataMapper.h"
@@ -78,7 +78,7 @@ void SetDetail(vtkPolyData* quad, double d)
 }
 }
 
-int TestIllustrationLightmapDetail(int, char*[])
+int TestIllustrationLightmapDetail(int argc, char* argv[])
 {
   bool ok = true;
   vtkNew<vtkPlaneSource> plane;
@@ -210,16 +210,50 @@ int TestIllustrationLightmapDetail(int, char*[])
   const double difference = vtkHatchingTest::MeanDifference(fromArray, fromImage);
   ok &= Check(difference < 0.01,
     "a lightmap image at d = 0 draws as the point array does (difference " + Num(difference) + ")");
+  // varying: an image ramp along u (texel i holds (i + 0.5) / 256) draws what a point
+  // array d = x + 1/2 does (both linear across the quad)
+  {
+    vtkNew<vtkImageData> ramp;
+    ramp->SetDimensions(256, 1, 1);
+    ramp->AllocateScalars(VTK_FLOAT, 1);
+    auto* values = static_cast<float*>(ramp->GetScalarPointer());
+    for (int i = 0; i < 256; ++i)
+    {
+      values[i] = (i + 0.5f) / 256.0f;
+    }
+    style->SetLightmapTexture(nullptr);
+    for (vtkIdType i = 0; i < quad->GetNumberOfPoints(); ++i)
+    {
+      detail->SetValue(i, static_cast<float>(quad->GetPoint(i)[0] + 0.5));
+    }
+    detail->Modified();
+    quad->Modified();
+    scene.Window->Render();
+    auto rampArray = vtkHatchingTest::Capture(scene.Window);
+    style->SetLightmapImage(ramp);
+    scene.Window->Render();
+    auto rampImage = vtkHatchingTest::Capture(scene.Window);
+    vtkHatchingTest::Save(rampImage, argc, argv, "TestIllustrationLightmapDetail-ramp");
+    style->SetLightmapImage(nullptr);
+    const double rampDifference = vtkHatchingTest::MeanDifference(rampArray, rampImage);
+    ok &= Check(rampDifference < 0.01,
+      "a lightmap ramp image draws as the ramp array (difference " + Num(rampDifference) + ")");
+    ok &= Check(vtkHatchingTest::MeanInk(rampImage) > 0.4, "the ramp is drawn");
+    SetDetail(quad, 0.0);
+  }
+  style->SetLightmapTexture(texture);
+  scene.Window->Render();
   const int builds = scene.Mapper->GetShaderBuildCount();
   const int uploads = scene.Mapper->GetImageUploadCount();
   style->SetLightmapOctaves(2.0);
   scene.Window->Render();
   style->SetLightmapOctaves(1.0);
   scene.Window->Render();
-  ok &= Check(scene.Mapper->GetShaderBuildCount() == builds &&
-      scene.Mapper->GetImageUploadCount() == uploads && uploads == 1,
+  ok &= Check(
+    scene.Mapper->GetShaderBuildCount() == builds && scene.Mapper->GetImageUploadCount() == uploads,
     "LightmapOctaves changes uniforms only (shader builds " +
-      Num(scene.Mapper->GetShaderBuildCount() - builds) + ", image uploads " + Num(uploads) + ")");
+      Num(scene.Mapper->GetShaderBuildCount() - builds) + ", image uploads " +
+      Num(scene.Mapper->GetImageUploadCount() - uploads) + ")");
 
   // bad input: an error and the picture without a lightmap
   vtkNew<vtkTest::ErrorObserver> observer;
