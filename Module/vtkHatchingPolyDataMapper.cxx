@@ -1447,7 +1447,7 @@ bool UpdateImageTexture(vtkSmartPointer<vtkTextureObject>& texture, vtkOpenGLRen
     texture->Create2DFromRaw(static_cast<unsigned int>(size[0]), static_cast<unsigned int>(size[1]),
       1, VTK_FLOAT, texels.data());
   }
-  vtkOpenGLCheckErrorMacro("failed after uploading a lightmap or paper image");
+  vtkOpenGLStaticCheckErrorMacro("failed after uploading a lightmap or paper image");
   uploaded = image;
   time = image->GetMTime();
   return true;
