@@ -32,6 +32,7 @@ set(shader_files
   glsl/vtkHatchingOutlineCompositeFS.glsl
   glsl/vtkHatchingOutlineEdgeFS.glsl
   glsl/vtkHatchingRegionsFS.glsl
+  glsl/vtkHatchingTonalArtMapFS.glsl
   glsl/vtkHatchingToneFS.glsl)
 set(shader_sources)
 set(shader_headers)

@@ -50,26 +50,49 @@ inline float ThresholdSeed(float T, float I, float c)
 }
 
 /**
- * The same ramp centred on the hard-threshold edge T + I = 1:
- * `clamp(0.5 + c (T + I - 1))`. Mean ink of a uniform screen is then exactly 1 - I
- * in mid tones, whatever c is. This is the default ("calibrated") threshold.
+ * Paper amount of a ramp `w` wide in T at ink coverage a = 1 - I (GLSL hatchRamp):
+ * centred on T = a, so a uniform T inks a in mid tones; near both ends (a below half
+ * the ramp, or above 1 minus that) it is moved so the mean ink of a uniform T stays a:
+ * none at a = 0 (white is paper) and all at a = 1.
+ */
+inline float Ramp(float T, float a, float w)
+{
+  w = std::max(w, 1e-4f);
+  const float h = 0.5f * std::min(w, 1.0f);
+  float e = a;
+  if (a < h)
+  {
+    e = std::sqrt(4.0f * h * std::max(a, 0.0f)) - h;
+  }
+  else if (a > 1.0f - h)
+  {
+    e = 1.0f + h - std::sqrt(4.0f * h * std::max(1.0f - a, 0.0f));
+  }
+  return glm::clamp(0.5f + (T - e) / w, 0.0f, 1.0f);
+}
+
+/**
+ * The ramp 1/c wide: `clamp(0.5 + c (T + I - 1))` in mid tones, centred on the
+ * hard-threshold edge T + I = 1, so the mean ink of a uniform screen is exactly 1 - I
+ * whatever c is; near white and black moved as Ramp() does (I = 1 inks nothing, I = 0
+ * everything). This is the default ("calibrated") threshold.
  */
 inline float Threshold(float T, float I, float c)
 {
-  return glm::clamp(0.5f + c * (T + I - 1.0f), 0.0f, 1.0f);
+  return Ramp(T, 1.0f - I, 1.0f / c);
 }
 
 /**
  * Antialiased threshold: the sharpness is derived from the pattern's change across one
- * pixel, w = fwidth(T), so every stroke edge is about one pixel wide at any zoom.
- * For a halftone screen (`fade` true), a pixel that spans much of a period (w > 0.5)
- * cannot resolve the strokes, and the result fades to the flat tone I, which is what a
- * box filter over the screen gives: no moire, and the tone stays right. Stroke maps
- * have real edges where w is large (stroke against paper), so they do not fade.
+ * pixel, w = fwidth(T), so every stroke edge is about one pixel wide at any zoom (a
+ * Ramp() w wide). For a halftone screen (`fade` true), a pixel that spans much of a
+ * period (w > 0.5) cannot resolve the strokes, and the result fades to the flat tone I,
+ * which is what a box filter over the screen gives: no moire, and the tone stays right.
+ * Stroke maps have real edges where w is large (stroke against paper), so they do not fade.
  */
 inline float ThresholdAntialiased(float T, float I, float w, bool fade = true)
 {
-  const float edge = glm::clamp(0.5f + (T + I - 1.0f) / glm::max(w, 1e-4f), 0.0f, 1.0f);
+  const float edge = Ramp(T, 1.0f - I, w);
   return fade ? glm::mix(edge, I, glm::smoothstep(0.5f, 1.0f, w)) : edge;
 }
 
@@ -615,25 +638,32 @@ inline float OctaveLine(float y, float k)
 
 /**
  * Paper amount of one octave's value T at ink coverage a (GLSL hatchOctaveThreshold):
- * a ramp w wide in T (the pattern's change across a pixel, or 1/c), moved near both
- * ends so its mean ink stays a. `fade`: a halftone screen under the antialiased
- * threshold fades to its flat tone when w passes 1/2. Not for the Seed threshold.
+ * a Ramp() w wide in T (the pattern's change across a pixel, or 1/c). `fade`: a
+ * halftone screen under the antialiased threshold fades to its flat tone when w passes
+ * 1/2. Not for the Seed threshold.
  */
 inline float OctaveThreshold(float T, float a, float w, bool fade)
 {
-  w = std::max(w, 1e-4f);
-  const float h = 0.5f * std::min(w, 1.0f);
-  float e = a;
-  if (a < h)
-  {
-    e = std::sqrt(2.0f * h * 2.0f * std::max(a, 0.0f)) - h;
-  }
-  else if (a > 1.0f - h)
-  {
-    e = 1.0f + h - std::sqrt(2.0f * h * 2.0f * std::max(1.0f - a, 0.0f));
-  }
-  const float paper = glm::clamp(0.5f + (T - e) / w, 0.0f, 1.0f);
+  const float paper = Ramp(T, a, w);
   return fade ? glm::mix(paper, 1.0f - a, glm::smoothstep(0.5f, 1.0f, w)) : paper;
+}
+
+/// Most extra octaves the less compressed axis of a 2D pattern gets.
+constexpr float OctaveMaxExtra = 6.0f;
+
+/**
+ * Extra octaves of the s and t axes of a 2D pattern on a mesh's texture coordinates
+ * (GLSL hatchOctaveOf, HATCH_OCTAVE_AXES) whose coordinates change by `rates` =
+ * (|grad s|, |grad t|) along the surface: the axis that changes faster gets none, the
+ * other the rounded log2 of their ratio, so the pattern keeps its aspect on
+ * anisotropic coordinates. On a quad facing the camera the surface's rates are the
+ * screen's.
+ */
+inline glm::vec2 OctaveExtra(const glm::vec2& rates)
+{
+  const glm::vec2 r = glm::max(rates, glm::vec2(1e-15f));
+  return glm::clamp(
+    glm::floor(glm::vec2(std::log2(r.y / r.x), std::log2(r.x / r.y)) + 0.5f), 0.0f, OctaveMaxExtra);
 }
 
 /**
@@ -648,23 +678,31 @@ inline double PredictMeanInkOctaves(const std::vector<float>& pattern, int width
   bool halftone, bool lineScreen, const float* table, float share, float I, bool antialiased,
   float sharpness, const glm::mat2& A, const glm::vec2& b, float target, int pixelsX, int pixelsY)
 {
-  // the line screen by the change across its lines, 2D patterns by the largest change
-  const float rate = lineScreen ? glm::length(glm::vec2(A[0].y, A[1].y))
-                                : std::max(glm::length(A[0]), glm::length(A[1]));
+  // the line screen by the change across its lines, 2D patterns by the change of each
+  // coordinate (the more compressed one; the other axis gets extra octaves)
+  const glm::vec2 rates(
+    glm::length(glm::vec2(A[0].x, A[1].x)), glm::length(glm::vec2(A[0].y, A[1].y)));
+  // (a quad facing the camera: the surface's rates are the screen's); the octave
+  // follows the higher screen frequency, extra octaves included
+  const glm::vec2 extra = lineScreen ? glm::vec2(0.0f) : OctaveExtra(rates);
+  const glm::vec2 effective = rates * glm::exp2(extra);
+  const float rate = lineScreen ? rates.y : std::max(effective.x, effective.y);
   const Octave o = OctaveOf(rate, target);
-  const float s = std::exp2(o.K);
+  const glm::vec2 s = std::exp2(o.K) * glm::exp2(extra);
   const float f = o.F;
   const float g = OctaveCoverage(lineScreen ? nullptr : table, 1.0f - I, f);
-  const float a0 = (1.0f - f * (1.0f - share)) * g;
+  // towards black octave k alone inks everything, so I = 0 is solid ink
+  const float a0 =
+    glm::mix((1.0f - f * (1.0f - share)) * g, 1.0f, glm::smoothstep(0.99f, 1.0f, 1.0f - I));
   const float a1 = f * g;
   // the value of octave k (level 0) or k + 1 (level 1) at pixel centre (px, py)
   auto value = [&](int level, float px, float py)
   {
     const glm::vec2 st = A * glm::vec2(px, py) + b;
-    const float m = level ? 2.0f * s : s;
+    const glm::vec2 m = level ? 2.0f * s : s;
     if (lineScreen)
     {
-      return TriangleWave(m * st.y + 0.5f);
+      return TriangleWave(m.y * st.y + 0.5f);
     }
     const glm::vec2 shift = halftone ? glm::vec2(0.5f + 0.5f / width) : glm::vec2(0.0f);
     return SampleRepeat(pattern.data(), width, height, m * st + shift);
@@ -696,6 +734,31 @@ inline double PredictMeanInkOctaves(const std::vector<float>& pattern, int width
     }
   }
   return ink / (static_cast<double>(pixelsX) * pixelsY);
+}
+
+//------------------------------------------------------------------------------
+// Tonal art map levels as mip levels (glsl/vtkHatchingTonalArtMapFS.glsl)
+
+/// The finer of the two levels blended (0 the finest) and the blend towards the next.
+struct TonalArtMapLevels
+{
+  float Level = 0.0f;
+  float Blend = 0.0f;
+};
+
+/**
+ * The levels the shader blends where the finest level's texels are `texelsPerPixel`
+ * per pixel (along the more compressed screen direction) in a map of `levels` levels:
+ * log2 of it, within [0, levels - 1] (GLSL hatchTamLevelOf).
+ */
+inline TonalArtMapLevels TonalArtMapLevel(float texelsPerPixel, int levels)
+{
+  const float lod = glm::clamp(
+    std::log2(std::max(texelsPerPixel, 1e-12f)), 0.0f, static_cast<float>(std::max(levels, 1) - 1));
+  TonalArtMapLevels l;
+  l.Level = std::floor(lod);
+  l.Blend = lod - l.Level;
+  return l;
 }
 
 } // namespace vtkHatching

@@ -35,6 +35,7 @@
 #include "vtkHatchingInkFS.h"
 #include "vtkHatchingOctavesFS.h"
 #include "vtkHatchingRegionsFS.h"
+#include "vtkHatchingTonalArtMapFS.h"
 #include "vtkHatchingToneCurveFS.h"
 #include "vtkHatchingToneFS.h"
 
@@ -66,8 +67,9 @@ enum ShaderKeyBits
   KeyRegions = 1 << 20,
   KeyCellTone = 1 << 21
 };
-// issue coherence: octave blending (kept apart from the bits above)
+// issue coherence: octave blending, tonal art map levels (kept apart from the bits above)
 constexpr int KeyOctaves = 1 << 22;
+constexpr int KeyTonalArtMap = 1 << 23;
 }
 
 //------------------------------------------------------------------------------
@@ -234,6 +236,7 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
     ? KeyLineScreen
     : 0;
   key |= this->UseOctaves() ? KeyOctaves : 0;
+  key |= this->UseTonalArtMap() ? KeyTonalArtMap : 0;
   key |= style->GetInkFromColor() ? KeyInkFromColor : 0;
   return key;
 }
@@ -473,6 +476,10 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
         dec << "#define HATCH_HAVE_NORMALS\n";
       }
     }
+    if (this->UseOctaveAxes())
+    {
+      dec << "#define HATCH_OCTAVE_AXES\n";
+    }
     if (this->Style->GetMode() == vtkHatchingStyle::Halftone)
     {
       dec << "#define HATCH_HALFTONE\n";
@@ -556,6 +563,15 @@ void vtkHatchingPolyDataMapper::ReplaceShaderTCoord(
       vsImpl += "hatchTCoordVSOutput = hatchTCoordMC;\n";
       gsDec += "in vec2 hatchTCoordVSOutput[];\nout vec2 hatchTCoordGSOutput;\n";
       gsImpl += "hatchTCoordGSOutput = hatchTCoordVSOutput[i];\n";
+      if (this->UseOctaveAxes())
+      {
+        // the octaves of each axis follow the coordinates' rates on the surface
+        vsDec += "uniform vec3 hatchVertexShift;\nuniform vec3 hatchVertexScale;\n"
+                 "out vec3 hatchPositionVSOutput;\n";
+        vsImpl += "hatchPositionVSOutput = vertexMC.xyz / hatchVertexScale + hatchVertexShift;\n";
+        gsDec += "in vec3 hatchPositionVSOutput[];\nout vec3 hatchPositionGSOutput;\n";
+        gsImpl += "hatchPositionGSOutput = hatchPositionVSOutput[i];\n";
+      }
     }
     else if (this->Coordinates == vtkHatchingStyle::CurvatureAligned)
     {
@@ -672,6 +688,10 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   if (this->Coordinates == vtkHatchingStyle::TextureCoordinates)
   {
     unit = TCoordUnit;
+    if (program->IsUniformUsed("hatchVertexScale"))
+    {
+      this->SetObjectSpaceParameters(program); // the model position, for the octaves
+    }
   }
   else if (this->Coordinates == vtkHatchingStyle::ObjectSpace)
   {
@@ -708,15 +728,33 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   {
     this->SetRegionParameters(program, unit);
   }
-  this->SetCoherenceParameters(program, tileUnits);
+  this->SetCoherenceParameters(program, ren, tileUnits);
 }
 
 //------------------------------------------------------------------------------
 bool vtkHatchingPolyDataMapper::UseOctaves() const
 {
   // in screen space the pattern has the wanted size already (octave 0 alone), but the
-  // octave code also corrects the tone of filtered stroke maps
-  return this->Style->GetScaleCoherence();
+  // octave code also corrects the tone of filtered stroke maps; a tonal art map's levels
+  // take the octaves' place
+  return this->Style->GetScaleCoherence() && !this->UseTonalArtMap();
+}
+
+//------------------------------------------------------------------------------
+bool vtkHatchingPolyDataMapper::UseTonalArtMap() const
+{
+  return this->Style->GetMode() == vtkHatchingStyle::StrokeMap && this->Style->GetTonalArtMap();
+}
+
+//------------------------------------------------------------------------------
+bool vtkHatchingPolyDataMapper::UseOctaveAxes() const
+{
+  // per-axis octaves of 2D patterns on the mesh's own texture coordinates, whose
+  // parametrization may be anisotropic; object-space and curvature coordinates are
+  // model lengths along both axes already
+  return this->UseOctaves() && this->Coordinates == vtkHatchingStyle::TextureCoordinates &&
+    !(this->Style->GetMode() == vtkHatchingStyle::Halftone &&
+      this->Style->GetScreen() == vtkHatchingStyle::LineScreen);
 }
 
 //------------------------------------------------------------------------------
@@ -726,20 +764,36 @@ void vtkHatchingPolyDataMapper::AddCoherenceDeclarations(std::ostream& dec)
   {
     dec << "#define HATCH_OCTAVES\n" << vtkHatchingOctavesFS << "\n";
   }
+  if (this->UseTonalArtMap())
+  {
+    // the octave snippet for its tone table (the map's filtered tone correction)
+    dec << "#define HATCH_TONAL_ART_MAP\n"
+        << vtkHatchingOctavesFS << "\n"
+        << vtkHatchingTonalArtMapFS << "\n";
+  }
   dec << vtkHatchingToneCurveFS << "\n";
 }
 
 //------------------------------------------------------------------------------
 void vtkHatchingPolyDataMapper::SetCoherenceParameters(
-  vtkShaderProgram* program, const double tileUnits[2])
+  vtkShaderProgram* program, vtkRenderer* ren, const double tileUnits[2])
 {
   vtkHatchingStyle* style = this->Style;
   if (program->IsUniformUsed("hatchOctaveRate"))
   {
-    // octaves: one tile spans StrokeScale * tileUnits pixels, as in screen space
+    // octaves: one tile spans StrokeScale * tileUnits pixels, as in screen space; in a
+    // magnified picture drawn in tiles (SetTileParameters) that many window pixels
+    // times the tile scale, so the picture is the window's, magnified
     const double tile = 0.5 * (tileUnits[0] + tileUnits[1]);
-    program->SetUniformf(
-      "hatchOctaveRate", static_cast<float>(1.0 / (style->GetStrokeScale() * tile)));
+    int scale[2] = { 1, 1 };
+    vtkWindow* window = ren ? ren->GetVTKWindow() : nullptr;
+    if (window)
+    {
+      window->GetTileScale(scale);
+    }
+    const double magnification = 0.5 * (std::max(scale[0], 1) + std::max(scale[1], 1));
+    program->SetUniformf("hatchOctaveRate",
+      static_cast<float>(1.0 / (style->GetStrokeScale() * tile * magnification)));
   }
   if (program->IsUniformUsed("hatchOctaveShare"))
   {
@@ -750,6 +804,12 @@ void vtkHatchingPolyDataMapper::SetCoherenceParameters(
       program->SetUniform1fv("hatchOctaveTable", static_cast<int>(table->size()), table->data());
     }
     program->SetUniformf("hatchOctaveShare", share);
+  }
+  if (program->IsUniformUsed("hatchTamLevels"))
+  {
+    // the levels of the last upload (none if the map could not be used: the finest alone)
+    program->SetUniformf(
+      "hatchTamLevels", static_cast<float>(std::max(1, style->GetPatternLevels())));
   }
   // tone curve: uniforms only (the style resamples the curve when it changes)
   program->SetUniformf("hatchToneGamma", static_cast<float>(style->GetToneGamma()));

@@ -204,8 +204,11 @@ protected:
   /// Scale coherence (octave blending) and the tone curve (issue coherence): whether
   /// the shader blends octaves, its declarations, its uniforms.
   bool UseOctaves() const;
+  bool UseTonalArtMap() const;
+  bool UseOctaveAxes() const;
   void AddCoherenceDeclarations(std::ostream& dec);
-  void SetCoherenceParameters(vtkShaderProgram* program, const double tileUnits[2]);
+  void SetCoherenceParameters(
+    vtkShaderProgram* program, vtkRenderer* ren, const double tileUnits[2]);
   ///@}
 
   vtkSmartPointer<vtkHatchingStyle> Style;

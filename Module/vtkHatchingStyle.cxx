@@ -3,6 +3,7 @@
 
 #include "vtkHatchingMath.h"
 #include "vtkStrokeMapSource.h"
+#include "vtkTonalArtMapSource.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkAlgorithmOutput.h"
@@ -254,25 +255,48 @@ void vtkHatchingStyle::SetPaperColor(double r, double g, double b)
 //------------------------------------------------------------------------------
 void vtkHatchingStyle::SetStrokeMapData(vtkImageData* image)
 {
-  if (image == this->StrokeMapData && !this->StrokeMapConnection)
+  if (image == this->StrokeMapData && !this->StrokeMapConnection && !this->TonalArtMap)
   {
     return;
   }
   this->StrokeMapData = image;
   this->StrokeMapConnection = nullptr;
+  this->TonalArtMap = nullptr;
   this->Modified();
 }
 
 //------------------------------------------------------------------------------
 void vtkHatchingStyle::SetStrokeMapConnection(vtkAlgorithmOutput* output)
 {
-  if (output == this->StrokeMapConnection && !this->StrokeMapData)
+  if (output == this->StrokeMapConnection && !this->StrokeMapData && !this->TonalArtMap)
   {
     return;
   }
   this->StrokeMapConnection = output;
   this->StrokeMapData = nullptr;
+  this->TonalArtMap = nullptr;
   this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingStyle::SetTonalArtMap(vtkTonalArtMapSource* source)
+{
+  if (source == this->TonalArtMap)
+  {
+    return;
+  }
+  // its finest level (output port 0) is the stroke map; the coarser ones are uploaded
+  // as its mip levels
+  this->StrokeMapConnection = source ? source->GetOutputPort() : nullptr;
+  this->StrokeMapData = nullptr;
+  this->TonalArtMap = source;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+vtkTonalArtMapSource* vtkHatchingStyle::GetTonalArtMap()
+{
+  return this->TonalArtMap;
 }
 
 //------------------------------------------------------------------------------
@@ -454,6 +478,7 @@ vtkTextureObject* vtkHatchingStyle::GetPatternTexture(
     texels.assign(1, 1.0f);
     width = height = 1;
   }
+  bool croppedPattern = false;
   const int maxSize = vtkTextureObject::GetMaximumTextureSize(context);
   if (maxSize > 0 && (width > maxSize || height > maxSize))
   {
@@ -471,6 +496,7 @@ vtkTextureObject* vtkHatchingStyle::GetPatternTexture(
     texels.swap(cropped);
     width = w;
     height = h;
+    croppedPattern = true;
   }
 
   // Halftone screens are sampled without mipmaps: averaging a screen turns it into a
@@ -482,10 +508,67 @@ vtkTextureObject* vtkHatchingStyle::GetPatternTexture(
     mipmaps ? vtkTextureObject::LinearMipmapLinear : vtkTextureObject::Linear);
   texture->Create2DFromRaw(static_cast<unsigned int>(width), static_cast<unsigned int>(height), 1,
     VTK_FLOAT, texels.data());
+  // a tonal art map's levels are the mip levels (finest first); other maps get GL's
+  // box-filtered ones
+  std::vector<vtkImageData*> levels;
+  if (mipmaps && this->TonalArtMap && !croppedPattern)
+  {
+    for (int l = this->TonalArtMap->GetNumberOfOutputLevels() - 2; l >= 0; --l)
+    {
+      vtkImageData* level = this->TonalArtMap->GetLevelImage(l);
+      int dims[3] = { 0, 0, 0 };
+      if (level)
+      {
+        level->GetDimensions(dims);
+      }
+      const int expected = width >> (levels.size() + 1);
+      if (!level || dims[0] != expected || dims[1] != (height >> (levels.size() + 1)) ||
+        !level->GetPointData()->GetScalars())
+      {
+        vtkWarningMacro("Tonal art map level " << l << " is not half the size of the next "
+                                               << "finer one; the coarser levels are not used.");
+        break;
+      }
+      levels.push_back(level);
+    }
+  }
+  this->PatternLevels = levels.empty() ? 0 : static_cast<int>(levels.size()) + 1;
   if (mipmaps)
   {
     texture->Activate();
-    glGenerateMipmap(GL_TEXTURE_2D);
+    if (levels.empty())
+    {
+      // (vtkTextureObject's MaxLevel is 0: the octaves sample level 0, which their tone
+      // table is measured on; the generated levels are there for a larger MaxLevel)
+      texture->SetMaxLevel(0);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+      glGenerateMipmap(GL_TEXTURE_2D);
+    }
+    else
+    {
+      const GLint format = static_cast<GLint>(texture->GetInternalFormat(VTK_FLOAT, 1, false));
+      std::vector<float> values;
+      for (std::size_t m = 0; m < levels.size(); ++m)
+      {
+        vtkDataArray* scalars = levels[m]->GetPointData()->GetScalars();
+        const int w = width >> (m + 1);
+        const int h = height >> (m + 1);
+        values.resize(static_cast<std::size_t>(w) * h);
+        // threshold maps are unsigned char (255 = paper), as the finest level
+        const double scale =
+          scalars->GetDataType() == VTK_FLOAT || scalars->GetDataType() == VTK_DOUBLE ? 1.0
+                                                                                      : 1.0 / 255.0;
+        for (std::size_t i = 0; i < values.size(); ++i)
+        {
+          values[i] = static_cast<float>(
+            Clamp01(scalars->GetComponent(static_cast<vtkIdType>(i), 0) * scale));
+        }
+        glTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(m + 1), format, w, h, 0, GL_RED, GL_FLOAT,
+          values.data());
+      }
+      texture->SetMaxLevel(static_cast<int>(levels.size()));
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, static_cast<GLint>(levels.size()));
+    }
     texture->Deactivate();
   }
   vtkOpenGLCheckErrorMacro("failed after uploading the hatching pattern");
@@ -660,6 +743,7 @@ void vtkHatchingStyle::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InkFromColor: " << (this->InkFromColor ? "On" : "Off") << "\n";
   os << indent << "StrokeMapData: " << this->StrokeMapData.GetPointer() << "\n";
   os << indent << "StrokeMapConnection: " << this->StrokeMapConnection.GetPointer() << "\n";
+  os << indent << "TonalArtMap: " << this->TonalArtMap.GetPointer() << "\n";
   os << indent << "ScaleCoherence: " << (this->ScaleCoherence ? "On" : "Off") << "\n";
   os << indent << "ToneGamma: " << this->ToneGamma << "\n";
   os << indent << "ToneCurve: " << this->ToneCurve.GetPointer() << "\n";

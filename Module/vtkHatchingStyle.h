@@ -50,6 +50,7 @@ class vtkOpenGLRenderWindow;
 class vtkPiecewiseFunction;
 class vtkStrokeMapSource;
 class vtkTextureObject;
+class vtkTonalArtMapSource;
 class vtkWindow;
 
 class VTKHATCHING_EXPORT vtkHatchingStyle : public vtkObject
@@ -280,6 +281,32 @@ public:
   void SetStrokeMapConnection(vtkAlgorithmOutput* output);
   ///@}
 
+  ///@{
+  /**
+   * A nested tonal art map for the StrokeMap mode (issue coherence), used as Praun et
+   * al. use theirs: its levels become the mip levels of the pattern texture (the finest
+   * level is mip level 0, each coarser level the next one), and the shader picks the
+   * level per pixel from the screen-space derivative of the pattern coordinates, one
+   * texel of the level per pixel, blending the two nearest levels (no popping). Each
+   * level's strokes have the same width in texels, so strokes keep their width in
+   * pixels while, as the surface grows on screen, finer levels add strokes between
+   * them. One tile spans StrokeScale * Size units (the finest level's size); zooming
+   * beyond the map's levels draws the finest level magnified or the coarsest minified.
+   * With a map, its levels replace the octaves of ScaleCoherence. Setting it replaces
+   * the stroke map (its finest level is the stroke map, through a connection updated
+   * when the mapper renders); setting a stroke map clears it. Null (default): none.
+   * Changing it rebuilds the shader and uploads the levels once.
+   */
+  void SetTonalArtMap(vtkTonalArtMapSource* source);
+  vtkTonalArtMapSource* GetTonalArtMap();
+  ///@}
+
+  /**
+   * Number of tonal art map levels the pattern texture of the last upload holds as mip
+   * levels: 0 without a map (ordinary mipmaps). Used by the mapper.
+   */
+  int GetPatternLevels() const { return this->PatternLevels; }
+
   /**
    * The pattern the mapper uploads as texels in [0,1] (row-major, y up): the built-in
    * screen in Halftone mode, the stroke map otherwise. Returns false when there is none;
@@ -346,9 +373,12 @@ public:
    * surface, and the strokes of the next octave fade in between the old ones. The
    * blend keeps the tone, and the octave table also corrects the tone of filtered
    * stroke maps (within 0.05 of 1 - I, measured), in every coordinate mode (screen
-   * space keeps octave 0, its size already). Off (default for now, so existing
-   * pictures stay as they were): the pattern scales with the surface (one unit is a
-   * fixed share of the coordinates). Changing it rebuilds the shader.
+   * space keeps octave 0, its size already). 2D patterns choose the octave of each
+   * axis from the change of that coordinate, so on anisotropic coordinates (a sphere's
+   * near its poles) dots stay round and strokes keep their length. In a magnified
+   * picture drawn in tiles the sizes are the window's times the tile scale. On by
+   * default. Off: the pattern scales with the surface (one unit is a fixed share of the
+   * coordinates). Changing it rebuilds the shader.
    */
   vtkSetMacro(ScaleCoherence, bool);
   vtkGetMacro(ScaleCoherence, bool);
@@ -398,6 +428,8 @@ protected:
   vtkSmartPointer<vtkImageData> StrokeMapData;
   vtkSmartPointer<vtkAlgorithmOutput> StrokeMapConnection;
   vtkSmartPointer<vtkStrokeMapSource> DefaultStrokeMap;
+  vtkSmartPointer<vtkTonalArtMapSource> TonalArtMap;
+  int PatternLevels = 0;
 
   // cache of the built-in screen texels
   int CachedScreen = -1;
@@ -414,7 +446,7 @@ protected:
   std::vector<std::pair<vtkOpenGLRenderWindow*, PatternTextureEntry>> PatternTextures;
 
   // scale coherence and tone curve (issue coherence)
-  bool ScaleCoherence = false;
+  bool ScaleCoherence = true;
   std::vector<float> OctaveTable;
   float OctaveTableShare = 0.0f;
   vtkMTimeType OctaveTableTime = 0;

@@ -15,6 +15,10 @@ float hatchPaperAt(vec2 p, float I)
   return hatchRegionPaperAt(p, I); // a pattern per region instead of the style's
 #endif
   vec2 st = vec2(dot(hatchPatternMatrix.xy, p), dot(hatchPatternMatrix.zw, p)) + hatchPatternOffset;
+#if defined(HATCH_TONAL_ART_MAP)
+  // a tonal art map: its level chosen by the zoom
+  return hatchTonalArtMapPaper(st, I);
+#endif
 #if defined(HATCH_OCTAVES)
   // scale coherence: octaves blended to keep the strokes' size on screen
   return hatchOctavePaper(st, I);

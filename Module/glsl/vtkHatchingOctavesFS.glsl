@@ -19,26 +19,58 @@
 
 #define HATCH_OCTAVE_ROWS 9     // f = 0, 1/8, ..., 1
 #define HATCH_OCTAVE_COLUMNS 17 // c = 0, 1/16, ..., 1
+#define HATCH_OCTAVE_MAX_EXTRA 6.0 // at most 2^6 more along the less compressed axis
 uniform float hatchOctaveRate;  // wanted pattern tiles per pixel
 uniform float hatchOctaveShare; // share of octave k + 1's strokes that octave k has
 uniform float hatchOctaveTable[HATCH_OCTAVE_ROWS * HATCH_OCTAVE_COLUMNS];
 
-// octave k (floor) and blend f (fract) of pattern coordinates st, from their derivatives:
-// the line screen by the change of st.y alone (across its lines; a stretch along them
-// does not show), 2D patterns by their most compressed direction
-vec2 hatchOctaveOf(vec2 st)
+#if defined(HATCH_OCTAVE_AXES)
+in vec3 hatchPositionVSOutput; // model position (texture coordinates: the surface's metric)
+#endif
+
+// Octave k (x), blend f (y) and the extra octaves of each axis (zw) of pattern
+// coordinates st, from their derivatives. The line screen goes by the change of st.y
+// alone (across its lines; a stretch along them does not show). A 2D pattern follows
+// its more compressed axis on screen (no moire); on a mesh's texture coordinates
+// (HATCH_OCTAVE_AXES) the axis along which the coordinates change more slowly on the
+// surface itself (a sphere's u near the poles) is drawn at 2^n times that frequency, n
+// the rounded log2 of the ratio of |grad s| and |grad t| measured on the surface (with
+// the model position's derivatives: the ratio does not depend on the view), so dots
+// stay round and strokes keep their length instead of being stretched n octaves long.
+// n does not change with the zoom or the view, so these still only blend octaves; it
+// steps on fixed lines of the surface, where the finer side holds every stroke of the
+// coarser one (integer multiples of a tile tile the same).
+vec4 hatchOctaveOf(vec2 st)
 {
+  vec2 dx = dFdx(st);
+  vec2 dy = dFdy(st);
 #if defined(HATCH_LINE_SCREEN)
-  float rate = length(vec2(dFdx(st.y), dFdy(st.y)));
+  float rate = length(vec2(dx.y, dy.y));
+  vec2 extra = vec2(0.0);
 #else
-  float rate = max(length(dFdx(st)), length(dFdy(st)));
+  vec2 extra = vec2(0.0);
+#if defined(HATCH_OCTAVE_AXES)
+  // |grad s|^2 and |grad t|^2 on the surface, up to a common factor: a^T adj(G) a with
+  // G the metric of the model position over the pixel grid and a = (da/dx, da/dy)
+  vec3 px = dFdx(hatchPositionVSOutput);
+  vec3 py = dFdy(hatchPositionVSOutput);
+  vec3 G = vec3(dot(px, px), dot(px, py), dot(py, py));
+  vec2 q = G.z * vec2(dx.x * dx.x, dx.y * dx.y) - 2.0 * G.y * vec2(dx.x * dy.x, dx.y * dy.y) +
+    G.x * vec2(dy.x * dy.x, dy.y * dy.y);
+  q = max(q, vec2(1e-30));
+  extra = clamp(floor(0.5 * log2(vec2(q.y / q.x, q.x / q.y)) + 0.5), 0.0, HATCH_OCTAVE_MAX_EXTRA);
+#endif
+  // the screen frequencies of both axes, extra octaves included: the octave follows
+  // the higher one
+  vec2 rates = sqrt(dx * dx + dy * dy) * exp2(extra);
+  float rate = max(rates.x, rates.y);
 #endif
   float L = clamp(log2(hatchOctaveRate / max(rate, 1e-12)), -40.0, 40.0);
   // at (about) the wanted size, octave k alone: screen space, exact zooms
   float n = floor(L + 0.5);
   L = abs(L - n) < 1e-3 ? n : L;
   float k = floor(L);
-  return vec2(k, L - k);
+  return vec4(k, L - k, extra);
 }
 
 // g of the union at coverage c and blend f (bilinear in the table)
@@ -60,11 +92,9 @@ float hatchOctaveCoverage(float c, float f)
 #endif
 }
 
-// Paper amount of one octave's value T at ink coverage a. The ramp is w wide in T: the
+// Paper amount of one octave's value T at ink coverage a: hatchRamp, w wide in T: the
 // pattern's change across one pixel (antialiased; the length of its gradient, so edges
-// are one pixel wide in every direction) or 1/c. Its mean ink is a only while the ramp
-// lies inside [0,1]: near both ends it is moved so the ink stays a (none at a = 0, not
-// the half-inked centre lines of a plain ramp; all at a = 1).
+// are one pixel wide in every direction) or 1/c.
 float hatchOctaveThreshold(float T, float a)
 {
 #if defined(HATCH_THRESHOLD_SEED)
@@ -75,17 +105,7 @@ float hatchOctaveThreshold(float T, float a)
 #else
   float w = 1.0 / hatchSharpness;
 #endif
-  float h = 0.5 * min(w, 1.0);
-  float e = a;
-  if (a < h)
-  {
-    e = sqrt(2.0 * h * 2.0 * max(a, 0.0)) - h;
-  }
-  else if (a > 1.0 - h)
-  {
-    e = 1.0 + h - sqrt(2.0 * h * 2.0 * max(1.0 - a, 0.0));
-  }
-  float paper = clamp(0.5 + (T - e) / w, 0.0, 1.0);
+  float paper = hatchRamp(T, a, w);
 #if defined(HATCH_HALFTONE) && defined(HATCH_THRESHOLD_ANTIALIASED)
   // a screen finer than a pixel cannot be drawn: its box-filtered tone instead
   paper = mix(paper, 1.0 - a, smoothstep(0.5, 1.0, w));
@@ -97,19 +117,21 @@ float hatchOctaveThreshold(float T, float a)
 // paper amount of the octave-blended pattern at st for intensity I
 float hatchOctavePaper(vec2 st, float I)
 {
-  vec2 o = hatchOctaveOf(st);
-  float s = exp2(o.x);
+  vec4 o = hatchOctaveOf(st);
   float f = o.y;
 #if defined(HATCH_LINE_SCREEN)
+  float s = exp2(o.x);
   // every octave has a line at st.y = 0, so octave k + 1 holds octave k's lines
   float tk = abs(2.0 * fract(s * st.y + 0.5) - 1.0);
   float tk1 = abs(2.0 * fract(2.0 * s * st.y + 0.5) - 1.0);
 #elif defined(HATCH_HALFTONE)
+  vec2 s = exp2(o.x + o.zw);
   // texture screens: dots and crossings at integer points of every octave (texel x of
   // the tile holds u = x / 64, the dot centre is at u = 1/2)
   float tk = texture(hatchPattern, s * st + 0.5 + 0.5 / 64.0).r;
   float tk1 = texture(hatchPattern, 2.0 * s * st + 0.5 + 0.5 / 64.0).r;
 #else
+  vec2 s = exp2(o.x + o.zw);
   // stroke maps are mipmapped: explicit derivatives, as the octave jumps between pixels
   vec2 dx = dFdx(st) * s;
   vec2 dy = dFdy(st) * s;
@@ -117,7 +139,10 @@ float hatchOctavePaper(vec2 st, float I)
   float tk1 = textureGrad(hatchPattern, 2.0 * s * st, 2.0 * dx, 2.0 * dy).r;
 #endif
   float g = hatchOctaveCoverage(1.0 - I, f);
-  float pk = hatchOctaveThreshold(tk, (1.0 - f * (1.0 - hatchOctaveShare)) * g);
+  // towards black octave k alone inks everything (the union of two antialiased octaves
+  // leaves paper where both ramps overlap: 3% at I = 0), so I = 0 is solid ink
+  float a0 = mix((1.0 - f * (1.0 - hatchOctaveShare)) * g, 1.0, smoothstep(0.99, 1.0, 1.0 - I));
+  float pk = hatchOctaveThreshold(tk, a0);
   float pk1 = hatchOctaveThreshold(tk1, f * g);
   // ink where either octave is ink
   return pk * pk1;

@@ -28,17 +28,37 @@ float hatchThresholdSeed(float T, float I, float c)
   return clamp(1.0 - c * (1.0 - (T + I)), 0.0, 1.0);
 }
 
-// The same ramp centred on T + I = 1: mean ink of a uniform screen is 1 - I.
+// Paper amount of a ramp w wide in T at ink coverage a = 1 - I: centred on T = a, so a
+// uniform T inks a in mid tones; near both ends it is moved so the mean ink stays a:
+// none at a = 0 (white is paper, not the half-inked darkest values of a centred ramp)
+// and all at a = 1.
+float hatchRamp(float T, float a, float w)
+{
+  w = max(w, 1e-4);
+  float h = 0.5 * min(w, 1.0);
+  float e = a;
+  if (a < h)
+  {
+    e = sqrt(4.0 * h * max(a, 0.0)) - h;
+  }
+  else if (a > 1.0 - h)
+  {
+    e = 1.0 + h - sqrt(4.0 * h * max(1.0 - a, 0.0));
+  }
+  return clamp(0.5 + (T - e) / w, 0.0, 1.0);
+}
+
+// The same ramp 1/c wide: mean ink of a uniform screen is 1 - I.
 float hatchThreshold(float T, float I, float c)
 {
-  return clamp(0.5 + c * (T + I - 1.0), 0.0, 1.0);
+  return hatchRamp(T, 1.0 - I, 1.0 / c);
 }
 
 // Sharpness from the pattern's change across one pixel (w = fwidth(T)): edges stay
 // one pixel wide; halftone screens finer than a pixel fade to the flat tone I.
 float hatchThresholdAntialiased(float T, float I, float w)
 {
-  float edge = clamp(0.5 + (T + I - 1.0) / max(w, 1e-4), 0.0, 1.0);
+  float edge = hatchRamp(T, 1.0 - I, w);
 #if defined(HATCH_HALFTONE)
   return mix(edge, I, smoothstep(0.5, 1.0, w));
 #else

@@ -7,7 +7,9 @@
 // pixel centres, so the mirror can simulate every pixel, octave choice and blend
 // included. For each style, two zooms (two blend values f) and I = 0.2 ... 0.8, the
 // mean ink read back must be within 0.02 of the prediction, and the prediction must
-// tell the octave path from the plain one (at least one case 0.03 apart).
+// tell the octave path from the plain one (at least one case 0.03 apart). Then the same
+// on anisotropic coordinates (the quad 4x wider along x, so s changes 4x slower than
+// t on the surface): 2D patterns get two extra octaves along s, which the mirror must predict too.
 #include "vtkHatchingMath.h"
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
@@ -55,68 +57,82 @@ int TestCoherenceMirror(int, char*[])
 
   bool ok = true;
   bool apart = false;
-  for (const Case& c : cases)
+  for (const double stretch : { 1.0, 4.0 })
   {
-    style->SetMode(c.Mode);
-    style->SetScreen(c.Screen);
-    style->SetThreshold(c.Threshold);
-    std::vector<float> texels;
-    int w = 0;
-    int h = 0;
-    style->GetPatternTexels(texels, w, h);
-    float share = 0.5f;
-    const std::vector<float>* table = style->GetOctaveTable(share);
-    double tile[2];
-    style->GetPatternTileUnits(tile);
-    const bool halftone = c.Mode == vtkHatchingStyle::Halftone;
-    const bool line = halftone && c.Screen == vtkHatchingStyle::LineScreen;
-    const float target = static_cast<float>(1.0 / (style->GetStrokeScale() * tile[0]));
-
-    double maxError = 0.0;
-    for (double parallelScale : { 0.4, 0.13 })
+    plane->SetOrigin(-0.5 * stretch, -0.5, 0.0);
+    plane->SetPoint1(0.5 * stretch, -0.5, 0.0);
+    plane->SetPoint2(-0.5 * stretch, 0.5, 0.0);
+    style->SetAngle(stretch == 1.0 ? 30.0 : 0.0);
+    for (const Case& c : cases)
     {
-      vtkHatchingTest::LookAtQuad(scene.Renderer, parallelScale);
-      // pixel centre -> texture coordinates -> pattern coordinates (the mapper's matrix)
-      const float perPixel = static_cast<float>(2.0 * parallelScale / size);
-      const float a = static_cast<float>(style->GetAngle() * M_PI / 180.0);
-      const float sx = static_cast<float>(256.0 / (style->GetStrokeScale() * tile[0]));
-      const float sy = static_cast<float>(256.0 / (style->GetStrokeScale() * tile[1]));
-      const glm::mat2 M(glm::vec2(sx * std::cos(a), -sy * std::sin(a)),
-        glm::vec2(sx * std::sin(a), sy * std::cos(a)));
-      const glm::vec2 tc0(static_cast<float>(0.5 - parallelScale));
-      const glm::mat2 A = M * glm::mat2(perPixel);
-      const glm::vec2 b = M * tc0;
-      for (int i = 2; i <= 8; i += 2)
+      style->SetMode(c.Mode);
+      style->SetScreen(c.Screen);
+      style->SetThreshold(c.Threshold);
+      std::vector<float> texels;
+      int w = 0;
+      int h = 0;
+      style->GetPatternTexels(texels, w, h);
+      float share = 0.5f;
+      const std::vector<float>* table = style->GetOctaveTable(share);
+      double tile[2];
+      style->GetPatternTileUnits(tile);
+      const bool halftone = c.Mode == vtkHatchingStyle::Halftone;
+      const bool line = halftone && c.Screen == vtkHatchingStyle::LineScreen;
+      const float target = static_cast<float>(1.0 / (style->GetStrokeScale() * tile[0]));
+
+      double maxError = 0.0;
+      for (double parallelScale : { 0.4, 0.13 })
       {
-        const float I = i / 10.0f;
-        scene.Actor->GetProperty()->SetColor(I, I, I);
-        scene.Window->Render();
-        const double gpu = vtkHatchingTest::MeanInk(vtkHatchingTest::Capture(scene.Window));
-        const double cpu = vtkHatching::PredictMeanInkOctaves(texels, w, h, halftone, line,
-          table ? table->data() : nullptr, share, I, c.Threshold == vtkHatchingStyle::Antialiased,
-          static_cast<float>(style->GetSharpness()), A, b, target, size, size);
-        maxError = std::max(maxError, std::abs(gpu - cpu));
-        if (std::abs(gpu - cpu) > 0.02)
+        vtkHatchingTest::LookAtQuad(scene.Renderer, parallelScale);
+        // pixel centre -> texture coordinates -> pattern coordinates (the mapper's matrix)
+        const float perPixel = static_cast<float>(2.0 * parallelScale / size);
+        const float a = static_cast<float>(style->GetAngle() * M_PI / 180.0);
+        const float sx = static_cast<float>(256.0 / (style->GetStrokeScale() * tile[0]));
+        const float sy = static_cast<float>(256.0 / (style->GetStrokeScale() * tile[1]));
+        const glm::mat2 M(glm::vec2(sx * std::cos(a), -sy * std::sin(a)),
+          glm::vec2(sx * std::sin(a), sy * std::cos(a)));
+        const glm::vec2 tc0(static_cast<float>(0.5 - parallelScale / stretch),
+          static_cast<float>(0.5 - parallelScale));
+        const glm::mat2 A = M *
+          glm::mat2(
+            glm::vec2(perPixel / static_cast<float>(stretch), 0.0f), glm::vec2(0.0f, perPixel));
+        const glm::vec2 b = M * tc0;
+        for (int i = 2; i <= 8; i += 2)
         {
-          std::cout << "  " << c.Name << ", scale " << parallelScale << ", I = " << I << ": GPU "
-                    << gpu << " CPU " << cpu << std::endl;
-        }
-        // the plain path's prediction (octave 0 of the mesh's own unit), for comparison
-        if (c.Threshold == vtkHatchingStyle::Calibrated)
-        {
-          glm::mat2 plain = A;
-          const double other =
-            vtkHatching::PredictMeanInk(texels, w, h, I, vtkHatching::ThresholdKind::Calibrated,
-              static_cast<float>(style->GetSharpness()), plain, size, size, halftone);
-          apart |= std::abs(other - cpu) > 0.03;
+          const float I = i / 10.0f;
+          scene.Actor->GetProperty()->SetColor(I, I, I);
+          scene.Window->Render();
+          const double gpu = vtkHatchingTest::MeanInk(vtkHatchingTest::Capture(scene.Window));
+          const double cpu = vtkHatching::PredictMeanInkOctaves(texels, w, h, halftone, line,
+            table ? table->data() : nullptr, share, I, c.Threshold == vtkHatchingStyle::Antialiased,
+            static_cast<float>(style->GetSharpness()), A, b, target, size, size);
+          maxError = std::max(maxError, std::abs(gpu - cpu));
+          if (std::abs(gpu - cpu) > 0.02)
+          {
+            std::cout << "  " << c.Name << ", stretch " << stretch << ", scale " << parallelScale
+                      << ", I = " << I << ": GPU " << gpu << " CPU " << cpu << std::endl;
+          }
+          // the plain path's prediction (octave 0 of the mesh's own unit), for comparison
+          if (c.Threshold == vtkHatchingStyle::Calibrated)
+          {
+            glm::mat2 plain = A;
+            const double other =
+              vtkHatching::PredictMeanInk(texels, w, h, I, vtkHatching::ThresholdKind::Calibrated,
+                static_cast<float>(style->GetSharpness()), plain, size, size, halftone);
+            apart |= std::abs(other - cpu) > 0.03;
+          }
         }
       }
+      std::ostringstream what;
+      what << c.Name << ", coordinates stretched " << stretch
+           << "x: GPU ink within 0.02 of the octave mirror (max difference " << maxError << ")";
+      ok &= Check(maxError < 0.02, what.str());
     }
-    std::ostringstream what;
-    what << c.Name << ": GPU ink within 0.02 of the octave mirror (max difference " << maxError
-         << ")";
-    ok &= Check(maxError < 0.02, what.str());
   }
+  // the stretched case's extra octaves, as the mirror computes them
+  const glm::vec2 extra = vtkHatching::OctaveExtra(glm::vec2(0.25f, 1.0f));
+  ok &= Check(extra.x == 2.0f && extra.y == 0.0f,
+    "coordinates 4x less compressed along s: two extra octaves along s, none along t");
   ok &= Check(apart, "the octave mirror differs from the plain one somewhere by > 0.03");
   return ok ? 0 : 1;
 }

@@ -6,7 +6,10 @@
 //
 // The patch is a unit quad, unlit, whose colour is the grey I (VTK's unlit colour is
 // then I at every pixel). It fills the 256x256 window. For each style the mean ink read
-// back from the GPU must be within 0.05 of 1 - I and grow strictly as I falls. The
+// back from the GPU must be within 0.05 of 1 - I and grow strictly as I falls, and white
+// must be paper and black ink: at most 0.005 ink at I = 1, at least 0.995 at I = 0
+// (a centred ramp half-inks the darkest values: 0.05 at I = 1), also with scale
+// coherence off, where the rest of the stroke map's curve is not checked. The
 // tone curve controls then move the curve as asked: ToneGamma g draws 1 - I^g,
 // ToneCurve a user function. The measured curves are written to
 // <tempdir>/TestCoherenceToneCurve.csv for the README's plot.
@@ -81,6 +84,14 @@ bool CheckCurve(const std::string& name, const std::vector<double>& ink,
        << "; ink at I = 0..1:" << series.str();
   return Check(worst <= tolerance && monotonic, what.str());
 }
+
+/// White is paper (at most 0.005 ink at I = 1) and black is ink (at least 0.995 at I = 0).
+bool CheckEnds(const std::string& name, const std::vector<double>& ink)
+{
+  return Check(ink.back() <= 0.005 && ink.front() >= 0.995,
+    name + ": white is paper and black is ink (ink " + vtkHatchingTest::Num(ink.back()) +
+      " at I = 1 <= 0.005, " + vtkHatchingTest::Num(ink.front()) + " at I = 0 >= 0.995)");
+}
 }
 
 int TestCoherenceToneCurve(int argc, char* argv[])
@@ -144,7 +155,19 @@ int TestCoherenceToneCurve(int argc, char* argv[])
     write(s.Name, ink);
     ok &= CheckCurve(
       s.Name, ink, [](double I) { return 1.0 - I; }, 0.05);
+    ok &= CheckEnds(s.Name, ink);
   }
+  // the plain path (ScaleCoherence off) keeps white and black too
+  style->SetScaleCoherence(false);
+  for (const Style& s : styles)
+  {
+    style->SetMode(s.Mode);
+    style->SetScreen(s.Screen);
+    style->SetThreshold(s.Threshold);
+    style->SetCoordinateMode(s.Coordinates);
+    ok &= CheckEnds(std::string(s.Name) + ", ScaleCoherence off", MeasureCurve(scene));
+  }
+  style->SetScaleCoherence(true);
 
   // for the README's plot only (not checked): the stroke map without scale coherence,
   // whose filtered texels draw mid tones up to 0.08 off
@@ -171,6 +194,7 @@ int TestCoherenceToneCurve(int argc, char* argv[])
       write(name, ink);
       ok &= CheckCurve(
         name, ink, [gamma](double I) { return 1.0 - std::pow(I, gamma); }, 0.05);
+      ok &= CheckEnds(name, ink);
     }
     style->SetToneGamma(1.0);
   }

@@ -34,6 +34,9 @@ int TestHatchingInkCoverage(int, char*[])
 
   vtkHatchingStyle* style = scene.Mapper->GetStyle();
   style->SetCoordinateModeToScreenSpace();
+  // the plain threshold path (PredictMeanInk); the octave path, on by default, is
+  // checked against its own mirror in TestCoherenceMirror
+  style->SetScaleCoherence(false);
   style->SetAngle(30.0);
 
   struct Case

@@ -46,10 +46,14 @@ int TestHatchingMath(int, char*[])
   ok &= Check(ThresholdSeed(0.5f, 0.5f, 4.0f) == 1.0f, "seed threshold is paper at T + I = 1");
   ok &= Check(std::abs(ThresholdSeed(0.4f, 0.5f, 4.0f) - 0.6f) < 1e-6f,
     "seed threshold: 1 - c (1 - (T + I))");
-  ok &= Check(ThresholdAntialiased(0.6f, 0.5f, 0.2f) == 1.0f &&
-      ThresholdAntialiased(0.4f, 0.5f, 0.2f) == 0.0f,
+  ok &= Check(ThresholdAntialiased(0.6f, 0.5f, 0.2f) > 1.0f - 1e-6f &&
+      ThresholdAntialiased(0.4f, 0.5f, 0.2f) < 1e-6f,
     "antialiased threshold: one-pixel ramp");
-  ok &= Check(ThresholdAntialiased(0.9f, 0.3f, 2.0f) == 0.3f,
+  ok &= Check(Threshold(0.0f, 1.0f, 4.0f) == 1.0f && ThresholdAntialiased(0.0f, 1.0f, 0.3f) == 1.0f,
+    "white is paper: I = 1 inks not even T = 0");
+  ok &= Check(Threshold(1.0f, 0.0f, 4.0f) < 1e-6f && ThresholdAntialiased(1.0f, 0.0f, 0.3f) < 1e-6f,
+    "black is ink: I = 0 inks even T = 1");
+  ok &= Check(std::abs(ThresholdAntialiased(0.9f, 0.3f, 2.0f) - 0.3f) < 1e-6f,
     "antialiased threshold fades to the flat tone when a pixel spans the screen");
 
   // built-in screens reproduce tone: mean ink = 1 - I (calibrated), the seed's literal
