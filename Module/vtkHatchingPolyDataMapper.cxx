@@ -795,7 +795,8 @@ void vtkHatchingPolyDataMapper::SetCoherenceParameters(
     program->SetUniformf("hatchOctaveRate",
       static_cast<float>(1.0 / (style->GetStrokeScale() * tile * magnification)));
   }
-  if (program->IsUniformUsed("hatchOctaveShare"))
+  // (a tonal art map uses the table alone: its tone correction)
+  if (program->IsUniformUsed("hatchOctaveShare") || program->IsUniformUsed("hatchOctaveTable"))
   {
     float share = 0.5f;
     const std::vector<float>* table = style->GetOctaveTable(share);
@@ -803,7 +804,10 @@ void vtkHatchingPolyDataMapper::SetCoherenceParameters(
     {
       program->SetUniform1fv("hatchOctaveTable", static_cast<int>(table->size()), table->data());
     }
-    program->SetUniformf("hatchOctaveShare", share);
+    if (program->IsUniformUsed("hatchOctaveShare"))
+    {
+      program->SetUniformf("hatchOctaveShare", share);
+    }
   }
   if (program->IsUniformUsed("hatchTamLevels"))
   {

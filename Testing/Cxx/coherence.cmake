@@ -8,4 +8,5 @@ vtkhatching_add_tests(coherence
   TestCoherenceAntialiasing.cxx,NO_VALID
   TestCoherenceZoomStrip.cxx,NO_VALID
   TestCoherenceTonalArtMap.cxx,NO_VALID
+  TestCoherenceTonalArtMapZoom.cxx,NO_VALID
   )
