@@ -27,7 +27,7 @@ int TestIllustrationLightmap(int argc, char* argv[])
   style->SetLightmapArrayName("Elevation");
   style->SetLightmapOctaves(2.0); // d = 0: a quarter of the lines, four times as wide
   style->SetModeToHalftone();
-  style->SetStrokeScale(0.35);
+  style->SetStrokeScale(0.6);
   scene.Mapper->ScalarVisibilityOff();
   scene.Actor->GetProperty()->SetSpecular(0.3);
   vtkNew<vtkLight> light; // from the upper left, as the gallery's
