@@ -761,6 +761,62 @@ inline TonalArtMapLevels TonalArtMapLevel(float texelsPerPixel, int levels)
   return l;
 }
 
+/**
+ * Mean ink that the tonal art map shader draws on a flat patch of intensity I whose
+ * pattern coordinates are affine in the pixel centres, st = A (x, y) + b (as
+ * PredictMeanInkOctaves). `levels` holds the map's levels finest first (as uploaded:
+ * mip level m), each `sizes[m]` texels square, values in [0,1]; `table` the style's
+ * octave table (its row f = 0 corrects the filtered tone). Antialiased (coarse
+ * derivatives over 2x2 quads) or Calibrated (`sharpness`).
+ */
+inline double PredictMeanInkTonalArtMap(const std::vector<std::vector<float>>& levels,
+  const std::vector<int>& sizes, const float* table, float I, bool antialiased, float sharpness,
+  const glm::mat2& A, const glm::vec2& b, int pixelsX, int pixelsY)
+{
+  const int n = static_cast<int>(std::min(levels.size(), sizes.size()));
+  if (n == 0)
+  {
+    return 0.0;
+  }
+  const float texelsPerPixel =
+    static_cast<float>(sizes[0]) * std::max(glm::length(A[0]), glm::length(A[1]));
+  const TonalArtMapLevels l = TonalArtMapLevel(texelsPerPixel, n);
+  const int pick[2] = { static_cast<int>(l.Level), std::min(static_cast<int>(l.Level) + 1, n - 1) };
+  const float a = OctaveCoverage(table, 1.0f - I, 0.0f);
+  auto value = [&](int m, float px, float py)
+  {
+    const glm::vec2 st = A * glm::vec2(px, py) + b;
+    return SampleRepeat(levels[m].data(), sizes[m], sizes[m], st);
+  };
+  double ink = 0.0;
+  for (int y = 0; y < pixelsY; ++y)
+  {
+    for (int x = 0; x < pixelsX; ++x)
+    {
+      const float cx = x + 0.5f;
+      const float cy = y + 0.5f;
+      const float qx = static_cast<float>(x - (x & 1)) + 0.5f;
+      const float qy = static_cast<float>(y - (y & 1)) + 0.5f;
+      float paper[2];
+      for (int k = 0; k < 2; ++k)
+      {
+        const int m = pick[k];
+        float w = 1.0f / sharpness;
+        if (antialiased)
+        {
+          const float t00 = value(m, qx, qy);
+          const float dx = value(m, qx + 1.0f, qy) - t00;
+          const float dy = value(m, qx, qy + 1.0f) - t00;
+          w = std::sqrt(dx * dx + dy * dy);
+        }
+        paper[k] = OctaveThreshold(value(m, cx, cy), a, w, false);
+      }
+      ink += 1.0 - glm::mix(paper[0], paper[1], l.Blend);
+    }
+  }
+  return ink / (static_cast<double>(pixelsX) * pixelsY);
+}
+
 } // namespace vtkHatching
 
 #endif

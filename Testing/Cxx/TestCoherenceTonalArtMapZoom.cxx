@@ -14,15 +14,17 @@
 //   stays within a factor 1.5 of its mean over the sequence.
 // The same measure must catch a map drawn at one level: the coarsest level as a plain
 // stroke map (a level choice stuck at the start) gets strokes 16x wider over the same
-// zoom, and the test checks that it sees at least 4x. And the choice follows the level the CPU twin
-// (vtkHatching::TonalArtMapLevel) predicts: at the widest view the picture is the coarsest level's,
-// not the finest's.
+// zoom, and the test checks that it sees at least 4x. The mean ink read back at four
+// zooms (each between another pair of levels, blended half and half) is within 0.02 of
+// what the CPU twin (vtkHatching::PredictMeanInkTonalArtMap: level choice, blend, tone
+// table, ramp) predicts.
 #include "vtkHatchingMath.h"
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTestUtilities.h"
 #include "vtkTonalArtMapSource.h"
 
+#include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
@@ -122,6 +124,53 @@ int TestCoherenceTonalArtMapZoom(int argc, char* argv[])
   std::vector<double> ink;
   std::vector<double> width;
   sequence(ink, width, "levels");
+
+  // the GPU draws what the CPU twin predicts (level choice, blend, tone table, ramp),
+  // at zooms inside four different pairs of levels
+  {
+    std::vector<std::vector<float>> texels;
+    std::vector<int> sizes;
+    for (int l = levels - 1; l >= 0; --l) // finest first, as uploaded
+    {
+      vtkImageData* level = tam->GetLevelImage(l);
+      int d[3];
+      level->GetDimensions(d);
+      vtkDataArray* scalars = level->GetPointData()->GetScalars();
+      std::vector<float> values(static_cast<std::size_t>(d[0]) * d[1]);
+      for (std::size_t i = 0; i < values.size(); ++i)
+      {
+        values[i] = static_cast<float>(scalars->GetComponent(static_cast<vtkIdType>(i), 0) / 255.0);
+      }
+      texels.push_back(values);
+      sizes.push_back(d[0]);
+    }
+    float share = 0.0f;
+    const std::vector<float>* table = style->GetOctaveTable(share);
+    double worst = 0.0;
+    for (int i : { 4, 12, 20, 28 })
+    {
+      const double parallelScale = scale0 * std::exp2(-i / 8.0);
+      vtkHatchingTest::LookAtQuad(scene.Renderer, parallelScale);
+      scene.Window->Render();
+      const double gpu = vtkHatchingTest::MeanInk(vtkHatchingTest::Capture(scene.Window));
+      // pixel -> texture coordinates (the quad spans 4 units for 0..1) -> pattern
+      const float perPixel = static_cast<float>(2.0 * parallelScale / size / 4.0);
+      const float a = static_cast<float>(style->GetAngle() * M_PI / 180.0);
+      const float k = static_cast<float>(256.0 / (style->GetStrokeScale() * 512.0));
+      const glm::mat2 M(
+        glm::vec2(k * std::cos(a), -k * std::sin(a)), glm::vec2(k * std::sin(a), k * std::cos(a)));
+      const glm::mat2 A = M * glm::mat2(perPixel);
+      const glm::vec2 b = M * glm::vec2(static_cast<float>((2.0 - parallelScale) / 4.0));
+      const double cpu =
+        vtkHatching::PredictMeanInkTonalArtMap(texels, sizes, table ? table->data() : nullptr,
+          static_cast<float>(I), true, static_cast<float>(style->GetSharpness()), A, b, size, size);
+      worst = std::max(worst, std::abs(gpu - cpu));
+      std::cout << "  zoom " << Num(std::exp2(i / 8.0)) << "x: GPU " << Num(gpu) << ", CPU twin "
+                << Num(cpu) << std::endl;
+    }
+    ok &= Check(
+      worst <= 0.02, "the GPU's ink is the CPU twin's within 0.02 (worst " + Num(worst) + ")");
+  }
   ok &= Check(style->GetPatternLevels() == levels,
     "the pattern texture holds the map's " + std::to_string(levels) + " levels as mip levels (" +
       std::to_string(style->GetPatternLevels()) + ")");
