@@ -53,7 +53,10 @@ int TestReliabilitySoak(int argc, char* argv[])
       frames = std::max(600, std::atoi(argv[i + 1]));
     }
   }
-  constexpr int Baseline = 500;
+  // memory is measured from the first ink capture on, so the capture's own buffers and
+  // the allocator's first step are in the baseline; a leak of 256 bytes per frame still
+  // exceeds the bound over the remaining frames
+  const int Baseline = frames / 5;
   bool ok = true;
   vtkNew<vtkTest::ErrorObserver> observer;
   auto sphere = vtkHatchingTest::MakeSphere(64);
