@@ -77,10 +77,18 @@ int TestHatchingTriplanar(int argc, char* argv[])
   scene.Actor->GetProperty()->LightingOn();
   scene.Actor->GetProperty()->SetColor(1.0, 1.0, 1.0);
 
+  // a key light from the upper left and a weaker headlight: the headlight of the first
+  // render at full strength and the key summed past 1 and left most of the sphere paper
+  scene.Renderer->RemoveAllLights();
+  vtkNew<vtkLight> head;
+  head->SetLightTypeToHeadlight();
+  head->SetIntensity(0.35);
+  scene.Renderer->AddLight(head);
   vtkNew<vtkLight> key;
   key->SetLightTypeToCameraLight();
-  key->SetPosition(-1.0, 1.0, 0.6);
+  key->SetPosition(-1.0, 1.0, 1.0);
   key->SetFocalPoint(0.0, 0.0, 0.0);
+  key->SetIntensity(0.75);
   scene.Renderer->AddLight(key);
   scene.Window->Render();
 
