@@ -43,6 +43,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -72,6 +73,8 @@ enum ShaderKeyBits
 // issue coherence: octave blending, tonal art map levels (kept apart from the bits above)
 constexpr int KeyOctaves = 1 << 22;
 constexpr int KeyTonalArtMap = 1 << 23;
+// issue benchmark: the tone curve's code (gamma and curve)
+constexpr int KeyToneCurve = 1 << 29;
 // issue illustration: lightmap (point array or image), paper image
 constexpr int KeyLightmapArray = 1 << 26;
 constexpr int KeyLightmapImage = 1 << 27;
@@ -118,6 +121,7 @@ void vtkHatchingPolyDataMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Style->ReleaseGraphicsResources(window);
   this->ActiveTexture = nullptr;
+  this->PatternTextureBound = false;
   if (this->CellTexture)
   {
     this->CellTexture->ReleaseGraphicsResources(window);
@@ -253,6 +257,13 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
   key |= this->UseOctaves() ? KeyOctaves : 0;
   key |= this->UseTonalArtMap() ? KeyTonalArtMap : 0;
   key |= style->GetInkFromColor() ? KeyInkFromColor : 0;
+  // The tone curve is uniforms, but llvmpipe runs both sides of every branch: its pow and
+  // table lookups cost about half of the halftone's per-pixel work even when off. So the
+  // code is compiled in from the first frame with a gamma or a curve, and then kept:
+  // one build at first use, none for later changes (turning them off included).
+  this->ToneCurveCompiled = this->ToneCurveCompiled || style->GetToneGamma() != 1.0 ||
+    style->GetToneCurveSamples() != nullptr;
+  key |= this->ToneCurveCompiled ? KeyToneCurve : 0;
   this->ResolveIllustration(haveTCoords);
   key |= this->Lightmap == 1 ? KeyLightmapArray : 0;
   key |= this->Lightmap == 2 ? KeyLightmapImage : 0;
@@ -408,20 +419,19 @@ void vtkHatchingPolyDataMapper::UpdatePatternTexture(vtkRenderer* ren)
   {
     ++this->PatternUploadCount;
   }
-  if (this->ActiveTexture)
-  {
-    this->ActiveTexture->Activate();
-  }
+  // activated in SetMapperShaderParameters, only for shaders that sample it
+  this->PatternTextureBound = false;
 }
 
 //------------------------------------------------------------------------------
 void vtkHatchingPolyDataMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* act)
 {
-  if (this->ActiveTexture)
+  if (this->ActiveTexture && this->PatternTextureBound)
   {
     this->ActiveTexture->Deactivate();
-    this->ActiveTexture = nullptr;
   }
+  this->ActiveTexture = nullptr;
+  this->PatternTextureBound = false;
   if (this->CellTextureBound)
   {
     this->CellTexture->Deactivate();
@@ -656,6 +666,32 @@ void vtkHatchingPolyDataMapper::ReplaceShaderTCoord(
         gsImpl += "hatchNormalGSOutput = hatchNormalVSOutput[i];\n";
       }
     }
+    // per-draw constants: the vertex shader passes its uniforms on as flat inputs of the
+    // fragment shader (vtkHatchingToneFS.glsl), cheaper there on llvmpipe
+    std::vector<std::pair<const char*, const char*>> constants{ { "vec4", "hatchPatternMatrix" },
+      { "vec2", "hatchPatternOffset" }, { "float", "hatchSharpness" }, { "vec3", "hatchInkColor" },
+      { "vec3", "hatchPaperColor" } };
+    if (this->Coordinates == vtkHatchingStyle::ObjectSpace ||
+      this->Coordinates == vtkHatchingStyle::CurvatureAligned)
+    {
+      constants.emplace_back("float", "hatchObjectScale");
+    }
+    // (a lightmap and a tonal art map bring the octave code too)
+    if (this->UseOctaves() || this->Lightmap != 0 || this->UseTonalArtMap())
+    {
+      constants.emplace_back("float", "hatchOctaveRate");
+      constants.emplace_back("float", "hatchOctaveShare");
+    }
+    for (const auto& constant : constants)
+    {
+      const std::string type = constant.first;
+      const std::string name = constant.second;
+      vsDec += "uniform " + type + " " + name + ";\nflat out " + type + " " + name + "VSOutput;\n";
+      vsImpl += name + "VSOutput = " + name + ";\n";
+      gsDec += "flat in " + type + " " + name + "VSOutput[];\nflat out " + type + " " + name +
+        "GSOutput;\n";
+      gsImpl += name + "GSOutput = " + name + "VSOutput[i];\n";
+    }
     std::string vs = shaders[vtkShader::Vertex]->GetSource();
     vtkShaderProgram::Substitute(vs, "//VTK::TCoord::Dec", vsDec + "//VTK::TCoord::Dec");
     vtkShaderProgram::Substitute(vs, "//VTK::TCoord::Impl", vsImpl + "//VTK::TCoord::Impl");
@@ -739,6 +775,13 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   vtkHatchingStyle* style = this->Style;
   if (this->ActiveTexture && program->IsUniformUsed("hatchPattern"))
   {
+    // bound only when sampled (the line screen is computed): every activation costs an
+    // allocation in VTK's texture-unit bookkeeping (vtkOpenGLState::ActivateTexture)
+    if (!this->PatternTextureBound)
+    {
+      this->ActiveTexture->Activate();
+      this->PatternTextureBound = true;
+    }
     program->SetUniformi("hatchPattern", this->ActiveTexture->GetTextureUnit());
   }
 
@@ -833,6 +876,10 @@ void vtkHatchingPolyDataMapper::AddCoherenceDeclarations(std::ostream& dec)
         << vtkHatchingOctavesFS << "\n"
         << vtkHatchingTonalArtMapFS << "\n";
   }
+  if (this->ToneCurveCompiled)
+  {
+    dec << "#define HATCH_TONE_CURVE\n";
+  }
   dec << vtkHatchingToneCurveFS << "\n";
 }
 
@@ -877,7 +924,12 @@ void vtkHatchingPolyDataMapper::SetCoherenceParameters(
     program->SetUniformf(
       "hatchTamLevels", static_cast<float>(std::max(1, style->GetPatternLevels())));
   }
-  // tone curve: uniforms only (the style resamples the curve when it changes)
+  // tone curve: uniforms only (the style resamples the curve when it changes); none
+  // until it is first used (ComputeShaderKey)
+  if (!program->IsUniformUsed("hatchToneGamma") && !program->IsUniformUsed("hatchToneCurveOn"))
+  {
+    return;
+  }
   program->SetUniformf("hatchToneGamma", static_cast<float>(style->GetToneGamma()));
   const std::vector<float>* curve = style->GetToneCurveSamples();
   program->SetUniformi("hatchToneCurveOn", curve ? 1 : 0);
@@ -1549,14 +1601,29 @@ void vtkHatchingPolyDataMapper::ResolveIllustration(bool haveTCoords)
   vtkAbstractArray* array =
     input && !name.empty() ? input->GetPointData()->GetAbstractArray(name.c_str()) : nullptr;
 
-  // errors once per change of what is checked
-  std::ostringstream state;
-  state << input << " " << (input ? input->GetMTime() : 0) << " " << haveTCoords << " " << name
-        << " " << lightmapImage << " " << (lightmapImage ? lightmapImage->GetMTime() : 0) << " "
-        << paperImage << " " << (paperImage ? paperImage->GetMTime() : 0) << " "
-        << style->GetPaperPlacement();
-  const bool report = state.str() != this->IllustrationChecked;
-  this->IllustrationChecked = state.str();
+  // errors once per change of what is checked (in a reused buffer: no allocation on
+  // unchanged frames, which this runs on)
+  thread_local std::string state;
+  state.clear();
+  for (const unsigned long long value :
+    { static_cast<unsigned long long>(reinterpret_cast<std::uintptr_t>(input)),
+      static_cast<unsigned long long>(input ? input->GetMTime() : 0),
+      static_cast<unsigned long long>(haveTCoords),
+      static_cast<unsigned long long>(reinterpret_cast<std::uintptr_t>(lightmapImage)),
+      static_cast<unsigned long long>(lightmapImage ? lightmapImage->GetMTime() : 0),
+      static_cast<unsigned long long>(reinterpret_cast<std::uintptr_t>(paperImage)),
+      static_cast<unsigned long long>(paperImage ? paperImage->GetMTime() : 0),
+      static_cast<unsigned long long>(style->GetPaperPlacement()) })
+  {
+    state += std::to_string(value);
+    state += ' ';
+  }
+  state += name;
+  const bool report = state != this->IllustrationChecked;
+  if (report)
+  {
+    this->IllustrationChecked = state;
+  }
 
   this->Lightmap = 0;
   const char* fallback = "; drawing without a lightmap (full detail) instead.";

@@ -249,11 +249,15 @@ protected:
   bool Hatching = true;
 
   vtkTextureObject* ActiveTexture = nullptr; // the style's, bound while drawing
+  bool PatternTextureBound = false;          // activated for this render (sampled)
   int PatternUploadCount = 0;
   int ShaderBuildCount = 0;
 
   int ShaderKey = -1;
   vtkTimeStamp ShaderKeyTime;
+  // the tone curve's code is in the shader from the first frame with a gamma or a curve
+  // on, and stays (see ComputeShaderKey)
+  bool ToneCurveCompiled = false;
   // coordinates the shader uses (vtkHatchingStyle::CoordinateModeType): the style's,
   // or object space when it asks for texture coordinates the input does not have
   int Coordinates = 1;

@@ -49,7 +49,14 @@
 #include "vtkTransformFilter.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <execinfo.h>
+#include <fcntl.h>
 #include <sys/resource.h>
+#include <unistd.h>
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h> // --callgrind: no-ops unless run under callgrind
+#define HATCH_BENCH_CALLGRIND 1
+#endif
 
 #include <algorithm>
 #include <atomic>
@@ -70,11 +77,33 @@
 namespace
 {
 std::atomic<long long> NewCount(0);
+// --trace-allocations FILE: the call stack of every C++ allocation while set
+int TraceFd = -1;
+std::atomic<bool> TraceNew(false);
+thread_local bool InTrace = false;
+
+void TraceAllocation(std::size_t size)
+{
+  InTrace = true;
+  void* stack[24];
+  const int n = backtrace(stack, 24);
+  const std::string head = "new " + std::to_string(size) + "\n";
+  if (write(TraceFd, head.data(), head.size()) < 0)
+  {
+    TraceNew = false;
+  }
+  backtrace_symbols_fd(stack, n, TraceFd);
+  InTrace = false;
+}
 }
 
 void* operator new(std::size_t size)
 {
   NewCount.fetch_add(1, std::memory_order_relaxed);
+  if (TraceNew.load(std::memory_order_relaxed) && !InTrace)
+  {
+    TraceAllocation(size);
+  }
   if (void* p = std::malloc(size ? size : 1))
   {
     return p;
@@ -87,29 +116,45 @@ void* operator new[](std::size_t size)
   return operator new(size);
 }
 
-void operator delete(void* p) noexcept
+namespace
+{
+// out of line, so that no inlined delete shows the compiler a free() of a new'd block
+__attribute__((noinline)) void ReleaseBlock(void* p) noexcept
 {
   std::free(p);
+}
+}
+
+void operator delete(void* p) noexcept
+{
+  ReleaseBlock(p);
 }
 
 void operator delete[](void* p) noexcept
 {
-  std::free(p);
+  ReleaseBlock(p);
 }
 
 void operator delete(void* p, std::size_t) noexcept
 {
-  std::free(p);
+  ReleaseBlock(p);
 }
 
 void operator delete[](void* p, std::size_t) noexcept
 {
-  std::free(p);
+  ReleaseBlock(p);
 }
 
 namespace
 {
 using Clock = std::chrono::steady_clock;
+
+// --shader-dir: where each mode's shaders are written (<mode>.vert.dump, .frag.dump) and,
+// when <mode>.vert or .frag exists there, read back instead (variants without a rebuild)
+std::string ShaderDir;
+// --callgrind N: instructions of N unchanged frames per mode, counted by callgrind
+int CallgrindFrames = 0;
+std::string TraceFile;
 
 double MsSince(Clock::time_point start)
 {
@@ -206,7 +251,8 @@ void Usage(const char* program)
     << "                       style has vtkHatchingStyle::ObjectSpace)\n"
     << "                       halftone-curvature strokemap-curvature (stroke\n"
     << "                       coordinates from vtkCurvatureStrokeCoordinates); append\n"
-    << "                       -calibrated for the Calibrated threshold (no fwidth);\n"
+    << "                       -calibrated for the Calibrated threshold (no fwidth),\n"
+    << "                       -octaves / -nooctaves for ScaleCoherence on / off;\n"
     << "                       probe-procedural probe-r8 probe-r32f: the stock shader\n"
     << "                       plus a screen-space threshold on a procedural line\n"
     << "                       screen or an 8x8 texture stored as R8 or R32F\n"
@@ -227,6 +273,15 @@ void Usage(const char* program)
     << "  --brain-iso V        its isosurface value (default 60)\n"
     << "  --max-curvature N    skip -curvature modes on scenes of more triangles (200000)\n"
     << "  --snapshot DIR       only render each mode once per scene and write PNGs\n"
+    << "  --shader-dir DIR     write each mode's vertex and fragment shaders to\n"
+    << "                       DIR/<mode>.{vert,frag}.dump; use DIR/<mode>.vert or .frag\n"
+    << "                       instead where they exist (a mode name\n"
+    << "                       may end in @tag to time variants of one mode side by side)\n"
+    << "  --trace-allocations F  append the call stack of every C++ allocation in one\n"
+    << "                       unchanged frame per mode to F, then skip the timing\n"
+    << "  --callgrind N        under valgrind --tool=callgrind --collect-atstart=no: count\n"
+    << "                       the instructions of N unchanged frames per mode (all threads;\n"
+    << "                       one dump per mode, named by it), then skip the timing\n"
     << "  --quick              sphere10k,sphere130k,bunny at 1280x720,1920x1080,\n"
     << "                       4 rounds of 5 frames, --case-budget 20, unchanged\n"
     << "                       frames at 1280x720 (options after it override it)\n";
@@ -366,6 +421,18 @@ bool ParseOptions(int argc, char* argv[], Options& options)
     else if (arg == "--bunny" && value(text))
     {
       options.Bunny = text;
+    }
+    else if (arg == "--shader-dir" && value(text))
+    {
+      ShaderDir = text;
+    }
+    else if (arg == "--trace-allocations" && value(text))
+    {
+      TraceFile = text;
+    }
+    else if (arg == "--callgrind" && value(text))
+    {
+      CallgrindFrames = std::atoi(text.c_str());
     }
     else if (arg == "--snapshot" && value(text))
     {
@@ -510,6 +577,62 @@ vtkIdType CountTriangles(vtkPolyData* data)
   triangles += strips->GetNumberOfConnectivityIds() - 2 * strips->GetNumberOfCells();
   return triangles;
 }
+
+//------------------------------------------------------------------------------
+// The final fragment shader of a mapper (after every replacement): written out, or
+// replaced by a file, to see and time what costs where (--shader-dir).
+template <class Base>
+class vtkBenchmarkShaderHook : public Base
+{
+public:
+  static vtkBenchmarkShaderHook* New()
+  {
+    vtkBenchmarkShaderHook* result = new vtkBenchmarkShaderHook;
+    result->InitializeObjectBase();
+    return result;
+  }
+  std::string HookName;
+
+protected:
+  vtkBenchmarkShaderHook() = default;
+  ~vtkBenchmarkShaderHook() override = default;
+
+  void BuildShaders(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override
+  {
+    this->Base::BuildShaders(shaders, ren, act);
+    if (ShaderDir.empty() || this->HookName.empty())
+    {
+      return;
+    }
+    const bool surface = !this->DrawingVertices &&
+      (this->LastBoundBO == &this->Primitives[Base::PrimitiveTris] ||
+        this->LastBoundBO == &this->Primitives[Base::PrimitiveTriStrips]);
+    if (!surface)
+    {
+      return;
+    }
+    const std::pair<vtkShader::Type, const char*> stages[] = { { vtkShader::Vertex, ".vert" },
+      { vtkShader::Fragment, ".frag" } };
+    for (const auto& stage : stages)
+    {
+      const std::string path = ShaderDir + "/" + this->HookName + stage.second;
+      std::ofstream(path + ".dump") << shaders[stage.first]->GetSource();
+      std::ifstream replacement(path);
+      if (replacement)
+      {
+        std::stringstream text;
+        text << replacement.rdbuf();
+        shaders[stage.first]->SetSource(text.str());
+        std::cout << "(" << this->HookName << ": shader from " << path << ")" << std::endl;
+      }
+    }
+  }
+
+private:
+  vtkBenchmarkShaderHook(const vtkBenchmarkShaderHook&) = delete;
+  void operator=(const vtkBenchmarkShaderHook&) = delete;
+};
 
 //------------------------------------------------------------------------------
 // Probes that isolate what a hatching shader costs on llvmpipe: the stock shader plus
@@ -659,12 +782,15 @@ struct Mode
   int UnchangedFrames = 0;
 };
 
-bool MakeMode(const std::string& name, vtkPolyData* data, Mode& mode)
+bool MakeMode(const std::string& fullName, vtkPolyData* data, Mode& mode)
 {
-  mode.Name = name;
+  mode.Name = fullName;
+  const std::string name = fullName.substr(0, fullName.find('@')); // @tag: a variant
   if (name == "stock" || name == "stock-b")
   {
-    mode.Mapper = vtkSmartPointer<vtkOpenGLPolyDataMapper>::New();
+    auto stock = vtkSmartPointer<vtkBenchmarkShaderHook<vtkOpenGLPolyDataMapper>>::New();
+    stock->HookName = fullName;
+    mode.Mapper = stock;
   }
   else if (name == "probe-procedural" || name == "probe-r8" || name == "probe-r32f")
   {
@@ -677,8 +803,9 @@ bool MakeMode(const std::string& name, vtkPolyData* data, Mode& mode)
   }
   else
   {
-    vtkSmartPointer<vtkHatchingPolyDataMapper> hatching =
-      vtkSmartPointer<vtkHatchingPolyDataMapper>::New();
+    auto hooked = vtkSmartPointer<vtkBenchmarkShaderHook<vtkHatchingPolyDataMapper>>::New();
+    hooked->HookName = fullName;
+    vtkSmartPointer<vtkHatchingPolyDataMapper> hatching = hooked.GetPointer();
     vtkHatchingStyle* style = hatching->GetStyle();
     if (name == "hatch-off")
     {
@@ -701,6 +828,15 @@ bool MakeMode(const std::string& name, vtkPolyData* data, Mode& mode)
     if (name.find("-calibrated") != std::string::npos)
     {
       style->SetThresholdToCalibrated(); // no fwidth() in the shader
+    }
+    // scale coherence (octave blending) on or off, whatever the style's default
+    if (name.find("-nooctaves") != std::string::npos)
+    {
+      style->SetScaleCoherence(false);
+    }
+    else if (name.find("-octaves") != std::string::npos)
+    {
+      style->SetScaleCoherence(true);
     }
     if (name.find("-screen") != std::string::npos)
     {
@@ -992,6 +1128,57 @@ void RunCase(Stage& stage, const std::string& sceneName, vtkIdType triangles,
     mode.WarmMs = stage.Frame();
     roundMs += options.Frames * mode.WarmMs * (&mode == &modes[0] ? modes.size() : 1);
   }
+  if (!TraceFile.empty())
+  {
+    TraceFd = open(TraceFile.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    void* warm[4];
+    backtrace(warm, 4); // loads what backtrace needs before tracing
+    for (Mode& mode : modes)
+    {
+      stage.Actor->SetMapper(mode.Mapper);
+      stage.Frame();
+      stage.Frame();
+      const std::string head = "== " + sceneName + " " + mode.Name + "\n";
+      if (write(TraceFd, head.data(), head.size()) < 0)
+      {
+        break;
+      }
+      const long long before = NewCount.load();
+      TraceNew = true;
+      stage.Frame();
+      TraceNew = false;
+      std::cout << mode.Name << ": " << NewCount.load() - before << " C++ allocations in one frame"
+                << std::endl;
+    }
+    close(TraceFd);
+    stage.Actor->SetMapper(nullptr);
+    primer.Mapper->ReleaseGraphicsResources(window);
+    return;
+  }
+#ifdef HATCH_BENCH_CALLGRIND
+  if (CallgrindFrames > 0)
+  {
+    // deterministic per-frame work, whatever else the machine runs
+    for (Mode& mode : modes)
+    {
+      stage.Actor->SetMapper(mode.Mapper);
+      stage.Frame();
+      CALLGRIND_ZERO_STATS;
+      CALLGRIND_START_INSTRUMENTATION;
+      for (int i = 0; i < CallgrindFrames; ++i)
+      {
+        stage.Frame();
+      }
+      CALLGRIND_STOP_INSTRUMENTATION;
+      const std::string name = sceneName + " " + std::to_string(size.Width) + "x" +
+        std::to_string(size.Height) + " " + mode.Name;
+      CALLGRIND_DUMP_STATS_AT(name.c_str());
+    }
+    stage.Actor->SetMapper(nullptr);
+    primer.Mapper->ReleaseGraphicsResources(window);
+    return;
+  }
+#endif
   int rounds = options.Rounds;
   if (options.CaseBudget > 0.0 && roundMs > 0.0)
   {
