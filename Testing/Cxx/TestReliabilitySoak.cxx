@@ -25,6 +25,7 @@
 #include <functional>
 #include <sstream>
 #include <unistd.h>
+#include <vector>
 
 using vtkHatchingTest::Check;
 using vtkHatchingTest::Num;
@@ -114,6 +115,7 @@ int TestReliabilitySoak(int argc, char* argv[])
   const int builds = scene.Mapper->GetShaderBuildCount();
   const int uploads = scene.Mapper->GetPatternUploadCount();
   long rssBaseline = 0;
+  std::vector<long> rssSamples; // at every ink capture from the baseline on
   long glErrors = 0;
   double inkMin = 1.0;
   double inkMax = 0.0;
@@ -149,6 +151,10 @@ int TestReliabilitySoak(int argc, char* argv[])
       rssBaseline = ResidentBytes();
       startBaseline = std::chrono::steady_clock::now();
     }
+    if (f >= Baseline && f % (frames / 5) == 0)
+    {
+      rssSamples.push_back(ResidentBytes());
+    }
   }
   scene.Window->WaitForCompletion();
   const auto end = std::chrono::steady_clock::now();
@@ -162,7 +168,22 @@ int TestReliabilitySoak(int argc, char* argv[])
             << "resident memory at frame " << Baseline << ": " << rssBaseline / 1024
             << " KiB, at frame " << frames << ": " << rssEnd / 1024 << " KiB, growth " << growth
             << " KiB" << std::endl;
-  ok &= Check(growth < 1024.0, "resident memory grows by less than 1 MB (" + Num(growth) + " KiB)");
+  // A leak grows in every interval; the allocator's arenas grow in steps (a 1 MB step
+  // shows up now and then under load). So: some interval of frames/5 frames must not
+  // grow by more than 256 KiB (a leak of 256 bytes per frame would), and the whole run
+  // by less than 4 MB.
+  double quietest = 1e30;
+  std::cout << "resident memory growth per " << frames / 5 << " frames (KiB):";
+  for (size_t i = 1; i < rssSamples.size(); ++i)
+  {
+    const double step = (rssSamples[i] - rssSamples[i - 1]) / 1024.0;
+    quietest = std::min(quietest, step);
+    std::cout << " " << step;
+  }
+  std::cout << std::endl;
+  ok &= Check(rssSamples.size() >= 3 && quietest < 256.0,
+    "an interval without steady growth (least growth " + Num(quietest) + " KiB)");
+  ok &= Check(growth < 4096.0, "resident memory grows by less than 4 MB (" + Num(growth) + " KiB)");
   ok &= Check(glErrors == 0, "no GL error (" + Num(glErrors) + ")");
   ok &= Check(scene.Mapper->GetShaderBuildCount() == builds,
     "no shader rebuilt (" + Num(scene.Mapper->GetShaderBuildCount() - builds) + ")");
