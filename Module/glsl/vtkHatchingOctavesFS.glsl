@@ -141,11 +141,11 @@ float hatchOctavePaper(vec2 st, float I)
   float tk1 = texture(hatchPattern, 2.0 * s * st + 0.5 + 0.5 / 64.0).r;
 #else
   vec2 s = exp2(o.x + o.zw);
-  // stroke maps are mipmapped: explicit derivatives, as the octave jumps between pixels
-  vec2 dx = dFdx(st) * s;
-  vec2 dy = dFdy(st) * s;
-  float tk = textureGrad(hatchPattern, s * st, dx, dy).r;
-  float tk1 = textureGrad(hatchPattern, 2.0 * s * st, 2.0 * dx, 2.0 * dy).r;
+  // level 0 of the stroke map, bilinear: its texture has MaxLevel 0 (vtkHatchingStyle),
+  // so a derivative-based LOD could only pick level 0 with the same bilinear filter;
+  // textureLod skips computing it (the same texels, fewer instructions on llvmpipe)
+  float tk = textureLod(hatchPattern, s * st, 0.0).r;
+  float tk1 = textureLod(hatchPattern, 2.0 * s * st, 0.0).r;
 #endif
   float g = hatchOctaveCoverage(1.0 - I, f);
   // towards black octave k alone inks everything (the union of two antialiased octaves

@@ -45,15 +45,12 @@ float hatchRamp(float T, float a, float w)
 {
   w = max(w, 1e-4);
   float h = 0.5 * min(w, 1.0);
-  float e = a;
-  if (a < h)
-  {
-    e = sqrt(4.0 * h * max(a, 0.0)) - h;
-  }
-  else if (a > 1.0 - h)
-  {
-    e = 1.0 + h - sqrt(4.0 * h * max(1.0 - a, 0.0));
-  }
+  // e = sqrt(4 h a) - h below h, 1 + h - sqrt(4 h (1 - a)) above 1 - h, else a (h <= 1/2:
+  // at most one end applies); one sqrt of the end that applies, selected without a
+  // branch (llvmpipe evaluates both sides of a branch that varies across pixels)
+  bool low = a < h;
+  float r = sqrt(4.0 * h * max(low ? a : 1.0 - a, 0.0));
+  float e = low ? r - h : (a > 1.0 - h ? 1.0 + h - r : a);
   return clamp(0.5 + (T - e) / w, 0.0, 1.0);
 }
 
