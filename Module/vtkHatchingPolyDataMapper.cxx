@@ -1580,13 +1580,13 @@ bool IsUsableImage(vtkImageData* image)
 //------------------------------------------------------------------------------
 vtkDataArray* vtkHatchingPolyDataMapper::GetLightmapArray()
 {
-  const std::string name = this->Style->GetLightmapArrayName();
-  if (name.empty() || !this->CurrentInput)
+  const char* name = this->Style->GetLightmapArrayName();
+  if (*name == '\0' || !this->CurrentInput)
   {
     return nullptr;
   }
   vtkDataArray* data =
-    vtkDataArray::SafeDownCast(this->CurrentInput->GetPointData()->GetAbstractArray(name.c_str()));
+    vtkDataArray::SafeDownCast(this->CurrentInput->GetPointData()->GetAbstractArray(name));
   return data && data->GetNumberOfComponents() == 1 ? data : nullptr;
 }
 
@@ -1597,32 +1597,28 @@ void vtkHatchingPolyDataMapper::ResolveIllustration(bool haveTCoords)
   vtkPolyData* input = this->CurrentInput;
   vtkImageData* lightmapImage = style->GetEffectiveLightmapImage();
   vtkImageData* paperImage = style->GetEffectivePaperImage();
-  const std::string name = style->GetLightmapArrayName();
+  const char* name = style->GetLightmapArrayName(); // never null
+  const bool named = *name != '\0';
   vtkAbstractArray* array =
-    input && !name.empty() ? input->GetPointData()->GetAbstractArray(name.c_str()) : nullptr;
+    input && named ? input->GetPointData()->GetAbstractArray(name) : nullptr;
 
-  // errors once per change of what is checked (in a reused buffer: no allocation on
-  // unchanged frames, which this runs on)
-  thread_local std::string state;
-  state.clear();
-  for (const unsigned long long value :
-    { static_cast<unsigned long long>(reinterpret_cast<std::uintptr_t>(input)),
-      static_cast<unsigned long long>(input ? input->GetMTime() : 0),
-      static_cast<unsigned long long>(haveTCoords),
-      static_cast<unsigned long long>(reinterpret_cast<std::uintptr_t>(lightmapImage)),
-      static_cast<unsigned long long>(lightmapImage ? lightmapImage->GetMTime() : 0),
-      static_cast<unsigned long long>(reinterpret_cast<std::uintptr_t>(paperImage)),
-      static_cast<unsigned long long>(paperImage ? paperImage->GetMTime() : 0),
-      static_cast<unsigned long long>(style->GetPaperPlacement()) })
-  {
-    state += std::to_string(value);
-    state += ' ';
-  }
-  state += name;
-  const bool report = state != this->IllustrationChecked;
+  // errors once per change of what is checked (compared field by field: nothing is
+  // allocated on unchanged frames, which this runs on)
+  IllustrationInputs seen;
+  seen.Input = input;
+  seen.InputTime = input ? input->GetMTime() : 0;
+  seen.HaveTCoords = haveTCoords;
+  seen.Lightmap = lightmapImage;
+  seen.LightmapTime = lightmapImage ? lightmapImage->GetMTime() : 0;
+  seen.Paper = paperImage;
+  seen.PaperTime = paperImage ? paperImage->GetMTime() : 0;
+  seen.PaperPlacement = style->GetPaperPlacement();
+  const bool report =
+    !(seen == this->IllustrationChecked) || name != this->IllustrationCheckedArray;
   if (report)
   {
-    this->IllustrationChecked = state;
+    this->IllustrationChecked = seen;
+    this->IllustrationCheckedArray = name;
   }
 
   this->Lightmap = 0;
@@ -1651,7 +1647,7 @@ void vtkHatchingPolyDataMapper::ResolveIllustration(bool haveTCoords)
       this->Lightmap = 2;
     }
   }
-  else if (!name.empty() && input)
+  else if (named && input)
   {
     vtkDataArray* data = vtkDataArray::SafeDownCast(array);
     if (!array)

@@ -231,8 +231,28 @@ protected:
   bool PaperImage = false;     // a paper image is drawn
   bool PaperOnSurface = false; // placed by the texture coordinates
   bool PaperOnSurfaceBuilt = false;
-  std::string IllustrationChecked; // what was last checked (errors once per change)
-  std::string LightmapArrayBuilt;  // the array in the buffers
+  // what the lightmap and paper checks last saw: they report once per change of it
+  struct IllustrationInputs
+  {
+    const void* Input = nullptr;
+    vtkMTimeType InputTime = 0;
+    bool HaveTCoords = false;
+    const void* Lightmap = nullptr;
+    vtkMTimeType LightmapTime = 0;
+    const void* Paper = nullptr;
+    vtkMTimeType PaperTime = 0;
+    int PaperPlacement = 0;
+    bool operator==(const IllustrationInputs& o) const
+    {
+      return this->Input == o.Input && this->InputTime == o.InputTime &&
+        this->HaveTCoords == o.HaveTCoords && this->Lightmap == o.Lightmap &&
+        this->LightmapTime == o.LightmapTime && this->Paper == o.Paper &&
+        this->PaperTime == o.PaperTime && this->PaperPlacement == o.PaperPlacement;
+    }
+  };
+  IllustrationInputs IllustrationChecked;
+  std::string IllustrationCheckedArray; // the lightmap array name of that check
+  std::string LightmapArrayBuilt;       // the array in the buffers
   vtkSmartPointer<vtkTextureObject> LightmapTexture;
   vtkSmartPointer<vtkTextureObject> PaperTexture;
   vtkImageData* LightmapUploaded = nullptr; // image and time of the uploads
