@@ -123,7 +123,20 @@ int TestCoherenceTonalArtMapZoom(int argc, char* argv[])
 
   std::vector<double> ink;
   std::vector<double> width;
+  // counted from the sequence's first view: going to its parallel camera rebuilds the
+  // shader once, as for stock VTK (vtkOpenGLPolyDataMapper's change value holds the
+  // camera's ParallelProjection)
+  vtkHatchingTest::LookAtQuad(scene.Renderer, scale0);
+  scene.Window->Render();
+  const int builds = scene.Mapper->GetShaderBuildCount();
+  const int uploads = scene.Mapper->GetPatternUploadCount();
   sequence(ink, width, "levels");
+  // the level is chosen per pixel from derivatives: zooming changes no shader or texture
+  ok &= Check(scene.Mapper->GetShaderBuildCount() == builds &&
+      scene.Mapper->GetPatternUploadCount() == uploads,
+    "the zoom rebuilds no shader and uploads no level (builds " +
+      Num(scene.Mapper->GetShaderBuildCount() - builds) + ", uploads " +
+      Num(scene.Mapper->GetPatternUploadCount() - uploads) + ")");
 
   // the GPU draws what the CPU twin predicts (level choice, blend, tone table, ramp),
   // at zooms inside four different pairs of levels
