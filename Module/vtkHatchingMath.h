@@ -662,8 +662,61 @@ constexpr float OctaveMaxExtra = 6.0f;
 inline glm::vec2 OctaveExtra(const glm::vec2& rates)
 {
   const glm::vec2 r = glm::max(rates, glm::vec2(1e-15f));
-  return glm::clamp(
-    glm::floor(glm::vec2(std::log2(r.y / r.x), std::log2(r.x / r.y)) + 0.5f), 0.0f, OctaveMaxExtra);
+  const float axes = std::log2(r.y / r.x); // (the inverse ratio's log2 is its negative)
+  return glm::clamp(glm::floor(glm::vec2(axes, -axes) + 0.5f), 0.0f, OctaveMaxExtra);
+}
+
+/**
+ * The metric of a triangle's texture coordinates along its own plane, for the per-axis
+ * octaves of 2D patterns (GLSL hatchOctaveOf, HATCH_OCTAVE_AXES): H = (|grad s|^2,
+ * grad s . grad t, |grad t|^2), constant on the triangle (s and t are affine on it),
+ * from its corners' positions p and coordinates st, divided by its trace (only ratios
+ * matter). The mapper averages it per vertex (weighted by area); the vertex shader
+ * turns it into OctaveAxes() of the style's pattern axes. Returns false for a triangle
+ * without area or whose coordinates do not change (or are not finite).
+ */
+inline bool TriangleTCoordMetric(const glm::dvec3 p[3], const glm::dvec2 st[3], glm::dvec3& H)
+{
+  const glm::dvec3 e1 = p[1] - p[0];
+  const glm::dvec3 e2 = p[2] - p[0];
+  // the metric G of the edges, and grad f . grad g = df^T G^-1 dg for the changes df,
+  // dg of f and g along them: the trace's division cancels 1 / det G, so adj(G) suffices
+  const double a = glm::dot(e1, e1);
+  const double b = glm::dot(e1, e2);
+  const double c = glm::dot(e2, e2);
+  const double det = a * c - b * b;
+  if (!(det > 1e-12 * a * c) || !(a > 0.0) || !(c > 0.0))
+  {
+    return false; // no area (or not finite)
+  }
+  const glm::dvec2 ds(st[1].x - st[0].x, st[2].x - st[0].x);
+  const glm::dvec2 dt(st[1].y - st[0].y, st[2].y - st[0].y);
+  auto inner = [&](const glm::dvec2& f, const glm::dvec2& g)
+  { return c * f.x * g.x - b * (f.x * g.y + f.y * g.x) + a * f.y * g.y; };
+  const glm::dvec3 h(inner(ds, ds), inner(ds, dt), inner(dt, dt));
+  const double trace = h.x + h.z;
+  if (!(trace > 0.0) || !std::isfinite(trace) || !std::isfinite(h.y))
+  {
+    return false;
+  }
+  H = h / trace;
+  return true;
+}
+
+/**
+ * The per-axis octave measure of pattern coordinates st = (m.xy . (s, t), m.zw . (s, t))
+ * (the style's pattern matrix m) on texture coordinates of metric H
+ * (TriangleTCoordMetric): log2(|grad st.y| / |grad st.x|) along the surface (GLSL: the
+ * vertex shader's hatchOctaveAxesVSOutput). OctaveExtra rounds it to the extra octaves
+ * of each axis.
+ */
+inline float OctaveAxes(const glm::vec3& H, const glm::vec4& m)
+{
+  const glm::vec2 mx(m.x, m.y);
+  const glm::vec2 my(m.z, m.w);
+  const float qx = mx.x * (H.x * mx.x + H.y * mx.y) + mx.y * (H.y * mx.x + H.z * mx.y);
+  const float qy = my.x * (H.x * my.x + H.y * my.y) + my.y * (H.y * my.x + H.z * my.y);
+  return 0.5f * std::log2(std::max(qy, 1e-30f) / std::max(qx, 1e-30f));
 }
 
 /**

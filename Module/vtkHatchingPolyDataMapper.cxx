@@ -79,6 +79,71 @@ constexpr int KeyToneCurve = 1 << 29;
 constexpr int KeyLightmapArray = 1 << 26;
 constexpr int KeyLightmapImage = 1 << 27;
 constexpr int KeyPaperImage = 1 << 28;
+
+// The metric of the texture coordinates at every point (vtkHatching::TriangleTCoordMetric
+// of the triangles around it, weighted by their areas; (1/2, 0, 1/2) where none has
+// area), from which the vertex shader takes the per-axis octaves of the style's pattern
+// axes (vtkHatching::OctaveAxes). Computed when the buffers are built, so the fragment
+// shader takes one input instead of the position's derivatives and a log2 per pixel.
+void ComputeTCoordMetric(vtkPolyData* poly, vtkDataArray* tcoords, vtkFloatArray* out)
+{
+  const vtkIdType n = poly->GetNumberOfPoints();
+  std::vector<glm::dvec3> sum(static_cast<std::size_t>(n), glm::dvec3(0.0));
+  std::vector<double> weight(sum.size(), 0.0);
+  vtkPoints* points = poly->GetPoints();
+  auto addTriangle = [&](vtkIdType i0, vtkIdType i1, vtkIdType i2)
+  {
+    const vtkIdType ids[3] = { i0, i1, i2 };
+    glm::dvec3 p[3];
+    glm::dvec2 st[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      double x[3];
+      points->GetPoint(ids[k], x);
+      p[k] = glm::dvec3(x[0], x[1], x[2]);
+      st[k] = glm::dvec2(tcoords->GetComponent(ids[k], 0), tcoords->GetComponent(ids[k], 1));
+    }
+    glm::dvec3 H;
+    if (vtkHatching::TriangleTCoordMetric(p, st, H))
+    {
+      const double area = glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
+      for (const vtkIdType id : ids)
+      {
+        sum[static_cast<std::size_t>(id)] += area * H;
+        weight[static_cast<std::size_t>(id)] += area;
+      }
+    }
+  };
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  // polygons as fans, strips as their triangles
+  auto polys = vtk::TakeSmartPointer(poly->GetPolys()->NewIterator());
+  for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
+  {
+    polys->GetCurrentCell(npts, pts);
+    for (vtkIdType k = 2; k < npts; ++k)
+    {
+      addTriangle(pts[0], pts[k - 1], pts[k]);
+    }
+  }
+  auto strips = vtk::TakeSmartPointer(poly->GetStrips()->NewIterator());
+  for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
+  {
+    strips->GetCurrentCell(npts, pts);
+    for (vtkIdType k = 2; k < npts; ++k)
+    {
+      addTriangle(pts[k - 2], pts[k - 1], pts[k]);
+    }
+  }
+  out->SetNumberOfComponents(3);
+  out->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const std::size_t k = static_cast<std::size_t>(i);
+    const glm::dvec3 H = weight[k] > 0.0 ? sum[k] / weight[k] : glm::dvec3(0.5, 0.0, 0.5);
+    out->SetTuple3(i, H.x, H.y, H.z);
+  }
+}
 }
 
 //------------------------------------------------------------------------------
@@ -349,6 +414,11 @@ bool vtkHatchingPolyDataMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, 
   const bool rebuild = this->Superclass::GetNeedToRebuildBufferObjects(ren, act);
   // the curvature attribute is taken from the array the style names
   if (this->CurvatureArrayBuilt != this->Style->GetCurvatureCoordinatesArrayName())
+  {
+    return true;
+  }
+  // the per-axis octave attribute, built once the shader needs it (and then kept)
+  if (this->UseOctaveAxes() && !this->OctaveAxesBuilt)
   {
     return true;
   }
@@ -633,11 +703,18 @@ void vtkHatchingPolyDataMapper::ReplaceShaderTCoord(
       if (this->UseOctaveAxes())
       {
         // the octaves of each axis follow the coordinates' rates on the surface
-        vsDec += "uniform vec3 hatchVertexShift;\nuniform vec3 hatchVertexScale;\n"
-                 "out vec3 hatchPositionVSOutput;\n";
-        vsImpl += "hatchPositionVSOutput = vertexMC.xyz / hatchVertexScale + hatchVertexShift;\n";
-        gsDec += "in vec3 hatchPositionVSOutput[];\nout vec3 hatchPositionGSOutput;\n";
-        gsImpl += "hatchPositionGSOutput = hatchPositionVSOutput[i];\n";
+        // (vtkHatching::OctaveAxes of the pattern axes, per vertex)
+        vsDec += "in vec3 hatchTCoordMetricMC;\nout float hatchOctaveAxesVSOutput;\n";
+        vsImpl += "{\n"
+                  "  vec3 H = hatchTCoordMetricMC;\n"
+                  "  vec2 mx = hatchPatternMatrix.xy;\n"
+                  "  vec2 my = hatchPatternMatrix.zw;\n"
+                  "  float qx = dot(mx, vec2(H.x * mx.x + H.y * mx.y, H.y * mx.x + H.z * mx.y));\n"
+                  "  float qy = dot(my, vec2(H.x * my.x + H.y * my.y, H.y * my.x + H.z * my.y));\n"
+                  "  hatchOctaveAxesVSOutput = 0.5 * log2(max(qy, 1e-30) / max(qx, 1e-30));\n"
+                  "}\n";
+        gsDec += "in float hatchOctaveAxesVSOutput[];\nout float hatchOctaveAxesGSOutput;\n";
+        gsImpl += "hatchOctaveAxesGSOutput = hatchOctaveAxesVSOutput[i];\n";
       }
     }
     else if (this->Coordinates == vtkHatchingStyle::CurvatureAligned)
@@ -720,6 +797,15 @@ void vtkHatchingPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* a
   }
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   this->VBOs->CacheDataArray("hatchTCoordMC", tcoords, renWin->GetVBOCache(), VTK_FLOAT);
+  // the per-axis octave measure of 2D patterns on those coordinates, when drawn so
+  vtkNew<vtkFloatArray> metric;
+  this->OctaveAxesBuilt = tcoords && poly && this->UseOctaveAxes();
+  if (this->OctaveAxesBuilt)
+  {
+    ComputeTCoordMetric(poly, tcoords, metric);
+  }
+  this->VBOs->CacheDataArray("hatchTCoordMetricMC",
+    this->OctaveAxesBuilt ? metric.GetPointer() : nullptr, renWin->GetVBOCache(), VTK_FLOAT);
 
   // curvature-aligned stroke coordinates, whatever the mode (a mode change then needs
   // no rebuild); CurrentInput is the input being built

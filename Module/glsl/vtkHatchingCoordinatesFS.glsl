@@ -8,13 +8,19 @@
 float hatchRegionPaperAt(vec2 p, float I); // vtkHatchingRegionsFS.glsl
 #endif
 
+// The style's pattern coordinates of a vector v in coordinate units (a derivative)
+vec2 hatchPatternVector(vec2 v)
+{
+  return vec2(dot(hatchPatternMatrix.xy, v), dot(hatchPatternMatrix.zw, v));
+}
+
 // Paper amount of the pattern placed at 2D coordinates p (coordinate units).
 float hatchPaperAt(vec2 p, float I)
 {
 #if defined(HATCH_REGIONS)
   return hatchRegionPaperAt(p, I); // a pattern per region instead of the style's
 #endif
-  vec2 st = vec2(dot(hatchPatternMatrix.xy, p), dot(hatchPatternMatrix.zw, p)) + hatchPatternOffset;
+  vec2 st = hatchPatternVector(p) + hatchPatternOffset;
 #if defined(HATCH_TONAL_ART_MAP)
   // a tonal art map: its level chosen by the zoom
   return hatchTonalArtMapPaper(st, I);
@@ -70,9 +76,29 @@ float hatchPaperAmount(float I)
   w = w * w;
   w /= (w.x + w.y + w.z);
   // all three are evaluated every time, so fwidth stays in uniform control flow
+#if defined(HATCH_OCTAVES) && !defined(HATCH_REGIONS) && !defined(HATCH_TONAL_ART_MAP)
+  // Scale coherence: one octave and one pair of ink coverages for all three, those of
+  // the projection that faces the normal most (exact where it is drawn alone; in the
+  // blend zones the other projection follows it). Its derivatives come from the
+  // position's, selected per pixel: a selected coordinate would jump where the choice
+  // changes within a pixel quad, its derivative does not. This does the octave choice
+  // and the coverage table once instead of three times.
+  vec3 dpx = dFdx(p);
+  vec3 dpy = dFdy(p);
+  bool facesX = w.x >= max(w.y, w.z);
+  bool facesY = !facesX && w.y >= w.z;
+  vec2 dx = facesX ? dpx.yz : (facesY ? dpx.zx : dpx.xy);
+  vec2 dy = facesX ? dpy.yz : (facesY ? dpy.zx : dpy.xy);
+  vec4 o = hatchOctaveOf(hatchPatternVector(dx), hatchPatternVector(dy));
+  vec2 ink = hatchOctaveInk(I, o.y);
+  float x = hatchOctavePaperAt(hatchPatternVector(p.yz) + hatchPatternOffset, o, ink);
+  float y = hatchOctavePaperAt(hatchPatternVector(p.zx) + hatchPatternOffset, o, ink);
+  float z = hatchOctavePaperAt(hatchPatternVector(p.xy) + hatchPatternOffset, o, ink);
+#else
   float x = hatchPaperAt(p.yz, I);
   float y = hatchPaperAt(p.zx, I);
   float z = hatchPaperAt(p.xy, I);
+#endif
   return w.x * x + w.y * y + w.z * z;
 }
 #elif defined(HATCH_COORDINATES_CURVATURE)

@@ -28,44 +28,42 @@ flat in float hatchOctaveShareVSOutput; // share of octave k + 1's strokes that 
 uniform float hatchOctaveTable[HATCH_OCTAVE_ROWS * HATCH_OCTAVE_COLUMNS];
 
 #if defined(HATCH_OCTAVE_AXES)
-in vec3 hatchPositionVSOutput; // model position (texture coordinates: the surface's metric)
+// log2(|grad t| / |grad s|) along the surface, per vertex (vtkHatching::TriangleOctaveAxes)
+in float hatchOctaveAxesVSOutput;
 #endif
 
 // Octave k (x), blend f (y) and the extra octaves of each axis (zw) of pattern
-// coordinates st, from their derivatives. The line screen goes by the change of st.y
+// coordinates whose screen derivatives are dx and dy (dFdx(st), dFdy(st), or what the
+// triplanar mode shares among its projections). The line screen goes by the change of st.y
 // alone (across its lines; a stretch along them does not show). A 2D pattern follows
 // its more compressed axis on screen (no moire); on a mesh's texture coordinates
 // (HATCH_OCTAVE_AXES) the axis along which the coordinates change more slowly on the
 // surface itself (a sphere's u near the poles) is drawn at 2^n times that frequency, n
-// the rounded log2 of the ratio of |grad s| and |grad t| measured on the surface (with
-// the model position's derivatives: the ratio does not depend on the view), so dots
-// stay round and strokes keep their length instead of being stretched n octaves long.
-// n does not change with the zoom or the view, so these still only blend octaves; it
-// steps on fixed lines of the surface, where the finer side holds every stroke of the
-// coarser one (integer multiples of a tile tile the same).
-vec4 hatchOctaveOf(vec2 st)
+// the rounded log2 of the ratio of |grad s| and |grad t| measured on the surface (per
+// triangle from its positions, averaged per vertex by the mapper: the ratio does not
+// depend on the view), so dots stay round and strokes keep their length instead of
+// being stretched n octaves long. n does not change with the zoom or the view, so these
+// still only blend octaves; it steps on fixed lines of the surface (where the
+// interpolated ratio crosses a half octave), where the finer side holds every stroke
+// of the coarser one (integer multiples of a tile tile the same).
+vec4 hatchOctaveOf(vec2 dx, vec2 dy)
 {
   vec2 extra = vec2(0.0);
 #if !defined(HATCH_OCTAVE_FIXED)
-  vec2 dx = dFdx(st);
-  vec2 dy = dFdy(st);
 #if defined(HATCH_LINE_SCREEN)
   float rate = length(vec2(dx.y, dy.y));
 #else
 #if defined(HATCH_OCTAVE_AXES)
-  // |grad s|^2 and |grad t|^2 on the surface, up to a common factor: a^T adj(G) a with
-  // G the metric of the model position over the pixel grid and a = (da/dx, da/dy)
-  vec3 px = dFdx(hatchPositionVSOutput);
-  vec3 py = dFdy(hatchPositionVSOutput);
-  vec3 G = vec3(dot(px, px), dot(px, py), dot(py, py));
-  vec2 q = G.z * vec2(dx.x * dx.x, dx.y * dx.y) - 2.0 * G.y * vec2(dx.x * dy.x, dx.y * dy.y) +
-    G.x * vec2(dy.x * dy.x, dy.y * dy.y);
-  q = max(q, vec2(1e-30));
-  extra = clamp(floor(0.5 * log2(vec2(q.y / q.x, q.x / q.y)) + 0.5), 0.0, HATCH_OCTAVE_MAX_EXTRA);
+  // the axis whose coordinate changes more slowly along the surface gets the rounded
+  // log2 of the ratio as extra octaves (the other none)
+  float axes = hatchOctaveAxesVSOutput;
+  extra = clamp(floor(vec2(axes, -axes) + 0.5), 0.0, HATCH_OCTAVE_MAX_EXTRA);
+  // the screen frequencies of both axes, extra octaves included (2^n of an integer n in
+  // [0, 6] by a shift: exp2 is a polynomial on llvmpipe): the octave follows the higher
+  vec2 rates = sqrt(dx * dx + dy * dy) * vec2(ivec2(1) << ivec2(extra));
+#else
+  vec2 rates = sqrt(dx * dx + dy * dy);
 #endif
-  // the screen frequencies of both axes, extra octaves included: the octave follows
-  // the higher one
-  vec2 rates = sqrt(dx * dx + dy * dy) * exp2(extra);
   float rate = max(rates.x, rates.y);
 #endif
   float L = clamp(log2(hatchOctaveRate / max(rate, 1e-12)), -40.0, 40.0);
@@ -123,36 +121,59 @@ float hatchOctaveThreshold(float T, float a)
 #endif
 }
 
-// paper amount of the octave-blended pattern at st for intensity I
-float hatchOctavePaper(vec2 st, float I)
+// the frequency of octave k of each axis, 2^(k + extra)
+vec2 hatchOctaveScale(vec4 o)
 {
-  vec4 o = hatchOctaveOf(st);
-  float f = o.y;
+#if defined(HATCH_OCTAVE_AXES)
+  return exp2(o.x) * vec2(ivec2(1) << ivec2(o.zw));
+#else
+  return vec2(exp2(o.x)); // (no extra octaves)
+#endif
+}
+
+// Ink coverages of octaves k (x) and k + 1 (y) at intensity I and blend f: they depend
+// on neither the pattern coordinates nor the projection.
+vec2 hatchOctaveInk(float I, float f)
+{
+  float g = hatchOctaveCoverage(1.0 - I, f);
+  // towards black octave k alone inks everything (the union of two antialiased octaves
+  // leaves paper where both ramps overlap: 3% at I = 0), so I = 0 is solid ink
+  float a0 = mix((1.0 - f * (1.0 - hatchOctaveShare)) * g, 1.0, smoothstep(0.99, 1.0, 1.0 - I));
+  return vec2(a0, f * g);
+}
+
+// paper amount of the octave-blended pattern at st, with octave o (hatchOctaveOf) and ink
+// coverages ink (hatchOctaveInk)
+float hatchOctavePaperAt(vec2 st, vec4 o, vec2 ink)
+{
 #if defined(HATCH_LINE_SCREEN)
   float s = exp2(o.x);
   // every octave has a line at st.y = 0, so octave k + 1 holds octave k's lines
   float tk = abs(2.0 * fract(s * st.y + 0.5) - 1.0);
   float tk1 = abs(2.0 * fract(2.0 * s * st.y + 0.5) - 1.0);
 #elif defined(HATCH_HALFTONE)
-  vec2 s = exp2(o.x + o.zw);
+  vec2 s = hatchOctaveScale(o);
   // texture screens: dots and crossings at integer points of every octave (texel x of
   // the tile holds u = x / 64, the dot centre is at u = 1/2)
   float tk = texture(hatchPattern, s * st + 0.5 + 0.5 / 64.0).r;
   float tk1 = texture(hatchPattern, 2.0 * s * st + 0.5 + 0.5 / 64.0).r;
 #else
-  vec2 s = exp2(o.x + o.zw);
+  vec2 s = hatchOctaveScale(o);
   // level 0 of the stroke map, bilinear: its texture has MaxLevel 0 (vtkHatchingStyle),
   // so a derivative-based LOD could only pick level 0 with the same bilinear filter;
   // textureLod skips computing it (the same texels, fewer instructions on llvmpipe)
   float tk = textureLod(hatchPattern, s * st, 0.0).r;
   float tk1 = textureLod(hatchPattern, 2.0 * s * st, 0.0).r;
 #endif
-  float g = hatchOctaveCoverage(1.0 - I, f);
-  // towards black octave k alone inks everything (the union of two antialiased octaves
-  // leaves paper where both ramps overlap: 3% at I = 0), so I = 0 is solid ink
-  float a0 = mix((1.0 - f * (1.0 - hatchOctaveShare)) * g, 1.0, smoothstep(0.99, 1.0, 1.0 - I));
-  float pk = hatchOctaveThreshold(tk, a0);
-  float pk1 = hatchOctaveThreshold(tk1, f * g);
+  float pk = hatchOctaveThreshold(tk, ink.x);
+  float pk1 = hatchOctaveThreshold(tk1, ink.y);
   // ink where either octave is ink
   return pk * pk1;
+}
+
+// paper amount of the octave-blended pattern at st for intensity I
+float hatchOctavePaper(vec2 st, float I)
+{
+  vec4 o = hatchOctaveOf(dFdx(st), dFdy(st));
+  return hatchOctavePaperAt(st, o, hatchOctaveInk(I, o.y));
 }

@@ -133,6 +133,32 @@ int TestCoherenceMirror(int, char*[])
   const glm::vec2 extra = vtkHatching::OctaveExtra(glm::vec2(0.25f, 1.0f));
   ok &= Check(extra.x == 2.0f && extra.y == 0.0f,
     "coordinates 4x less compressed along s: two extra octaves along s, none along t");
+  // the same measure from a mesh, as the mapper computes it per vertex: a triangle 4
+  // model units wide and 1 high whose coordinates span [0,1]^2
+  {
+    const glm::dvec3 p[3] = { glm::dvec3(0, 0, 0), glm::dvec3(4, 0, 0), glm::dvec3(0, 1, 0) };
+    const glm::dvec3 q[3] = { glm::dvec3(4, 0, 0), glm::dvec3(4, 1, 0), glm::dvec3(0, 1, 0) };
+    const glm::dvec2 st[3] = { glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(0, 1) };
+    const glm::dvec2 stq[3] = { glm::dvec2(1, 0), glm::dvec2(1, 1), glm::dvec2(0, 1) };
+    glm::dvec3 H(0.0);
+    glm::dvec3 Hq(0.0);
+    const bool built =
+      vtkHatching::TriangleTCoordMetric(p, st, H) && vtkHatching::TriangleTCoordMetric(q, stq, Hq);
+    const glm::vec4 identity(1, 0, 0, 1);
+    const glm::vec4 turned(0, 1, -1, 0); // the pattern turned by 90 degrees
+    const float axes = vtkHatching::OctaveAxes(glm::vec3(H), identity);
+    const float axesTurned = vtkHatching::OctaveAxes(glm::vec3(H), turned);
+    std::cout << "per-vertex measure: " << axes << " (turned pattern " << axesTurned << ")\n";
+    ok &= Check(built && std::abs(axes - 2.0f) < 1e-5f && std::abs(axesTurned + 2.0f) < 1e-5f &&
+        glm::length(H - Hq) < 1e-12,
+      "a mesh triangle 4x wider than its coordinates: measure 2 (the stretched case's extra "
+      "octaves along s), -2 for the pattern turned by 90 degrees, the same on both triangles");
+    const glm::dvec3 flat[3] = { glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(2, 0, 0) };
+    const glm::dvec2 same[3] = { glm::dvec2(0.5, 0.5), glm::dvec2(0.5, 0.5), glm::dvec2(0.5, 0.5) };
+    ok &= Check(!vtkHatching::TriangleTCoordMetric(flat, st, H) &&
+        !vtkHatching::TriangleTCoordMetric(p, same, H),
+      "a triangle without area, or whose coordinates do not change, has no measure");
+  }
   ok &= Check(apart, "the octave mirror differs from the plain one somewhere by > 0.03");
   return ok ? 0 : 1;
 }
