@@ -706,7 +706,7 @@ inline bool TriangleTCoordMetric(const glm::dvec3 p[3], const glm::dvec2 st[3], 
 /**
  * The per-axis octave measure of pattern coordinates st = (m.xy . (s, t), m.zw . (s, t))
  * (the style's pattern matrix m) on texture coordinates of metric H
- * (TriangleTCoordMetric): log2(|grad st.y| / |grad st.x|) along the surface (GLSL: the
+ * (TriangleTCoordMetric; the mapper passes (H_ss, H_st), the trace being 1): log2(|grad st.y| / |grad st.x|) along the surface (GLSL: the
  * vertex shader's hatchOctaveAxesVSOutput). OctaveExtra rounds it to the extra octaves
  * of each axis.
  */

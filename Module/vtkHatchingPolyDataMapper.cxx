@@ -5,6 +5,7 @@
 #include "vtkHatchingRegionTable.h"
 #include "vtkHatchingStyle.h"
 
+#include "vtkAOSDataArrayTemplate.h"
 #include "vtkActor.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -85,32 +86,34 @@ constexpr int KeyPaperImage = 1 << 28;
 // area), from which the vertex shader takes the per-axis octaves of the style's pattern
 // axes (vtkHatching::OctaveAxes). Computed when the buffers are built, so the fragment
 // shader takes one input instead of the position's derivatives and a log2 per pixel.
-void ComputeTCoordMetric(vtkPolyData* poly, vtkDataArray* tcoords, vtkFloatArray* out)
+// Adds every triangle's metric (times its area) into the sums of its corners, metric
+// as (H_ss, H_st), H_tt being 1 - H_ss, and the areas into weight. Points xyz and
+// coordinates st of the types that the arrays hold, `pc` and `sc` components each.
+template <typename PointType, typename CoordType>
+void AddTriangleMetrics(vtkPolyData* poly, const PointType* xyz, int pc, const CoordType* st,
+  int sc, float* sum, float* weight)
 {
-  const vtkIdType n = poly->GetNumberOfPoints();
-  std::vector<glm::dvec3> sum(static_cast<std::size_t>(n), glm::dvec3(0.0));
-  std::vector<double> weight(sum.size(), 0.0);
-  vtkPoints* points = poly->GetPoints();
   auto addTriangle = [&](vtkIdType i0, vtkIdType i1, vtkIdType i2)
   {
     const vtkIdType ids[3] = { i0, i1, i2 };
     glm::dvec3 p[3];
-    glm::dvec2 st[3];
+    glm::dvec2 c[3];
     for (int k = 0; k < 3; ++k)
     {
-      double x[3];
-      points->GetPoint(ids[k], x);
+      const PointType* x = xyz + ids[k] * pc;
+      const CoordType* t = st + ids[k] * sc;
       p[k] = glm::dvec3(x[0], x[1], x[2]);
-      st[k] = glm::dvec2(tcoords->GetComponent(ids[k], 0), tcoords->GetComponent(ids[k], 1));
+      c[k] = glm::dvec2(t[0], t[1]);
     }
     glm::dvec3 H;
-    if (vtkHatching::TriangleTCoordMetric(p, st, H))
+    if (vtkHatching::TriangleTCoordMetric(p, c, H))
     {
       const double area = glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
       for (const vtkIdType id : ids)
       {
-        sum[static_cast<std::size_t>(id)] += area * H;
-        weight[static_cast<std::size_t>(id)] += area;
+        sum[2 * id] += static_cast<float>(area * H.x);
+        sum[2 * id + 1] += static_cast<float>(area * H.y);
+        weight[id] += static_cast<float>(area);
       }
     }
   };
@@ -135,13 +138,73 @@ void ComputeTCoordMetric(vtkPolyData* poly, vtkDataArray* tcoords, vtkFloatArray
       addTriangle(pts[k - 2], pts[k - 1], pts[k]);
     }
   }
-  out->SetNumberOfComponents(3);
+}
+
+// The values of a float or double array in place, or a double copy of other types.
+template <typename T>
+const T* ValuesOf(vtkDataArray* array, std::vector<T>& copy)
+{
+  if (auto* typed = vtkAOSDataArrayTemplate<T>::FastDownCast(array))
+  {
+    return typed->GetPointer(0);
+  }
+  copy.resize(static_cast<std::size_t>(array->GetNumberOfValues()));
+  for (vtkIdType i = 0; i < array->GetNumberOfValues(); ++i)
+  {
+    copy[static_cast<std::size_t>(i)] = static_cast<T>(array->GetVariantValue(i).ToDouble());
+  }
+  return copy.data();
+}
+
+// The metric of the texture coordinates at every point (vtkHatching::TriangleTCoordMetric
+// of the triangles around it, weighted by their areas; isotropic where none has area)
+// as (H_ss, H_st) (the trace is 1), from which the vertex shader takes the per-axis
+// octaves of the style's pattern axes (vtkHatching::OctaveAxes). Computed when the
+// buffers are built, so the fragment shader takes one input instead of the position's
+// derivatives and a log2 per pixel. The sums go straight into the output (fresh memory
+// is paid for by the page on millions of points: as little of it as possible).
+void ComputeTCoordMetric(vtkPolyData* poly, vtkDataArray* tcoords, vtkFloatArray* out)
+{
+  const vtkIdType n = poly->GetNumberOfPoints();
+  out->SetNumberOfComponents(2);
   out->SetNumberOfTuples(n);
+  float* sum = out->GetPointer(0);
+  std::fill(sum, sum + 2 * n, 0.0f);
+  std::vector<float> weight(static_cast<std::size_t>(n), 0.0f);
+  vtkDataArray* points = poly->GetPoints()->GetData();
+  const int pc = points->GetNumberOfComponents();
+  const int sc = tcoords->GetNumberOfComponents();
+  std::vector<float> floatPoints;
+  std::vector<double> doublePoints;
+  std::vector<float> floatCoords;
+  std::vector<double> doubleCoords;
+  const bool doubleP = points->GetDataType() == VTK_DOUBLE;
+  const bool doubleC = tcoords->GetDataType() == VTK_DOUBLE;
+  if (doubleP && doubleC)
+  {
+    AddTriangleMetrics(poly, ValuesOf(points, doublePoints), pc, ValuesOf(tcoords, doubleCoords),
+      sc, sum, weight.data());
+  }
+  else if (doubleP)
+  {
+    AddTriangleMetrics(poly, ValuesOf(points, doublePoints), pc, ValuesOf(tcoords, floatCoords), sc,
+      sum, weight.data());
+  }
+  else if (doubleC)
+  {
+    AddTriangleMetrics(poly, ValuesOf(points, floatPoints), pc, ValuesOf(tcoords, doubleCoords), sc,
+      sum, weight.data());
+  }
+  else
+  {
+    AddTriangleMetrics(poly, ValuesOf(points, floatPoints), pc, ValuesOf(tcoords, floatCoords), sc,
+      sum, weight.data());
+  }
   for (vtkIdType i = 0; i < n; ++i)
   {
-    const std::size_t k = static_cast<std::size_t>(i);
-    const glm::dvec3 H = weight[k] > 0.0 ? sum[k] / weight[k] : glm::dvec3(0.5, 0.0, 0.5);
-    out->SetTuple3(i, H.x, H.y, H.z);
+    const float w = weight[static_cast<std::size_t>(i)];
+    sum[2 * i] = w > 0.0f ? sum[2 * i] / w : 0.5f; // none with area: isotropic
+    sum[2 * i + 1] = w > 0.0f ? sum[2 * i + 1] / w : 0.0f;
   }
 }
 }
@@ -704,9 +767,9 @@ void vtkHatchingPolyDataMapper::ReplaceShaderTCoord(
       {
         // the octaves of each axis follow the coordinates' rates on the surface
         // (vtkHatching::OctaveAxes of the pattern axes, per vertex)
-        vsDec += "in vec3 hatchTCoordMetricMC;\nout float hatchOctaveAxesVSOutput;\n";
+        vsDec += "in vec2 hatchTCoordMetricMC;\nout float hatchOctaveAxesVSOutput;\n";
         vsImpl += "{\n"
-                  "  vec3 H = hatchTCoordMetricMC;\n"
+                  "  vec3 H = vec3(hatchTCoordMetricMC, 1.0 - hatchTCoordMetricMC.x);\n"
                   "  vec2 mx = hatchPatternMatrix.xy;\n"
                   "  vec2 my = hatchPatternMatrix.zw;\n"
                   "  float qx = dot(mx, vec2(H.x * mx.x + H.y * mx.y, H.y * mx.x + H.z * mx.y));\n"
