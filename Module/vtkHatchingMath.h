@@ -706,9 +706,9 @@ inline bool TriangleTCoordMetric(const glm::dvec3 p[3], const glm::dvec2 st[3], 
 /**
  * The per-axis octave measure of pattern coordinates st = (m.xy . (s, t), m.zw . (s, t))
  * (the style's pattern matrix m) on texture coordinates of metric H
- * (TriangleTCoordMetric; the mapper passes (H_ss, H_st), the trace being 1): log2(|grad st.y| / |grad st.x|) along the surface (GLSL: the
- * vertex shader's hatchOctaveAxesVSOutput). OctaveExtra rounds it to the extra octaves
- * of each axis.
+ * (TriangleTCoordMetric; the mapper passes (H_ss, H_st), the trace being 1):
+ * log2(|grad st.y| / |grad st.x|) along the surface (GLSL: the vertex shader's
+ * hatchOctaveAxesVSOutput). OctaveExtra rounds it to the extra octaves of each axis.
  */
 inline float OctaveAxes(const glm::vec3& H, const glm::vec4& m)
 {
