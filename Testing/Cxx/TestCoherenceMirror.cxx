@@ -15,9 +15,13 @@
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTestUtilities.h"
 
+#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
+#include "vtkPointData.h"
 #include "vtkProperty.h"
+#include "vtkStripper.h"
+#include "vtkTriangleFilter.h"
 
 #include <cmath>
 #include <iostream>
@@ -128,6 +132,48 @@ int TestCoherenceMirror(int, char*[])
            << "x: GPU ink within 0.02 of the octave mirror (max difference " << maxError << ")";
       ok &= Check(maxError < 0.02, what.str());
     }
+  }
+  // The per-vertex metric from every kind of cell and point type: the stretched quad as
+  // triangle strips and with double points draws the quads' picture (a misread metric
+  // would stretch the strokes and change most pixels).
+  {
+    style->SetModeToStrokeMap();
+    style->SetThreshold(vtkHatchingStyle::Antialiased);
+    scene.Actor->GetProperty()->SetColor(0.5, 0.5, 0.5);
+    vtkHatchingTest::LookAtQuad(scene.Renderer, 0.4);
+    scene.Window->Render();
+    vtkSmartPointer<vtkImageData> quads = vtkHatchingTest::Capture(scene.Window);
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputConnection(plane->GetOutputPort());
+    vtkNew<vtkStripper> strips;
+    strips->SetInputConnection(triangles->GetOutputPort());
+    vtkNew<vtkPlaneSource> doublePlane;
+    doublePlane->SetOrigin(plane->GetOrigin());
+    doublePlane->SetPoint1(plane->GetPoint1());
+    doublePlane->SetPoint2(plane->GetPoint2());
+    doublePlane->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+    const std::pair<const char*, vtkAlgorithm*> inputs[] = { { "triangle strips", strips },
+      { "double points", doublePlane } };
+    for (const auto& input : inputs)
+    {
+      scene.Mapper->SetInputConnection(input.second->GetOutputPort());
+      scene.Window->Render();
+      vtkSmartPointer<vtkImageData> other = vtkHatchingTest::Capture(scene.Window);
+      long differ = 0;
+      const vtkIdType n = quads->GetNumberOfPoints();
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        differ += std::abs(quads->GetPointData()->GetScalars()->GetComponent(i, 0) -
+                    other->GetPointData()->GetScalars()->GetComponent(i, 0)) > 64.0
+          ? 1
+          : 0;
+      }
+      const double share = static_cast<double>(differ) / static_cast<double>(n);
+      ok &= Check(share < 0.01 && vtkHatchingTest::MeanInk(quads) > 0.2,
+        std::string("the stretched quad as ") + input.first + " draws the quads' strokes (" +
+          std::to_string(100.0 * share) + "% of the pixels differ)");
+    }
+    scene.Mapper->SetInputConnection(plane->GetOutputPort());
   }
   // the stretched case's extra octaves, as the mirror computes them
   const glm::vec2 extra = vtkHatching::OctaveExtra(glm::vec2(0.25f, 1.0f));
