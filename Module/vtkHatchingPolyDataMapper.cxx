@@ -93,9 +93,17 @@ template <typename PointType, typename CoordType>
 void AddTriangleMetrics(vtkPolyData* poly, const PointType* xyz, int pc, const CoordType* st,
   int sc, float* sum, float* weight)
 {
+  const vtkIdType n = poly->GetNumberOfPoints();
   auto addTriangle = [&](vtkIdType i0, vtkIdType i1, vtkIdType i2)
   {
     const vtkIdType ids[3] = { i0, i1, i2 };
+    for (const vtkIdType id : ids)
+    {
+      if (id < 0 || id >= n)
+      {
+        return; // a malformed cell: no metric from it (and no read past the arrays)
+      }
+    }
     glm::dvec3 p[3];
     glm::dvec2 c[3];
     for (int k = 0; k < 3; ++k)
