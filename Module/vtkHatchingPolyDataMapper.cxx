@@ -81,11 +81,6 @@ constexpr int KeyLightmapArray = 1 << 26;
 constexpr int KeyLightmapImage = 1 << 27;
 constexpr int KeyPaperImage = 1 << 28;
 
-// The metric of the texture coordinates at every point (vtkHatching::TriangleTCoordMetric
-// of the triangles around it, weighted by their areas; (1/2, 0, 1/2) where none has
-// area), from which the vertex shader takes the per-axis octaves of the style's pattern
-// axes (vtkHatching::OctaveAxes). Computed when the buffers are built, so the fragment
-// shader takes one input instead of the position's derivatives and a log2 per pixel.
 // Adds every triangle's metric (times its area) into the sums of its corners, metric
 // as (H_ss, H_st), H_tt being 1 - H_ss, and the areas into weight. Points xyz and
 // coordinates st of the types that the arrays hold, `pc` and `sc` components each.
@@ -148,7 +143,7 @@ void AddTriangleMetrics(vtkPolyData* poly, const PointType* xyz, int pc, const C
   }
 }
 
-// The values of a float or double array in place, or a double copy of other types.
+// The values of an array of T in place, or a copy as T of an array of another type.
 template <typename T>
 const T* ValuesOf(vtkDataArray* array, std::vector<T>& copy)
 {
@@ -949,10 +944,6 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   if (this->Coordinates == vtkHatchingStyle::TextureCoordinates)
   {
     unit = TCoordUnit;
-    if (program->IsUniformUsed("hatchVertexScale"))
-    {
-      this->SetObjectSpaceParameters(program); // the model position, for the octaves
-    }
   }
   else if (this->Coordinates == vtkHatchingStyle::ObjectSpace)
   {

@@ -253,7 +253,7 @@ protected:
   IllustrationInputs IllustrationChecked;
   std::string IllustrationCheckedArray; // the lightmap array name of that check
   std::string LightmapArrayBuilt;       // the array in the buffers
-  bool OctaveAxesBuilt = false;         // the buffers hold hatchOctaveAxesMC
+  bool OctaveAxesBuilt = false;         // the buffers hold hatchTCoordMetricMC
   vtkSmartPointer<vtkTextureObject> LightmapTexture;
   vtkSmartPointer<vtkTextureObject> PaperTexture;
   vtkImageData* LightmapUploaded = nullptr; // image and time of the uploads

@@ -28,7 +28,7 @@ flat in float hatchOctaveShareVSOutput; // share of octave k + 1's strokes that 
 uniform float hatchOctaveTable[HATCH_OCTAVE_ROWS * HATCH_OCTAVE_COLUMNS];
 
 #if defined(HATCH_OCTAVE_AXES)
-// log2(|grad t| / |grad s|) along the surface, per vertex (vtkHatching::TriangleOctaveAxes)
+// log2(|grad st.y| / |grad st.x|) along the surface, per vertex (vtkHatching::OctaveAxes)
 in float hatchOctaveAxesVSOutput;
 #endif
 
