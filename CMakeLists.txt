@@ -55,6 +55,7 @@ find_package(glm REQUIRED)
 message(STATUS "vtkHatching: building against VTK ${VTK_VERSION} (${VTK_DIR})")
 # read by quickstart.sh to choose how to render headless
 file(WRITE "${CMAKE_BINARY_DIR}/vtk-version.txt" "${VTK_VERSION}\n")
+include("${CMAKE_CURRENT_SOURCE_DIR}/CMake/vtkHatchingRenderWindow.cmake")
 
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # our code only: VTK's headers come in as system headers

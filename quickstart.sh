@@ -5,7 +5,7 @@
 #
 # Environment: BUILD_DIR (default ./build), VTK_DIR (a VTK other than Debian's),
 # JOBS (default: number of cores), SKIP_APT=1 to install nothing,
-# SKIP_PARAVIEW=1 not to install ParaView (the `paraview` tests then report skipped).
+# SKIP_PARAVIEW=1 neither to install ParaView nor to declare the `paraview` tests.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -77,17 +77,23 @@ unpack_paraview_python
 cmake_args=(-S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release)
 [ -n "${VTK_DIR:-}" ] && cmake_args+=("-DVTK_DIR=$VTK_DIR")
 [ -n "$paraview_python" ] && cmake_args+=("-DVTKHATCHING_PARAVIEW_PYTHON=$paraview_python")
+# SKIP_PARAVIEW=1: the ParaView plugin's tests are not declared (rather than skipped)
+[ "${SKIP_PARAVIEW:-0}" = 1 ] && cmake_args+=(-DVTKHATCHING_TEST_PARAVIEW=OFF)
 cmake "${cmake_args[@]}"
 cmake --build "$build" -j "$jobs"
 
-# 3. headless rendering: VTK >= 9.4 renders through OSMesa with no display at all;
-#    Debian's VTK 9.1 is built for X only and gets one Xvfb for the whole run.
+# 3. headless rendering, from the window VTK renders through (CMake wrote it, read from
+#    VTK's vtkRenderingOpenGLConfigure.h): a VTK built for OSMesa (or EGL) needs no display
+#    on any version; VTK >= 9.4 chooses the window at run time and gets OSMesa when Mesa
+#    has it; a VTK built for X alone (Debian's 9.1) gets one Xvfb for the whole run.
 headless=()
 vtk_version="$(cat "$build/vtk-version.txt")"
-vtk_minor="$(echo "$vtk_version" | awk -F. '{ printf "%d%03d", $1, $2 }')"
-if [ "$vtk_minor" -ge 9004 ] && ldconfig -p 2> /dev/null | grep -q libOSMesa; then
+vtk_window="$(cat "$build/vtk-window.txt" 2> /dev/null || echo X)"
+if [ "$vtk_window" = OSMesa ] || [ "$vtk_window" = EGL ]; then
+  echo "quickstart: VTK $vtk_version, rendering through $vtk_window with no display"
+elif [ "$vtk_window" = runtime ] && ldconfig -p 2> /dev/null | grep -q libOSMesa; then
   export VTK_DEFAULT_OPENGL_WINDOW=vtkOSOpenGLRenderWindow
-  echo "quickstart: VTK $vtk_version, rendering through OSMesa"
+  echo "quickstart: VTK $vtk_version, rendering through OSMesa with no display"
 elif [ -z "${DISPLAY:-}" ]; then
   headless=(xvfb-run -a -s "-screen 0 1280x1024x24")
   echo "quickstart: VTK $vtk_version, rendering under Xvfb"

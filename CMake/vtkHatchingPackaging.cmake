@@ -31,10 +31,24 @@ set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://github.com/vtkhatching/vtkhatching")
 include(CPack)
 
 # Check (label `cli`): build the .deb, inspect it, unpack it and run vtkhatch and the
-# Python package from the unpacked tree.
-if (BUILD_TESTING AND TARGET vtkhatch)
-  find_program(VTKHATCHING_DPKG_DEB dpkg-deb)
-  mark_as_advanced(VTKHATCHING_DPKG_DEB)
+# Python package from the unpacked tree. The package depends on Debian's VTK packages,
+# so the check applies only to a build against Debian's VTK (a VTK_DIR that a Debian
+# package installed); against another VTK it is not declared, and configure says so.
+find_program(VTKHATCHING_DPKG_DEB dpkg-deb)
+find_program(VTKHATCHING_DPKG_QUERY dpkg-query)
+mark_as_advanced(VTKHATCHING_DPKG_DEB VTKHATCHING_DPKG_QUERY)
+set(vtkhatching_vtk_is_debian OFF)
+if (VTKHATCHING_DPKG_QUERY)
+  execute_process(COMMAND "${VTKHATCHING_DPKG_QUERY}" -S "${VTK_DIR}/vtk-config.cmake"
+    RESULT_VARIABLE _vtkhatching_rc OUTPUT_QUIET ERROR_QUIET)
+  if (_vtkhatching_rc EQUAL 0)
+    set(vtkhatching_vtk_is_debian ON)
+  endif ()
+endif ()
+if (BUILD_TESTING AND TARGET vtkhatch AND NOT vtkhatching_vtk_is_debian)
+  message(STATUS "vtkHatching: the Debian package check does not apply: VTK (${VTK_DIR}) is not Debian's")
+endif ()
+if (BUILD_TESTING AND TARGET vtkhatch AND vtkhatching_vtk_is_debian)
   add_test(NAME vtkhatching-DebianPackage
     COMMAND "${CMAKE_COMMAND}"
       "-DBUILD_DIR=${CMAKE_BINARY_DIR}"

@@ -1,6 +1,9 @@
 # Under Xvfb, retry refused X connections instead of aborting (see the source). VTK's
-# test functions preload `_vtk_testing_ld_preload` into every test they declare.
-find_package(X11 QUIET)
+# test functions preload `_vtk_testing_ld_preload` into every test they declare. Only for
+# a VTK that renders through X: with OSMesa or EGL nothing opens a display.
+if (VTKHATCHING_VTK_WINDOW STREQUAL "X" OR VTKHATCHING_VTK_WINDOW STREQUAL "runtime")
+  find_package(X11 QUIET)
+endif ()
 if (X11_FOUND AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   add_library(vtkHatchingXOpenDisplayRetry MODULE XDisplayRetry/vtkHatchingXOpenDisplayRetry.c)
   target_include_directories(vtkHatchingXOpenDisplayRetry PRIVATE ${X11_INCLUDE_DIR})

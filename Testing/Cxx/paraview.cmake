@@ -7,6 +7,12 @@
 #
 # Debian 12: paraview-dev, and python3-paraview unpacked (it conflicts with
 # python3-vtk9, which libvtk9-dev needs); quickstart.sh sets both up.
+option(VTKHATCHING_TEST_PARAVIEW
+  "Declare the ParaView plugin's tests (they build against ParaView's own VTK)" ON)
+if (NOT VTKHATCHING_TEST_PARAVIEW)
+  message(STATUS "vtkHatching: the paraview tests are not declared (VTKHATCHING_TEST_PARAVIEW=OFF)")
+  return ()
+endif ()
 set(VTKHATCHING_PARAVIEW_DIR "" CACHE PATH
   "Folder of paraview-config.cmake for the ParaView tests; empty: look for one under /usr")
 set(VTKHATCHING_PARAVIEW_PYTHON "" CACHE PATH

@@ -148,10 +148,13 @@ vtkhatch_test(error-view EXIT 2 MATCH "bad value 'side' for --view: expected \\+
   ARGS --view side "${d}/sphere.vtp" @OUT@)
 vtkhatch_test(error-output-name EXIT 2 MATCH "must end in \\.png" ARGS "${d}/sphere.vtp" "${d}/out.jpg")
 vtkhatch_test(error-no-output EXIT 2 MATCH "no output file" ARGS "${d}/sphere.vtp")
-if (VTK_VERSION VERSION_LESS "9.4" AND NOT APPLE AND NOT WIN32)
-  # VTK before 9.4 on Linux renders through X only: no DISPLAY, a clear message
+if (VTKHATCHING_VTK_WINDOW STREQUAL "X" AND NOT APPLE AND NOT WIN32)
+  # a VTK built for X alone cannot draw without a display: no DISPLAY, a clear message
   vtkhatch_test(error-no-display EXIT 3 NO_DISPLAY MATCH "DISPLAY is not set: run under `xvfb-run"
     ARGS ${small} "${d}/sphere.vtp" @OUT@)
+elseif (VTKHATCHING_VTK_WINDOW STREQUAL "OSMesa" OR VTKHATCHING_VTK_WINDOW STREQUAL "EGL")
+  # a VTK built for OSMesa or EGL alone needs no display: it draws with DISPLAY unset
+  vtkhatch_test(no-display EXIT 0 NO_DISPLAY INK 0.02 0.6 ARGS ${small} "${d}/sphere.vtp" @OUT@)
 endif ()
 vtkhatch_test(error-write EXIT 3 MATCH "cannot write .*no-such-folder"
   ARGS ${small} "${d}/sphere.vtp" "${d}/no-such-folder/out.png")
