@@ -122,6 +122,11 @@ if (VTKHATCHING_BUILD_EXAMPLES)
   add_subdirectory(Examples)
 endif ()
 
+# the README's and Documentation/'s code blocks and links (label docs)
+if (BUILD_TESTING)
+  add_subdirectory(Testing/Docs)
+endif ()
+
 # `cpack -G DEB` in the build tree (CMake/vtkHatchingPackaging.cmake)
 include("${CMAKE_CURRENT_SOURCE_DIR}/CMake/vtkHatchingPackaging.cmake")
 
