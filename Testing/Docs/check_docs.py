@@ -228,8 +228,9 @@ def check_shell(source, build):
     top = repository_names(source)
     known_labels = labels(source)
     cmake_words = None
-    vtkhatch_source = open(os.path.join(source, "Utilities", "vtkhatch", "vtkhatch.cxx"),
-                           encoding="utf-8").read()
+    # the command line's options, wherever its source lives
+    vtkhatch_source = "".join(open(p, encoding="utf-8").read()
+                              for p in source_files(source, ("vtkhatch.cxx",)))
     count = 0
 
     def repository_path(word):
