@@ -24,7 +24,8 @@ if (vtkhatching_python_wrapped)
   add_test(NAME vtkHatching-DocsPython
     COMMAND "${Python3_EXECUTABLE}" "${vtkhatching_docs_check}" python
       --source "${CMAKE_SOURCE_DIR}" --python "${Python3_EXECUTABLE}")
-  set_tests_properties(vtkHatching-DocsPython PROPERTIES LABELS docs TIMEOUT 300
+  # also labelled python: it needs the package (and runs where the python tests run)
+  set_tests_properties(vtkHatching-DocsPython PROPERTIES LABELS "docs;python" TIMEOUT 300
     ENVIRONMENT "${vtkhatching_python_env}")
 endif ()
 
