@@ -10,11 +10,17 @@ if (NOT Python3_EXECUTABLE)
 endif ()
 
 set(vtkhatching_docs_check "${CMAKE_CURRENT_SOURCE_DIR}/check_docs.py")
+# build/... paths of the pages are checked in this build folder when it builds what the
+# pages describe (the Python package's folder, for one)
+set(vtkhatching_docs_build)
+if (vtkhatching_python_wrapped)
+  set(vtkhatching_docs_build --build "${CMAKE_BINARY_DIR}")
+endif ()
 foreach (check IN ITEMS Links Copies Shell)
   string(TOLOWER "${check}" what)
   add_test(NAME vtkHatching-Docs${check}
     COMMAND "${Python3_EXECUTABLE}" "${vtkhatching_docs_check}" ${what}
-      --source "${CMAKE_SOURCE_DIR}" --build "${CMAKE_BINARY_DIR}")
+      --source "${CMAKE_SOURCE_DIR}" ${vtkhatching_docs_build})
   set_tests_properties(vtkHatching-Docs${check} PROPERTIES LABELS docs TIMEOUT 60
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 endforeach ()
