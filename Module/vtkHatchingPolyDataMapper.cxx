@@ -13,13 +13,17 @@
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationObjectBaseVectorKey.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLCellToVTKCellMap.h"
 #include "vtkOpenGLError.h" // also brings in the GL loader (glew in 9.1, glad in 9.4+)
 #include "vtkOpenGLHelper.h"
+#include "vtkOpenGLRenderPass.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLVertexBufferObject.h"
 #include "vtkOpenGLVertexBufferObjectCache.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
@@ -27,7 +31,9 @@
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkShader.h"
 #include "vtkShaderProgram.h"
+#include "vtkShadowMapPass.h"
 #include "vtkStringArray.h"
 #include "vtkTextureObject.h"
 #include "vtkWindow.h"
@@ -209,6 +215,61 @@ void ComputeTCoordMetric(vtkPolyData* poly, vtkDataArray* tcoords, vtkFloatArray
     sum[2 * i] = w > 0.0f ? sum[2 * i] / w : 0.5f; // none with area: isotropic
     sum[2 * i + 1] = w > 0.0f ? sum[2 * i + 1] / w : 0.0f;
   }
+}
+}
+
+namespace
+{
+// Compile (through the render window's cache) copies of `shaders`: the cache keeps the
+// program under the text VTK's own call will produce, which then finds it compiled.
+bool Compiles(vtkOpenGLRenderWindow* renWin, std::map<vtkShader::Type, vtkShader*>& shaders)
+{
+  std::map<vtkShader::Type, vtkShader*> copies;
+  vtkNew<vtkShader> vertex;
+  vtkNew<vtkShader> fragment;
+  vtkNew<vtkShader> geometry;
+  vertex->SetType(vtkShader::Vertex);
+  fragment->SetType(vtkShader::Fragment);
+  geometry->SetType(vtkShader::Geometry);
+  vertex->SetSource(shaders[vtkShader::Vertex]->GetSource());
+  fragment->SetSource(shaders[vtkShader::Fragment]->GetSource());
+  geometry->SetSource(shaders[vtkShader::Geometry]->GetSource());
+  copies[vtkShader::Vertex] = vertex;
+  copies[vtkShader::Fragment] = fragment;
+  copies[vtkShader::Geometry] = geometry;
+  return renWin->GetShaderCache()->ReadyShaderProgram(copies) != nullptr;
+}
+
+// A vtkShadowMapPass is among the render passes drawing `act` (they list themselves
+// in its property keys while they render).
+bool UnderShadowMapPass(vtkActor* act)
+{
+  vtkInformation* keys = act->GetPropertyKeys();
+  vtkInformationObjectBaseVectorKey* passes = vtkOpenGLRenderPass::RenderPasses();
+  if (!keys || !keys->Has(passes))
+  {
+    return false;
+  }
+  for (int i = 0; i < keys->Length(passes); ++i)
+  {
+    if (vtkShadowMapPass::SafeDownCast(keys->Get(passes, i)))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// A program that compiles and draws nothing (the superclass needs one).
+void SetEmptyProgram(std::map<vtkShader::Type, vtkShader*>& shaders)
+{
+  shaders[vtkShader::Vertex]->SetSource("//VTK::System::Dec\n"
+                                        "in vec4 vertexMC;\n"
+                                        "void main() { gl_Position = vertexMC; }\n");
+  shaders[vtkShader::Fragment]->SetSource("//VTK::System::Dec\n"
+                                          "//VTK::Output::Dec\n"
+                                          "void main() { discard; }\n");
+  shaders[vtkShader::Geometry]->SetSource("");
 }
 }
 
@@ -603,7 +664,7 @@ bool vtkHatchingPolyDataMapper::GetNeedToRebuildShaders(
 //------------------------------------------------------------------------------
 bool vtkHatchingPolyDataMapper::IsHatchedPrimitive(vtkActor* act) const
 {
-  if (!this->Hatching || this->DrawingVertices)
+  if (!this->Hatching || this->DrawingVertices || this->ShaderFailed())
   {
     return false;
   }
@@ -616,11 +677,74 @@ bool vtkHatchingPolyDataMapper::IsHatchedPrimitive(vtkActor* act) const
 }
 
 //------------------------------------------------------------------------------
+bool vtkHatchingPolyDataMapper::ShaderFailed() const
+{
+  return this->FailedShaderKeyTime != 0 &&
+    this->FailedShaderKeyTime == this->ShaderKeyTime.GetMTime();
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::BuildShaders(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+{
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  this->HatchedShaderBuilt = false;
+  // vtkShadowMapPass adds code reading vertexVC to the lighting code, and VTK declares
+  // vertexVC only for lit surfaces: an unlit surface under it does not compile, with
+  // VTK's own mapper either (VTK 9.1)
+  if (this->IsHatchedPrimitive(act) && !act->GetProperty()->GetLighting() &&
+    UnderShadowMapPass(act))
+  {
+    if (!this->WarnedUnlitShadows)
+    {
+      this->WarnedUnlitShadows = true;
+      vtkWarningMacro("An unlit surface under vtkShadowMapPass cannot be drawn (VTK's "
+                      "shadow code needs its lighting code): the surface is left out. "
+                      "Turn lighting on to draw it with shadows.");
+    }
+    SetEmptyProgram(shaders);
+    return;
+  }
+  this->Superclass::BuildShaders(shaders, ren, act);
+  // vtkOpenGLPolyDataMapper::UpdateShaders reads the modification time of the program
+  // the shader cache returns without checking it (VTK 9.1): a program that does not
+  // compile is a null dereference there, on this frame or the next. So the program is
+  // compiled here first (the cache then returns it to the superclass without compiling
+  // again). A hatching program that fails gives the stock one until the settings change;
+  // if that fails too, a program that draws nothing.
+  if (!renWin || Compiles(renWin, shaders))
+  {
+    return;
+  }
+  if (this->HatchedShaderBuilt)
+  {
+    vtkErrorMacro("The hatching shader failed to compile for these settings (mode "
+      << this->Style->GetMode() << ", threshold " << this->Style->GetEffectiveThreshold()
+      << ", coordinates " << this->Coordinates << ", shader key " << this->ShaderKey
+      << "); the surface is drawn with VTK's own shading until the settings change.");
+    this->FailedShaderKeyTime = this->ShaderKeyTime.GetMTime();
+    this->HatchedShaderBuilt = false;
+    for (auto& shader : shaders)
+    {
+      shader.second->SetSource("");
+    }
+    this->Superclass::BuildShaders(shaders, ren, act);
+    if (Compiles(renWin, shaders))
+    {
+      return;
+    }
+  }
+  vtkErrorMacro("VTK's own shader for this draw failed to compile as well; it is left out.");
+  SetEmptyProgram(shaders);
+}
+
+//------------------------------------------------------------------------------
 void vtkHatchingPolyDataMapper::ReplaceShaderLight(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
 {
   ++this->ShaderBuildCount;
   const bool hatched = this->IsHatchedPrimitive(act);
+  this->HatchedShaderBuilt = hatched;
   if (hatched)
   {
     // Declarations go before VTK's lighting uniforms, which consume the tag.
@@ -1868,7 +1992,7 @@ void vtkHatchingPolyDataMapper::AddIllustrationDeclarations(std::ostream& dec)
       << (this->PaperImage ? "#define HATCH_PAPER_IMAGE\n" : "")
       << (this->PaperImage && this->PaperOnSurface ? "#define HATCH_PAPER_SURFACE\n" : "")
       << vtkHatchingIllustrationFS << "\n";
-  if (this->Lightmap != 0 && !this->UseOctaves())
+  if (this->Lightmap != 0 && !this->UseOctaves() && !this->UseTonalArtMap())
   {
     // the detail is an octave shift: the octave code at the pattern's own size
     dec << "#define HATCH_OCTAVES\n#define HATCH_OCTAVE_FIXED\n" << vtkHatchingOctavesFS << "\n";

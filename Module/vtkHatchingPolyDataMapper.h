@@ -157,6 +157,10 @@ protected:
     std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
+  /// Compiles the hatching program before the superclass does; on failure, an error
+  /// and the stock program (see FailedShaderKeyTime).
+  void BuildShaders(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
 
   /// Warn about empty data, missing normals or texture coordinates, once per input.
   void CheckInput();
@@ -276,6 +280,12 @@ protected:
 
   int ShaderKey = -1;
   vtkTimeStamp ShaderKeyTime;
+  // the shader key time whose hatching program failed to compile (0: none): drawn
+  // without hatching until the key changes
+  vtkMTimeType FailedShaderKeyTime = 0;
+  bool HatchedShaderBuilt = false; // the program being built hatches
+  bool WarnedUnlitShadows = false;
+  bool ShaderFailed() const;
   // the tone curve's code is in the shader from the first frame with a gamma or a curve
   // on, and stays (see ComputeShaderKey)
   bool ToneCurveCompiled = false;

@@ -22,6 +22,11 @@ float hatchTamLevelOf(vec2 st)
   vec2 dx = dFdx(st) * size;
   vec2 dy = dFdy(st) * size;
   float lod = 0.5 * log2(max(max(dot(dx, dx), dot(dy, dy)), 1e-24));
+#if defined(HATCH_LIGHTMAP)
+  // a lightmap asks for coarser strokes where its detail is below 1: each octave of the
+  // shift (negative, vtkHatchingIllustrationFS.glsl) is one coarser level
+  lod -= hatchDetailShift;
+#endif
   return clamp(lod, 0.0, hatchTamLevels - 1.0);
 }
 

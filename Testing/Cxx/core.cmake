@@ -19,5 +19,6 @@ vtkhatching_add_tests(core
   TestHatchingFactory.cxx,NO_VALID
   TestHatchingBadInput.cxx,NO_VALID
   TestHatchingShaderPaths.cxx,NO_VALID
+  TestHatchingCombinations.cxx,NO_VALID
   TestStrokeMapSource.cxx,NO_VALID
   )
