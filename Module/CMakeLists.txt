@@ -49,10 +49,20 @@ foreach (file IN LISTS shader_files)
   list(APPEND shader_headers "${header}")
 endforeach ()
 
+# Classes used by the mapper alone: not installed, not wrapped.
+set(private_classes
+  vtkHatchingShaderComposer)
+set(private_sources)
+set(private_headers)
+foreach (class IN LISTS private_classes)
+  list(APPEND private_sources "${class}.cxx")
+  list(APPEND private_headers "${class}.h")
+endforeach ()
+
 vtk_module_add_module(vtkHatching::Hatching
   CLASSES ${classes}
   NOWRAP_HEADERS ${nowrap_headers}
-  SOURCES ${shader_sources}
-  PRIVATE_HEADERS ${shader_headers})
+  SOURCES ${shader_sources} ${private_sources}
+  PRIVATE_HEADERS ${shader_headers} ${private_headers})
 
 vtk_module_link(vtkHatching::Hatching PUBLIC glm::glm)

@@ -3,6 +3,7 @@
 
 #include "vtkHatchingMath.h"
 #include "vtkHatchingRegionTable.h"
+#include "vtkHatchingShaderComposer.h"
 #include "vtkHatchingStyle.h"
 
 #include "vtkAOSDataArrayTemplate.h"
@@ -36,17 +37,8 @@
 #include "vtkShadowMapPass.h"
 #include "vtkStringArray.h"
 #include "vtkTextureObject.h"
+#include "vtkVersion.h"
 #include "vtkWindow.h"
-
-// shader snippets, embedded at build time from glsl/*.glsl
-#include "vtkHatchingCoordinatesFS.h"
-#include "vtkHatchingIllustrationFS.h"
-#include "vtkHatchingInkFS.h"
-#include "vtkHatchingOctavesFS.h"
-#include "vtkHatchingRegionsFS.h"
-#include "vtkHatchingTonalArtMapFS.h"
-#include "vtkHatchingToneCurveFS.h"
-#include "vtkHatchingToneFS.h"
 
 #include <algorithm>
 #include <cmath>
@@ -275,6 +267,7 @@ void SetEmptyProgram(std::map<vtkShader::Type, vtkShader*>& shaders)
 
 //------------------------------------------------------------------------------
 vtkHatchingPolyDataMapper::vtkHatchingPolyDataMapper()
+  : ShaderState(new vtkHatchingShaderState)
 {
   this->Style = vtkSmartPointer<vtkHatchingStyle>::New();
 }
@@ -684,6 +677,52 @@ bool vtkHatchingPolyDataMapper::ShaderFailed() const
 }
 
 //------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::ComputeShaderState(vtkRenderer* ren, vtkActor* act)
+{
+  vtkHatchingStyle* style = this->Style;
+  vtkHatchingShaderState& state = *this->ShaderState;
+  state = vtkHatchingShaderState();
+  state.StrokeMap = style->GetMode() == vtkHatchingStyle::StrokeMap;
+  state.LineScreen = !state.StrokeMap && style->GetScreen() == vtkHatchingStyle::LineScreen;
+  state.Threshold = style->GetEffectiveThreshold();
+  state.Coordinates = this->Coordinates;
+  // VTK's state for this primitive, as its own shader code reads it: lighting code runs
+  // for a light complexity above 0 (VTK takes 0 for no lights unless PBR), and the
+  // vertex shader declares normalMC when it lights with 3-component point normals
+  const auto info = this->PrimitiveInfo.find(this->LastBoundBO);
+  const int complexity = info != this->PrimitiveInfo.end() ? info->second.LastLightComplexity : 0;
+  const int lights = info != this->PrimitiveInfo.end() ? info->second.LastLightCount : 0;
+  const bool pbr = act->GetProperty()->GetInterpolation() == VTK_PBR;
+  state.Lit = complexity > 0 && (pbr || lights > 0);
+  state.NormalMC = this->Coordinates == vtkHatchingStyle::ObjectSpace && this->HaveNormals &&
+    complexity > 0 && this->VBOs->GetNumberOfComponents("normalMC") == 3;
+  state.Octaves = this->UseOctaves();
+  state.OctaveAxes = this->UseOctaveAxes();
+  state.TonalArtMap = this->UseTonalArtMap();
+  state.Lightmap = this->Lightmap;
+  state.PaperImage = this->PaperImage;
+  state.PaperOnSurface = this->PaperOnSurface;
+  state.Tone = this->Tone;
+  state.CellTone = this->CellTone;
+  state.Regions = this->Regions;
+  const int screens = (1 << vtkHatchingRegionTable::CrossHatch) |
+    (1 << vtkHatchingRegionTable::Dots) | (1 << vtkHatchingRegionTable::Stipple);
+  state.RegionScreens = this->Regions && (this->RegionPatterns & screens) != 0;
+  state.RegionMap =
+    this->Regions && (this->RegionPatterns & (1 << vtkHatchingRegionTable::StrokeMap)) != 0;
+  state.InkFromColor = style->GetInkFromColor();
+  state.ToneCurve = this->ToneCurveCompiled;
+  // VTK's edge code (a geometry shader computing emix) runs for the triangles of a
+  // surface with visible edges
+  state.Edges =
+    this->DrawingEdges(ren, act) && this->LastBoundBO == &this->Primitives[PrimitiveTris];
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+  // vtkProperty::EdgeOpacity (VTK 9.4): VTK's edge code fades the edges by it
+  state.EdgeOpacity = state.Edges;
+#endif
+}
+
+//------------------------------------------------------------------------------
 void vtkHatchingPolyDataMapper::BuildShaders(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
 {
@@ -704,6 +743,12 @@ void vtkHatchingPolyDataMapper::BuildShaders(
     }
     SetEmptyProgram(shaders);
     return;
+  }
+  // the primitive being built is bound (LastBoundBO), its light complexity known
+  this->HatchedShaderBuilt = this->IsHatchedPrimitive(act);
+  if (this->HatchedShaderBuilt)
+  {
+    this->ComputeShaderState(ren, act);
   }
   this->Superclass::BuildShaders(shaders, ren, act);
   // vtkOpenGLPolyDataMapper::UpdateShaders reads the modification time of the program
@@ -743,84 +788,13 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
 {
   ++this->ShaderBuildCount;
-  const bool hatched = this->IsHatchedPrimitive(act);
-  this->HatchedShaderBuilt = hatched;
+  const bool hatched = this->HatchedShaderBuilt;
   if (hatched)
   {
     // Declarations go before VTK's lighting uniforms, which consume the tag.
     std::string fs = shaders[vtkShader::Fragment]->GetSource();
-    std::ostringstream dec;
-    dec << this->GetCellAttributeDefines();
-    switch (this->Style->GetEffectiveThreshold())
-    {
-      case vtkHatchingStyle::Seed:
-        dec << "#define HATCH_THRESHOLD_SEED\n";
-        break;
-      case vtkHatchingStyle::Antialiased:
-        dec << "#define HATCH_THRESHOLD_ANTIALIASED\n";
-        break;
-      default:
-        break;
-    }
-    if (this->Coordinates == vtkHatchingStyle::TextureCoordinates)
-    {
-      dec << "#define HATCH_COORDINATES_TCOORD\n";
-    }
-    else if (this->Coordinates == vtkHatchingStyle::CurvatureAligned)
-    {
-      dec << "#define HATCH_COORDINATES_CURVATURE\n";
-    }
-    else if (this->Coordinates == vtkHatchingStyle::ObjectSpace)
-    {
-      dec << "#define HATCH_COORDINATES_OBJECT\n";
-      // VTK's normal code (it runs before this) declares normalMC only when the
-      // normals are used for lighting; otherwise the shader takes facet normals
-      this->UseNormalMC = this->HaveNormals &&
-        shaders[vtkShader::Vertex]->GetSource().find("in vec3 normalMC;") != std::string::npos;
-      if (this->UseNormalMC)
-      {
-        dec << "#define HATCH_HAVE_NORMALS\n";
-      }
-    }
-    if (this->UseOctaveAxes())
-    {
-      dec << "#define HATCH_OCTAVE_AXES\n";
-    }
-    if (this->Style->GetMode() == vtkHatchingStyle::Halftone)
-    {
-      dec << "#define HATCH_HALFTONE\n";
-      if (this->Style->GetScreen() == vtkHatchingStyle::LineScreen)
-      {
-        dec << "#define HATCH_LINE_SCREEN\n";
-      }
-    }
-    if (fs.find("float emix") != std::string::npos)
-    {
-      // surface with edges (VTK's edge code ran before this): the edges keep their
-      // colour over the hatching; 9.4+ also fade them by an edge opacity
-      dec << "#define HATCH_EDGE_MIX "
-          << (fs.find("edgeOpacity") != std::string::npos ? "(emix * edgeOpacity)" : "emix")
-          << "\n";
-    }
-    if (this->Style->GetInkFromColor())
-    {
-      dec << "#define HATCH_INK_FROM_COLOR\n";
-    }
-    if (this->Tone == vtkHatchingStyle::ToneFromData)
-    {
-      dec << "#define HATCH_TONE_DATA\n";
-    }
-    else if (this->Tone == vtkHatchingStyle::ToneFromDataAndLight)
-    {
-      dec << "#define HATCH_TONE_DATA_LIGHT\n";
-    }
-    dec << vtkHatchingToneFS << "\n";
-    this->AddIllustrationDeclarations(dec); // lightmap and paper (issue illustration)
-    this->AddCoherenceDeclarations(dec);    // octaves and tone curve (issue coherence)
-    dec << vtkHatchingCoordinatesFS << "\n//VTK::Light::Dec\n";
-    vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", dec.str());
-    vtkShaderProgram::Substitute(
-      fs, "//VTK::Light::Dec", this->GetCellAttributeCode() + "//VTK::Light::Dec");
+    vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec",
+      vtkHatchingShaderComposer::FragmentDeclarations(*this->ShaderState) + "//VTK::Light::Dec");
     shaders[vtkShader::Fragment]->SetSource(fs);
   }
 
@@ -831,11 +805,10 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
     // After VTK's lighting code, which ends by writing gl_FragData[0] and re-appends
     // the tag; keep the tag for later passes.
     std::string fs = shaders[vtkShader::Fragment]->GetSource();
-    // VTK's lighting code (not the unlit one) declares `vec3 diffuse =`
-    const std::string lit =
-      fs.find("vec3 diffuse =") != std::string::npos ? "\n#define HATCH_LIT\n" : "";
     vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
-      lit + std::string(vtkHatchingInkFS) + "  //VTK::Light::Impl\n", false);
+      vtkHatchingShaderComposer::FragmentImplementation(*this->ShaderState) +
+        "  //VTK::Light::Impl\n",
+      false);
     shaders[vtkShader::Fragment]->SetSource(fs);
   }
 }
@@ -847,129 +820,25 @@ void vtkHatchingPolyDataMapper::ReplaceShaderTCoord(
   // The stock path passes texture coordinates only when the actor has a texture, so
   // the mapper passes its own inputs under its own names: a copy of the texture
   // coordinates (attribute hatchTCoordMC), or the model position and normal.
-  if (this->IsHatchedPrimitive(act))
+  if (this->HatchedShaderBuilt)
   {
-    std::string vsDec;
-    std::string vsImpl;
-    std::string gsDec;
-    std::string gsImpl;
-    if (this->Tone != vtkHatchingStyle::ToneFromLight && !this->CellTone)
-    {
-      vsDec += "in float hatchToneMC;\nout float hatchToneVSOutput;\n";
-      vsImpl += "hatchToneVSOutput = hatchToneMC;\n";
-      gsDec += "in float hatchToneVSOutput[];\nout float hatchToneGSOutput;\n";
-      gsImpl += "hatchToneGSOutput = hatchToneVSOutput[i];\n";
-    }
-    // issue illustration: the lightmap's values, the texture coordinates of a lightmap
-    // image or of paper on the surface
-    if (this->Lightmap == 1)
-    {
-      vsDec += "in float hatchLightmapMC;\nout float hatchLightmapVSOutput;\n";
-      vsImpl += "hatchLightmapVSOutput = hatchLightmapMC;\n";
-      gsDec += "in float hatchLightmapVSOutput[];\nout float hatchLightmapGSOutput;\n";
-      gsImpl += "hatchLightmapGSOutput = hatchLightmapVSOutput[i];\n";
-    }
-    if (this->Lightmap == 2 || (this->PaperImage && this->PaperOnSurface))
-    {
-      if (this->Coordinates != vtkHatchingStyle::TextureCoordinates)
-      {
-        vsDec += "in vec2 hatchTCoordMC;\n"; // else declared below
-      }
-      vsDec += "out vec2 hatchSurfaceTCoordVSOutput;\n";
-      vsImpl += "hatchSurfaceTCoordVSOutput = hatchTCoordMC;\n";
-      gsDec += "in vec2 hatchSurfaceTCoordVSOutput[];\nout vec2 hatchSurfaceTCoordGSOutput;\n";
-      gsImpl += "hatchSurfaceTCoordGSOutput = hatchSurfaceTCoordVSOutput[i];\n";
-    }
-    if (this->Coordinates == vtkHatchingStyle::ScreenSpace)
-    {
-      // gl_FragCoord needs no input
-    }
-    else if (this->Coordinates == vtkHatchingStyle::TextureCoordinates)
-    {
-      vsDec += "in vec2 hatchTCoordMC;\nout vec2 hatchTCoordVSOutput;\n";
-      vsImpl += "hatchTCoordVSOutput = hatchTCoordMC;\n";
-      gsDec += "in vec2 hatchTCoordVSOutput[];\nout vec2 hatchTCoordGSOutput;\n";
-      gsImpl += "hatchTCoordGSOutput = hatchTCoordVSOutput[i];\n";
-      if (this->UseOctaveAxes())
-      {
-        // the octaves of each axis follow the coordinates' rates on the surface
-        // (vtkHatching::OctaveAxes of the pattern axes, per vertex)
-        vsDec += "in vec2 hatchTCoordMetricMC;\nout float hatchOctaveAxesVSOutput;\n";
-        vsImpl += "{\n"
-                  "  vec3 H = vec3(hatchTCoordMetricMC, 1.0 - hatchTCoordMetricMC.x);\n"
-                  "  vec2 mx = hatchPatternMatrix.xy;\n"
-                  "  vec2 my = hatchPatternMatrix.zw;\n"
-                  "  float qx = dot(mx, vec2(H.x * mx.x + H.y * mx.y, H.y * mx.x + H.z * mx.y));\n"
-                  "  float qy = dot(my, vec2(H.x * my.x + H.y * my.y, H.y * my.x + H.z * my.y));\n"
-                  "  hatchOctaveAxesVSOutput = 0.5 * log2(max(qy, 1e-30) / max(qx, 1e-30));\n"
-                  "}\n";
-        gsDec += "in float hatchOctaveAxesVSOutput[];\nout float hatchOctaveAxesGSOutput;\n";
-        gsImpl += "hatchOctaveAxesGSOutput = hatchOctaveAxesVSOutput[i];\n";
-      }
-    }
-    else if (this->Coordinates == vtkHatchingStyle::CurvatureAligned)
-    {
-      // vtkCurvatureStrokeCoordinates's (u, v), used like texture coordinates
-      vsDec += "in vec2 hatchCurvatureMC;\nout vec2 hatchCurvatureVSOutput;\n";
-      vsImpl += "hatchCurvatureVSOutput = hatchCurvatureMC;\n";
-      gsDec += "in vec2 hatchCurvatureVSOutput[];\nout vec2 hatchCurvatureGSOutput;\n";
-      gsImpl += "hatchCurvatureGSOutput = hatchCurvatureVSOutput[i];\n";
-    }
-    else
-    {
-      // vertexMC may be shifted and scaled by the VBO for precision: undo it, so the
-      // pattern stays fixed to the model whatever the VBO does
-      vsDec += "uniform vec3 hatchVertexShift;\nuniform vec3 hatchVertexScale;\n"
-               "out vec3 hatchPositionVSOutput;\n";
-      vsImpl += "hatchPositionVSOutput = vertexMC.xyz / hatchVertexScale + hatchVertexShift;\n";
-      gsDec += "in vec3 hatchPositionVSOutput[];\nout vec3 hatchPositionGSOutput;\n";
-      gsImpl += "hatchPositionGSOutput = hatchPositionVSOutput[i];\n";
-      if (this->UseNormalMC)
-      {
-        // normalMC is declared by VTK's normal code, which runs before this
-        vsDec += "out vec3 hatchNormalVSOutput;\n";
-        vsImpl += "hatchNormalVSOutput = normalMC;\n";
-        gsDec += "in vec3 hatchNormalVSOutput[];\nout vec3 hatchNormalGSOutput;\n";
-        gsImpl += "hatchNormalGSOutput = hatchNormalVSOutput[i];\n";
-      }
-    }
-    // per-draw constants: the vertex shader passes its uniforms on as flat inputs of the
-    // fragment shader (vtkHatchingToneFS.glsl), cheaper there on llvmpipe
-    std::vector<std::pair<const char*, const char*>> constants{ { "vec4", "hatchPatternMatrix" },
-      { "vec2", "hatchPatternOffset" }, { "float", "hatchSharpness" }, { "vec3", "hatchInkColor" },
-      { "vec3", "hatchPaperColor" } };
-    if (this->Coordinates == vtkHatchingStyle::ObjectSpace ||
-      this->Coordinates == vtkHatchingStyle::CurvatureAligned)
-    {
-      constants.emplace_back("float", "hatchObjectScale");
-    }
-    // (a lightmap and a tonal art map bring the octave code too)
-    if (this->UseOctaves() || this->Lightmap != 0 || this->UseTonalArtMap())
-    {
-      constants.emplace_back("float", "hatchOctaveRate");
-      constants.emplace_back("float", "hatchOctaveShare");
-    }
-    for (const auto& constant : constants)
-    {
-      const std::string type = constant.first;
-      const std::string name = constant.second;
-      vsDec += "uniform " + type + " " + name + ";\nflat out " + type + " " + name + "VSOutput;\n";
-      vsImpl += name + "VSOutput = " + name + ";\n";
-      gsDec += "flat in " + type + " " + name + "VSOutput[];\nflat out " + type + " " + name +
-        "GSOutput;\n";
-      gsImpl += name + "GSOutput = " + name + "VSOutput[i];\n";
-    }
+    const vtkHatchingShaderComposer::Outputs out =
+      vtkHatchingShaderComposer::VertexOutputs(*this->ShaderState);
     std::string vs = shaders[vtkShader::Vertex]->GetSource();
-    vtkShaderProgram::Substitute(vs, "//VTK::TCoord::Dec", vsDec + "//VTK::TCoord::Dec");
-    vtkShaderProgram::Substitute(vs, "//VTK::TCoord::Impl", vsImpl + "//VTK::TCoord::Impl");
+    vtkShaderProgram::Substitute(
+      vs, "//VTK::TCoord::Dec", out.VertexDeclarations + "//VTK::TCoord::Dec");
+    vtkShaderProgram::Substitute(
+      vs, "//VTK::TCoord::Impl", out.VertexImplementation + "//VTK::TCoord::Impl");
     shaders[vtkShader::Vertex]->SetSource(vs);
     // With a geometry shader (edges, wide lines) the varyings pass through it; VTK
     // renames the fragment shader's VSOutput inputs to GSOutput then.
     std::string gs = shaders[vtkShader::Geometry]->GetSource();
     if (!gs.empty())
     {
-      vtkShaderProgram::Substitute(gs, "//VTK::TCoord::Dec", gsDec + "//VTK::TCoord::Dec");
-      vtkShaderProgram::Substitute(gs, "//VTK::TCoord::Impl", gsImpl + "//VTK::TCoord::Impl");
+      vtkShaderProgram::Substitute(
+        gs, "//VTK::TCoord::Dec", out.GeometryDeclarations + "//VTK::TCoord::Dec");
+      vtkShaderProgram::Substitute(
+        gs, "//VTK::TCoord::Impl", out.GeometryImplementation + "//VTK::TCoord::Impl");
       shaders[vtkShader::Geometry]->SetSource(gs);
     }
   }
@@ -1132,27 +1001,6 @@ bool vtkHatchingPolyDataMapper::UseOctaveAxes() const
   return this->UseOctaves() && this->Coordinates == vtkHatchingStyle::TextureCoordinates &&
     !(this->Style->GetMode() == vtkHatchingStyle::Halftone &&
       this->Style->GetScreen() == vtkHatchingStyle::LineScreen);
-}
-
-//------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::AddCoherenceDeclarations(std::ostream& dec)
-{
-  if (this->UseOctaves())
-  {
-    dec << "#define HATCH_OCTAVES\n" << vtkHatchingOctavesFS << "\n";
-  }
-  if (this->UseTonalArtMap())
-  {
-    // the octave snippet for its tone table (the map's filtered tone correction)
-    dec << "#define HATCH_TONAL_ART_MAP\n"
-        << vtkHatchingOctavesFS << "\n"
-        << vtkHatchingTonalArtMapFS << "\n";
-  }
-  if (this->ToneCurveCompiled)
-  {
-    dec << "#define HATCH_TONE_CURVE\n";
-  }
-  dec << vtkHatchingToneCurveFS << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -1700,37 +1548,6 @@ int vtkHatchingPolyDataMapper::ComputeRegionPatterns()
 }
 
 //------------------------------------------------------------------------------
-std::string vtkHatchingPolyDataMapper::GetCellAttributeDefines() const
-{
-  std::string defines;
-  if (this->Regions)
-  {
-    defines += "#define HATCH_REGIONS\n";
-    const int screens = (1 << vtkHatchingRegionTable::CrossHatch) |
-      (1 << vtkHatchingRegionTable::Dots) | (1 << vtkHatchingRegionTable::Stipple);
-    if (this->RegionPatterns & screens)
-    {
-      defines += "#define HATCH_REGION_SCREENS\n";
-    }
-    if (this->RegionPatterns & (1 << vtkHatchingRegionTable::StrokeMap))
-    {
-      defines += "#define HATCH_REGION_MAP\n";
-    }
-  }
-  if (this->CellTone)
-  {
-    defines += "#define HATCH_CELL_TONE\n";
-  }
-  return defines;
-}
-
-//------------------------------------------------------------------------------
-std::string vtkHatchingPolyDataMapper::GetCellAttributeCode() const
-{
-  return this->Regions || this->CellTone ? std::string(vtkHatchingRegionsFS) + "\n" : std::string();
-}
-
-//------------------------------------------------------------------------------
 // Lightmap and paper texture (issue illustration, vtkHatchingIllustrationFS.glsl)
 //------------------------------------------------------------------------------
 namespace
@@ -1977,25 +1794,6 @@ void vtkHatchingPolyDataMapper::ResolveIllustration(bool haveTCoords)
         }
       }
     }
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::AddIllustrationDeclarations(std::ostream& dec)
-{
-  if (this->Lightmap == 0 && !this->PaperImage)
-  {
-    return; // nothing compiled in
-  }
-  dec << (this->Lightmap == 1 ? "#define HATCH_LIGHTMAP_ARRAY\n" : "")
-      << (this->Lightmap == 2 ? "#define HATCH_LIGHTMAP_IMAGE\n" : "")
-      << (this->PaperImage ? "#define HATCH_PAPER_IMAGE\n" : "")
-      << (this->PaperImage && this->PaperOnSurface ? "#define HATCH_PAPER_SURFACE\n" : "")
-      << vtkHatchingIllustrationFS << "\n";
-  if (this->Lightmap != 0 && !this->UseOctaves() && !this->UseTonalArtMap())
-  {
-    // the detail is an octave shift: the octave code at the pattern's own size
-    dec << "#define HATCH_OCTAVES\n#define HATCH_OCTAVE_FIXED\n" << vtkHatchingOctavesFS << "\n";
   }
 }
 

@@ -47,6 +47,7 @@
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkSmartPointer.h" // for members
 
+#include <memory> // for the shader state
 #include <string> // for members
 #include <vector> // for region slots
 
@@ -57,6 +58,7 @@ class vtkHatchingStyle;
 class vtkImageData;
 class vtkOpenGLBufferObject;
 class vtkTextureObject;
+struct vtkHatchingShaderState;
 
 class VTKHATCHING_EXPORT vtkHatchingPolyDataMapper : public vtkOpenGLPolyDataMapper
 {
@@ -202,8 +204,6 @@ protected:
   void LookUpRegionSlot(int slot, int& pattern, double& angle, double& spacing, double& intensity);
   /// Which patterns (bit per vtkHatchingRegionTable::PatternType) the slots use.
   int ComputeRegionPatterns();
-  std::string GetCellAttributeDefines() const;
-  std::string GetCellAttributeCode() const;
   ///@}
   /// Screen-space pattern matrix and offset for tiled (magnified) rendering.
   void SetTileParameters(vtkRenderer* ren, float matrix[4], float offset[2]);
@@ -217,7 +217,6 @@ protected:
   bool UseOctaves() const;
   bool UseTonalArtMap() const;
   bool UseOctaveAxes() const;
-  void AddCoherenceDeclarations(std::ostream& dec);
   void SetCoherenceParameters(
     vtkShaderProgram* program, vtkRenderer* ren, const double tileUnits[2]);
   ///@}
@@ -228,7 +227,6 @@ protected:
   /// textures and uniforms.
   void ResolveIllustration(bool haveTCoords);
   vtkDataArray* GetLightmapArray();
-  void AddIllustrationDeclarations(std::ostream& dec);
   void UpdateIllustrationTextures(vtkRenderer* ren);
   void SetIllustrationParameters(vtkShaderProgram* program, vtkRenderer* ren);
   int Lightmap = 0;            // 0 none, 1 point array, 2 image
@@ -283,7 +281,11 @@ protected:
   // the shader key time whose hatching program failed to compile (0: none): drawn
   // without hatching until the key changes
   vtkMTimeType FailedShaderKeyTime = 0;
-  bool HatchedShaderBuilt = false; // the program being built hatches
+  bool HatchedShaderBuilt = false;                     // the program being built hatches
+  std::unique_ptr<vtkHatchingShaderState> ShaderState; // what it is built for
+  /// The composer's state for the primitive being built, from the style, the input and
+  /// VTK's state (light complexity, vertex buffer components, edges).
+  void ComputeShaderState(vtkRenderer* ren, vtkActor* act);
   bool WarnedUnlitShadows = false;
   bool ShaderFailed() const;
   // the tone curve's code is in the shader from the first frame with a gamma or a curve
@@ -293,8 +295,7 @@ protected:
   // or object space when it asks for texture coordinates the input does not have
   int Coordinates = 1;
   bool HaveNormals = false;
-  bool UseNormalMC = false; // set while a shader is built
-  int Tone = 0;             // vtkHatchingStyle::ToneSourceType in use
+  int Tone = 0; // vtkHatchingStyle::ToneSourceType in use
   vtkTimeStamp ToneBuildTime;
   vtkMTimeType WarnedToneTime = 0;
 

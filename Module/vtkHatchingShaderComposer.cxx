@@ -1,0 +1,328 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkHatchingShaderComposer.h"
+
+#include "vtkHatchingStyle.h"
+
+// shader snippets, embedded at build time from glsl/*.glsl
+#include "vtkHatchingCoordinatesFS.h"
+#include "vtkHatchingIllustrationFS.h"
+#include "vtkHatchingInkFS.h"
+#include "vtkHatchingOctavesFS.h"
+#include "vtkHatchingRegionsFS.h"
+#include "vtkHatchingTonalArtMapFS.h"
+#include "vtkHatchingToneCurveFS.h"
+#include "vtkHatchingToneFS.h"
+
+#include <utility>
+#include <vector>
+
+//------------------------------------------------------------------------------
+bool vtkHatchingShaderState::operator==(const vtkHatchingShaderState& o) const
+{
+  return this->StrokeMap == o.StrokeMap && this->LineScreen == o.LineScreen &&
+    this->Threshold == o.Threshold && this->Coordinates == o.Coordinates &&
+    this->NormalMC == o.NormalMC && this->Octaves == o.Octaves &&
+    this->OctaveAxes == o.OctaveAxes && this->TonalArtMap == o.TonalArtMap &&
+    this->Lightmap == o.Lightmap && this->PaperImage == o.PaperImage &&
+    this->PaperOnSurface == o.PaperOnSurface && this->Tone == o.Tone &&
+    this->CellTone == o.CellTone && this->Regions == o.Regions &&
+    this->RegionScreens == o.RegionScreens && this->RegionMap == o.RegionMap &&
+    this->InkFromColor == o.InkFromColor && this->ToneCurve == o.ToneCurve &&
+    this->Edges == o.Edges && this->EdgeOpacity == o.EdgeOpacity && this->Lit == o.Lit;
+}
+
+//------------------------------------------------------------------------------
+bool vtkHatchingShaderComposer::UsesOctaveCode(const State& state)
+{
+  return state.Octaves || state.TonalArtMap || state.Lightmap != 0;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkHatchingShaderComposer::ThresholdDefines(const State& state)
+{
+  switch (state.Threshold)
+  {
+    case vtkHatchingStyle::Seed:
+      return "#define HATCH_THRESHOLD_SEED\n";
+    case vtkHatchingStyle::Antialiased:
+      return "#define HATCH_THRESHOLD_ANTIALIASED\n";
+    default:
+      return "";
+  }
+}
+
+//------------------------------------------------------------------------------
+std::string vtkHatchingShaderComposer::CoordinateDefines(const State& state)
+{
+  switch (state.Coordinates)
+  {
+    case vtkHatchingStyle::TextureCoordinates:
+      return "#define HATCH_COORDINATES_TCOORD\n";
+    case vtkHatchingStyle::CurvatureAligned:
+      return "#define HATCH_COORDINATES_CURVATURE\n";
+    case vtkHatchingStyle::ObjectSpace:
+      // without VTK's normalMC the shader takes facet normals
+      return std::string("#define HATCH_COORDINATES_OBJECT\n") +
+        (state.NormalMC ? "#define HATCH_HAVE_NORMALS\n" : "");
+    default:
+      return ""; // screen space
+  }
+}
+
+//------------------------------------------------------------------------------
+std::string vtkHatchingShaderComposer::PatternDefines(const State& state)
+{
+  std::string defines;
+  if (!state.StrokeMap)
+  {
+    defines += "#define HATCH_HALFTONE\n";
+    defines += state.LineScreen ? "#define HATCH_LINE_SCREEN\n" : "";
+  }
+  defines += state.InkFromColor ? "#define HATCH_INK_FROM_COLOR\n" : "";
+  return defines;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkHatchingShaderComposer::ToneDefines(const State& state)
+{
+  std::string defines;
+  if (state.Tone == vtkHatchingStyle::ToneFromData)
+  {
+    defines += "#define HATCH_TONE_DATA\n";
+  }
+  else if (state.Tone == vtkHatchingStyle::ToneFromDataAndLight)
+  {
+    defines += "#define HATCH_TONE_DATA_LIGHT\n";
+  }
+  defines += state.ToneCurve ? "#define HATCH_TONE_CURVE\n" : "";
+  return defines;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkHatchingShaderComposer::CellAttributeDefines(const State& state)
+{
+  std::string defines;
+  if (state.Regions)
+  {
+    defines += "#define HATCH_REGIONS\n";
+    defines += state.RegionScreens ? "#define HATCH_REGION_SCREENS\n" : "";
+    defines += state.RegionMap ? "#define HATCH_REGION_MAP\n" : "";
+  }
+  defines += state.CellTone ? "#define HATCH_CELL_TONE\n" : "";
+  return defines;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkHatchingShaderComposer::IllustrationDefines(const State& state)
+{
+  std::string defines;
+  defines += state.Lightmap == 1 ? "#define HATCH_LIGHTMAP_ARRAY\n" : "";
+  defines += state.Lightmap == 2 ? "#define HATCH_LIGHTMAP_IMAGE\n" : "";
+  defines += state.PaperImage ? "#define HATCH_PAPER_IMAGE\n" : "";
+  defines += state.PaperImage && state.PaperOnSurface ? "#define HATCH_PAPER_SURFACE\n" : "";
+  return defines;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkHatchingShaderComposer::OctaveDefines(const State& state)
+{
+  std::string defines;
+  defines += state.OctaveAxes ? "#define HATCH_OCTAVE_AXES\n" : "";
+  if (state.TonalArtMap)
+  {
+    // the map's levels take the octaves' place; the octave code serves its tone table
+    // (and a lightmap's shift moves the level)
+    defines += "#define HATCH_TONAL_ART_MAP\n";
+  }
+  else if (state.Octaves)
+  {
+    defines += "#define HATCH_OCTAVES\n";
+  }
+  else if (state.Lightmap != 0)
+  {
+    // the detail is an octave shift: the octave code at the pattern's own size
+    defines += "#define HATCH_OCTAVES\n#define HATCH_OCTAVE_FIXED\n";
+  }
+  return defines;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkHatchingShaderComposer::EdgeDefines(const State& state)
+{
+  if (!state.Edges)
+  {
+    return "";
+  }
+  // VTK's edge code (run before the lighting) mixes the edge colour in by emix; the
+  // hatching keeps the edges over the ink the same way
+  return state.EdgeOpacity ? "#define HATCH_EDGE_MIX (emix * edgeOpacity)\n"
+                           : "#define HATCH_EDGE_MIX emix\n";
+}
+
+//------------------------------------------------------------------------------
+std::string vtkHatchingShaderComposer::FragmentDeclarations(const State& state)
+{
+  std::string dec;
+  // every switch first, then every snippet once, in the order they depend on each other
+  dec += CellAttributeDefines(state);
+  dec += ThresholdDefines(state);
+  dec += CoordinateDefines(state);
+  dec += PatternDefines(state);
+  dec += EdgeDefines(state);
+  dec += ToneDefines(state);
+  dec += IllustrationDefines(state);
+  dec += OctaveDefines(state);
+  dec += std::string(vtkHatchingToneFS) + "\n";
+  if (state.Lightmap != 0 || state.PaperImage)
+  {
+    dec += std::string(vtkHatchingIllustrationFS) + "\n";
+  }
+  if (UsesOctaveCode(state))
+  {
+    dec += std::string(vtkHatchingOctavesFS) + "\n";
+  }
+  if (state.TonalArtMap)
+  {
+    dec += std::string(vtkHatchingTonalArtMapFS) + "\n";
+  }
+  dec += std::string(vtkHatchingToneCurveFS) + "\n";
+  dec += std::string(vtkHatchingCoordinatesFS) + "\n";
+  if (state.Regions || state.CellTone)
+  {
+    dec += std::string(vtkHatchingRegionsFS) + "\n";
+  }
+  return dec;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkHatchingShaderComposer::FragmentImplementation(const State& state)
+{
+  // HATCH_LIT: the tone is VTK's lit colour (colour ink divides by the colour's own)
+  return std::string(state.Lit ? "\n#define HATCH_LIT\n" : "") + vtkHatchingInkFS;
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingShaderComposer::AddVarying(Outputs& out, const std::string& type,
+  const std::string& attribute, const std::string& name, const std::string& value)
+{
+  // a vertex attribute (or a value computed from one) passed on, through the geometry
+  // shader when VTK uses one (its fragment shader then reads GSOutput)
+  out.VertexDeclarations += (attribute.empty() ? "" : "in " + type + " " + attribute + ";\n") +
+    "out " + type + " " + name + "VSOutput;\n";
+  out.VertexImplementation += name + "VSOutput = " + value + ";\n";
+  out.GeometryDeclarations +=
+    "in " + type + " " + name + "VSOutput[];\nout " + type + " " + name + "GSOutput;\n";
+  out.GeometryImplementation += name + "GSOutput = " + name + "VSOutput[i];\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingShaderComposer::AddToneOutputs(const State& state, Outputs& out)
+{
+  // tone from a point array (a cell array is read per primitive instead)
+  if (state.Tone != vtkHatchingStyle::ToneFromLight && !state.CellTone)
+  {
+    AddVarying(out, "float", "hatchToneMC", "hatchTone", "hatchToneMC");
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingShaderComposer::AddIllustrationOutputs(const State& state, Outputs& out)
+{
+  if (state.Lightmap == 1)
+  {
+    AddVarying(out, "float", "hatchLightmapMC", "hatchLightmap", "hatchLightmapMC");
+  }
+  if (state.Lightmap == 2 || (state.PaperImage && state.PaperOnSurface))
+  {
+    // the mesh's texture coordinates; declared by the coordinates when they use them
+    const bool declared = state.Coordinates == vtkHatchingStyle::TextureCoordinates;
+    AddVarying(out, "vec2", declared ? "" : "hatchTCoordMC", "hatchSurfaceTCoord", "hatchTCoordMC");
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingShaderComposer::AddCoordinateOutputs(const State& state, Outputs& out)
+{
+  switch (state.Coordinates)
+  {
+    case vtkHatchingStyle::TextureCoordinates:
+      AddVarying(out, "vec2", "hatchTCoordMC", "hatchTCoord", "hatchTCoordMC");
+      if (state.OctaveAxes)
+      {
+        // the octaves of each axis follow the coordinates' rates on the surface
+        // (vtkHatching::OctaveAxes of the pattern axes, per vertex)
+        out.VertexDeclarations += "in vec2 hatchTCoordMetricMC;\n";
+        out.VertexImplementation +=
+          "vec3 hatchH = vec3(hatchTCoordMetricMC, 1.0 - hatchTCoordMetricMC.x);\n"
+          "vec2 hatchMx = hatchPatternMatrix.xy;\n"
+          "vec2 hatchMy = hatchPatternMatrix.zw;\n"
+          "float hatchQx = dot(hatchMx, vec2(hatchH.x * hatchMx.x + hatchH.y * hatchMx.y, "
+          "hatchH.y * hatchMx.x + hatchH.z * hatchMx.y));\n"
+          "float hatchQy = dot(hatchMy, vec2(hatchH.x * hatchMy.x + hatchH.y * hatchMy.y, "
+          "hatchH.y * hatchMy.x + hatchH.z * hatchMy.y));\n";
+        AddVarying(out, "float", "", "hatchOctaveAxes",
+          "0.5 * log2(max(hatchQy, 1e-30) / max(hatchQx, 1e-30))");
+      }
+      break;
+    case vtkHatchingStyle::CurvatureAligned:
+      // vtkCurvatureStrokeCoordinates's (u, v), used like texture coordinates
+      AddVarying(out, "vec2", "hatchCurvatureMC", "hatchCurvature", "hatchCurvatureMC");
+      break;
+    case vtkHatchingStyle::ObjectSpace:
+      // vertexMC may be shifted and scaled by the VBO for precision: undo it, so the
+      // pattern stays fixed to the model whatever the VBO does
+      out.VertexDeclarations += "uniform vec3 hatchVertexShift;\nuniform vec3 hatchVertexScale;\n";
+      AddVarying(
+        out, "vec3", "", "hatchPosition", "vertexMC.xyz / hatchVertexScale + hatchVertexShift");
+      if (state.NormalMC)
+      {
+        // normalMC is declared by VTK's normal code
+        AddVarying(out, "vec3", "", "hatchNormal", "normalMC");
+      }
+      break;
+    default:
+      break; // screen space: gl_FragCoord needs no input
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingShaderComposer::AddConstants(const State& state, Outputs& out)
+{
+  // per-draw constants: the vertex shader passes its uniforms on as flat inputs of the
+  // fragment shader (vtkHatchingToneFS.glsl), cheaper there on llvmpipe
+  std::vector<std::pair<const char*, const char*>> constants{ { "vec4", "hatchPatternMatrix" },
+    { "vec2", "hatchPatternOffset" }, { "float", "hatchSharpness" }, { "vec3", "hatchInkColor" },
+    { "vec3", "hatchPaperColor" } };
+  if (state.Coordinates == vtkHatchingStyle::ObjectSpace ||
+    state.Coordinates == vtkHatchingStyle::CurvatureAligned)
+  {
+    constants.emplace_back("float", "hatchObjectScale");
+  }
+  if (UsesOctaveCode(state))
+  {
+    constants.emplace_back("float", "hatchOctaveRate");
+    constants.emplace_back("float", "hatchOctaveShare");
+  }
+  for (const auto& constant : constants)
+  {
+    const std::string type = constant.first;
+    const std::string name = constant.second;
+    out.VertexDeclarations +=
+      "uniform " + type + " " + name + ";\nflat out " + type + " " + name + "VSOutput;\n";
+    out.VertexImplementation += name + "VSOutput = " + name + ";\n";
+    out.GeometryDeclarations +=
+      "flat in " + type + " " + name + "VSOutput[];\nflat out " + type + " " + name + "GSOutput;\n";
+    out.GeometryImplementation += name + "GSOutput = " + name + "VSOutput[i];\n";
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkHatchingShaderComposer::Outputs vtkHatchingShaderComposer::VertexOutputs(const State& state)
+{
+  Outputs out;
+  AddToneOutputs(state, out);
+  AddIllustrationOutputs(state, out);
+  AddCoordinateOutputs(state, out);
+  AddConstants(state, out);
+  return out;
+}
