@@ -114,6 +114,12 @@ case "$what" in
     ;;
   test)
     cd "$build"
-    "${headless[@]}" ctest --output-on-failure -j "$jobs"
+    # quickstart installed what every test needs, so a test that reports skipped means
+    # something it installed does not work: that fails the run (not with SKIP_APT=1)
+    if [ "${SKIP_APT:-0}" = 1 ]; then
+      "${headless[@]}" ctest --output-on-failure -j "$jobs"
+    else
+      "${headless[@]}" "$here/Scripts/ctest-no-skips.sh" --output-on-failure -j "$jobs"
+    fi
     ;;
 esac
