@@ -3,7 +3,7 @@
 # Testing/.
 set(vtkhatch_components
   FiltersCore FiltersGeometry FiltersGeneral IOGeometry IOImage IOLegacy IOPLY IOXML
-  ImagingStatistics InteractionStyle RenderingAnnotation RenderingFreeType RenderingUI)
+  InteractionStyle RenderingAnnotation RenderingFreeType RenderingUI)
 foreach (component IN LISTS vtkhatch_components)
   if (NOT TARGET VTK::${component})
     message(STATUS "vtkHatching: vtkhatch skipped, VTK::${component} is missing")
@@ -25,7 +25,7 @@ target_compile_definitions(vtkhatch PRIVATE "VTKHATCHING_VERSION=\"${PROJECT_VER
 target_link_libraries(vtkhatch PRIVATE vtkHatching::Hatching
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath
   VTK::CommonSystem VTK::CommonTransforms VTK::FiltersCore VTK::FiltersGeneral
-  VTK::FiltersGeometry VTK::ImagingStatistics VTK::IOCore VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY
+  VTK::FiltersGeometry VTK::IOCore VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY
   VTK::IOXML VTK::InteractionStyle VTK::RenderingAnnotation VTK::RenderingCore
   VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingUI)
 vtk_module_autoinit(TARGETS vtkhatch MODULES vtkHatching::Hatching VTK::InteractionStyle

@@ -2,12 +2,11 @@
 #include "vtkhatchIsoValue.h"
 
 #include "vtkDataArray.h"
-#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
-#include "vtkImageHistogram.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -20,36 +19,26 @@ constexpr double HighPercentile = 0.999;
 constexpr int FineBins = 4096;
 constexpr int OtsuBins = 256;
 
-// Counts of the voxels in `bins` equal bins over [lo, hi]. vtkImageHistogram may count
-// the voxels outside the range into the end bins: `below` and `above` (known from the
-// earlier passes) are taken out of them again.
-std::vector<double> Histogram(
-  vtkImageData* image, double lo, double hi, int bins, double below, double above)
+// Counts of the voxels in `bins` equal bins over [lo, hi) (over [lo, hi] with
+// `includeHi`, for the top of the scalar range); voxels outside are not counted, so the
+// counts below and above the range, known from the earlier passes, stay apart. A plain
+// pass over the scalars: vtkhatch then needs no imaging-statistics module, which lean
+// VTK builds (an OSMesa build for servers) leave out.
+std::vector<double> Histogram(vtkImageData* image, double lo, double hi, int bins, bool includeHi)
 {
-  vtkNew<vtkImageHistogram> histogram;
-  histogram->SetInputData(image);
-  histogram->SetActiveComponent(0);
-  histogram->AutomaticBinningOff();
-  histogram->SetNumberOfBins(bins);
-  const double spacing = (hi - lo) / bins;
-  histogram->SetBinSpacing(spacing);
-  histogram->SetBinOrigin(lo + 0.5 * spacing); // the centre of the first bin
-  histogram->GenerateHistogramImageOff();
-  histogram->Update();
-  vtkIdTypeArray* counts = histogram->GetHistogram();
   std::vector<double> h(bins, 0.0);
-  double sum = 0.0;
-  for (int i = 0; i < bins && i < counts->GetNumberOfTuples(); ++i)
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  const double scale = bins / (hi - lo);
+  const vtkIdType n = scalars->GetNumberOfTuples();
+  for (vtkIdType i = 0; i < n; ++i)
   {
-    h[i] = static_cast<double>(counts->GetValue(i));
-    sum += h[i];
-  }
-  const double all = static_cast<double>(image->GetNumberOfPoints());
-  if (sum > all - below - above + 0.5)
-  {
-    // the outside voxels were clamped into the end bins
-    h.front() = std::max(0.0, h.front() - below);
-    h.back() = std::max(0.0, h.back() - above);
+    const double v = scalars->GetComponent(i, 0);
+    if (!(v >= lo && (v < hi || (includeHi && v == hi))))
+    {
+      continue;
+    }
+    const int bin = std::min(bins - 1, static_cast<int>((v - lo) * scale));
+    h[static_cast<std::size_t>(bin)] += 1.0;
   }
   return h;
 }
@@ -83,7 +72,7 @@ bool vtkhatchOtsuIsoValue(vtkImageData* image, vtkhatchIsoValue& result, std::st
   double below = 0.0, above = 0.0;
   for (int pass = 0; pass < 6; ++pass)
   {
-    const std::vector<double> h = Histogram(image, lo, hi, FineBins, below, above);
+    const std::vector<double> h = Histogram(image, lo, hi, FineBins, hi == range[1]);
     const double spacing = (hi - lo) / FineBins;
     int first = 0, last = FineBins - 1;
     double cumulative = below;
@@ -130,7 +119,7 @@ bool vtkhatchOtsuIsoValue(vtkImageData* image, vtkhatchIsoValue& result, std::st
     return false;
   }
 
-  const std::vector<double> h = Histogram(image, lo, hi, OtsuBins, below, above);
+  const std::vector<double> h = Histogram(image, lo, hi, OtsuBins, hi == range[1]);
   const double spacing = (hi - lo) / OtsuBins;
   // the background: the lowest bin; Otsu's method looks at the others
   double weight = 0.0, moment = 0.0;

@@ -10,7 +10,7 @@
  * between-class variance) over the voxels that are neither outliers nor background:
  *
  *  - outliers: the histogram is taken over the range between the 0.1st and 99.9th
- *    percentiles, refined until that range spans enough bins (vtkImageHistogram);
+ *    percentiles, refined until that range spans enough bins;
  *  - background: the voxels in the lowest bin of that range (the zero padding of a
  *    skull-stripped scan, the air of a CT), which would otherwise pull the threshold
  *    to themselves.
