@@ -6,6 +6,8 @@
 // cells through their outer surface); images (.vti, .nii, .nii.gz, and legacy .vtk
 // structured points) through an isosurface. Exit codes: 0 written, 1 bad input file,
 // 2 bad command line, 3 rendering or writing failed.
+#include "vtkhatchIsoValue.h"
+
 #include "vtkHatchingOutlinePass.h"
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
@@ -110,7 +112,9 @@ Tone:
   --specular S                 specular highlight strength (default 0.3)
 
 Volumes:
-  --iso VALUE                  isosurface value (default: middle of the scalar range)
+  --iso VALUE                  isosurface value (default: Otsu's threshold of the
+                               histogram, leaving out the 0.1% brightest and darkest
+                               voxels and the background; printed, to adjust from)
 
 View (the model is always fitted into the picture):
   --view +z|-z|+x|-x|+y|-y     look from that side of the model (default +z; view up
@@ -750,10 +754,28 @@ int MakeSurface(const Options& o, vtkDataObject* data, vtkMatrix4x4* niftiMatrix
     }
     double range[2];
     scalars->GetRange(range, 0);
-    const double iso = o.HasIso ? o.Iso : 0.5 * (range[0] + range[1]);
+    double iso = o.Iso;
     std::ostringstream what;
-    what << "isosurface at " << iso << " (scalar range " << range[0] << " to " << range[1] << ", "
-         << image->GetNumberOfPoints() << " voxels)";
+    if (o.HasIso)
+    {
+      what << "isosurface at " << iso << " (--iso; ";
+    }
+    else
+    {
+      vtkhatchIsoValue chosen;
+      std::string why;
+      if (!vtkhatchOtsuIsoValue(image, chosen, why))
+      {
+        return Fail(ExitBadInput, "no isosurface in " + o.Input + ": " + why);
+      }
+      iso = chosen.Value;
+      what << "isosurface at " << iso << " (Otsu's threshold of the voxels from " << chosen.Low
+           << " to " << chosen.High << ", leaving out " << 100.0 * chosen.OutlierShare
+           << "% outliers and " << 100.0 * chosen.BackgroundShare
+           << "% background; --iso VALUE sets another; ";
+    }
+    what << "scalar range " << range[0] << " to " << range[1] << ", " << image->GetNumberOfPoints()
+         << " voxels)";
     Progress(what.str());
     vtkNew<vtkFlyingEdges3D> contour;
     contour->SetInputData(image);
@@ -770,7 +792,11 @@ int MakeSurface(const Options& o, vtkDataObject* data, vtkMatrix4x4* niftiMatrix
     {
       return Fail(ExitBadInput, "isosurface of " + o.Input + " failed: " + Describe(errors.Errors));
     }
-    if (poly->GetNumberOfPolys() == 0)
+    if (poly->GetNumberOfPolys() > 0)
+    {
+      Progress("isosurface: " + std::to_string(poly->GetNumberOfPolys()) + " triangles");
+    }
+    else
     {
       std::ostringstream msg;
       msg << "the isosurface at " << iso << " of " << o.Input
@@ -963,7 +989,12 @@ int main(int argc, char* argv[])
   camera->Azimuth(o.Azimuth);
   camera->Elevation(o.Elevation);
   camera->OrthogonalizeViewUp();
-  renderer->ResetCamera();
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(o.Size[0], o.Size[1]);
+  window->AddRenderer(renderer);
+  // fitted to the model's outline on the screen (its box), not to its bounding sphere
+  renderer->ResetCameraScreenSpace();
   camera->Zoom(o.Zoom);
   if (!o.Headlight)
   {
@@ -981,10 +1012,6 @@ int main(int argc, char* argv[])
     outline->SetWidth(o.OutlineWidth);
     outline->SetColor(o.Ink[0], o.Ink[1], o.Ink[2]);
   }
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(o.Size[0], o.Size[1]);
-  window->AddRenderer(renderer);
   ErrorCollector renderErrors;
   window->AddObserver(vtkCommand::ErrorEvent, renderErrors.Command);
   mapper->AddObserver(vtkCommand::ErrorEvent, renderErrors.Command);

@@ -5,10 +5,16 @@
 add_executable(vtkhatchTestData vtkhatchTestData.cxx)
 target_link_libraries(vtkhatchTestData PRIVATE VTK::CommonCore VTK::CommonDataModel
   VTK::CommonExecutionModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
-  VTK::ImagingCore VTK::ImagingHybrid VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY
+  VTK::CommonTransforms VTK::ImagingCore VTK::ImagingHybrid VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY
   VTK::IOXML)
+# the picture checks: one picture (vtkhatchInk), a picture against the one drawn
+# without the option under test (vtkhatchCompare), both measured by vtkhatchPicture
+add_library(vtkhatchPicture STATIC vtkhatchPicture.cxx)
+target_link_libraries(vtkhatchPicture PUBLIC VTK::CommonCore VTK::CommonDataModel VTK::IOImage)
 add_executable(vtkhatchInk vtkhatchInk.cxx)
-target_link_libraries(vtkhatchInk PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOImage)
+target_link_libraries(vtkhatchInk PRIVATE vtkhatchPicture)
+add_executable(vtkhatchCompare vtkhatchCompare.cxx)
+target_link_libraries(vtkhatchCompare PRIVATE vtkhatchPicture)
 
 set(vtkhatch_test_dir "${CMAKE_BINARY_DIR}/Testing/Temporary/vtkhatch")
 set(vtkhatch_preload "")
@@ -25,11 +31,16 @@ set_tests_properties(vtkhatch-data-write PROPERTIES LABELS cli
   FIXTURES_REQUIRED vtkhatch-dir FIXTURES_SETUP vtkhatch-inputs)
 
 # vtkhatch_test(<name> EXIT <code> [MATCH <regex>] [INK <min> <max>] [SIZE WxH]
-#               [REQUIRE <file>] ARGS <vtkhatch arguments>...)
-# With INK, the last argument is the output picture and is checked; `@OUT@` in ARGS
-# stands for the test's own output picture.
+#               [CHECK <vtkhatchInk options>...] [REQUIRE <file>]
+#               [COMPARE <expectation> WITHOUT <arguments>...] ARGS <vtkhatch arguments>...)
+# With INK, the last argument is the output picture and is checked by vtkhatchInk (a
+# dark share in [min, max], drawn in strokes); CHECK passes it --ink/--paper/--min-extent.
+# COMPARE: vtkhatch runs again with the WITHOUT arguments (the same drawing without the
+# option under test, no output file) and vtkhatchCompare checks the difference the
+# option makes. `@OUT@` in ARGS stands for the test's own output picture.
 function (vtkhatch_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 t "NO_DISPLAY" "EXIT;MATCH;SIZE;REQUIRE" "INK;ARGS;MORE_INK_THAN")
+  cmake_parse_arguments(PARSE_ARGV 1 t "NO_DISPLAY" "EXIT;MATCH;SIZE;REQUIRE;COMPARE"
+    "INK;ARGS;CHECK;WITHOUT")
   set(out "${vtkhatch_test_dir}/${name}.png")
   string(REPLACE "@OUT@" "${out}" args "${t_ARGS}")
   string(REPLACE ";" "\\;" args "${args}")
@@ -48,15 +59,20 @@ function (vtkhatch_test name)
   else ()
     list(APPEND defs "-DNO_PNG=${out}")
   endif ()
+  if (t_CHECK)
+    string(REPLACE ";" "\\;" check "${t_CHECK}")
+    list(APPEND defs "-DCHECK=${check}")
+  endif ()
   if (t_REQUIRE)
     list(APPEND defs "-DREQUIRE_FILE=${t_REQUIRE}")
   endif ()
   if (t_NO_DISPLAY)
     list(APPEND defs "-DNO_DISPLAY=1")
   endif ()
-  if (t_MORE_INK_THAN)
-    string(REPLACE ";" "\\;" more "${t_MORE_INK_THAN}")
-    list(APPEND defs "-DMORE_INK_THAN=${more}")
+  if (t_COMPARE)
+    string(REPLACE ";" "\\;" without "${t_WITHOUT}")
+    list(APPEND defs "-DCOMPARE=${t_COMPARE}" "-DCOMPARE_TOOL=$<TARGET_FILE:vtkhatchCompare>"
+      "-DWITHOUT=${without}")
   endif ()
   add_test(NAME vtkhatch-${name}
     COMMAND "${CMAKE_COMMAND}" ${defs} -P "${CMAKE_CURRENT_SOURCE_DIR}/RunVtkhatch.cmake")
@@ -70,8 +86,8 @@ endfunction ()
 
 set(d "${vtkhatch_test_dir}")
 set(small --size 300x300)
-# every file type: a picture with ink on paper (a hatched sphere or ball covers about
-# 40% of the frame; its dark share is well above 2% and below 60%)
+# every file type: a drawing in strokes (a hatched sphere or ball covers about 40% of
+# the frame; its dark share is well above 2% and below 60%)
 foreach (file sphere.vtp sphere.vtk sphere.ply sphere.stl sphere.obj ball.vtu)
   string(REPLACE "." "-" name "${file}")
   vtkhatch_test(${name} EXIT 0 MATCH "wrote .*${name}\\.png \\(300x300"
@@ -82,25 +98,54 @@ foreach (file ball.vti ball.nii ball.nii.gz ball-image.vtk)
   vtkhatch_test(${name} EXIT 0 MATCH "isosurface at 128 .*wrote"
     INK 0.02 0.6 ARGS ${small} --iso 128 "${d}/${file}" @OUT@)
 endforeach ()
-# options: halftone dot screen in screen space, tone from an array, a lit headlight
-# view, colours, DPI (twice the pixels)
-vtkhatch_test(options-halftone EXIT 0 INK 0.02 0.6
+
+# defaults from the data: a mesh seen lit from the upper left; a volume's isosurface
+# from its histogram, printed. The scan-like ball's range is stretched to -32000..32000
+# by eight outlier voxels: the default must still be the ball (between its classes at
+# 40, 100 and 150, thousands of triangles, filling the fitted view), not specks
+vtkhatch_test(default-light EXIT 0 INK 0.02 0.6 CHECK --lit-from-upper-left
+  ARGS ${small} "${d}/sphere.vtp" @OUT@)
+vtkhatch_test(default-iso EXIT 0 INK 0.02 0.6 CHECK --min-extent 0.6
+  MATCH "isosurface at [0-9.]+ \\(Otsu's threshold.*--iso VALUE sets another"
+  ARGS ${small} "${d}/ball.vti" @OUT@)
+vtkhatch_test(default-iso-outliers EXIT 0 INK 0.05 0.6 CHECK --min-extent 0.6
+  MATCH "isosurface at (4[0-9]|[5-9][0-9]|1[0-4][0-9])(\\.[0-9]+)? \\(Otsu.*range -32000 to 32000.*isosurface: [0-9][0-9][0-9][0-9]+ triangles"
+  ARGS ${small} "${d}/scan-outliers.nii.gz" @OUT@)
+
+# options: each drawing against the one without the option, for the difference the
+# option must make
+vtkhatch_test(options-halftone EXIT 0 INK 0.02 0.6 COMPARE pattern
   ARGS ${small} --style halftone --screen dot --coords screen --light 1,1,1 --azimuth 30
-    --elevation 20 --zoom 1.2 "${d}/sphere.vtp" @OUT@)
-vtkhatch_test(options-tone-array EXIT 0 INK 0.02 0.6
-  ARGS ${small} --tone-array Height --tone data "${d}/sphere.vtp" @OUT@)
+    --elevation 20 --zoom 1.2 "${d}/sphere.vtp" @OUT@
+  WITHOUT ${small} --coords screen --light 1,1,1 --azimuth 30 --elevation 20 --zoom 1.2
+    "${d}/sphere.vtp")
+# Height rises from the bottom (0) to the top (1): ink follows it up, where the light
+# from the upper left leaves the top lighter
+vtkhatch_test(options-tone-array EXIT 0 INK 0.02 0.6 COMPARE darker-top
+  ARGS ${small} --tone-array Height --tone data "${d}/sphere.vtp" @OUT@
+  WITHOUT ${small} "${d}/sphere.vtp")
+# Ramp rises from left to right; the light comes from the right
 vtkhatch_test(options-volume-tone EXIT 0 INK 0.02 0.6 MATCH "isosurface at 128"
-  ARGS ${small} --iso 128 --tone-array Ramp --tone data "${d}/ball-ramp.vti" @OUT@)
-vtkhatch_test(options-colours EXIT 0 INK 0.02 0.6
-  ARGS ${small} --ink navy --paper cream --light headlight "${d}/sphere.ply" @OUT@)
+  COMPARE darker-right
+  ARGS ${small} --iso 128 --light 1,0,1 --tone-array Ramp --tone data "${d}/ball-ramp.vti" @OUT@
+  WITHOUT ${small} --iso 128 --light 1,0,1 "${d}/ball-ramp.vti")
+vtkhatch_test(options-colours EXIT 0 INK 0.02 0.6 CHECK --ink navy --paper cream COMPARE hue
+  ARGS ${small} --ink navy --paper cream --light headlight "${d}/sphere.ply" @OUT@
+  WITHOUT ${small} --light headlight "${d}/sphere.ply")
+# twice the pixels, strokes twice as wide: half the ink/paper edges per dark pixel
 vtkhatch_test(options-dpi EXIT 0 SIZE 400x400 INK 0.02 0.6 MATCH "wrote .* \\(400x400"
-  ARGS --size 200x200 --dpi 192 "${d}/sphere.stl" @OUT@)
-vtkhatch_test(options-view EXIT 0 INK 0.02 0.6
-  ARGS ${small} --view -x --elevation 10 --style halftone --screen cross "${d}/ball.vti" @OUT@)
-# outlines: the same drawing without them has less ink
-vtkhatch_test(options-outline EXIT 0 INK 0.02 0.6 MATCH "with 3 px outlines"
+  COMPARE coarser
+  ARGS --size 200x200 --dpi 192 "${d}/sphere.stl" @OUT@
+  WITHOUT --size 400x400 "${d}/sphere.stl")
+# the ellipsoid is wide from +z (the default) and tall from -x
+vtkhatch_test(options-view EXIT 0 INK 0.02 0.6 COMPARE silhouette
+  ARGS ${small} --view -x --elevation 10 --style halftone --screen cross --outline
+    "${d}/ellipsoid.vtp" @OUT@
+  WITHOUT ${small} --style halftone --screen cross --outline "${d}/ellipsoid.vtp")
+# outlines add ink
+vtkhatch_test(options-outline EXIT 0 INK 0.02 0.6 MATCH "with 3 px outlines" COMPARE more-ink
   ARGS ${small} --outline-width 3 "${d}/ball.vtu" @OUT@
-  MORE_INK_THAN ${small} "${d}/ball.vtu")
+  WITHOUT ${small} "${d}/ball.vtu")
 vtkhatch_test(help EXIT 0 MATCH "usage: vtkhatch.*--iso VALUE.*Exit status" ARGS --help)
 # real data from Debian packages, when installed
 vtkhatch_test(bunny EXIT 0 INK 0.02 0.6 REQUIRE /usr/share/glmark2/models/bunny.obj
@@ -108,6 +153,9 @@ vtkhatch_test(bunny EXIT 0 INK 0.02 0.6 REQUIRE /usr/share/glmark2/models/bunny.
 vtkhatch_test(brain EXIT 0 INK 0.02 0.7 REQUIRE /usr/share/mricron/templates/ch2bet.nii.gz
   MATCH "isosurface at 60"
   ARGS ${small} --iso 60 /usr/share/mricron/templates/ch2bet.nii.gz @OUT@)
+vtkhatch_test(brain-default-iso EXIT 0 INK 0.02 0.7 CHECK --min-extent 0.6
+  REQUIRE /usr/share/mricron/templates/ch2bet.nii.gz MATCH "isosurface at [0-9.]+ \\(Otsu"
+  ARGS ${small} /usr/share/mricron/templates/ch2bet.nii.gz @OUT@)
 
 # errors: exit 1 for a bad input file, 2 for a bad command line, 3 for a failed write
 vtkhatch_test(error-missing EXIT 1 MATCH "no such file: .*nothere\\.vtp"

@@ -3,11 +3,14 @@
 #   cmake -DVTKHATCH=<exe> "-DARGS=<;-list>" -DEXPECT_RC=<code> [-DEXPECT_REGEX=<regex>]
 #         [-DPNG=<file> -DINK=<exe> -DSIZE=WxH -DMIN_DARK=<share> -DMAX_DARK=<share>]
 #         [-DNO_PNG=<file>] [-DREQUIRE_FILE=<file>] [-DNO_DISPLAY=1]
-#         [-DMORE_INK_THAN=<arguments without the output>] -P RunVtkhatch.cmake
+#         [-DCHECK=<vtkhatchInk options>] [-DCOMPARE=<expectation> -DCOMPARE_TOOL=<exe>
+#          -DWITHOUT=<arguments without the output>] -P RunVtkhatch.cmake
 #
 # EXPECT_REGEX must match what vtkhatch printed (stdout and stderr). With PNG, the
-# picture must exist, have the size and a dark share in [MIN_DARK, MAX_DARK] (vtkhatchInk).
-# MORE_INK_THAN: the run without the option under test, whose picture must be lighter.
+# picture must exist, have the size, a dark share in [MIN_DARK, MAX_DARK] and be drawn
+# in strokes (vtkhatchInk, given the CHECK options). COMPARE: vtkhatch draws WITHOUT
+# (the same drawing without the option under test) and vtkhatchCompare checks that the
+# option makes the difference it must.
 # NO_PNG: a picture the run must not write. REQUIRE_FILE: data from a Debian package; missing, the test reports a skip.
 if (DEFINED REQUIRE_FILE AND NOT EXISTS "${REQUIRE_FILE}")
   message("vtkhatch-test: SKIP, ${REQUIRE_FILE} is not installed")
@@ -37,25 +40,36 @@ if (DEFINED PNG)
   string(REPLACE "x" ";" wh "${SIZE}")
   list(GET wh 0 w)
   list(GET wh 1 h)
-  execute_process(COMMAND "${INK}" "${PNG}" ${w} ${h} ${MIN_DARK} ${MAX_DARK}
+  execute_process(COMMAND "${INK}" "${PNG}" ${w} ${h} ${MIN_DARK} ${MAX_DARK} ${CHECK}
     RESULT_VARIABLE ink_rc OUTPUT_VARIABLE ink_out ERROR_VARIABLE ink_err)
   message("${ink_out}${ink_err}")
   if (NOT ink_rc EQUAL 0)
     message(FATAL_ERROR "vtkhatch-test: the picture fails the ink check")
   endif ()
-  if (DEFINED MORE_INK_THAN)
-    # the same drawing without the option under test must have less ink
+  if (DEFINED COMPARE)
     set(base "${PNG}.without.png")
-    execute_process(COMMAND ${launcher} "${VTKHATCH}" --quiet ${MORE_INK_THAN} "${base}"
-      RESULT_VARIABLE base_rc)
-    execute_process(COMMAND "${INK}" "${base}" ${w} ${h} 0 1 OUTPUT_VARIABLE base_out)
-    string(REGEX MATCH "dark share ([0-9.e+-]+)" m "${ink_out}")
-    set(with "${CMAKE_MATCH_1}")
-    string(REGEX MATCH "dark share ([0-9.e+-]+)" m "${base_out}")
-    set(without "${CMAKE_MATCH_1}")
-    message("vtkhatch-test: dark share ${with}, without the option ${without}")
-    if (NOT base_rc EQUAL 0 OR "${without}" STREQUAL "" OR NOT with GREATER without)
-      message(FATAL_ERROR "vtkhatch-test: the option adds no ink (${with} against ${without})")
+    file(REMOVE "${base}")
+    execute_process(COMMAND ${launcher} "${VTKHATCH}" --quiet ${WITHOUT} "${base}"
+      RESULT_VARIABLE base_rc ERROR_VARIABLE base_err)
+    string(REPLACE ";" " " shown "${WITHOUT}")
+    message("without the option: vtkhatch ${shown} -> exit ${base_rc}\n${base_err}")
+    if (NOT base_rc EQUAL 0)
+      message(FATAL_ERROR "vtkhatch-test: the run without the option failed")
+    endif ()
+    set(colours)
+    foreach (option IN ITEMS --ink --paper)
+      list(FIND CHECK ${option} at)
+      if (at GREATER -1)
+        math(EXPR at "${at} + 1")
+        list(GET CHECK ${at} colour)
+        list(APPEND colours ${option} ${colour})
+      endif ()
+    endforeach ()
+    execute_process(COMMAND "${COMPARE_TOOL}" "${PNG}" "${base}" ${COMPARE} ${colours}
+      RESULT_VARIABLE compare_rc OUTPUT_VARIABLE compare_out ERROR_VARIABLE compare_err)
+    message("${compare_out}${compare_err}")
+    if (NOT compare_rc EQUAL 0)
+      message(FATAL_ERROR "vtkhatch-test: the option does not make the ${COMPARE} difference")
     endif ()
   endif ()
 endif ()

@@ -5,8 +5,9 @@
 //   vtkhatchTestData <folder>
 //
 // Surfaces: a sphere (with a point array "Height") as .vtp, legacy .vtk, .ply, .stl,
-// .obj; a block of voxels as .vtu; volumes: a sampled sphere distance field as .vti,
-// .nii, .nii.gz and a legacy .vtk image. Broken: garbage bytes, an empty file, a text
+// .obj, an ellipsoid (.vtp); a block of voxels as .vtu; volumes: a sampled sphere distance field as
+// .vti, .nii, .nii.gz and a legacy .vtk image, and a scan-like ball with outlier voxels
+// (scan-outliers.nii.gz). Broken: garbage bytes, an empty file, a text
 // file named .nii, polydata with lines only.
 #include "vtkAppendFilter.h"
 #include "vtkCellData.h"
@@ -16,6 +17,7 @@
 #include "vtkImageData.h"
 #include "vtkImageShiftScale.h"
 #include "vtkLineSource.h"
+#include "vtkMinimalStandardRandomSequence.h"
 #include "vtkNIFTIImageWriter.h"
 #include "vtkNew.h"
 #include "vtkOBJWriter.h"
@@ -28,10 +30,13 @@
 #include "vtkSphere.h"
 #include "vtkSphereSource.h"
 #include "vtkThreshold.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
 #include "vtkXMLImageDataWriter.h"
 #include "vtkXMLPolyDataWriter.h"
 #include "vtkXMLUnstructuredGridWriter.h"
 
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -103,6 +108,18 @@ int main(int argc, char* argv[])
   obj->SetFileName((dir + "sphere.obj").c_str());
   ok &= Check(obj->Write() == 1, "sphere.obj");
 
+  // an ellipsoid with semi-axes 0.9 (x), 0.3 (y), 0.6 (z): wide seen from +z, tall seen
+  // from -x, for the view tests
+  vtkNew<vtkTransform> squash;
+  squash->Scale(0.9, 0.3, 0.6);
+  vtkNew<vtkTransformPolyDataFilter> ellipsoid;
+  ellipsoid->SetInputConnection(sphere->GetOutputPort());
+  ellipsoid->SetTransform(squash);
+  vtkNew<vtkXMLPolyDataWriter> ellipsoidWriter;
+  ellipsoidWriter->SetInputConnection(ellipsoid->GetOutputPort());
+  ellipsoidWriter->SetFileName((dir + "ellipsoid.vtp").c_str());
+  ok &= Check(ellipsoidWriter->Write() == 1, "ellipsoid.vtp");
+
   // a volume: signed distance to a sphere of radius 0.7, sampled on 32^3 points
   vtkNew<vtkSphere> ball;
   ball->SetRadius(0.7);
@@ -149,6 +166,51 @@ int main(int argc, char* argv[])
   vtiRamp->SetInputData(withRamp);
   vtiRamp->SetFileName((dir + "ball-ramp.vti").c_str());
   ok &= Check(vtiRamp->Write() == 1, "ball-ramp.vti");
+
+  // a scan-like volume whose range is stretched by a few outlier voxels: zero padding
+  // around a head-like ball (a bright shell of radius 0.75 to 0.85 at 150, a dark gap at
+  // 40, a core of radius 0.7 at 100, each with a little noise), and five hot voxels at
+  // 32000 and three cold ones at -32000 in the padding. The middle of its range, 0, is
+  // the padding itself; the object lies between 40 and 150.
+  {
+    const int n = 48;
+    vtkNew<vtkImageData> scan;
+    scan->SetDimensions(n, n, n);
+    scan->SetSpacing(2.0 / (n - 1), 2.0 / (n - 1), 2.0 / (n - 1));
+    scan->SetOrigin(-1.0, -1.0, -1.0);
+    scan->AllocateScalars(VTK_SHORT, 1);
+    auto voxels = static_cast<short*>(scan->GetScalarPointer());
+    vtkNew<vtkMinimalStandardRandomSequence> noise;
+    noise->SetSeed(7);
+    for (vtkIdType i = 0; i < scan->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      scan->GetPoint(i, p);
+      const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+      noise->Next();
+      const double jitter = 16.0 * (noise->GetValue() - 0.5);
+      const double value = r > 0.85 ? 0.0
+        : r > 0.75                  ? 150.0 + jitter
+        : r > 0.7                   ? 40.0 + jitter
+                                    : 100.0 + jitter;
+      voxels[i] = static_cast<short>(std::lround(value));
+    }
+    const int hot[5][3] = { { 1, 1, 1 }, { 46, 2, 3 }, { 2, 45, 44 }, { 44, 44, 2 }, { 3, 40, 1 } };
+    for (const auto& h : hot)
+    {
+      *static_cast<short*>(scan->GetScalarPointer(h[0], h[1], h[2])) = 32000;
+    }
+    const int cold[3][3] = { { 45, 45, 45 }, { 1, 46, 2 }, { 46, 1, 46 } };
+    for (const auto& c : cold)
+    {
+      *static_cast<short*>(scan->GetScalarPointer(c[0], c[1], c[2])) = -32000;
+    }
+    vtkNew<vtkNIFTIImageWriter> nii;
+    nii->SetInputData(scan);
+    nii->SetFileName((dir + "scan-outliers.nii.gz").c_str());
+    nii->Write();
+    ok &= Check(nii->GetErrorCode() == 0, "scan-outliers.nii.gz");
+  }
 
   vtkNew<vtkDataSetWriter> legacyImage;
   legacyImage->SetInputConnection(bytes->GetOutputPort());

@@ -1,0 +1,186 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkhatchIsoValue.h"
+
+#include "vtkDataArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkImageHistogram.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+
+#include <cmath>
+#include <vector>
+
+namespace
+{
+// percentiles that bound the voxels looked at: below and above them lie the outliers
+constexpr double LowPercentile = 0.001;
+constexpr double HighPercentile = 0.999;
+// the fine passes that look for the percentiles, and the bins Otsu's method splits
+constexpr int FineBins = 4096;
+constexpr int OtsuBins = 256;
+
+// Counts of the voxels in `bins` equal bins over [lo, hi]. vtkImageHistogram may count
+// the voxels outside the range into the end bins: `below` and `above` (known from the
+// earlier passes) are taken out of them again.
+std::vector<double> Histogram(
+  vtkImageData* image, double lo, double hi, int bins, double below, double above)
+{
+  vtkNew<vtkImageHistogram> histogram;
+  histogram->SetInputData(image);
+  histogram->SetActiveComponent(0);
+  histogram->AutomaticBinningOff();
+  histogram->SetNumberOfBins(bins);
+  const double spacing = (hi - lo) / bins;
+  histogram->SetBinSpacing(spacing);
+  histogram->SetBinOrigin(lo + 0.5 * spacing); // the centre of the first bin
+  histogram->GenerateHistogramImageOff();
+  histogram->Update();
+  vtkIdTypeArray* counts = histogram->GetHistogram();
+  std::vector<double> h(bins, 0.0);
+  double sum = 0.0;
+  for (int i = 0; i < bins && i < counts->GetNumberOfTuples(); ++i)
+  {
+    h[i] = static_cast<double>(counts->GetValue(i));
+    sum += h[i];
+  }
+  const double all = static_cast<double>(image->GetNumberOfPoints());
+  if (sum > all - below - above + 0.5)
+  {
+    // the outside voxels were clamped into the end bins
+    h.front() = std::max(0.0, h.front() - below);
+    h.back() = std::max(0.0, h.back() - above);
+  }
+  return h;
+}
+}
+
+bool vtkhatchOtsuIsoValue(vtkImageData* image, vtkhatchIsoValue& result, std::string& why)
+{
+  vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+  if (!scalars || scalars->GetNumberOfTuples() == 0)
+  {
+    why = "the image has no point scalars";
+    return false;
+  }
+  double range[2];
+  scalars->GetRange(range, 0);
+  if (!std::isfinite(range[0]) || !std::isfinite(range[1]))
+  {
+    why = "the scalar range is not finite";
+    return false;
+  }
+  if (!(range[1] > range[0]))
+  {
+    why = "the scalars are constant";
+    return false;
+  }
+  const double all = static_cast<double>(image->GetNumberOfPoints());
+
+  // the percentiles: each pass narrows [lo, hi] to the bins that hold them, until they
+  // span enough bins to be resolved (a float scan with one voxel at 1e9 takes a few)
+  double lo = range[0], hi = range[1];
+  double below = 0.0, above = 0.0;
+  for (int pass = 0; pass < 6; ++pass)
+  {
+    const std::vector<double> h = Histogram(image, lo, hi, FineBins, below, above);
+    const double spacing = (hi - lo) / FineBins;
+    int first = 0, last = FineBins - 1;
+    double cumulative = below;
+    for (int i = 0; i < FineBins; ++i)
+    {
+      if (cumulative + h[i] > LowPercentile * all)
+      {
+        first = i;
+        break;
+      }
+      cumulative += h[i];
+    }
+    double newBelow = cumulative;
+    cumulative = above;
+    for (int i = FineBins - 1; i >= 0; --i)
+    {
+      if (cumulative + h[i] > (1.0 - HighPercentile) * all)
+      {
+        last = i;
+        break;
+      }
+      cumulative += h[i];
+    }
+    const double newAbove = cumulative;
+    if (last < first)
+    {
+      last = first;
+    }
+    const double newLo = lo + first * spacing, newHi = lo + (last + 1) * spacing;
+    const bool resolved = last - first >= OtsuBins;
+    below = newBelow;
+    above = newAbove;
+    lo = newLo;
+    hi = newHi;
+    if (resolved || !(hi - lo > 1e-12 * std::max(1.0, std::fabs(lo))))
+    {
+      break;
+    }
+  }
+  // integer scans: whole values on bin edges are counted once
+  if (!(hi > lo))
+  {
+    why = "all but the outliers have one value";
+    return false;
+  }
+
+  const std::vector<double> h = Histogram(image, lo, hi, OtsuBins, below, above);
+  const double spacing = (hi - lo) / OtsuBins;
+  // the background: the lowest bin; Otsu's method looks at the others
+  double weight = 0.0, moment = 0.0;
+  for (int i = 1; i < OtsuBins; ++i)
+  {
+    weight += h[i];
+    moment += i * h[i];
+  }
+  if (weight <= 0.0)
+  {
+    why = "every voxel but the outliers is background";
+    return false;
+  }
+  int best = -1;
+  double bestVariance = -1.0;
+  double w0 = 0.0, m0 = 0.0;
+  for (int k = 1; k < OtsuBins - 1; ++k)
+  {
+    w0 += h[k];
+    m0 += k * h[k];
+    const double w1 = weight - w0;
+    if (w0 <= 0.0 || w1 <= 0.0)
+    {
+      continue;
+    }
+    const double d = m0 / w0 - (moment - m0) / w1;
+    const double variance = w0 * w1 * d * d;
+    if (variance > bestVariance)
+    {
+      bestVariance = variance;
+      best = k;
+    }
+  }
+  if (best >= 0)
+  {
+    result.Value = lo + (best + 1) * spacing; // the upper edge of the darker class
+  }
+  else
+  {
+    // one bin holds every voxel but the background: the surface between the two
+    int only = 1;
+    while (only < OtsuBins - 1 && h[only] <= 0.0)
+    {
+      ++only;
+    }
+    result.Value = lo + only * spacing;
+  }
+  result.Low = lo;
+  result.High = hi;
+  result.BackgroundShare = h[0] / all;
+  result.OutlierShare = (below + above) / all;
+  return true;
+}
