@@ -45,7 +45,7 @@ set(vtkhatching_vtk_optional_components
   TestingRendering)
 # the command-line renderer's readers and filters (Utilities/vtkhatch)
 list(APPEND vtkhatching_vtk_optional_components
-  FiltersGeometry IOLegacy IOPLY IOXML ImagingStatistics)
+  FiltersGeometry IOLegacy IOPLY IOXML ImagingStatistics RenderingAnnotation RenderingUI)
 # Python wrapping (CMake/vtkHatchingPython.cmake): VTK's Python, found through VTK
 include("${CMAKE_CURRENT_SOURCE_DIR}/CMake/vtkHatchingFindPython.cmake")
 find_package(VTK 9.1 REQUIRED

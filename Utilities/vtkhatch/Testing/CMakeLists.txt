@@ -195,11 +195,40 @@ vtkhatch_test(error-value EXIT 2 MATCH "bad value 'big' for --size"
 vtkhatch_test(error-view EXIT 2 MATCH "bad value 'side' for --view: expected \\+x"
   ARGS --view side "${d}/sphere.vtp" @OUT@)
 vtkhatch_test(error-output-name EXIT 2 MATCH "must end in \\.png" ARGS "${d}/sphere.vtp" "${d}/out.jpg")
-vtkhatch_test(error-no-output EXIT 2 MATCH "no output file" ARGS "${d}/sphere.vtp")
+vtkhatch_test(error-no-input EXIT 2 MATCH "no input file given" ARGS --size 300x300)
+vtkhatch_test(error-events EXIT 1 MATCH "no such file of recorded events: .*nothere\\.log"
+  ARGS ${small} --play "${d}/nothere.log" "${d}/sphere.vtp")
 if (VTK_VERSION VERSION_LESS "9.4" AND NOT APPLE AND NOT WIN32)
   # VTK before 9.4 on Linux renders through X only: no DISPLAY, a clear message
   vtkhatch_test(error-no-display EXIT 3 NO_DISPLAY MATCH "DISPLAY is not set: run under `xvfb-run"
     ARGS ${small} "${d}/sphere.vtp" @OUT@)
 endif ()
+# the viewer without a display (and without a VTK that could open a window): says so
+vtkhatch_test(viewer-no-display EXIT 1 NO_DISPLAY MATCH "the viewer needs a display"
+  ARGS ${small} "${d}/sphere.vtp")
+
+# the viewer, driven by recorded events (vtkhatchViewerEvents.log: keys and a drag, a
+# screenshot after each step). Screenshots: 1 as opened, 2 halftone (m), 3 outlines (o),
+# 4 three times + , 5 six times - , 6 dot screen (n), 7 strokes on the screen (c), 8 the
+# camera turned by a drag with the light fixed (l), 9 the light following it again (l),
+# 10 fitted again (r). The ellipsoid is wide from the front and less so from below.
+set(viewer_args --size 300x300 --play "${CMAKE_CURRENT_SOURCE_DIR}/vtkhatchViewerEvents.log"
+  "${d}/ellipsoid.vtp" "${d}/viewer.png")
+set(viewer_drawings 1 2 3 4 5 6 7 9 10)
+set(viewer_compares 2:1:pattern 3:1:adds-ink 4:1:coarser 5:1:finer 6:2:pattern
+  9:1:silhouette 8:9:more-ink)
+add_test(NAME vtkhatch-viewer-keys
+  COMMAND "${CMAKE_COMMAND}" "-DVTKHATCH=$<TARGET_FILE:vtkhatch>" "-DARGS=${viewer_args}"
+    "-DBASE=${d}/viewer" -DCOUNT=10 -DSIZE=300x300
+    "-DINK=$<TARGET_FILE:vtkhatchInk>" "-DCOMPARE_TOOL=$<TARGET_FILE:vtkhatchCompare>"
+    "-DDRAWINGS=${viewer_drawings}" "-DCOMPARES=${viewer_compares}"
+    "-DEXPECT_REGEX=style halftone.*outlines on.*stroke scale 1\\.95.*stroke scale 0\\.51.*halftone, dot screen.*strokes on screen.*light fixed.*light follows the camera.*camera fitted.*screenshot [^ ]*viewer-10\\.png"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunViewer.cmake")
+set_tests_properties(vtkhatch-viewer-keys PROPERTIES LABELS cli TIMEOUT 300
+  FIXTURES_REQUIRED vtkhatch-inputs)
+if (vtkhatch_preload)
+  set_property(TEST vtkhatch-viewer-keys APPEND PROPERTY ENVIRONMENT "${vtkhatch_preload}")
+endif ()
+
 vtkhatch_test(error-write EXIT 3 MATCH "cannot write .*no-such-folder"
   ARGS ${small} "${d}/sphere.vtp" "${d}/no-such-folder/out.png")

@@ -14,7 +14,11 @@
 //   silhouette    the dark pixels' extent changes its aspect (width over height) by a
 //                 factor of 1.5 or more
 //   coarser       fewer ink/paper edges per dark pixel: at most 0.75 times those without
+//   finer         more ink/paper edges per dark pixel: at least 1.33 times those without
 //   more-ink      a larger dark share (by 0.005)
+//   adds-ink      pixels turn from paper to ink (0.1% of the picture or more) and
+//                 hardly any the other way (at most a quarter as many): lines drawn
+//                 over an otherwise unchanged drawing
 // --ink and --paper are the colours of the picture with the option; the one without is
 // black on white. Exit 0 when the difference is there, 1 when not, 2 for bad use.
 #include "vtkhatchPicture.h"
@@ -109,6 +113,27 @@ int main(int argc, char* argv[])
     ok = b.Edges > 0.0 && a.Edges <= 0.75 * b.Edges;
     what =
       "edges per dark pixel " + std::to_string(a.Edges) + " against " + std::to_string(b.Edges);
+  }
+  else if (expect == "finer")
+  {
+    ok = a.Edges >= 1.33 * b.Edges && b.Edges > 0.0;
+    what =
+      "edges per dark pixel " + std::to_string(a.Edges) + " against " + std::to_string(b.Edges);
+  }
+  else if (expect == "adds-ink")
+  {
+    double added = 0.0, removed = 0.0;
+    const size_t n = std::min(with.T.size(), without.T.size());
+    for (size_t i = 0; i < n; ++i)
+    {
+      added += with.T[i] < 0.5 && without.T[i] >= 0.5 ? 1 : 0;
+      removed += with.T[i] >= 0.5 && without.T[i] < 0.5 ? 1 : 0;
+    }
+    added /= std::max<size_t>(n, 1);
+    removed /= std::max<size_t>(n, 1);
+    ok = with.T.size() == without.T.size() && added >= 0.001 && removed <= 0.25 * added;
+    what =
+      "pixels turned to ink " + std::to_string(added) + ", to paper " + std::to_string(removed);
   }
   else if (expect == "more-ink")
   {

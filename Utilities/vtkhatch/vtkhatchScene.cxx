@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkhatchScene.h"
+
+#include "vtkHatchingOutlinePass.h"
+#include "vtkHatchingPolyDataMapper.h"
+#include "vtkHatchingStyle.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkLight.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderPass.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
+vtkhatchScene::vtkhatchScene() = default;
+vtkhatchScene::~vtkhatchScene() = default;
+
+vtkHatchingStyle* vtkhatchScene::GetStyle()
+{
+  return this->Mapper->GetStyle();
+}
+
+void vtkhatchScene::Build(const vtkhatch::Options& o, vtkPolyData* surface, vtkRenderWindow* window)
+{
+  this->Options = o;
+  this->Surface = surface;
+  this->Mapper->SetInputData(surface);
+  // the tone comes from the light or from --tone-array, never from colour-mapped scalars
+  this->Mapper->ScalarVisibilityOff();
+  vtkHatchingStyle* style = this->Mapper->GetStyle();
+  style->SetMode(o.Mode);
+  style->SetScreen(o.Screen);
+  this->TextureCoordinates = surface->GetPointData()->GetTCoords() != nullptr;
+  int coordinates = o.Coordinates;
+  if (coordinates < 0)
+  {
+    coordinates = this->TextureCoordinates ? vtkHatchingStyle::TextureCoordinates
+                                           : vtkHatchingStyle::ObjectSpace;
+  }
+  else if (coordinates == vtkHatchingStyle::TextureCoordinates && !this->TextureCoordinates)
+  {
+    vtkhatch::Progress(
+      "--coords texture: " + o.Input + " has no texture coordinates, using object space");
+    coordinates = vtkHatchingStyle::ObjectSpace;
+  }
+  style->SetCoordinateMode(coordinates);
+  style->SetStrokeScale(o.StrokeScale);
+  style->SetAngle(o.Angle);
+  style->SetInkColor(o.Ink[0], o.Ink[1], o.Ink[2]);
+  style->SetPaperColor(o.Paper[0], o.Paper[1], o.Paper[2]);
+  style->SetToneSource(o.Tone);
+  if (!o.ToneArray.empty())
+  {
+    style->SetToneArrayName(o.ToneArray.c_str());
+  }
+
+  this->Actor->SetMapper(this->Mapper);
+  this->Actor->GetProperty()->SetSpecular(o.Specular);
+  this->Actor->GetProperty()->SetSpecularPower(30.0);
+
+  this->Renderer->SetBackground(o.Paper[0], o.Paper[1], o.Paper[2]);
+  this->Renderer->AddActor(this->Actor);
+  this->Renderer->AddLight(this->Light);
+  this->SetLightFollowsCamera(true);
+  this->SetOutline(o.Outline);
+
+  window->SetSize(o.Size[0], o.Size[1]);
+  window->AddRenderer(this->Renderer);
+}
+
+void vtkhatchScene::FitCamera()
+{
+  const vtkhatch::Options& o = this->Options;
+  vtkCamera* camera = this->Renderer->GetActiveCamera();
+  double eye[3] = { 0.0, 0.0, 0.0 };
+  eye[o.ViewAxis] = o.ViewSign;
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetPosition(eye);
+  camera->SetViewUp(0.0, o.ViewAxis == 2 ? 1.0 : 0.0, o.ViewAxis == 2 ? 0.0 : 1.0);
+  this->Renderer->ResetCamera();
+  camera->Azimuth(o.Azimuth);
+  camera->Elevation(o.Elevation);
+  camera->OrthogonalizeViewUp();
+  // fitted to the model's outline on the screen (its box), not to its bounding sphere
+  this->Renderer->ResetCameraScreenSpace();
+  camera->Zoom(o.Zoom);
+}
+
+void vtkhatchScene::SetOutline(bool on)
+{
+  this->Outline = on;
+  if (on)
+  {
+    // lines where the depth jumps or turns, over every actor, in the ink colour
+    vtkHatchingOutlinePass* outline = vtkHatchingOutlinePass::Install(this->Renderer);
+    outline->SetWidth(this->Options.OutlineWidth);
+    outline->SetColor(this->Options.Ink[0], this->Options.Ink[1], this->Options.Ink[2]);
+  }
+  else if (vtkRenderPass* pass = this->Renderer->GetPass())
+  {
+    // back to the renderer's own drawing; the pass's buffers go with it
+    pass->ReleaseGraphicsResources(this->Renderer->GetRenderWindow());
+    this->Renderer->SetPass(nullptr);
+  }
+}
+
+void vtkhatchScene::SetLightFollowsCamera(bool follows)
+{
+  this->LightFollowsCamera = follows;
+  vtkLight* light = this->Light;
+  if (follows)
+  {
+    if (this->Options.Headlight)
+    {
+      light->SetLightTypeToHeadlight();
+    }
+    else
+    {
+      // relative to the camera: x to the right, y up, z towards the viewer
+      light->SetLightTypeToCameraLight();
+      light->SetPosition(this->Options.Light);
+      light->SetFocalPoint(0.0, 0.0, 0.0);
+    }
+    return;
+  }
+  // where the light is now in the scene, from the camera as it is
+  vtkCamera* camera = this->Renderer->GetActiveCamera();
+  double position[3], focal[3];
+  if (this->Options.Headlight)
+  {
+    camera->GetPosition(position);
+    camera->GetFocalPoint(focal);
+  }
+  else
+  {
+    light->SetTransformMatrix(camera->GetCameraLightTransformMatrix());
+    light->GetTransformedPosition(position);
+    light->GetTransformedFocalPoint(focal);
+  }
+  light->SetLightTypeToSceneLight();
+  light->SetTransformMatrix(nullptr);
+  light->SetPosition(position);
+  light->SetFocalPoint(focal);
+}
+
+vtkPolyData* vtkhatchScene::GetSurface()
+{
+  return this->Surface;
+}
