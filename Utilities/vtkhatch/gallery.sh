@@ -19,8 +19,8 @@ else
   echo "gallery.sh: no $brain (apt-get install mricron-data); skipping the brain"
 fi
 if [ -f "$bunny" ]; then
-  "$vtkhatch" --size 400x400 --zoom 1.3 --ink sepia --paper cream "$bunny" "$folder/cli-bunny-sepia.png"
-  "$vtkhatch" --size 400x400 --zoom 1.3 --outline "$bunny" "$folder/cli-bunny-outline.png"
+  "$vtkhatch" --size 400x400 --ink sepia --paper cream "$bunny" "$folder/cli-bunny-sepia.png"
+  "$vtkhatch" --size 400x400 --outline "$bunny" "$folder/cli-bunny-outline.png"
 else
   echo "gallery.sh: no $bunny (apt-get install glmark2-data); skipping the bunny"
 fi

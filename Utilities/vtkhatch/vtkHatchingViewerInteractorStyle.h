@@ -8,8 +8,9 @@
  * Key presses go to a handler (vtkhatchViewer, through its key table); VTK's default
  * single-letter keys are not passed on, because some of them would spoil the drawing
  * or leave the viewer in a state its overlay does not show: `w`/`s` switch the actor to
- * wireframe or surface, `3` to stereo, `p` picks, `j`/`t` change the style, `u` and `f`
- * call observers or fly the camera, `e`/`q` quit without the viewer's say.
+ * wireframe or surface, `3` to stereo, `p` picks (here it takes a screenshot), `j`/`t`
+ * change the style, `u` and `f` call observers or fly the camera, `e`/`q` quit without
+ * the viewer's say.
  */
 #ifndef vtkHatchingViewerInteractorStyle_h
 #define vtkHatchingViewerInteractorStyle_h
