@@ -278,6 +278,8 @@ int vtkhatchViewer::Run(const vtkhatch::Options& o, vtkhatchScene& scene, vtkRen
       else
       {
         self->FrameSeconds = now - self->FrameStart;
+        self->Frames += 1;
+        self->TotalSeconds += self->FrameSeconds;
       }
     });
   window->AddObserver(vtkCommand::StartEvent, frame);
@@ -301,7 +303,10 @@ int vtkhatchViewer::Run(const vtkhatch::Options& o, vtkhatchScene& scene, vtkRen
     Progress("playing " + o.PlayEvents);
     recorder->Play();
     recorder->Off();
-    Progress("played " + o.PlayEvents);
+    char frames[120];
+    std::snprintf(frames, sizeof(frames), " (%d frames, %.1f ms a frame on average)", this->Frames,
+      this->Frames > 0 ? 1000.0 * this->TotalSeconds / this->Frames : 0.0);
+    Progress("played " + o.PlayEvents + frames);
   }
   else
   {

@@ -60,6 +60,8 @@ private:
   int Screenshots = 0;
   double FrameStart = 0.0;
   double FrameSeconds = 0.0;
+  int Frames = 0;
+  double TotalSeconds = 0.0;
 };
 
 #endif

@@ -225,7 +225,7 @@ add_test(NAME vtkhatch-viewer-keys
     "-DEXPECT_REGEX=style halftone.*outlines on.*stroke scale 1\\.95.*stroke scale 0\\.51.*halftone, dot screen.*strokes on screen.*light fixed.*light follows the camera.*camera fitted.*screenshot [^ ]*viewer-10\\.png"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunViewer.cmake")
 set_tests_properties(vtkhatch-viewer-keys PROPERTIES LABELS cli TIMEOUT 300
-  FIXTURES_REQUIRED vtkhatch-inputs)
+  FIXTURES_REQUIRED vtkhatch-inputs SKIP_REGULAR_EXPRESSION "vtkhatch-test: SKIP")
 if (vtkhatch_preload)
   set_property(TEST vtkhatch-viewer-keys APPEND PROPERTY ENVIRONMENT "${vtkhatch_preload}")
 endif ()

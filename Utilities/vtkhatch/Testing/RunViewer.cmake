@@ -10,7 +10,8 @@
 # ARGS end with the OUTPUT.png whose name the screenshots take (BASE-1.png ...). The
 # viewer must exit 0 and write COUNT screenshots; each in DRAWINGS must pass vtkhatchInk
 # (a drawing in strokes), each of COMPARES must show the difference vtkhatchCompare
-# expects between screenshot <with> and screenshot <without>.
+# expects between screenshot <with> and screenshot <without>. A VTK that renders off
+# screen only (OSMesa, EGL) has no viewer: the test reports a skip.
 file(GLOB old "${BASE}-*.png")
 if (old)
   file(REMOVE ${old})
@@ -19,6 +20,12 @@ execute_process(COMMAND "${VTKHATCH}" ${ARGS}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 string(REPLACE ";" " " shown "${ARGS}")
 message("vtkhatch ${shown}\n-> exit ${rc}\n${out}${err}")
+if (rc EQUAL 1 AND "${err}" MATCHES "this VTK draws off screen")
+  # VTK 9.4 and later told to draw through OSMesa or EGL (VTK_DEFAULT_OPENGL_WINDOW)
+  # have no window to open: nothing to test here
+  message("vtkhatch-test: SKIP, this VTK renders off screen")
+  return ()
+endif ()
 if (NOT rc EQUAL 0)
   message(FATAL_ERROR "vtkhatch-test: the viewer exited with ${rc}, expected 0")
 endif ()
