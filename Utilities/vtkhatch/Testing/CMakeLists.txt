@@ -216,7 +216,7 @@ set(viewer_args --size 300x300 --play "${CMAKE_CURRENT_SOURCE_DIR}/vtkhatchViewe
   "${d}/ellipsoid.vtp" "${d}/viewer.png")
 set(viewer_drawings 1 2 3 4 5 6 7 9 10)
 set(viewer_compares 2:1:pattern 3:1:adds-ink 4:1:coarser 5:1:finer 6:2:pattern
-  9:1:silhouette 8:9:more-ink)
+  7:1:restroked 9:1:silhouette 8:9:more-ink 10:1:same-outline)
 add_test(NAME vtkhatch-viewer-keys
   COMMAND "${CMAKE_COMMAND}" "-DVTKHATCH=$<TARGET_FILE:vtkhatch>" "-DARGS=${viewer_args}"
     "-DBASE=${d}/viewer" -DCOUNT=10 -DSIZE=300x300

@@ -19,6 +19,9 @@
 //   adds-ink      pixels turn from paper to ink (0.1% of the picture or more) and
 //                 hardly any the other way (at most a quarter as many): lines drawn
 //                 over an otherwise unchanged drawing
+//   restroked     the same tone drawn with other strokes: 1% of the pixels or more turn
+//                 to ink and as many to paper, the dark shares within a fifth
+//   same-outline  the dark pixels span the same extent (within 1% of the picture)
 // --ink and --paper are the colours of the picture with the option; the one without is
 // black on white. Exit 0 when the difference is there, 1 when not, 2 for bad use.
 #include "vtkhatchPicture.h"
@@ -134,6 +137,33 @@ int main(int argc, char* argv[])
     ok = with.T.size() == without.T.size() && added >= 0.001 && removed <= 0.25 * added;
     what =
       "pixels turned to ink " + std::to_string(added) + ", to paper " + std::to_string(removed);
+  }
+  else if (expect == "restroked")
+  {
+    double added = 0.0, removed = 0.0;
+    const size_t n = std::min(with.T.size(), without.T.size());
+    for (size_t i = 0; i < n; ++i)
+    {
+      added += with.T[i] < 0.5 && without.T[i] >= 0.5 ? 1 : 0;
+      removed += with.T[i] >= 0.5 && without.T[i] < 0.5 ? 1 : 0;
+    }
+    added /= std::max<size_t>(n, 1);
+    removed /= std::max<size_t>(n, 1);
+    ok = with.T.size() == without.T.size() && added >= 0.01 && removed >= 0.01 &&
+      std::fabs(a.DarkShare - b.DarkShare) <= 0.2 * b.DarkShare;
+    what = "pixels turned to ink " + std::to_string(added) + ", to paper " +
+      std::to_string(removed) + ", dark share " + std::to_string(a.DarkShare) + " against " +
+      std::to_string(b.DarkShare);
+  }
+  else if (expect == "same-outline")
+  {
+    double off = 0.0;
+    for (int i = 0; i < 4; ++i)
+    {
+      off = std::max(off, std::fabs(a.Extent[i] - b.Extent[i]));
+    }
+    ok = off <= 0.01 && a.DarkShare > 0.0;
+    what = "extents apart by " + std::to_string(off);
   }
   else if (expect == "more-ink")
   {
