@@ -39,7 +39,7 @@ set_tests_properties(vtkhatch-data-write PROPERTIES LABELS cli
 # option under test, no output file) and vtkhatchCompare checks the difference the
 # option makes. `@OUT@` in ARGS stands for the test's own output picture.
 function (vtkhatch_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 t "NO_DISPLAY" "EXIT;MATCH;SIZE;REQUIRE;COMPARE"
+  cmake_parse_arguments(PARSE_ARGV 1 t "NO_DISPLAY;BAD_DISPLAY" "EXIT;MATCH;SIZE;REQUIRE;COMPARE"
     "INK;ARGS;CHECK;WITHOUT")
   set(out "${vtkhatch_test_dir}/${name}.png")
   string(REPLACE "@OUT@" "${out}" args "${t_ARGS}")
@@ -68,6 +68,9 @@ function (vtkhatch_test name)
   endif ()
   if (t_NO_DISPLAY)
     list(APPEND defs "-DNO_DISPLAY=1")
+  endif ()
+  if (t_BAD_DISPLAY)
+    list(APPEND defs "-DBAD_DISPLAY=1")
   endif ()
   if (t_COMPARE)
     string(REPLACE ";" "\\;" without "${t_WITHOUT}")
@@ -206,6 +209,12 @@ endif ()
 # the viewer without a display (and without a VTK that could open a window): says so
 vtkhatch_test(viewer-no-display EXIT 1 NO_DISPLAY MATCH "the viewer needs a display"
   ARGS ${small} "${d}/sphere.vtp")
+if (NOT APPLE AND NOT WIN32)
+  # a display that does not answer: tried before VTK opens it (VTK would abort)
+  vtkhatch_test(viewer-bad-display EXIT 1 BAD_DISPLAY
+    MATCH "(cannot open the X display ':7913'|draws off screen).*the viewer needs a display"
+    ARGS ${small} "${d}/sphere.vtp")
+endif ()
 
 # the viewer, driven by recorded events (vtkhatchViewerEvents.log: keys and a drag, a
 # screenshot after each step). Screenshots: 1 as opened, 2 halftone (m), 3 outlines (o),

@@ -2,7 +2,7 @@
 #
 #   cmake -DVTKHATCH=<exe> "-DARGS=<;-list>" -DEXPECT_RC=<code> [-DEXPECT_REGEX=<regex>]
 #         [-DPNG=<file> -DINK=<exe> -DSIZE=WxH -DMIN_DARK=<share> -DMAX_DARK=<share>]
-#         [-DNO_PNG=<file>] [-DREQUIRE_FILE=<file>] [-DNO_DISPLAY=1]
+#         [-DNO_PNG=<file>] [-DREQUIRE_FILE=<file>] [-DNO_DISPLAY=1] [-DBAD_DISPLAY=1]
 #         [-DCHECK=<vtkhatchInk options>] [-DCOMPARE=<expectation> -DCOMPARE_TOOL=<exe>
 #          -DWITHOUT=<arguments without the output>] -P RunVtkhatch.cmake
 #
@@ -22,6 +22,10 @@ endforeach ()
 set(launcher)
 if (NO_DISPLAY)
   set(launcher "${CMAKE_COMMAND}" -E env --unset=DISPLAY)
+endif ()
+if (BAD_DISPLAY)
+  # a display no server answers on (and no retrying of refused connections)
+  set(launcher "${CMAKE_COMMAND}" -E env --unset=LD_PRELOAD DISPLAY=:7913)
 endif ()
 execute_process(COMMAND ${launcher} "${VTKHATCH}" ${ARGS}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
