@@ -145,8 +145,8 @@ vtkhatch_test(options-view EXIT 0 INK 0.02 0.6 COMPARE silhouette
   ARGS ${small} --view -x --elevation 10 --style halftone --screen cross --outline
     "${d}/ellipsoid.vtp" @OUT@
   WITHOUT ${small} --style halftone --screen cross --outline "${d}/ellipsoid.vtp")
-# outlines add ink
-vtkhatch_test(options-outline EXIT 0 INK 0.02 0.6 MATCH "with 3 px outlines" COMPARE more-ink
+# outlines draw ink over the unchanged hatching: paper turns to ink, no ink to paper
+vtkhatch_test(options-outline EXIT 0 INK 0.02 0.6 MATCH "with 3 px outlines" COMPARE adds-ink
   ARGS ${small} --outline-width 3 "${d}/ball.vtu" @OUT@
   WITHOUT ${small} "${d}/ball.vtu")
 vtkhatch_test(help EXIT 0 MATCH "usage: vtkhatch.*--iso VALUE.*Exit status" ARGS --help)
