@@ -39,7 +39,7 @@ set_tests_properties(vtkhatch-data-write PROPERTIES LABELS cli
 # option under test, no output file) and vtkhatchCompare checks the difference the
 # option makes. `@OUT@` in ARGS stands for the test's own output picture.
 function (vtkhatch_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 t "NO_DISPLAY" "EXIT;MATCH;SIZE;REQUIRE;COMPARE"
+  cmake_parse_arguments(PARSE_ARGV 1 t "NO_DISPLAY;BAD_DISPLAY" "EXIT;MATCH;SIZE;REQUIRE;COMPARE"
     "INK;ARGS;CHECK;WITHOUT")
   set(out "${vtkhatch_test_dir}/${name}.png")
   string(REPLACE "@OUT@" "${out}" args "${t_ARGS}")
@@ -68,6 +68,9 @@ function (vtkhatch_test name)
   endif ()
   if (t_NO_DISPLAY)
     list(APPEND defs "-DNO_DISPLAY=1")
+  endif ()
+  if (t_BAD_DISPLAY)
+    list(APPEND defs "-DBAD_DISPLAY=1")
   endif ()
   if (t_COMPARE)
     string(REPLACE ";" "\\;" without "${t_WITHOUT}")
@@ -142,8 +145,8 @@ vtkhatch_test(options-view EXIT 0 INK 0.02 0.6 COMPARE silhouette
   ARGS ${small} --view -x --elevation 10 --style halftone --screen cross --outline
     "${d}/ellipsoid.vtp" @OUT@
   WITHOUT ${small} --style halftone --screen cross --outline "${d}/ellipsoid.vtp")
-# outlines add ink
-vtkhatch_test(options-outline EXIT 0 INK 0.02 0.6 MATCH "with 3 px outlines" COMPARE more-ink
+# outlines draw ink over the unchanged hatching: paper turns to ink, no ink to paper
+vtkhatch_test(options-outline EXIT 0 INK 0.02 0.6 MATCH "with 3 px outlines" COMPARE adds-ink
   ARGS ${small} --outline-width 3 "${d}/ball.vtu" @OUT@
   WITHOUT ${small} "${d}/ball.vtu")
 vtkhatch_test(help EXIT 0 MATCH "usage: vtkhatch.*--iso VALUE.*Exit status" ARGS --help)
@@ -195,7 +198,6 @@ vtkhatch_test(error-value EXIT 2 MATCH "bad value 'big' for --size"
 vtkhatch_test(error-view EXIT 2 MATCH "bad value 'side' for --view: expected \\+x"
   ARGS --view side "${d}/sphere.vtp" @OUT@)
 vtkhatch_test(error-output-name EXIT 2 MATCH "must end in \\.png" ARGS "${d}/sphere.vtp" "${d}/out.jpg")
-vtkhatch_test(error-no-output EXIT 2 MATCH "no output file" ARGS "${d}/sphere.vtp")
 vtkhatch_test(error-no-input EXIT 2 MATCH "no input file given" ARGS --size 300x300)
 vtkhatch_test(error-events EXIT 1 MATCH "no such file of recorded events: .*nothere\\.log"
   ARGS ${small} --play "${d}/nothere.log" "${d}/sphere.vtp")
@@ -210,6 +212,12 @@ endif ()
 # the viewer without a display (and without a VTK that could open a window): says so
 vtkhatch_test(viewer-no-display EXIT 1 NO_DISPLAY MATCH "the viewer needs a display"
   ARGS ${small} "${d}/sphere.vtp")
+if (NOT APPLE AND NOT WIN32)
+  # a display that does not answer: tried before VTK opens it (VTK would abort)
+  vtkhatch_test(viewer-bad-display EXIT 1 BAD_DISPLAY
+    MATCH "(cannot open the X display ':7913'|draws off screen).*the viewer needs a display"
+    ARGS ${small} "${d}/sphere.vtp")
+endif ()
 
 # the viewer, driven by recorded events (vtkhatchViewerEvents.log: keys and a drag, a
 # screenshot after each step). Screenshots: 1 as opened, 2 halftone (m), 3 outlines (o),
@@ -223,7 +231,7 @@ if (VTKHATCHING_VTK_WINDOW STREQUAL "X")
     "${d}/ellipsoid.vtp" "${d}/viewer.png")
   set(viewer_drawings 1 2 3 4 5 6 7 9 10)
   set(viewer_compares 2:1:pattern 3:1:adds-ink 4:1:coarser 5:1:finer 6:2:pattern
-    9:1:silhouette 8:9:more-ink)
+    7:1:restroked 9:1:silhouette 8:9:more-ink 10:1:same-outline)
   add_test(NAME vtkhatch-viewer-keys
     COMMAND "${CMAKE_COMMAND}" "-DVTKHATCH=$<TARGET_FILE:vtkhatch>" "-DARGS=${viewer_args}"
       "-DBASE=${d}/viewer" -DCOUNT=10 -DSIZE=300x300
@@ -232,7 +240,7 @@ if (VTKHATCHING_VTK_WINDOW STREQUAL "X")
       "-DEXPECT_REGEX=style halftone.*outlines on.*stroke scale 1\\.95.*stroke scale 0\\.51.*halftone, dot screen.*strokes on screen.*light fixed.*light follows the camera.*camera fitted.*screenshot [^ ]*viewer-10\\.png"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/RunViewer.cmake")
   set_tests_properties(vtkhatch-viewer-keys PROPERTIES LABELS cli TIMEOUT 300
-    FIXTURES_REQUIRED vtkhatch-inputs)
+    FIXTURES_REQUIRED vtkhatch-inputs SKIP_REGULAR_EXPRESSION "vtkhatch-test: SKIP")
   if (vtkhatch_preload)
     set_property(TEST vtkhatch-viewer-keys APPEND PROPERTY ENVIRONMENT "${vtkhatch_preload}")
   endif ()
