@@ -31,6 +31,7 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkShader.h"
 #include "vtkShaderProgram.h"
@@ -305,6 +306,12 @@ void vtkHatchingPolyDataMapper::SetHatching(bool on)
 void vtkHatchingPolyDataMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Style->ReleaseGraphicsResources(window);
+  this->ReleaseContextResources(window);
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::ReleaseContextResources(vtkWindow* window)
+{
   this->ActiveTexture = nullptr;
   this->PatternTextureBound = false;
   if (this->CellTexture)
@@ -556,6 +563,21 @@ bool vtkHatchingPolyDataMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, 
 //------------------------------------------------------------------------------
 void vtkHatchingPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act)
 {
+  // The buffers, arrays and textures this mapper owns belong to the context they were
+  // made in: VTK's contexts share no objects (OSMesa's each have their own), so a draw
+  // in another window with objects of the last one reads buffers that context does not
+  // have (a segmentation fault inside OSMesa, on the next draw in the first window).
+  // Released in their own context before the draw in the new one; the style keeps its
+  // pattern textures per context and is left alone.
+  vtkRenderWindow* window = ren->GetRenderWindow();
+  if (this->LastWindow && this->LastWindow != window)
+  {
+    this->LastWindow->MakeCurrent();
+    this->ReleaseContextResources(this->LastWindow);
+    window->MakeCurrent();
+  }
+  this->LastWindow = window;
+
   const int key = this->ComputeShaderKey();
   if (key != this->ShaderKey || this->PaperOnSurface != this->PaperOnSurfaceBuilt)
   {

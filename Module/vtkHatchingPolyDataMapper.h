@@ -46,6 +46,7 @@
 #include "vtkHatchingModule.h" // for export macro
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkSmartPointer.h" // for members
+#include "vtkWeakPointer.h"  // for the last window
 
 #include <memory> // for the shader state
 #include <string> // for members
@@ -57,6 +58,7 @@ class vtkHatchingRegionTable;
 class vtkHatchingStyle;
 class vtkImageData;
 class vtkOpenGLBufferObject;
+class vtkRenderWindow;
 class vtkTextureObject;
 struct vtkHatchingShaderState;
 
@@ -332,7 +334,13 @@ protected:
   bool RegionArrayUsable = false;
   int RegionPatterns = 0; // patterns in use (the shader samples only what they need)
 
+  // the window the last draw went to: the mapper's own GPU objects belong to its context
+  vtkWeakPointer<vtkRenderWindow> LastWindow;
+
 private:
+  /// Releases the GPU objects this mapper owns (not the style's) in `window`'s context.
+  void ReleaseContextResources(vtkWindow* window);
+
   vtkHatchingPolyDataMapper(const vtkHatchingPolyDataMapper&) = delete;
   void operator=(const vtkHatchingPolyDataMapper&) = delete;
 };
