@@ -12,6 +12,13 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif ()
 
 include(GNUInstallDirs)
+# Installed libraries and programs find a VTK outside the system's library folders (a
+# VTK built for OSMesa beside Debian's): without it the loader takes the system's copies
+# of VTK's dependencies, such as Debian's libGLEW built for GLX in place of the OSMesa
+# glew that VTK linked, and rendering fails. System folders add nothing to the path.
+if (NOT DEFINED CMAKE_INSTALL_RPATH_USE_LINK_PATH)
+  set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+endif ()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")

@@ -230,7 +230,7 @@ def check_shell(source, build):
     cmake_words = None
     # the command line's options, wherever its source lives
     vtkhatch_source = "".join(open(p, encoding="utf-8").read()
-                              for p in source_files(source, ("vtkhatch.cxx",)))
+                              for p in source_files(source, ("vtkhatch*.cxx",)))
     count = 0
 
     def repository_path(word):

@@ -182,6 +182,14 @@ int Read(const Options& o, vtkRenderWindow* window, vtkSmartPointer<vtkDataObjec
     return Fail(ExitBadInput, "cannot read " + o.Input + ": not a valid " + kind + " file");
   }
 
+  // the recorded events to replay are an input too: checked before the display, whose
+  // message would hide a wrong file name where no window can open
+  struct stat events;
+  if (!o.PlayEvents.empty() && stat(o.PlayEvents.c_str(), &events) != 0)
+  {
+    return Fail(ExitBadInput, "no such file of recorded events: " + o.PlayEvents);
+  }
+
   // the file looks right; before the real work: can the window draw here?
   const int display = CheckDisplay(window, o.Interactive);
   if (display != ExitOk)
