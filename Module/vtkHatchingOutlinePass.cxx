@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHatchingOutlinePass.h"
 
+#include "vtkHatchingWindowToImageFilter.h"
+
 #include "vtkCamera.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -94,7 +96,8 @@ double vtkHatchingOutlinePass::GetEffectiveWidth(vtkRenderer* renderer) const
     renderer->GetVTKWindow()->GetTileScale(scale);
     width *= std::max(1, std::max(scale[0], scale[1]));
   }
-  return width;
+  // in print export, the stroke units' factor (vtkHatchingWindowToImageFilter)
+  return width * vtkHatchingWindowToImageFilter::GetStrokeFactor(renderer);
 }
 
 //------------------------------------------------------------------------------

@@ -5,6 +5,7 @@
 #include "vtkHatchingRegionTable.h"
 #include "vtkHatchingShaderComposer.h"
 #include "vtkHatchingStyle.h"
+#include "vtkHatchingWindowToImageFilter.h"
 
 #include "vtkAOSDataArrayTemplate.h"
 #include "vtkActor.h"
@@ -69,12 +70,12 @@ enum ShaderKeyBits
   KeyRegions = 1 << 20,
   KeyCellTone = 1 << 21
 };
-// issue coherence: octave blending, tonal art map levels (kept apart from the bits above)
+// octave blending, tonal art map levels (kept apart from the bits above)
 constexpr int KeyOctaves = 1 << 22;
 constexpr int KeyTonalArtMap = 1 << 23;
-// issue benchmark: the tone curve's code (gamma and curve)
+// the tone curve's code (gamma and curve)
 constexpr int KeyToneCurve = 1 << 29;
-// issue illustration: lightmap (point array or image), paper image
+// lightmap (point array or image), paper image
 constexpr int KeyLightmapArray = 1 << 26;
 constexpr int KeyLightmapImage = 1 << 27;
 constexpr int KeyPaperImage = 1 << 28;
@@ -891,7 +892,7 @@ void vtkHatchingPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* a
   }
   this->VBOs->CacheDataArray(
     "hatchToneMC", toneArray ? tone.GetPointer() : nullptr, renWin->GetVBOCache(), VTK_FLOAT);
-  // issue illustration: the lightmap's point array
+  // the lightmap's point array
   vtkDataArray* lightmap = this->Lightmap == 1 ? this->GetLightmapArray() : nullptr;
   this->LightmapArrayBuilt = lightmap ? this->Style->GetLightmapArrayName() : "";
   this->VBOs->CacheDataArray("hatchLightmapMC", lightmap, renWin->GetVBOCache(), VTK_FLOAT);
@@ -951,8 +952,9 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   const double angle = style->GetAngle() * M_PI / 180.0;
   const double c = std::cos(angle);
   const double s = std::sin(angle);
-  const double sx = 1.0 / (unit * style->GetStrokeScale() * tileUnits[0]);
-  const double sy = 1.0 / (unit * style->GetStrokeScale() * tileUnits[1]);
+  const double strokeScale = this->GetStrokeScale(ren);
+  const double sx = 1.0 / (unit * strokeScale * tileUnits[0]);
+  const double sy = 1.0 / (unit * strokeScale * tileUnits[1]);
   float matrix[4] = { static_cast<float>(sx * c), static_cast<float>(sx * s),
     static_cast<float>(-sy * s), static_cast<float>(sy * c) };
   float offset[2] = { 0.0f, 0.0f };
@@ -971,10 +973,18 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   }
   if (this->Regions)
   {
-    this->SetRegionParameters(program, unit);
+    this->SetRegionParameters(program, unit, strokeScale);
   }
   this->SetCoherenceParameters(program, ren, tileUnits);
   this->SetIllustrationParameters(program, ren);
+}
+
+//------------------------------------------------------------------------------
+double vtkHatchingPolyDataMapper::GetStrokeScale(vtkRenderer* ren) const
+{
+  // the style's, times the factor of a print export in progress (read here, at render
+  // time: the style is the user's and stays as it is)
+  return this->Style->GetStrokeScale() * vtkHatchingWindowToImageFilter::GetStrokeFactor(ren);
 }
 
 //------------------------------------------------------------------------------
@@ -1022,7 +1032,7 @@ void vtkHatchingPolyDataMapper::SetCoherenceParameters(
     }
     const double magnification = 0.5 * (std::max(scale[0], 1) + std::max(scale[1], 1));
     program->SetUniformf("hatchOctaveRate",
-      static_cast<float>(1.0 / (style->GetStrokeScale() * tile * magnification)));
+      static_cast<float>(1.0 / (this->GetStrokeScale(ren) * tile * magnification)));
   }
   // (a tonal art map uses the table alone: its tone correction)
   if (program->IsUniformUsed("hatchOctaveShare") || program->IsUniformUsed("hatchOctaveTable"))
@@ -1471,7 +1481,8 @@ void vtkHatchingPolyDataMapper::UpdateRegionScreens(vtkRenderer* ren)
 }
 
 //------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::SetRegionParameters(vtkShaderProgram* program, double unit)
+void vtkHatchingPolyDataMapper::SetRegionParameters(
+  vtkShaderProgram* program, double unit, double strokeScale)
 {
   if (!program->IsUniformUsed("hatchRegionParams"))
   {
@@ -1497,7 +1508,7 @@ void vtkHatchingPolyDataMapper::SetRegionParameters(vtkShaderProgram* program, d
     // screens span 8 units per period, the style's map its own tile
     const bool map = pattern == vtkHatchingRegionTable::StrokeMap;
     const double a = (style->GetAngle() + angle) * M_PI / 180.0;
-    const double base = unit * style->GetStrokeScale() * spacing;
+    const double base = unit * strokeScale * spacing;
     const double sx = 1.0 / (base * (map ? mapUnits[0] : 8.0));
     const double sy = 1.0 / (base * (map ? mapUnits[1] : 8.0));
     matrices[slot][0] = static_cast<float>(sx * std::cos(a));
@@ -1548,7 +1559,7 @@ int vtkHatchingPolyDataMapper::ComputeRegionPatterns()
 }
 
 //------------------------------------------------------------------------------
-// Lightmap and paper texture (issue illustration, vtkHatchingIllustrationFS.glsl)
+// Lightmap and paper texture (vtkHatchingIllustrationFS.glsl)
 //------------------------------------------------------------------------------
 namespace
 {
@@ -1859,7 +1870,9 @@ void vtkHatchingPolyDataMapper::SetIllustrationParameters(
   {
     program->SetUniformi("hatchPaperImage", this->PaperTexture->GetTextureUnit());
   }
-  const double scale = style->GetPaperScale();
+  // on screen the paper's texels follow the strokes' units in print export
+  const double scale = style->GetPaperScale() *
+    (this->PaperOnSurface ? 1.0 : vtkHatchingWindowToImageFilter::GetStrokeFactor(ren));
   float matrix[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
   float offset[2] = { 0.0f, 0.0f };
   if (this->PaperOnSurface)

@@ -139,7 +139,7 @@ public:
   ///@}
 
   /**
-   * Number of uploads of the lightmap and paper images (issue illustration): once per
+   * Number of uploads of the lightmap and paper images: once per
    * image change and context, never for an unchanged frame.
    */
   vtkGetMacro(ImageUploadCount, int);
@@ -199,7 +199,7 @@ protected:
   void ComputeRegionSlots(vtkAbstractArray* array, bool isCellArray, std::vector<float>& slots);
   void BuildCellAttributes(vtkRenderer* ren, vtkActor* act);
   void UpdateRegionScreens(vtkRenderer* ren);
-  void SetRegionParameters(vtkShaderProgram* program, double unit);
+  void SetRegionParameters(vtkShaderProgram* program, double unit, double strokeScale);
   /// The pattern of a region slot (its value's entry, the default past the last slot).
   void LookUpRegionSlot(int slot, int& pattern, double& angle, double& spacing, double& intensity);
   /// Which patterns (bit per vtkHatchingRegionTable::PatternType) the slots use.
@@ -208,11 +208,14 @@ protected:
   /// Screen-space pattern matrix and offset for tiled (magnified) rendering.
   void SetTileParameters(vtkRenderer* ren, float matrix[4], float offset[2]);
 
+  /// The style's stroke scale times the print export's factor of `ren`.
+  double GetStrokeScale(vtkRenderer* ren) const;
+
   /// Shader-affecting choices, packed; a change rebuilds the shaders.
   int ComputeShaderKey();
 
   ///@{
-  /// Scale coherence (octave blending) and the tone curve (issue coherence): whether
+  /// Scale coherence (octave blending) and the tone curve: whether
   /// the shader blends octaves, its declarations, its uniforms.
   bool UseOctaves() const;
   bool UseTonalArtMap() const;
@@ -222,7 +225,7 @@ protected:
   ///@}
 
   ///@{
-  /// Lightmap and paper texture (issue illustration, vtkHatchingIllustrationFS.glsl):
+  /// Lightmap and paper texture (vtkHatchingIllustrationFS.glsl):
   /// which the input can use (errors once per change otherwise), their shader code,
   /// textures and uniforms.
   void ResolveIllustration(bool haveTCoords);

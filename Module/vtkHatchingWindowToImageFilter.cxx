@@ -1,14 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHatchingWindowToImageFilter.h"
 
-#include "vtkActor.h"
-#include "vtkHatchingOutlinePass.h"
-#include "vtkHatchingPolyDataMapper.h"
-#include "vtkHatchingStyle.h"
 #include "vtkInformation.h"
+#include "vtkInformationDoubleKey.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkProp.h"
-#include "vtkPropCollection.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkRendererCollection.h"
@@ -16,10 +12,11 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
-#include <map>
+#include <cmath>
 #include <vector>
 
 vtkStandardNewMacro(vtkHatchingWindowToImageFilter);
+vtkInformationKeyMacro(vtkHatchingWindowToImageFilter, STROKE_FACTOR, Double);
 
 //------------------------------------------------------------------------------
 vtkHatchingWindowToImageFilter::vtkHatchingWindowToImageFilter()
@@ -48,6 +45,18 @@ double vtkHatchingWindowToImageFilter::GetStrokeFactor()
 }
 
 //------------------------------------------------------------------------------
+double vtkHatchingWindowToImageFilter::GetStrokeFactor(vtkRenderer* renderer)
+{
+  vtkInformation* info = renderer ? renderer->GetInformation() : nullptr;
+  if (!info || !info->Has(STROKE_FACTOR()))
+  {
+    return 1.0;
+  }
+  const double factor = info->Get(STROKE_FACTOR());
+  return std::isfinite(factor) && factor > 0.0 ? factor : 1.0;
+}
+
+//------------------------------------------------------------------------------
 vtkTypeBool vtkHatchingWindowToImageFilter::ProcessRequest(
   vtkInformation* request, vtkInformationVector** in, vtkInformationVector* out)
 {
@@ -57,57 +66,25 @@ vtkTypeBool vtkHatchingWindowToImageFilter::ProcessRequest(
   {
     return this->Superclass::ProcessRequest(request, in, out);
   }
-
-  // every style and outline pass once, with the size to restore
-  std::map<vtkHatchingStyle*, double> styles;
-  std::map<vtkHatchingStyle*, double> papers; // paper texel sizes, as the strokes
-  std::map<vtkHatchingOutlinePass*, double> outlines;
-  vtkRendererCollection* renderers = window->GetRenderers();
-  renderers->InitTraversal();
-  while (vtkRenderer* renderer = renderers->GetNextItem())
+  // the renderers carry the factor while the tiles are rendered; whatever draws reads
+  // it then (the users' styles and passes keep their numbers)
+  std::vector<vtkSmartPointer<vtkRenderer>> renderers;
+  vtkRendererCollection* collection = window->GetRenderers();
+  collection->InitTraversal();
+  while (vtkRenderer* renderer = collection->GetNextItem())
   {
-    if (auto* outline = vtkHatchingOutlinePass::SafeDownCast(renderer->GetPass()))
+    renderers.emplace_back(renderer);
+    if (!renderer->GetInformation())
     {
-      outlines.emplace(outline, outline->GetWidth());
+      vtkNew<vtkInformation> info;
+      renderer->SetInformation(info);
     }
-    vtkPropCollection* props = renderer->GetViewProps();
-    props->InitTraversal();
-    while (vtkProp* prop = props->GetNextProp())
-    {
-      auto* actor = vtkActor::SafeDownCast(prop);
-      auto* mapper = actor ? vtkHatchingPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr;
-      if (mapper)
-      {
-        styles.emplace(mapper->GetStyle(), mapper->GetStyle()->GetStrokeScale());
-        papers.emplace(mapper->GetStyle(), mapper->GetStyle()->GetPaperScale());
-      }
-    }
-  }
-  // held while rendering: a style must outlive its restore
-  std::vector<vtkSmartPointer<vtkObject>> keep;
-  for (auto& style : styles)
-  {
-    keep.emplace_back(style.first);
-    style.first->SetStrokeScale(style.second * factor);
-    if (style.first->GetPaperPlacement() == vtkHatchingStyle::PaperOnScreen)
-    {
-      style.first->SetPaperScale(papers[style.first] * factor);
-    }
-  }
-  for (auto& outline : outlines)
-  {
-    keep.emplace_back(outline.first);
-    outline.first->SetWidth(outline.second * factor);
+    renderer->GetInformation()->Set(STROKE_FACTOR(), factor);
   }
   const vtkTypeBool result = this->Superclass::ProcessRequest(request, in, out);
-  for (auto& style : styles)
+  for (vtkRenderer* renderer : renderers)
   {
-    style.first->SetStrokeScale(style.second);
-    style.first->SetPaperScale(papers[style.first]);
-  }
-  for (auto& outline : outlines)
-  {
-    outline.first->SetWidth(outline.second);
+    renderer->GetInformation()->Remove(STROKE_FACTOR());
   }
   return result;
 }

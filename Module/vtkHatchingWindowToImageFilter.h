@@ -16,11 +16,13 @@
  * - `Points`: one pixel of the pattern on screen is one point (1/72 inch) on paper at
  *   `DPI` dots per inch: a halftone period of 8 units at StrokeScale 1 is 8 points.
  *
- * While the picture is rendered, the StrokeScale of every hatching style in the
- * window's renderers and the width of their vtkHatchingOutlinePass are multiplied by
- * the factor this implies (1, 1/Scale, DPI / (72 Scale)) and restored afterwards (and
- * the PaperScale of a paper image on screen, so its texels follow the same units):
- * the styles' numbers are uniforms, so this rebuilds no shader and uploads no texture.
+ * While the picture is rendered, every renderer of the window carries the factor this
+ * implies (1, 1/Scale, DPI / (72 Scale)) in its information (STROKE_FACTOR()), and
+ * the hatching mappers (plain, or the blocks of a vtkHatchingCompositePolyDataMapper)
+ * multiply their stroke sizes by it, and the PaperScale of a paper image on screen, so
+ * its texels follow the same units; vtkHatchingOutlinePass its width. The styles are
+ * not touched, and the numbers are uniforms: this rebuilds no shader and uploads no
+ * texture.
  * Other props (text, line widths of stock mappers) are saved as vtkWindowToImageFilter
  * saves them. FixBoundary is on by default (tiles overlap by a few pixels), so
  * vtkHatchingOutlinePass's lines on tile borders are kept; lines wider than about 4
@@ -43,6 +45,9 @@
 
 #include "vtkHatchingModule.h" // for export macro
 #include "vtkWindowToImageFilter.h"
+
+class vtkInformationDoubleKey;
+class vtkRenderer;
 
 class VTKHATCHING_EXPORT vtkHatchingWindowToImageFilter : public vtkWindowToImageFilter
 {
@@ -83,6 +88,15 @@ public:
    * The factor stroke sizes are multiplied by while the picture is rendered.
    */
   double GetStrokeFactor();
+
+  /**
+   * Key of a renderer's information: the factor its hatching draws stroke sizes (and
+   * outline widths) with, set by this filter while it renders. Absent: 1.
+   */
+  static vtkInformationDoubleKey* STROKE_FACTOR();
+
+  /// The factor of `renderer` (its STROKE_FACTOR(), 1 without).
+  static double GetStrokeFactor(vtkRenderer* renderer);
 
   vtkTypeBool ProcessRequest(
     vtkInformation* request, vtkInformationVector** in, vtkInformationVector* out) override;

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 //
-// Lightmap and paper texture (issue illustration). Inserted before the octave and
+// Lightmap and paper texture. Inserted before the octave and
 // coordinate code, only when the style has a lightmap (HATCH_LIGHTMAP_ARRAY: a point
 // array; HATCH_LIGHTMAP_IMAGE: an image on the texture coordinates) or a paper image
 // (HATCH_PAPER_IMAGE, HATCH_PAPER_SURFACE when it is placed on the surface).
 //
 // The lightmap's detail d in [0,1] shifts the octave of the pattern (see
-// vtkHatchingOctavesFS.glsl) by -(1 - d) * hatchLightmapOctaves: d = 1 draws the pattern
+// vtkHatchingOctavesFS.glsl; with a tonal art map, its level) by -(1 - d) * hatchLightmapOctaves: d = 1 draws the pattern
 // at its own frequency, d = 0 that many octaves coarser, and in between the two octaves
 // are blended by the tone-keeping union of the octave code, so detail changes and tone
 // does not.

@@ -71,7 +71,7 @@ vec4 hatchOctaveOf(vec2 dx, vec2 dy)
   float L = 0.0; // a lightmap without scale coherence: the pattern's own size
 #endif
 #if defined(HATCH_LIGHTMAP)
-  L += hatchDetailShift; // issue illustration: coarser where the lightmap asks less detail
+  L += hatchDetailShift; // coarser where the lightmap asks less detail
 #endif
   // at (about) the wanted size, octave k alone: screen space, exact zooms
   float n = floor(L + 0.5);

@@ -18,6 +18,7 @@ vtkhatching_add_tests(illustration
   TestIllustrationShadows.cxx
   # print export (vtkHatchingWindowToImageFilter)
   TestIllustrationPrintExport.cxx,NO_VALID
+  TestIllustrationPrintExportComposite.cxx,NO_VALID
   # the seed's extensions: normal maps
   TestIllustrationNormalMap.cxx
   # coloured ink
