@@ -3,7 +3,7 @@
 # configuration, the Python package and vtkhatch, installed under /usr (the Python
 # package in /usr/lib/python3/dist-packages, where Debian's python3 finds it).
 # Its dependencies come from dpkg-shlibdeps (libvtk9.1 and the rest, with versions);
-# python3-vtk9 is added for the Python package, and the headers need GLM and VTK's own
+# python3-vtk9 is added for the Python package, and the headers need VTK's own
 # headers to compile against, so those are recommended.
 set(CPACK_PACKAGE_NAME "vtkhatching")
 set(CPACK_PACKAGE_VENDOR "vtkHatching developers")
@@ -26,7 +26,7 @@ set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)
 if (vtkhatching_python_wrapped)
   set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3-vtk9 (>= ${VTK_MAJOR_VERSION}.${VTK_MINOR_VERSION})")
 endif ()
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libvtk9-dev, libglm-dev")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libvtk9-dev")
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://github.com/vtkhatching/vtkhatching")
 include(CPack)
 

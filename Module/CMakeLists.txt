@@ -1,6 +1,6 @@
-# GLM: header-only CPU mirror of the shader maths (vtkHatchingMath.h, a public
-# header), so consumers of the installed package find it too.
-vtk_module_find_package(PACKAGE glm)
+# GLM: the header-only CPU mirror of the shader maths (vtkHatchingMath.h) and the
+# pattern synthesis use it; the header is private, so GLM is a private dependency (the
+# project's CMakeLists finds it): a consumer of the installed package needs no GLM.
 
 set(classes
   vtkCurvatureStrokeCoordinates
@@ -18,11 +18,6 @@ set(classes
   vtkPrincipalCurvatureDirections
   vtkStrokeMapSource
   vtkTonalArtMapSource)
-
-# Not wrapped: the GLM mirror is C++ templates, and parsing GLM would only slow the
-# wrapping tools down (minutes) for nothing a wrapped language could call.
-set(nowrap_headers
-  vtkHatchingMath.h)
 
 # GLSL snippets live as files and are embedded at build time.
 set(shader_files
@@ -53,7 +48,9 @@ endforeach ()
 set(private_classes
   vtkHatchingShaderComposer)
 set(private_sources)
-set(private_headers)
+# the GLSL twins and pattern maths (C++ templates over GLM): the module's own
+set(private_headers
+  vtkHatchingMath.h)
 foreach (class IN LISTS private_classes)
   list(APPEND private_sources "${class}.cxx")
   list(APPEND private_headers "${class}.h")
@@ -61,8 +58,7 @@ endforeach ()
 
 vtk_module_add_module(vtkHatching::Hatching
   CLASSES ${classes}
-  NOWRAP_HEADERS ${nowrap_headers}
   SOURCES ${shader_sources} ${private_sources}
   PRIVATE_HEADERS ${shader_headers} ${private_headers})
 
-vtk_module_link(vtkHatching::Hatching PUBLIC glm::glm)
+vtk_module_link(vtkHatching::Hatching PRIVATE glm::glm)

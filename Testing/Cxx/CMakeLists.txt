@@ -16,6 +16,8 @@ function (vtkhatching_add_tests label)
   # a source that serves several tests is listed once in the driver
   list(REMOVE_DUPLICATES tests)
   vtk_test_cxx_executable(${exe} tests RENDERING_FACTORY vtkHatchingTestUtilities.cxx)
+  # some tests check the module's private CPU twins (vtkHatchingMath.h, over GLM)
+  target_link_libraries(${exe} PRIVATE glm::glm)
   # the test that checks image tests can fail reads a baseline itself
   target_compile_definitions(${exe} PRIVATE
     "VTKHATCHING_BASELINE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline\"")
