@@ -1,6 +1,9 @@
 # GLM: header-only CPU mirror of the shader maths (vtkHatchingMath.h, a public
 # header), so consumers of the installed package find it too.
 vtk_module_find_package(PACKAGE glm)
+# Eigen: the sparse solvers of the curvature filters (header-only, used in .cxx files
+# only, so a private, build-time dependency that the installed package does not need).
+vtk_module_find_package(PRIVATE PACKAGE Eigen3)
 
 set(classes
   vtkCurvatureStrokeCoordinates
@@ -56,3 +59,4 @@ vtk_module_add_module(vtkHatching::Hatching
   PRIVATE_HEADERS ${shader_headers})
 
 vtk_module_link(vtkHatching::Hatching PUBLIC glm::glm)
+vtk_module_link(vtkHatching::Hatching PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)

@@ -4,6 +4,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
@@ -14,11 +15,16 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <numeric>
 #include <queue>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkCurvatureStrokeCoordinates);
@@ -95,140 +101,32 @@ struct Corners
   }
 };
 
-/// Symmetric sparse matrix in compressed rows.
-struct Sparse
-{
-  std::vector<vtkIdType> Start; // n + 1
-  std::vector<vtkIdType> Column;
-  std::vector<double> Value;
-  std::vector<double> Diagonal;
+const double Pi = 3.14159265358979323846;
 
-  void Multiply(const std::vector<double>& x, std::vector<double>& y) const
-  {
-    const std::size_t n = this->Diagonal.size();
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      double s = this->Diagonal[i] * x[i];
-      for (vtkIdType k = this->Start[i]; k < this->Start[i + 1]; ++k)
-      {
-        s += this->Value[k] * x[this->Column[k]];
-      }
-      y[i] = s;
-    }
-  }
-};
-
-/// Jacobi-preconditioned conjugate gradients from the given x (same size as b);
-/// returns the iterations used, `residual` relative to |b|.
-int SolveCG(const Sparse& A, const std::vector<double>& b, std::vector<double>& x, int maxIter,
-  double tolerance, double& residual)
+/**
+ * The member of the field of `symmetry` directions (2: d and -d; 4: also n x d and
+ * -(n x d)) at a point of normal n nearest to the direction `ref`.
+ */
+V3 Nearest(const V3& d, const V3& n, const V3& ref, int symmetry)
 {
-  const std::size_t n = b.size();
-  std::vector<double> r(n);
-  std::vector<double> z(n), p(n), q(n);
-  const double bnorm = std::sqrt(std::inner_product(b.begin(), b.end(), b.begin(), 0.0));
-  residual = 0.0;
-  if (!(bnorm > 0.0))
+  const V3 q = Cross(n, d);
+  const double a = Dot(d, ref);
+  const double b = Dot(q, ref);
+  if (symmetry == 4 && std::fabs(b) > std::fabs(a))
   {
-    x.assign(n, 0.0);
-    return 0;
+    return b < 0.0 ? -1.0 * q : q;
   }
-  A.Multiply(x, q);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    r[i] = b[i] - q[i];
-  }
-  residual = std::sqrt(std::inner_product(r.begin(), r.end(), r.begin(), 0.0)) / bnorm;
-  if (residual < tolerance)
-  {
-    return 0;
-  }
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    z[i] = r[i] / A.Diagonal[i];
-  }
-  p = z;
-  double rz = std::inner_product(r.begin(), r.end(), z.begin(), 0.0);
-  int it = 0;
-  while (it < maxIter)
-  {
-    A.Multiply(p, q);
-    const double pq = std::inner_product(p.begin(), p.end(), q.begin(), 0.0);
-    if (!(pq > 0.0))
-    {
-      break;
-    }
-    const double alpha = rz / pq;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      x[i] += alpha * p[i];
-      r[i] -= alpha * q[i];
-    }
-    ++it;
-    residual = std::sqrt(std::inner_product(r.begin(), r.end(), r.begin(), 0.0)) / bnorm;
-    if (residual < tolerance)
-    {
-      break;
-    }
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      z[i] = r[i] / A.Diagonal[i];
-    }
-    const double rzNext = std::inner_product(r.begin(), r.end(), z.begin(), 0.0);
-    const double beta = rzNext / rz;
-    rz = rzNext;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      p[i] = z[i] + beta * p[i];
-    }
-  }
-  return it;
+  return a < 0.0 ? -1.0 * d : d;
 }
 
 /// Triangles of lower shape quality are fitted on their edges (see RequestData).
 const double SliverQuality = 0.1;
 
-struct Entry
-{
-  vtkIdType Row, Column;
-  double Value;
-};
+/// Cost of crossing an edge in the combing tree per unit of 1 - cos(turn) (see RequestData).
+const double TurnCost = 20.0;
 
-/// Compressed rows from unsorted off-diagonal entries (summed) and a diagonal; rows
-/// with a zero diagonal (points no triangle uses) get 1, so their value stays 0.
-Sparse Assemble(std::vector<Entry>& entries, std::vector<double>& diagonal, vtkIdType n)
-{
-  std::sort(entries.begin(), entries.end(),
-    [](const Entry& a, const Entry& b)
-    { return a.Row < b.Row || (a.Row == b.Row && a.Column < b.Column); });
-  Sparse A;
-  A.Start.assign(static_cast<std::size_t>(n + 1), 0);
-  for (std::size_t k = 0; k < entries.size();)
-  {
-    double sum = 0.0;
-    std::size_t end = k;
-    while (end < entries.size() && entries[end].Row == entries[k].Row &&
-      entries[end].Column == entries[k].Column)
-    {
-      sum += entries[end].Value;
-      ++end;
-    }
-    A.Column.push_back(entries[k].Column);
-    A.Value.push_back(sum);
-    ++A.Start[entries[k].Row + 1];
-    k = end;
-  }
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    A.Start[i + 1] += A.Start[i];
-    if (!(diagonal[i] > 0.0))
-    {
-      diagonal[i] = 1.0;
-    }
-  }
-  A.Diagonal.swap(diagonal);
-  return A;
-}
+/// Pull of every coordinate towards 0, relative to the mean diagonal (see RequestData).
+const double RegularizationWeight = 1e-9;
 
 struct Edge
 {
@@ -275,9 +173,23 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
   this->NumberOfTriangles = 0;
   this->NumberOfSeamEdges = 0;
   this->NumberOfSeamPoints = 0;
-  this->NumberOfIterations = 0;
   this->Residual = 0.0;
 
+  int symmetry = this->FieldSymmetry;
+  if (symmetry == SymmetryFromInput)
+  {
+    vtkDataArray* given = vtkArrayDownCast<vtkDataArray>(
+      input->GetFieldData()->GetAbstractArray("DirectionFieldSymmetry"));
+    symmetry = given && given->GetNumberOfTuples() > 0 ? static_cast<int>(given->GetTuple1(0)) : 2;
+    if (symmetry != LineField && symmetry != CrossField)
+    {
+      vtkWarningMacro("The input's DirectionFieldSymmetry is " << symmetry
+                                                               << "; the field is taken as a "
+                                                                  "line field (2).");
+      symmetry = LineField;
+    }
+  }
+  this->UsedFieldSymmetry = symmetry;
   const vtkIdType nPts = input->GetNumberOfPoints();
   const char* outName = this->OutputArrayName && *this->OutputArrayName
     ? this->OutputArrayName
@@ -409,7 +321,7 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
       {
         ref = d;
       }
-      sum = sum + (Dot(d, ref) < 0.0 ? -1.0 : 1.0) * d;
+      sum = sum + Nearest(d, n, ref, symmetry);
     }
     faceD[f] = Normalized(sum - Dot(sum, n) * n);
   }
@@ -467,10 +379,39 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
                        "cut along them.");
   }
 
-  // orient the line field along a spanning tree of the triangles (breadth first); a
-  // triangle without a direction passes its parent's reference on
+  // comb the field along a spanning tree of the triangles: each triangle takes the
+  // member of its field nearest its parent's. The tree is a shortest-path tree from its
+  // root (Dijkstra) where crossing an edge costs 1 plus TurnCost times how much the
+  // field turns across it: compact like a breadth-first tree, so the cut graph stays
+  // short, but reaching around the places where the field turns fast, so that what it
+  // cannot comb (around singularities) is left there. A triangle without a direction
+  // passes its parent's reference on.
   std::vector<char> visited(static_cast<std::size_t>(nTris), 0);
   std::vector<V3> reference(static_cast<std::size_t>(nTris));
+  std::vector<double> distance(static_cast<std::size_t>(nTris), 0.0);
+  std::vector<double> cost(interior.size(), 1.0);
+  for (std::size_t k = 0; k < interior.size(); ++k)
+  {
+    const V3& d0 = faceD[interior[k].Face[0]];
+    const V3& d1 = faceD[interior[k].Face[1]];
+    if (Norm(d0) > 0.5 && Norm(d1) > 0.5)
+    {
+      cost[k] += TurnCost * (1.0 - Dot(Nearest(d1, faceN[interior[k].Face[1]], d0, symmetry), d0));
+    }
+  }
+  using Candidate = std::pair<double, vtkIdType>; // distance, interior edge
+  std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>> queue;
+  auto grow = [&](vtkIdType f)
+  {
+    for (vtkIdType ei : faceEdges[f])
+    {
+      const InteriorEdge& e = interior[ei];
+      if (!visited[e.Face[0] == f ? e.Face[1] : e.Face[0]])
+      {
+        queue.push(Candidate(distance[f] + cost[ei], ei));
+      }
+    }
+  };
   for (vtkIdType start = 0; start < nTris; ++start)
   {
     if (visited[start])
@@ -479,34 +420,33 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
     }
     visited[start] = 1;
     reference[start] = faceD[start];
-    std::queue<vtkIdType> queue;
-    queue.push(start);
+    grow(start);
     while (!queue.empty())
     {
-      const vtkIdType f = queue.front();
+      const Candidate next = queue.top();
       queue.pop();
-      for (vtkIdType ei : faceEdges[f])
+      InteriorEdge& e = interior[next.second];
+      const bool first = visited[e.Face[0]] != 0;
+      if (first == (visited[e.Face[1]] != 0))
       {
-        InteriorEdge& e = interior[ei];
-        const vtkIdType g = e.Face[0] == f ? e.Face[1] : e.Face[0];
-        if (visited[g])
-        {
-          continue;
-        }
-        visited[g] = 1;
-        e.Tree = true;
-        if (Dot(faceD[g], reference[f]) < 0.0)
-        {
-          faceD[g] = -1.0 * faceD[g];
-        }
-        reference[g] = Norm(faceD[g]) > 0.5 ? faceD[g] : reference[f];
-        queue.push(g);
+        continue; // both reached already
       }
+      const vtkIdType f = first ? e.Face[0] : e.Face[1];
+      const vtkIdType g = first ? e.Face[1] : e.Face[0];
+      visited[g] = 1;
+      distance[g] = next.first;
+      e.Tree = true;
+      if (Norm(faceD[g]) > 0.5)
+      {
+        faceD[g] = Nearest(faceD[g], faceN[g], reference[f], symmetry);
+      }
+      reference[g] = Norm(faceD[g]) > 0.5 ? faceD[g] : reference[f];
+      grow(g);
     }
   }
 
-  // the cut graph: edges the tree does not cross, of which those where the oriented
-  // field flips sign must stay; the others are pruned where they dangle
+  // combed directions that differ by more than half the angle between the members
+  const double agree = std::cos(Pi / symmetry);
   std::vector<std::vector<vtkIdType>> pointEdges(static_cast<std::size_t>(nPts));
   for (std::size_t k = 0; k < interior.size(); ++k)
   {
@@ -518,7 +458,7 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
     }
     const V3& d0 = faceD[e.Face[0]];
     const V3& d1 = faceD[e.Face[1]];
-    e.Forced = Norm(d0) > 0.5 && Norm(d1) > 0.5 && Dot(d0, d1) < 0.0;
+    e.Forced = Norm(d0) > 0.5 && Norm(d1) > 0.5 && Dot(d0, d1) < agree;
     ++degree[e.A];
     ++degree[e.B];
     pointEdges[e.A].push_back(static_cast<vtkIdType>(k));
@@ -607,12 +547,13 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
   // with g and a swapped. A large alpha keeps the level lines on the field where it
   // is not a gradient and lets the spacing give instead. Slivers use the edge form
   // of the same fit instead (bounded weights).
-  auto assemble = [&](double alpha, int fam, std::vector<double>& rhs)
+  using Triplet = Eigen::Triplet<double>;
+  auto assemble = [&](double alpha, int fam, Eigen::SparseMatrix<double>& A, Eigen::VectorXd& rhs)
   {
     std::vector<double> diag(static_cast<std::size_t>(nOut), 0.0);
-    std::vector<Entry> entries;
-    entries.reserve(static_cast<std::size_t>(6 * nTris));
-    rhs.assign(static_cast<std::size_t>(nOut), 0.0);
+    std::vector<Triplet> entries;
+    entries.reserve(static_cast<std::size_t>(7 * nTris + nOut));
+    rhs.setZero(nOut);
     for (vtkIdType f = 0; f < nTris; ++f)
     {
       const auto& t = tris[f];
@@ -653,7 +594,7 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
             }
             else
             {
-              entries.push_back({ I, cornerPoint[3 * f + j], k });
+              entries.emplace_back(I, cornerPoint[3 * f + j], k);
             }
           }
         }
@@ -672,46 +613,70 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
         const double w = 1.0 + (alpha - 1.0) * cosine * cosine;
         diag[I] += w;
         diag[J] += w;
-        entries.push_back({ I, J, -w });
-        entries.push_back({ J, I, -w });
+        entries.emplace_back(I, J, -w);
+        entries.emplace_back(J, I, -w);
         rhs[I] -= w * target;
         rhs[J] += w * target;
       }
     }
-    return Assemble(entries, diag, nOut);
+    // each piece of the cut mesh leaves its coordinate free up to a constant: a tiny
+    // pull towards 0 (relative to the mean diagonal) makes the system definite; points
+    // no triangle uses get 1 on the diagonal (their value stays 0)
+    double mean = 0.0;
+    for (double value : diag)
+    {
+      mean += value;
+    }
+    mean /= static_cast<double>(std::max<vtkIdType>(1, nOut));
+    for (vtkIdType i = 0; i < nOut; ++i)
+    {
+      entries.emplace_back(i, i, diag[i] > 0.0 ? diag[i] + RegularizationWeight * mean : 1.0);
+    }
+    A.resize(nOut, nOut);
+    A.setFromTriplets(entries.begin(), entries.end());
   };
-  // continuation: the Poisson fit (weight 1) converges fast and starts the fit at
-  // DirectionWeight from a smooth approximation
+  // one sparse Cholesky (LDL^T) factorisation per coordinate, on one shared ordering
   std::vector<double> solution[2];
-  this->NumberOfIterations = 0;
-  this->Residual = 0.0;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  bool failed = false;
   for (int fam = 0; fam < 2; ++fam)
   {
     solution[fam].assign(static_cast<std::size_t>(nOut), 0.0);
-    double alpha = 1.0;
-    int iterations = 0;
-    double residual = 0.0;
-    while (true)
+    Eigen::SparseMatrix<double> A;
+    Eigen::VectorXd rhs;
+    assemble(this->DirectionWeight, fam, A, rhs);
+    if (fam == 0)
     {
-      std::vector<double> rhs;
-      const Sparse A = assemble(alpha, fam, rhs);
-      iterations +=
-        SolveCG(A, rhs, solution[fam], this->MaximumIterations, this->Tolerance, residual);
-      if (alpha >= this->DirectionWeight)
-      {
-        break;
-      }
-      alpha = this->DirectionWeight;
+      solver.analyzePattern(A);
     }
-    this->NumberOfIterations = std::max(this->NumberOfIterations, iterations);
+    solver.factorize(A);
+    if (solver.info() != Eigen::Success)
+    {
+      failed = true;
+      continue;
+    }
+    const Eigen::VectorXd x = solver.solve(rhs);
+    const double bnorm = rhs.norm();
+    const double residual = bnorm > 0.0 ? (A * x - rhs).norm() / bnorm : 0.0;
+    if (solver.info() != Eigen::Success || !std::isfinite(residual))
+    {
+      failed = true;
+      continue;
+    }
     this->Residual = std::max(this->Residual, residual);
+    std::copy(x.data(), x.data() + nOut, solution[fam].begin());
   }
   const std::vector<double>& u = solution[0];
   const std::vector<double>& v = solution[1];
-  if (this->Residual > this->Tolerance && nTris > 0)
+  if (failed)
   {
-    vtkWarningMacro("The stroke coordinates did not converge in "
-      << this->MaximumIterations << " iterations (residual " << this->Residual << ").");
+    vtkErrorMacro("The stroke coordinates could not be solved (the system is not positive "
+                  "definite); they are zero.");
+  }
+  else if (this->Residual > this->Tolerance && nTris > 0)
+  {
+    vtkWarningMacro("The stroke coordinates are inaccurate (relative residual "
+      << this->Residual << ", above the tolerance " << this->Tolerance << ").");
   }
 
   // output: the input's points, then the seam copies; triangles only
@@ -755,7 +720,26 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
     outCD->CopyData(inCD, source[f], f);
   }
   output->SetPolys(polys);
+  output->GetFieldData()->PassData(input->GetFieldData());
   return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkCurvatureStrokeCoordinates::SetFieldSymmetry(int symmetry)
+{
+  if (symmetry != SymmetryFromInput && symmetry != LineField && symmetry != CrossField)
+  {
+    vtkErrorMacro("FieldSymmetry " << symmetry
+                                   << " is neither 0 (from the input), 2 (a line "
+                                      "field) nor 4 (a cross field); it stays "
+                                   << this->FieldSymmetry << ".");
+    return;
+  }
+  if (this->FieldSymmetry != symmetry)
+  {
+    this->FieldSymmetry = symmetry;
+    this->Modified();
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -768,11 +752,11 @@ void vtkCurvatureStrokeCoordinates::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OutputArrayName: " << (this->OutputArrayName ? this->OutputArrayName : "(none)")
      << "\n";
   os << indent << "DirectionWeight: " << this->DirectionWeight << "\n";
-  os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
+  os << indent << "FieldSymmetry: " << this->FieldSymmetry << "\n";
+  os << indent << "UsedFieldSymmetry: " << this->UsedFieldSymmetry << "\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "NumberOfTriangles: " << this->NumberOfTriangles << "\n";
   os << indent << "NumberOfSeamEdges: " << this->NumberOfSeamEdges << "\n";
   os << indent << "NumberOfSeamPoints: " << this->NumberOfSeamPoints << "\n";
-  os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
   os << indent << "Residual: " << this->Residual << "\n";
 }

@@ -15,26 +15,33 @@
  * CurvatureAligned mode).
  *
  * Method: per triangle, the direction d_f is the mean of its corners' directions
- * (sign-aligned: a line field has no sign) in the triangle's plane, and
- * (d_f, n_f x d_f) the target gradients of (u, v). Per coordinate, a least squares
- * over the triangles of its (piecewise linear) gradient G, area-weighted,
+ * (each corner's member of the field nearest the first corner's: a line field has no
+ * sign, a cross field no preferred one of its four directions) in the triangle's
+ * plane, and (d_f, n_f x d_f) the target gradients of (u, v). Per coordinate, a least
+ * squares over the triangles of its (piecewise linear) gradient G, area-weighted,
  * DirectionWeight (G . a)^2 + (G . g - 1)^2 (g the target, a the direction of its
  * level lines; slivers are fitted on their edges instead, which keeps the system
- * well conditioned), solved by Jacobi-preconditioned conjugate gradients, gives
- * coordinates whose level lines follow the field, with unit spacing (model units)
- * where the field allows it: a field that is not a gradient, such as the parallels
- * of a torus, keeps its direction and varies its spacing.
+ * well conditioned), solved by a sparse Cholesky factorisation (Eigen's
+ * SimplicialLDLT, one ordering for both coordinates), gives coordinates whose level
+ * lines follow the field, with unit spacing (model units) where the field allows it:
+ * a field that is not a gradient, such as the parallels of a torus, keeps its
+ * direction and varies its spacing. The relative residual of the solution is checked
+ * against Tolerance.
  *
  * Seams: a line field cannot always be given a consistent sign (around an umbilic of
- * index 1/2), and a coordinate around a closed loop (the angle around a cylinder)
- * is not single-valued. The filter orients the field along a spanning tree of the
- * triangles and cuts the mesh along a seam: the edges where neighbouring triangles
- * disagree in sign after that, and a cut graph (the edges not crossed by the tree,
- * pruned of dangling branches) that opens every handle and every path between
- * boundaries. Points on the seam are duplicated, so each side keeps its own
- * coordinate; strokes are continuous everywhere else. The stroke family that
- * crosses a seam may show a break there (the second family on a cylinder, whose
- * coordinate jumps by the circumference); the first family is continuous.
+ * index 1/2), nor a cross field a consistent choice of its four directions (around a
+ * singularity of index 1/4), and a coordinate around a closed loop (the angle around a
+ * cylinder) is not single-valued. The filter combs the field along a spanning tree of
+ * the triangles, grown across the edges where the field turns least first, and cuts
+ * the mesh along a seam: the edges where neighbouring triangles disagree after that
+ * (by more than half the angle between the field's directions), and a cut graph (the
+ * edges not crossed by the tree, pruned of dangling branches) that opens every handle
+ * and every path between boundaries. Points on the seam are duplicated, so each side
+ * keeps its own coordinate; strokes are continuous everywhere else. A stroke family
+ * that crosses a seam may show a break there (the second family on a cylinder, whose
+ * coordinate jumps by the circumference; both families across a seam of a cross field,
+ * where u and v trade places); the fewer singularities the field has
+ * (vtkPrincipalCurvatureDirections' cross field), the shorter the seams.
  *
  * Input: a surface with a 3-component point array of tangent directions
  * (DirectionArrayName, default "MaxCurvatureDirection"). Polygons are split into fans
@@ -104,32 +111,51 @@ public:
   vtkGetMacro(DirectionWeight, double);
   ///@}
 
+  enum FieldSymmetryType
+  {
+    SymmetryFromInput = 0,
+    LineField = 2,
+    CrossField = 4
+  };
+
   ///@{
   /**
-   * Conjugate-gradient limits: at most MaximumIterations per coordinate and stage
-   * (a fit at weight 1, which converges fast, starts the fit at DirectionWeight),
-   * stopping when the residual falls below Tolerance
-   * times the right-hand side. Defaults 1000 and 1e-3 (the error left is smooth,
-   * a slow drift of the strokes, not a change of their direction).
+   * The symmetry of the direction field: 2, a line field, whose d and -d are alike; 4,
+   * a cross field, whose four directions d, n x d, -d, -(n x d) are alike; or 0
+   * (default), the value of the input's one-value field data array
+   * "DirectionFieldSymmetry" (written by vtkPrincipalCurvatureDirections), 2 without
+   * it. Other values are refused with an error.
    */
-  vtkSetClampMacro(MaximumIterations, int, 1, 1000000);
-  vtkGetMacro(MaximumIterations, int);
-  vtkSetClampMacro(Tolerance, double, 1e-12, 1.0);
+  virtual void SetFieldSymmetry(int symmetry);
+  vtkGetMacro(FieldSymmetry, int);
+  void SetFieldSymmetryToLineField() { this->SetFieldSymmetry(LineField); }
+  void SetFieldSymmetryToCrossField() { this->SetFieldSymmetry(CrossField); }
+  ///@}
+
+  ///@{
+  /**
+   * Largest relative residual |A x - b| / |b| of the solved coordinates accepted
+   * without a warning. Default 1e-6 (a direct solve reaches about 1e-12).
+   */
+  vtkSetClampMacro(Tolerance, double, 1e-15, 1.0);
   vtkGetMacro(Tolerance, double);
   ///@}
 
   ///@{
   /**
    * What the last update did: triangles used, seam edges (mesh cut there), points
-   * added on seams, conjugate-gradient iterations (the larger of the two
-   * coordinates) and the final relative residual.
+   * added on seams, and the relative residual (the larger of the two coordinates).
    */
   vtkGetMacro(NumberOfTriangles, vtkIdType);
   vtkGetMacro(NumberOfSeamEdges, vtkIdType);
   vtkGetMacro(NumberOfSeamPoints, vtkIdType);
-  vtkGetMacro(NumberOfIterations, int);
   vtkGetMacro(Residual, double);
   ///@}
+
+  /**
+   * The symmetry the last update used (2 or 4; see FieldSymmetry).
+   */
+  vtkGetMacro(UsedFieldSymmetry, int);
 
 protected:
   vtkCurvatureStrokeCoordinates();
@@ -141,14 +167,14 @@ protected:
   char* DirectionArrayName = nullptr;
   char* OutputArrayName = nullptr;
   double DirectionWeight = 100.0;
-  int MaximumIterations = 1000;
-  double Tolerance = 1e-3;
+  int FieldSymmetry = SymmetryFromInput;
+  double Tolerance = 1e-6;
 
   vtkIdType NumberOfTriangles = 0;
   vtkIdType NumberOfSeamEdges = 0;
   vtkIdType NumberOfSeamPoints = 0;
-  int NumberOfIterations = 0;
   double Residual = 0.0;
+  int UsedFieldSymmetry = 2;
 
 private:
   vtkCurvatureStrokeCoordinates(const vtkCurvatureStrokeCoordinates&) = delete;

@@ -3,10 +3,13 @@
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -14,9 +17,13 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/Sparse>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <complex>
 #include <utility>
 #include <vector>
 
@@ -32,6 +39,18 @@ const char* const DefaultAnisotropyName = "CurvatureAnisotropy";
 
 /// Weight of a point of zero anisotropy in the direction smoothing (see the header).
 const double AnisotropyWeightFloor = 0.02;
+
+const double Pi = 3.14159265358979323846;
+
+/// SmoothingLength 0: this many mean edge lengths.
+const double AutomaticLengthEdges = 4.0;
+
+/// Alignment weight every point has (relative to a fully anisotropic one), so that
+/// regions without any anisotropy still give a definite system.
+const double RegularizationWeight = 1e-6;
+
+const char* const SingularitiesName = "DirectionFieldSingularities";
+const char* const SymmetryName = "DirectionFieldSymmetry";
 
 struct V3
 {
@@ -230,6 +249,139 @@ void CornerAreas(const V3 e[3], double c[3])
   }
 }
 
+/// Angle reduced to [-period/2, period/2).
+inline double Reduce(double a, double period)
+{
+  return a - period * std::floor(a / period + 0.5);
+}
+
+/**
+ * The global field of the header, of symmetry n: per defined point a complex
+ * z = e^{i n theta} (theta in the point's frame (U, V)) from one Hermitian system;
+ * each direction becomes the member of the solved field nearest to the point's
+ * principal direction (the maximum one, or for a line field the one of larger |k|).
+ * False when the factorisation fails; `residual` is |A z - b| / |b|.
+ */
+bool SolveField(const std::vector<V3>& P, const std::vector<V3>& N, const std::vector<V3>& U,
+  const std::vector<V3>& V, const std::vector<double>& area, const std::vector<double>& k1,
+  const std::vector<double>& k2, const std::vector<char>& defined,
+  const std::vector<std::array<vtkIdType, 3>>& tris, int symmetry, double length,
+  std::vector<V3>& D, double& residual)
+{
+  using Complex = std::complex<double>;
+  const double order = symmetry;
+  const vtkIdType nPts = static_cast<vtkIdType>(P.size());
+  std::vector<vtkIdType> index(static_cast<std::size_t>(nPts), -1);
+  vtkIdType n = 0;
+  for (vtkIdType i = 0; i < nPts; ++i)
+  {
+    if (defined[i])
+    {
+      index[i] = n++;
+    }
+  }
+  if (n == 0)
+  {
+    return true;
+  }
+  std::vector<Eigen::Triplet<Complex>> triplets;
+  triplets.reserve(static_cast<std::size_t>(9 * tris.size() + n));
+  Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(n);
+  std::vector<double> theta(static_cast<std::size_t>(nPts), 0.0);
+  const double scale = order * order / (length * length);
+  for (vtkIdType i = 0; i < nPts; ++i)
+  {
+    if (!defined[i])
+    {
+      continue;
+    }
+    theta[i] = std::atan2(Dot(D[i], V[i]), Dot(D[i], U[i]));
+    // a cross field needs k1 != k2, a line field along the larger |k| needs |k1| != |k2|
+    double dk = (k1[i] - k2[i]) * length;
+    if (symmetry == 2)
+    {
+      dk = (std::fabs(k1[i]) - std::fabs(k2[i])) * length;
+      if (dk < 0.0)
+      {
+        theta[i] += 0.5 * Pi; // the minimum direction bends more
+      }
+    }
+    const double strength = std::fabs(dk) / (1.0 + std::fabs(dk));
+    const double a = scale * area[i];
+    const vtkIdType r = index[i];
+    triplets.emplace_back(r, r, Complex(a * (strength + RegularizationWeight), 0.0));
+    rhs[r] = a * strength * std::polar(1.0, order * theta[i]);
+  }
+  for (const auto& f : tris)
+  {
+    if (!defined[f[0]] || !defined[f[1]] || !defined[f[2]])
+    {
+      continue;
+    }
+    for (int j = 0; j < 3; ++j)
+    {
+      const vtkIdType a = f[(j + 1) % 3];
+      const vtkIdType b = f[(j + 2) % 3];
+      const V3 ea = P[a] - P[f[j]];
+      const V3 eb = P[b] - P[f[j]];
+      const double cotangent = Dot(ea, eb) / Norm(Cross(ea, eb));
+      // obtuse corners would give negative weights: dropped, the system stays definite
+      const double w = 0.5 * std::max(0.0, cotangent);
+      if (!(w > 0.0) || !std::isfinite(w))
+      {
+        continue;
+      }
+      // b's frame turned into a's tangent plane: its angle there
+      const V3 t = TurnToPlane(U[b], N[b], N[a]);
+      const double phi = std::atan2(Dot(t, V[a]), Dot(t, U[a]));
+      const Complex rotation = std::polar(1.0, order * phi);
+      const vtkIdType ia = index[a];
+      const vtkIdType ib = index[b];
+      triplets.emplace_back(ia, ia, Complex(w, 0.0));
+      triplets.emplace_back(ib, ib, Complex(w, 0.0));
+      triplets.emplace_back(ia, ib, -w * rotation);
+      triplets.emplace_back(ib, ia, -w * std::conj(rotation));
+    }
+  }
+  Eigen::SparseMatrix<Complex> A(n, n);
+  A.setFromTriplets(triplets.begin(), triplets.end());
+  triplets.clear();
+  triplets.shrink_to_fit();
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<Complex>> solver;
+  solver.compute(A);
+  if (solver.info() != Eigen::Success)
+  {
+    return false;
+  }
+  const Eigen::VectorXcd z = solver.solve(rhs);
+  if (solver.info() != Eigen::Success)
+  {
+    return false;
+  }
+  residual = (A * z - rhs).norm() / std::max(1e-300, rhs.norm());
+  const double step = 2.0 * Pi / order;
+  for (vtkIdType i = 0; i < nPts; ++i)
+  {
+    if (!defined[i])
+    {
+      continue;
+    }
+    const Complex zi = z[index[i]];
+    if (!(std::abs(zi) > 0.0) || !std::isfinite(zi.real()) || !std::isfinite(zi.imag()))
+    {
+      continue; // no information reached this point: the raw direction stays
+    }
+    double a = std::arg(zi) / order;
+    a += step * std::floor((theta[i] - a) / step + 0.5); // the member nearest the maximum
+    const V3 d = Normalized(std::cos(a) * U[i] + std::sin(a) * V[i]);
+    if (Norm(d) > 0.5)
+    {
+      D[i] = d;
+    }
+  }
+  return true;
+}
+
 const char* ChooseName(vtkPrincipalCurvatureDirections* self, const char* name, const char* def)
 {
   if (name && *name)
@@ -291,6 +443,8 @@ int vtkPrincipalCurvatureDirections::RequestData(vtkInformation* vtkNotUsed(requ
   this->NumberOfInvalidPoints = 0;
   this->NumberOfNonManifoldEdges = 0;
   this->NumberOfUndefinedPoints = 0;
+  this->NumberOfSingularities = 0;
+  this->UsedSmoothingLength = 0.0;
 
   const vtkIdType nPts = input->GetNumberOfPoints();
   auto maxDir = MakeArray(
@@ -659,53 +813,109 @@ int vtkPrincipalCurvatureDirections::RequestData(vtkInformation* vtkNotUsed(requ
   }
 
   // smoothing of the line field: tensor average of d d^T in each tangent plane
-  std::vector<V3> next(D);
-  for (int it = 0; it < this->SmoothingIterations; ++it)
+  if (this->FieldSmoothing == LocalSmoothing)
   {
-    for (vtkIdType i = 0; i < nPts; ++i)
+    std::vector<V3> next(D);
+    for (int it = 0; it < this->SmoothingIterations; ++it)
     {
-      if (!defined[i])
+      for (vtkIdType i = 0; i < nPts; ++i)
       {
-        continue;
-      }
-      const V3 e1 = D[i];
-      const V3 e2 = Cross(N[i], e1);
-      double sxx = 0.0, sxy = 0.0, syy = 0.0;
-      auto add = [&](vtkIdType j)
-      {
-        const double w = A[j] + AnisotropyWeightFloor;
-        // the neighbour's direction turned into this tangent plane by the smallest
-        // rotation that takes its normal to this one (no foreshortening, as a projection
-        // would give)
-        const V3 d = TurnToPlane(D[j], N[j], N[i]);
-        const double a = Dot(d, e1);
-        const double b = Dot(d, e2);
-        sxx += w * a * a;
-        sxy += w * a * b;
-        syy += w * b * b;
-      };
-      add(i);
-      for (vtkIdType j : neighbours[i])
-      {
-        if (defined[j])
+        if (!defined[i])
         {
-          add(j);
+          continue;
+        }
+        const V3 e1 = D[i];
+        const V3 e2 = Cross(N[i], e1);
+        double sxx = 0.0, sxy = 0.0, syy = 0.0;
+        auto add = [&](vtkIdType j)
+        {
+          const double w = A[j] + AnisotropyWeightFloor;
+          // the neighbour's direction turned into this tangent plane by the smallest
+          // rotation that takes its normal to this one (no foreshortening, as a projection
+          // would give)
+          const V3 d = TurnToPlane(D[j], N[j], N[i]);
+          const double a = Dot(d, e1);
+          const double b = Dot(d, e2);
+          sxx += w * a * a;
+          sxy += w * a * b;
+          syy += w * b * b;
+        };
+        add(i);
+        for (vtkIdType j : neighbours[i])
+        {
+          if (defined[j])
+          {
+            add(j);
+          }
+        }
+        if (!(sxx + syy > 0.0))
+        {
+          continue;
+        }
+        const double theta = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
+        const V3 d = Normalized(std::cos(theta) * e1 + std::sin(theta) * e2);
+        if (Norm(d) > 0.5)
+        {
+          next[i] = d;
         }
       }
-      if (!(sxx + syy > 0.0))
-      {
-        continue;
-      }
-      const double theta = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
-      const V3 d = Normalized(std::cos(theta) * e1 + std::sin(theta) * e2);
-      if (Norm(d) > 0.5)
-      {
-        next[i] = d;
-      }
+      D.swap(next);
+      next = D;
     }
-    D.swap(next);
-    next = D;
   }
+
+  // the global field: one sparse Hermitian system (see the header)
+  if (this->FieldSmoothing == GlobalSmoothing)
+  {
+    const double length =
+      this->SmoothingLength > 0.0 ? this->SmoothingLength : AutomaticLengthEdges * meanEdge;
+    this->UsedSmoothingLength = length;
+    double residual = 0.0;
+    if (!SolveField(P, N, U, V, W, k1, k2, defined, tris, this->FieldSymmetry, length, D, residual))
+    {
+      vtkWarningMacro("The cross field could not be solved (the system is not positive "
+                      "definite); the unsmoothed principal directions are kept.");
+    }
+    else if (!(residual < 1e-6))
+    {
+      vtkWarningMacro("The direction field is inaccurate (relative residual " << residual << ").");
+    }
+  }
+
+  // singular triangles: where the field, as a field of its symmetry, turns around
+  const int symmetry = this->FieldSmoothing == GlobalSmoothing ? this->FieldSymmetry : 2;
+  const double period = 2.0 * Pi / symmetry;
+  for (const auto& f : tris)
+  {
+    if (!defined[f[0]] || !defined[f[1]] || !defined[f[2]])
+    {
+      continue;
+    }
+    const V3 fn = Normalized(Cross(P[f[1]] - P[f[0]], P[f[2]] - P[f[0]]));
+    const V3 x = Normalized(P[f[1]] - P[f[0]]);
+    const V3 y = Cross(fn, x);
+    double angle[3];
+    for (int j = 0; j < 3; ++j)
+    {
+      angle[j] = std::atan2(Dot(D[f[j]], y), Dot(D[f[j]], x));
+    }
+    const double turn = Reduce(angle[1] - angle[0], period) + Reduce(angle[2] - angle[1], period) +
+      Reduce(angle[0] - angle[2], period);
+    if (std::fabs(turn) > 0.5 * period)
+    {
+      ++this->NumberOfSingularities;
+    }
+  }
+  vtkNew<vtkIdTypeArray> singularities;
+  singularities->SetName(SingularitiesName);
+  singularities->SetNumberOfTuples(1);
+  singularities->SetValue(0, this->NumberOfSingularities);
+  output->GetFieldData()->AddArray(singularities);
+  vtkNew<vtkIntArray> symmetryArray;
+  symmetryArray->SetName(SymmetryName);
+  symmetryArray->SetNumberOfTuples(1);
+  symmetryArray->SetValue(0, symmetry);
+  output->GetFieldData()->AddArray(symmetryArray);
 
   // output
   for (vtkIdType i = 0; i < nPts; ++i)
@@ -739,10 +949,34 @@ int vtkPrincipalCurvatureDirections::RequestData(vtkInformation* vtkNotUsed(requ
 }
 
 //------------------------------------------------------------------------------
+void vtkPrincipalCurvatureDirections::SetFieldSymmetry(int symmetry)
+{
+  if (symmetry != LineField && symmetry != CrossField)
+  {
+    vtkErrorMacro("FieldSymmetry " << symmetry
+                                   << " is neither 2 (a line field) nor 4 (a cross "
+                                      "field); it stays "
+                                   << this->FieldSymmetry << ".");
+    return;
+  }
+  if (this->FieldSymmetry != symmetry)
+  {
+    this->FieldSymmetry = symmetry;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkPrincipalCurvatureDirections::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   auto name = [](const char* s) { return s ? s : "(none)"; };
+  os << indent
+     << "FieldSmoothing: " << (this->FieldSmoothing == GlobalSmoothing ? "Global" : "Local")
+     << "\n";
+  os << indent << "FieldSymmetry: " << this->FieldSymmetry << "\n";
+  os << indent << "SmoothingLength: " << this->SmoothingLength << "\n";
+  os << indent << "UsedSmoothingLength: " << this->UsedSmoothingLength << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "NormalWeighting: " << (this->NormalWeighting == MaxWeights ? "Max" : "Area")
      << "\n";
@@ -759,4 +993,5 @@ void vtkPrincipalCurvatureDirections::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfInvalidPoints: " << this->NumberOfInvalidPoints << "\n";
   os << indent << "NumberOfNonManifoldEdges: " << this->NumberOfNonManifoldEdges << "\n";
   os << indent << "NumberOfUndefinedPoints: " << this->NumberOfUndefinedPoints << "\n";
+  os << indent << "NumberOfSingularities: " << this->NumberOfSingularities << "\n";
 }

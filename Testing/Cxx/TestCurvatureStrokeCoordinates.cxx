@@ -371,7 +371,7 @@ int TestCurvatureStrokeCoordinates(int, char*[])
     std::cout << "cylinder: " << Describe(s) << "; |grad v| " << s.MeanLengthV << "; "
               << run.Filter->GetNumberOfSeamEdges() << " seam edges, "
               << run.Filter->GetNumberOfSeamPoints() << " seam points, "
-              << run.Filter->GetNumberOfIterations() << " CG iterations, " << run.Seconds << " s"
+              << "residual " << run.Filter->GetResidual() << ", " << run.Seconds << " s"
               << std::endl;
     ok &= Check(s.Used > 0.9 * mesh->GetNumberOfCells(), "cylinder: most triangles measured");
     ok &= Check(s.MeanU < 2.0 && s.P95U < 5.0, "cylinder u (around): mean < 2, 95% < 5 deg");
@@ -423,8 +423,8 @@ int TestCurvatureStrokeCoordinates(int, char*[])
     };
     Stats s = Measure(run.Output, mesh->GetNumberOfPoints(), truth);
     std::cout << "torus: " << Describe(s) << "; " << run.Filter->GetNumberOfSeamEdges()
-              << " seam edges, " << run.Filter->GetNumberOfIterations() << " CG iterations, "
-              << run.Seconds << " s" << std::endl;
+              << " seam edges, residual " << run.Filter->GetResidual() << ", " << run.Seconds
+              << " s" << std::endl;
     ok &= Check(s.Used > 0.9 * mesh->GetNumberOfCells(), "torus: most triangles measured");
     ok &= Check(s.MeanU < 2.0 && s.P95U < 5.0, "torus u (meridians): mean < 2, 95% < 5 deg");
     ok &= Check(s.MeanV < 2.0 && s.P95V < 5.0, "torus v (parallels): mean < 2, 95% < 5 deg");

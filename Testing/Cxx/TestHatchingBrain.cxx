@@ -199,7 +199,7 @@ int TestHatchingBrain(int argc, char* argv[])
 
   vtkNew<vtkPrincipalCurvatureDirections> curvature;
   curvature->SetInputConnection(normals->GetOutputPort());
-  curvature->SetSmoothingIterations(8);
+  curvature->SetSmoothingLength(10.0); // mm, as the gallery
   curvature->Update();
   std::cout << "curvature directions: " << Seconds(clock) << " s" << std::endl;
 
@@ -207,8 +207,7 @@ int TestHatchingBrain(int argc, char* argv[])
   strokes->SetInputConnection(curvature->GetOutputPort());
   strokes->Update();
   std::cout << "stroke coordinates: " << Seconds(clock) << " s, "
-            << strokes->GetNumberOfIterations() << " CG iterations (residual "
-            << strokes->GetResidual() << "), " << strokes->GetNumberOfSeamEdges()
+            << "residual " << strokes->GetResidual() << ", " << strokes->GetNumberOfSeamEdges()
             << " seam edges of " << strokes->GetNumberOfTriangles() << " triangles" << std::endl;
 
   vtkIdType usedU = 0, usedV = 0;

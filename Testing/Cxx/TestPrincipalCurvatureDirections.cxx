@@ -10,7 +10,14 @@
 // - an ellipsoid (vtkParametricEllipsoid, axes 3, 2, 1.2): the shape operator of the
 //   implicit surface, compared away from the four umbilics (analytic anisotropy above
 //   0.1), and at the six axis ends, where the lines of curvature are the other axes;
-// - a noisy torus: the smoothing lowers the angle error.
+// - a noisy torus: the smoothing lowers the angle error, the global field more than
+//   the local passes;
+// - the global field (the default) against the lines of curvature over the whole
+//   surface: on the torus (default length) and the ellipsoid (L = 0.5, umbilics
+//   included) within 3 degrees over at least 95% of the area; the ellipsoid's field has
+//   4 to 8 singular triangles (4 half-turns are the least a line field on a sphere has).
+// The ellipsoid's estimate away from the umbilics and at its axis ends is checked with
+// the local passes (the estimate itself).
 //
 // Errors: angle between estimated and analytic max direction as lines (0..90 degrees),
 // curvature errors relative to the larger analytic |k| at the point. The bounds checked
@@ -23,6 +30,7 @@
 #include "vtkCleanPolyData.h"
 #include "vtkCylinderSource.h"
 #include "vtkDataArray.h"
+#include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkParametricEllipsoid.h"
 #include "vtkParametricFunctionSource.h"
@@ -44,6 +52,7 @@
 #include <vector>
 
 using vtkHatchingTest::Check;
+using vtkHatchingTest::Num;
 
 namespace
 {
@@ -225,10 +234,71 @@ Errors Compare(vtkPolyData* input, vtkPolyData* output, const TruthFunction& tru
   return e;
 }
 
+/**
+ * Share of the surface's area (a third of each triangle's area to each corner) where
+ * the output's "MaxCurvatureDirection" is within `degrees` of the analytic maximum
+ * direction, as lines; the normals are taken outward (as `truth` gives them).
+ */
+double AreaWithin(vtkPolyData* output, const TruthFunction& truth, double degrees)
+{
+  vtkDataArray* dmax = output->GetPointData()->GetArray("MaxCurvatureDirection");
+  if (!dmax)
+  {
+    return 0.0;
+  }
+  std::vector<double> area(static_cast<std::size_t>(output->GetNumberOfPoints()), 0.0);
+  vtkNew<vtkIdList> ids;
+  vtkCellArray* polys = output->GetPolys();
+  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
+  {
+    polys->GetCellAtId(c, ids);
+    if (ids->GetNumberOfIds() != 3)
+    {
+      continue;
+    }
+    double p[3][3], e1[3], e2[3], n[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      output->GetPoint(ids->GetId(k), p[k]);
+    }
+    for (int j = 0; j < 3; ++j)
+    {
+      e1[j] = p[1][j] - p[0][j];
+      e2[j] = p[2][j] - p[0][j];
+    }
+    Cross(e1, e2, n);
+    for (int k = 0; k < 3; ++k)
+    {
+      area[ids->GetId(k)] += std::sqrt(Dot(n, n)) / 6.0;
+    }
+  }
+  double total = 0.0, within = 0.0;
+  const double limit = std::cos(degrees / Degree);
+  for (vtkIdType i = 0; i < output->GetNumberOfPoints(); ++i)
+  {
+    double p[3], d[3];
+    output->GetPoint(i, p);
+    dmax->GetTuple(i, d);
+    Truth t;
+    if (!truth(p, t))
+    {
+      continue;
+    }
+    total += area[i];
+    if (std::fabs(Dot(d, t.MaxDirection)) >= limit)
+    {
+      within += area[i];
+    }
+  }
+  return total > 0.0 ? within / total : 0.0;
+}
+
 /// Run the filter with an observer; any warning or error fails the shape.
 struct Options
 {
-  int Smoothing = 4;
+  int Field = vtkPrincipalCurvatureDirections::GlobalSmoothing;
+  double Length = 0.0; // automatic
+  int Smoothing = 4;   // passes of LocalSmoothing
   int Weighting = vtkPrincipalCurvatureDirections::MaxWeights;
 };
 
@@ -239,6 +309,8 @@ vtkSmartPointer<vtkPolyData> Run(
   vtkNew<vtkPrincipalCurvatureDirections> filter;
   filter->AddObserver(vtkCommand::WarningEvent, observer);
   filter->AddObserver(vtkCommand::ErrorEvent, observer);
+  filter->SetFieldSmoothing(options.Field);
+  filter->SetSmoothingLength(options.Length);
   filter->SetSmoothingIterations(options.Smoothing);
   filter->SetNormalWeighting(options.Weighting);
   filter->SetInputData(mesh);
@@ -247,6 +319,8 @@ vtkSmartPointer<vtkPolyData> Run(
     what + ": no warning on a clean mesh" +
       (observer->GetWarning() ? " (got: " + observer->GetWarningMessage() + ")" : ""));
   ok &= Check(filter->GetNumberOfUndefinedPoints() == 0, what + ": every point has an estimate");
+  std::cout << what << ": " << filter->GetNumberOfSingularities() << " singular triangles of "
+            << filter->GetNumberOfTriangles() << std::endl;
   auto out = vtkSmartPointer<vtkPolyData>::New();
   out->ShallowCopy(filter->GetOutput());
   return out;
@@ -545,14 +619,41 @@ int TestPrincipalCurvatureDirections(int, char*[])
     ellipsoid->SetYRadius(b);
     ellipsoid->SetZRadius(c);
     auto mesh = Parametric(ellipsoid, 129, 65, false);
+    // the estimate itself (local passes), away from the umbilics
+    Options local;
+    local.Field = vtkPrincipalCurvatureDirections::LocalSmoothing;
     ok &= Assess(
-      "ellipsoid (anisotropy > 0.1)", mesh,
+      "ellipsoid (anisotropy > 0.1, local smoothing)", mesh,
       [=](const double p[3], Truth& t) { return EllipsoidTruthAt(a, b, c, 0.1, p, t); },
-      Bounds{ 0.5, 1.5, 0.01, 0.03 });
+      Bounds{ 0.5, 1.5, 0.01, 0.03 }, local);
+
+    // the global field against the lines of curvature over the whole surface, the
+    // umbilics included: within 3 degrees over 95% of the area, at a smoothing length
+    // of 0.5 (the ellipsoid's radii of curvature are about 0.5 to 7.5)
+    Options global;
+    global.Length = 0.5;
+    bool fine = true;
+    auto field = Run(mesh, global, fine, "ellipsoid, global line field, L = 0.5");
+    const double share = AreaWithin(
+      field, [=](const double p[3], Truth& t) { return EllipsoidTruthAt(a, b, c, -1.0, p, t); },
+      3.0);
+    ok &= fine &&
+      Check(share >= 0.95,
+        "ellipsoid, global field (L = 0.5): within 3 deg of the lines of curvature over " +
+          Num(100.0 * share) + "% of the area (>= 95%)");
+    // a line field on a closed surface of genus 0 turns by 2 turns in all: at least 4
+    // half-turns; the ellipsoid needs no more than its 4 umbilics
+    vtkNew<vtkPrincipalCurvatureDirections> count;
+    count->SetInputData(mesh);
+    count->SetSmoothingLength(0.5);
+    count->Update();
+    ok &= Check(count->GetNumberOfSingularities() >= 4 && count->GetNumberOfSingularities() <= 8,
+      "ellipsoid, global field: 4 to 8 singular triangles (" +
+        Num(count->GetNumberOfSingularities()) + ")");
 
     // axis ends: the lines of curvature there are the other two axes
     bool dummy = true;
-    auto out = Run(mesh, Options(), dummy, "ellipsoid axis ends");
+    auto out = Run(mesh, local, dummy, "ellipsoid axis ends");
     vtkDataArray* dmax = out->GetPointData()->GetArray("MaxCurvatureDirection");
     vtkDataArray* kmax = out->GetPointData()->GetArray("MaxCurvature");
     vtkDataArray* kmin = out->GetPointData()->GetArray("MinCurvature");
@@ -598,17 +699,38 @@ int TestPrincipalCurvatureDirections(int, char*[])
     ok &= Check(worstAngle < 2.0 && worstK < 0.03, m.str());
   }
 
-  // noisy torus: the tensor smoothing of the line field lowers the angle error
+  // torus: the global field (default length) within 3 degrees over 95% of the area
+  {
+    auto mesh = Parametric(torus, 96, 48, false);
+    bool fine = true;
+    auto field = Run(mesh, Options(), fine, "torus, global line field");
+    const double share = AreaWithin(field, TorusTruth(R, r), 3.0);
+    ok &= fine &&
+      Check(share >= 0.95,
+        "torus, global field: within 3 deg of the lines of curvature over " + Num(100.0 * share) +
+          "% of the area (>= 95%)");
+  }
+
+  // noisy torus: the tensor smoothing of the line field lowers the angle error, and
+  // the global field more
   {
     auto mesh = Parametric(torus, 96, 48, false);
     AddNormalNoise(mesh, TorusTruth(R, r), 0.002);
     Options raw;
+    raw.Field = vtkPrincipalCurvatureDirections::LocalSmoothing;
     raw.Smoothing = 0;
-    Errors before, after;
+    Options local = raw;
+    local.Smoothing = 4;
+    Errors before, after, global;
     ok &= Assess("noisy torus, no smoothing", mesh, TorusTruth(R, r),
       Bounds{ 5.0, 12.0, 0.15, 0.3 }, raw, &before);
     ok &= Assess("noisy torus, 4 smoothing passes", mesh, TorusTruth(R, r),
-      Bounds{ 1.5, 3.0, 0.15, 0.3 }, Options(), &after);
+      Bounds{ 1.5, 3.0, 0.15, 0.3 }, local, &after);
+    ok &= Assess("noisy torus, global field", mesh, TorusTruth(R, r), Bounds{ 1.5, 3.0, 0.15, 0.3 },
+      Options(), &global);
+    ok &= Check(Mean(global.Angle) < Mean(after.Angle),
+      "the global field is closer to the lines of curvature than the local passes (mean " +
+        Num(Mean(global.Angle)) + " against " + Num(Mean(after.Angle)) + " deg)");
     std::ostringstream m;
     m << "smoothing lowers the mean angle error on the noisy torus (" << Mean(before.Angle)
       << " -> " << Mean(after.Angle) << " deg) and its p95 (" << Percentile(before.Angle, 0.95)

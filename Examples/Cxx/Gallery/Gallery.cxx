@@ -257,7 +257,7 @@ int main(int argc, char* argv[])
     normals->SplittingOff();
     vtkNew<vtkPrincipalCurvatureDirections> curvature;
     curvature->SetInputConnection(normals->GetOutputPort());
-    curvature->SetSmoothingIterations(8);
+    curvature->SetSmoothingLength(10.0); // mm: about a gyrus; smaller bumps are smoothed over
     vtkNew<vtkCurvatureStrokeCoordinates> strokes;
     strokes->SetInputConnection(curvature->GetOutputPort());
     strokes->Update();
@@ -306,7 +306,6 @@ int main(int argc, char* argv[])
     // coordinates (the README compares them)
     vtkNew<vtkPrincipalCurvatureDirections> curvature;
     curvature->SetInputConnection(isoNormals->GetOutputPort());
-    curvature->SetSmoothingIterations(8);
     vtkNew<vtkCurvatureStrokeCoordinates> strokes;
     strokes->SetInputConnection(curvature->GetOutputPort());
     subjects.push_back(

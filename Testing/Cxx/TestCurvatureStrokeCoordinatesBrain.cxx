@@ -1,0 +1,316 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Real data, timed: the brain of Debian's mricron-data (ch2bet.nii.gz) as the gallery
+// makes it (isosurface at a quarter of the value range, vtkWindowedSincPolyDataFilter
+// 30 iterations pass band 0.02, normals), at 2 mm (shrunk by 2, about 88k triangles)
+// and at full resolution (1 mm, about 404k triangles).
+//
+// Printed per resolution: the time of vtkPrincipalCurvatureDirections and of
+// vtkCurvatureStrokeCoordinates, the singular triangles of the direction field (where
+// it turns by a half-turn, as a line field, and by a quarter-turn, as a cross field,
+// per 1000 triangles and per 1000 mm^2), the seam edges.
+//
+// Checks, for the default global line field at a smoothing length of 10 mm: no solver
+// error or warning from either filter and a relative residual below 1e-6 (the mesh's
+// own warnings, a few degenerate triangles at 1 mm, are allowed); the processor time of
+// the two filters below 3 s at 2 mm and 30 s at 1 mm (bounds for gross regressions on a
+// shared machine; the figures are printed); the field has fewer singular triangles per
+// unit area than the earlier field (LocalSmoothing of 8 passes, what the gallery used)
+// on the same mesh, both counted as line fields, and at 2 mm at most half as many. Wall-clock times
+// are printed too. Without mricron-data the test reports skipped (exit 125).
+#include "vtkCurvatureStrokeCoordinates.h"
+#include "vtkHatchingTestUtilities.h"
+#include "vtkPrincipalCurvatureDirections.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkFlyingEdges3D.h"
+#include "vtkIdList.h"
+#include "vtkImageData.h"
+#include "vtkImageShrink3D.h"
+#include "vtkNIFTIImageReader.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkSmartPointer.h"
+#include "vtkTestErrorObserver.h"
+#include "vtkWindowedSincPolyDataFilter.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+using vtkHatchingTest::Check;
+using vtkHatchingTest::Num;
+
+namespace
+{
+const double Pi = 3.14159265358979323846;
+
+/// The global field's smoothing length on the brain, in mm (the gallery's).
+const double SmoothingLength = 10.0;
+
+std::string FindBrain()
+{
+  const char* env = std::getenv("VTKHATCHING_MRICRON_DIR");
+  const std::string dir = env ? env : "/usr/share/mricron/templates";
+  const std::string path = dir + "/ch2bet.nii.gz";
+  return std::ifstream(path).good() ? path : std::string();
+}
+
+double Since(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// Angle difference reduced to [-period/2, period/2).
+double Reduce(double a, double period)
+{
+  return a - period * std::floor(a / period + 0.5);
+}
+
+/**
+ * Triangles around which the per-point direction array `name`, as a field of
+ * symmetry `n` (2: a line field, 4: a cross field), turns by a multiple of 2 pi / n:
+ * the corner directions projected into the triangle's plane, their angle
+ * differences along the edges reduced to the nearest of the n equivalent directions,
+ * summed. Also the total area.
+ */
+vtkIdType Singular(vtkPolyData* mesh, const char* name, int n, double& area)
+{
+  vtkDataArray* dir = mesh->GetPointData()->GetArray(name);
+  area = 0.0;
+  if (!dir)
+  {
+    return -1;
+  }
+  const double period = 2.0 * Pi / n;
+  vtkIdType count = 0;
+  vtkNew<vtkIdList> ids;
+  vtkCellArray* polys = mesh->GetPolys();
+  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
+  {
+    polys->GetCellAtId(c, ids);
+    if (ids->GetNumberOfIds() != 3)
+    {
+      continue;
+    }
+    double p[3][3], d[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      mesh->GetPoint(ids->GetId(k), p[k]);
+      dir->GetTuple(ids->GetId(k), d[k]);
+    }
+    double e1[3], e2[3], nn[3];
+    for (int j = 0; j < 3; ++j)
+    {
+      e1[j] = p[1][j] - p[0][j];
+      e2[j] = p[2][j] - p[0][j];
+    }
+    nn[0] = e1[1] * e2[2] - e1[2] * e2[1];
+    nn[1] = e1[2] * e2[0] - e1[0] * e2[2];
+    nn[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    const double l = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+    const double el = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
+    if (!(l > 0.0) || !(el > 0.0))
+    {
+      continue;
+    }
+    area += 0.5 * l;
+    double x[3], y[3];
+    for (int j = 0; j < 3; ++j)
+    {
+      x[j] = e1[j] / el;
+      nn[j] /= l;
+    }
+    y[0] = nn[1] * x[2] - nn[2] * x[1];
+    y[1] = nn[2] * x[0] - nn[0] * x[2];
+    y[2] = nn[0] * x[1] - nn[1] * x[0];
+    double angle[3];
+    bool defined = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double a = d[k][0] * x[0] + d[k][1] * x[1] + d[k][2] * x[2];
+      const double b = d[k][0] * y[0] + d[k][1] * y[1] + d[k][2] * y[2];
+      defined &= a * a + b * b > 1e-12;
+      angle[k] = std::atan2(b, a);
+    }
+    if (!defined)
+    {
+      continue;
+    }
+    const double turn = Reduce(angle[1] - angle[0], period) + Reduce(angle[2] - angle[1], period) +
+      Reduce(angle[0] - angle[2], period);
+    if (std::fabs(turn) > 0.5 * period)
+    {
+      ++count;
+    }
+  }
+  return count;
+}
+
+struct Brain
+{
+  vtkSmartPointer<vtkPolyData> Surface;
+};
+
+vtkSmartPointer<vtkPolyData> Surface(vtkImageData* volume, int factor)
+{
+  double range[2];
+  volume->GetScalarRange(range);
+  vtkNew<vtkImageShrink3D> shrink;
+  shrink->SetInputData(volume);
+  shrink->SetShrinkFactors(factor, factor, factor);
+  shrink->AveragingOn();
+  vtkNew<vtkFlyingEdges3D> iso;
+  iso->SetInputConnection(shrink->GetOutputPort());
+  iso->SetValue(0, range[0] + 0.25 * (range[1] - range[0]));
+  iso->ComputeNormalsOff();
+  iso->ComputeGradientsOff();
+  iso->ComputeScalarsOff();
+  vtkNew<vtkWindowedSincPolyDataFilter> smooth;
+  smooth->SetInputConnection(iso->GetOutputPort());
+  smooth->SetNumberOfIterations(30);
+  smooth->SetPassBand(0.02);
+  smooth->NormalizeCoordinatesOn();
+  smooth->NonManifoldSmoothingOn();
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputConnection(smooth->GetOutputPort());
+  normals->SplittingOff();
+  normals->Update();
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->ShallowCopy(normals->GetOutput());
+  return surface;
+}
+
+struct Measure
+{
+  double CurvatureSeconds = 0.0;
+  double StrokeSeconds = 0.0;
+  double CurvatureCPU = 0.0;
+  double StrokeCPU = 0.0;
+  vtkIdType Triangles = 0;
+  double Area = 0.0;
+  vtkIdType LineSingular = 0;
+  vtkIdType CrossSingular = 0;
+  vtkIdType SeamEdges = 0;
+  bool Warned = false;
+  double Residual = 0.0;
+  int Symmetry = 2;
+  std::string Warning;
+};
+
+Measure Run(vtkPolyData* surface, bool local, const std::string& what)
+{
+  Measure m;
+  vtkNew<vtkTest::ErrorObserver> observer;
+  vtkNew<vtkPrincipalCurvatureDirections> curvature;
+  curvature->AddObserver(vtkCommand::WarningEvent, observer);
+  curvature->AddObserver(vtkCommand::ErrorEvent, observer);
+  curvature->SetInputData(surface);
+  if (local)
+  {
+    curvature->SetFieldSmoothingToLocal();
+    curvature->SetSmoothingIterations(8);
+  }
+  else
+  {
+    curvature->SetSmoothingLength(SmoothingLength);
+    // other lengths and the cross field, for a person to try
+    if (const char* length = std::getenv("VTKHATCHING_SMOOTHING_LENGTH"))
+    {
+      curvature->SetSmoothingLength(std::atof(length));
+    }
+    if (const char* symmetry = std::getenv("VTKHATCHING_FIELD_SYMMETRY"))
+    {
+      curvature->SetFieldSymmetry(std::atoi(symmetry));
+    }
+  }
+  auto start = std::chrono::steady_clock::now();
+  auto cpu = std::clock();
+  curvature->Update();
+  m.CurvatureSeconds = Since(start);
+  m.CurvatureCPU = static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC;
+  vtkNew<vtkCurvatureStrokeCoordinates> strokes;
+  strokes->AddObserver(vtkCommand::WarningEvent, observer);
+  strokes->AddObserver(vtkCommand::ErrorEvent, observer);
+  strokes->SetInputConnection(curvature->GetOutputPort());
+  start = std::chrono::steady_clock::now();
+  cpu = std::clock();
+  strokes->Update();
+  m.StrokeSeconds = Since(start);
+  m.StrokeCPU = static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC;
+  m.SeamEdges = strokes->GetNumberOfSeamEdges();
+  m.Triangles = curvature->GetNumberOfTriangles();
+  m.Warning = observer->GetWarningMessage() + observer->GetErrorMessage();
+  // warnings about the mesh (a few degenerate triangles at 1 mm) are the input's; those
+  // of the solvers are not
+  m.Warned = observer->GetError() || m.Warning.find("residual") != std::string::npos ||
+    m.Warning.find("could not be solved") != std::string::npos;
+  m.Residual = strokes->GetResidual();
+  m.Symmetry = curvature->GetFieldSmoothing() == vtkPrincipalCurvatureDirections::LocalSmoothing
+    ? 2
+    : curvature->GetFieldSymmetry();
+  m.LineSingular = Singular(curvature->GetOutput(), "MaxCurvatureDirection", 2, m.Area);
+  m.CrossSingular = Singular(curvature->GetOutput(), "MaxCurvatureDirection", 4, m.Area);
+  std::cout << std::fixed << std::setprecision(2) << what << " (smoothing length "
+            << curvature->GetUsedSmoothingLength() << " mm): " << m.Triangles << " triangles, "
+            << m.Area << " mm^2; curvature directions " << m.CurvatureSeconds
+            << " s, stroke coordinates " << m.StrokeSeconds << " s, together "
+            << m.CurvatureSeconds + m.StrokeSeconds << " s (processor time " << m.CurvatureCPU
+            << " s and " << m.StrokeCPU << " s, together " << m.CurvatureCPU + m.StrokeCPU
+            << " s); singular triangles: line field " << m.LineSingular << " ("
+            << 1000.0 * m.LineSingular / m.Triangles << " per 1000, "
+            << 1000.0 * m.LineSingular / m.Area << " per 1000 mm^2), cross field "
+            << m.CrossSingular << " (" << 1000.0 * m.CrossSingular / m.Triangles << " per 1000, "
+            << 1000.0 * m.CrossSingular / m.Area << " per 1000 mm^2); " << m.SeamEdges
+            << " seam edges" << (m.Warned ? "; warned: " + m.Warning : "") << std::endl;
+  return m;
+}
+}
+
+int TestCurvatureStrokeCoordinatesBrain(int, char*[])
+{
+  const std::string path = FindBrain();
+  if (path.empty())
+  {
+    std::cout << "skipped: ch2bet.nii.gz not found (apt-get install mricron-data, or set "
+                 "VTKHATCHING_MRICRON_DIR)"
+              << std::endl;
+    return 125;
+  }
+  bool ok = true;
+  vtkNew<vtkNIFTIImageReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  const int factors[2] = { 2, 1 };
+  const double limits[2] = { 3.0, 30.0 };
+  for (int r = 0; r < 2; ++r)
+  {
+    const std::string what = factors[r] == 2 ? "2 mm" : "1 mm";
+    auto surface = Surface(reader->GetOutput(), factors[r]);
+    const Measure local = Run(surface, true, what + ", 8 local passes");
+    const Measure m = Run(surface, false, what + ", global field");
+    ok &= Check(!m.Warned && m.Residual < 1e-6,
+      what + ": no solver error or warning, residual " + Num(m.Residual) + " (" + m.Warning + ")");
+    const double seconds = m.CurvatureCPU + m.StrokeCPU;
+    ok &= Check(seconds < limits[r],
+      what + ": both filters in " + Num(seconds) + " s of processor time (< " + Num(limits[r]) +
+        ")");
+    const double before = local.LineSingular / local.Area;
+    const double after = (m.Symmetry == 2 ? m.LineSingular : m.CrossSingular) / m.Area;
+    // the gallery's resolution: at most half; full resolution: fewer
+    const double share = factors[r] == 2 ? 0.5 : 1.0;
+    ok &= Check(after <= share * before,
+      what + ": singular triangles per 1000 mm^2 " + Num(1000.0 * after) + ", at most " +
+        Num(share) + " times those of the local passes, " + Num(1000.0 * before) + " (ratio " +
+        Num(after / before) + ")");
+  }
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
