@@ -1,6 +1,9 @@
 # GLM: the header-only CPU mirror of the shader maths (vtkHatchingMath.h) and the
 # pattern synthesis use it; the header is private, so GLM is a private dependency (the
 # project's CMakeLists finds it): a consumer of the installed package needs no GLM.
+# Eigen: the sparse solvers of the curvature filters (header-only, used in .cxx files
+# only, so a private, build-time dependency that the installed package does not need).
+vtk_module_find_package(PRIVATE PACKAGE Eigen3)
 
 set(classes
   vtkCurvatureStrokeCoordinates
@@ -61,4 +64,4 @@ vtk_module_add_module(vtkHatching::Hatching
   SOURCES ${shader_sources} ${private_sources}
   PRIVATE_HEADERS ${shader_headers} ${private_headers})
 
-vtk_module_link(vtkHatching::Hatching PRIVATE glm::glm)
+vtk_module_link(vtkHatching::Hatching PRIVATE glm::glm $<BUILD_INTERFACE:Eigen3::Eigen>)
