@@ -8,8 +8,9 @@
 //   field is not a gradient (the spacing of its strokes must vary, the direction not).
 // Angles are between lines (no sign), away from seam triangles (whose corners were
 // duplicated). Also: the spacing of the cylinder's v (|grad v| = 1: model units), the
-// seam is where the topology needs it, and bad input (no direction array, empty
-// mesh, NaN points, non-manifold edges, vertices and lines) gives a clear message and
+// cylinder has a short seam whose points are added to the output (the output has the
+// input's points plus the reported seam points, and there are some), and bad input (no direction
+// array, empty mesh, NaN points, non-manifold edges, vertices and lines) gives a clear message and
 // a usable output.
 #include "vtkCurvatureStrokeCoordinates.h"
 #include "vtkHatchingTestUtilities.h"
@@ -381,9 +382,13 @@ int TestCurvatureStrokeCoordinates(int, char*[])
     ok &= Check(
       run.Filter->GetNumberOfSeamEdges() > 0 && run.Filter->GetNumberOfSeamEdges() < 4 * 49,
       "cylinder: a seam, and a short one (" + Num(run.Filter->GetNumberOfSeamEdges()) + " edges)");
-    ok &= Check(run.Output->GetPointData()->GetNormals() == nullptr ||
-        run.Output->GetNumberOfPoints() > mesh->GetNumberOfPoints(),
-      "cylinder: seam points added");
+    // every seam point is a duplicate appended after the input's points
+    ok &= Check(run.Filter->GetNumberOfSeamPoints() > 0 &&
+        run.Output->GetNumberOfPoints() ==
+          mesh->GetNumberOfPoints() + run.Filter->GetNumberOfSeamPoints(),
+      "cylinder: seam points added (" + Num(run.Filter->GetNumberOfSeamPoints()) + ", output " +
+        Num(run.Output->GetNumberOfPoints()) + " points, input " + Num(mesh->GetNumberOfPoints()) +
+        ")");
   }
 
   // torus: R = 1, r = 0.4 (parametric source, about z)
