@@ -3,12 +3,20 @@
 // with it, for every built-in style on the mesh's texture coordinates (with scale
 // coherence), while a screen-space pattern does not turn.
 //
-// A unit quad, unlit at I = 0.5, fills a 256x256 window. The dominant stroke direction
-// is measured from the picture's structure tensor (the mean of the outer products of
-// the luminance gradient); turning the quad by 35 degrees about its normal must turn
-// it by 35 degrees (within 3). For the screen-space pattern it stays (within 3).
-// Also: a quarter turn gives the first picture turned by 90 degrees, pixel for pixel
-// (mean ink difference below 0.03; a pattern fixed to the screen differs by more than 0.1).
+// A unit quad, unlit at I = 0.5, fills a 256x256 window, turned by 35 degrees about its
+// normal. Checked for each style:
+// - the picture of the turned quad against the first picture turned by 35 degrees
+//   (bilinear, 3x3 box filtered, central disk of radius 100 pixels): mean ink
+//   difference below 0.05 and under a third of that against the first picture as it is;
+//   for the screen-space pattern the other way round;
+// - the dominant stroke direction, from the structure tensor of the luminance (sum of
+//   the outer products of its Scharr gradient over the central 128x128 pixels), turns
+//   by 35 degrees (within 3; screen space: by 0, within 3), for the patterns that have
+//   one: the line and cross-hatch screens (coherence above 0.5 in both pictures); the
+//   dot screen and the default stroke map's crossing layers have none (their angle and
+//   coherence are printed);
+// - a quarter turn gives the first picture turned by 90 degrees, pixel for pixel (mean
+//   ink difference below 0.03; a pattern fixed to the screen differs by more than 0.1).
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTestUtilities.h"
@@ -24,6 +32,8 @@
 #include <sstream>
 
 using vtkHatchingTest::Check;
+using vtkHatchingTest::LineDifference;
+using vtkHatchingTest::Orientation;
 
 namespace
 {
@@ -114,6 +124,7 @@ struct Style
   const char* Name;
   int Mode;
   int Screen;
+  bool Oriented; // one dominant stroke direction (dots and the crossing map have none)
 };
 }
 
@@ -131,10 +142,10 @@ int TestCoherenceRotation(int, char*[])
   style->SetAngle(20.0);
 
   const Style styles[] = {
-    { "line screen", vtkHatchingStyle::Halftone, vtkHatchingStyle::LineScreen },
-    { "dot screen", vtkHatchingStyle::Halftone, vtkHatchingStyle::DotScreen },
-    { "cross-hatch screen", vtkHatchingStyle::Halftone, vtkHatchingStyle::CrossHatchScreen },
-    { "stroke map", vtkHatchingStyle::StrokeMap, 0 },
+    { "line screen", vtkHatchingStyle::Halftone, vtkHatchingStyle::LineScreen, true },
+    { "dot screen", vtkHatchingStyle::Halftone, vtkHatchingStyle::DotScreen, false },
+    { "cross-hatch screen", vtkHatchingStyle::Halftone, vtkHatchingStyle::CrossHatchScreen, true },
+    { "stroke map", vtkHatchingStyle::StrokeMap, 0, false },
   };
   bool ok = true;
   for (int coordinates : { vtkHatchingStyle::TextureCoordinates, vtkHatchingStyle::ScreenSpace })
@@ -162,6 +173,25 @@ int TestCoherenceRotation(int, char*[])
       ok &= Check(attached ? withTurn < 0.05 && without > 3.0 * withTurn
                            : without < 0.05 && withTurn > 3.0 * without,
         turn.str());
+      double angleStraight = 0.0, coherenceStraight = 0.0, angleTurned = 0.0, coherenceTurned = 0.0;
+      Orientation(straight, 64, 192, 64, 192, angleStraight, coherenceStraight);
+      Orientation(turned, 64, 192, 64, 192, angleTurned, coherenceTurned);
+      const double expected = attached ? 35.0 : 0.0;
+      const double angleError = LineDifference(angleTurned - angleStraight, expected);
+      std::ostringstream direction;
+      direction << name << ": stroke direction " << angleStraight << " deg (coherence "
+                << coherenceStraight << "), turned " << angleTurned << " deg (coherence "
+                << coherenceTurned << "): turned by " << angleTurned - angleStraight
+                << " deg, expected " << expected << " +- 3";
+      if (s.Oriented)
+      {
+        ok &= Check(angleError < 3.0 && coherenceStraight > 0.5 && coherenceTurned > 0.5,
+          direction.str() + ", coherence > 0.5");
+      }
+      else
+      {
+        std::cout << direction.str() << " (no dominant direction: not checked)" << std::endl;
+      }
       scene.Actor->SetOrientation(0.0, 0.0, 90.0);
       scene.Window->Render();
       const double q = QuarterTurnDifference(straight, vtkHatchingTest::Capture(scene.Window));

@@ -6,7 +6,7 @@
 //    curvature direction, so they run around the cylinder (horizontal on the screen);
 //    at Angle 90 along its axis (vertical). The dominant orientation of the picture's
 //    luminance gradient (structure tensor over the middle of the cylinder) must be
-//    within 3 degrees of that and strongly oriented (coherence > 0.8).
+//    within 0.3 degrees of that (measured 0.03) and strongly oriented (coherence > 0.8).
 // 2. regression image: a lit torus, cross-hatched by the default stroke map: one
 //    family of strokes along the meridians, the other along the parallels; and the
 //    PBR and geometry-shader (edges) paths hatch in this mode too.
@@ -41,7 +41,9 @@
 #include <string>
 
 using vtkHatchingTest::Check;
+using vtkHatchingTest::LineDifference;
 using vtkHatchingTest::Num;
+using vtkHatchingTest::Orientation;
 
 namespace
 {
@@ -88,44 +90,6 @@ vtkSmartPointer<vtkPolyData> IrregularCylinder()
   mesh->SetPoints(points);
   mesh->SetPolys(polys);
   return mesh;
-}
-
-/// Dominant orientation (degrees, 0 = horizontal, in (-90, 90]) of the luminance
-/// gradient inside [x0,x1) x [y0,y1), and its coherence in [0,1].
-void Orientation(
-  vtkImageData* image, int x0, int x1, int y0, int y1, double& angle, double& coherence)
-{
-  int dims[3];
-  image->GetDimensions(dims);
-  auto* rgb = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
-  const int n = rgb->GetNumberOfComponents();
-  auto lum = [&](int x, int y)
-  {
-    const unsigned char* p = rgb->GetPointer((static_cast<vtkIdType>(y) * dims[0] + x) * n);
-    return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
-  };
-  double jxx = 0.0, jyy = 0.0, jxy = 0.0;
-  for (int y = y0; y < y1; ++y)
-  {
-    for (int x = x0; x < x1; ++x)
-    {
-      const double gx = lum(x + 1, y) - lum(x - 1, y);
-      const double gy = lum(x, y + 1) - lum(x, y - 1);
-      jxx += gx * gx;
-      jyy += gy * gy;
-      jxy += gx * gy;
-    }
-  }
-  angle = 0.5 * std::atan2(2.0 * jxy, jxx - jyy) * 180.0 / Pi;
-  const double trace = jxx + jyy;
-  coherence = trace > 0.0 ? std::sqrt((jxx - jyy) * (jxx - jyy) + 4.0 * jxy * jxy) / trace : 0.0;
-}
-
-/// Unsigned difference of two line orientations, degrees in [0, 90].
-double LineDifference(double a, double b)
-{
-  double d = std::fmod(std::fabs(a - b), 180.0);
-  return d > 90.0 ? 180.0 - d : d;
 }
 }
 
@@ -177,10 +141,10 @@ int TestHatchingCurvatureAligned(int argc, char* argv[])
       const double ink = vtkHatchingTest::MeanInk(image, 110, 190, 40, 260);
       std::ostringstream what;
       what << "cylinder, Angle " << angles[k] << ": gradient orientation " << angle
-           << " deg (expected " << expected[k] << " +- 3), coherence " << coherence
+           << " deg (expected " << expected[k] << " +- 0.3), coherence " << coherence
            << " (> 0.8), ink " << ink << " (0.5 +- 0.1)";
       ok &= Check(
-        LineDifference(angle, expected[k]) < 3.0 && coherence > 0.8 && std::fabs(ink - 0.5) < 0.1,
+        LineDifference(angle, expected[k]) < 0.3 && coherence > 0.8 && std::fabs(ink - 0.5) < 0.1,
         what.str());
     }
     ok &= Check(

@@ -19,6 +19,7 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -285,6 +286,50 @@ long DifferingBytes(vtkImageData* a, vtkImageData* b)
 }
 
 //------------------------------------------------------------------------------
+void Orientation(
+  vtkImageData* image, int x0, int x1, int y0, int y1, double& angle, double& coherence)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  auto* rgb = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  const int n = rgb->GetNumberOfComponents();
+  auto lum = [&](int x, int y)
+  {
+    const unsigned char* p = rgb->GetPointer((static_cast<vtkIdType>(y) * dims[0] + x) * n);
+    return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+  };
+  x0 = std::max(x0, 1);
+  y0 = std::max(y0, 1);
+  x1 = std::min(x1, dims[0] - 1);
+  y1 = std::min(y1, dims[1] - 1);
+  double jxx = 0.0, jyy = 0.0, jxy = 0.0;
+  for (int y = y0; y < y1; ++y)
+  {
+    for (int x = x0; x < x1; ++x)
+    {
+      // Scharr's derivative: central differences smoothed 3:10:3 across, nearly
+      // isotropic up to fine strokes (plain central differences turn a 5-pixel period
+      // at 70 degrees by 4 degrees towards the axes)
+      const double gx = 3.0 * (lum(x + 1, y + 1) - lum(x - 1, y + 1)) +
+        10.0 * (lum(x + 1, y) - lum(x - 1, y)) + 3.0 * (lum(x + 1, y - 1) - lum(x - 1, y - 1));
+      const double gy = 3.0 * (lum(x + 1, y + 1) - lum(x + 1, y - 1)) +
+        10.0 * (lum(x, y + 1) - lum(x, y - 1)) + 3.0 * (lum(x - 1, y + 1) - lum(x - 1, y - 1));
+      jxx += gx * gx;
+      jyy += gy * gy;
+      jxy += gx * gy;
+    }
+  }
+  angle = 0.5 * std::atan2(2.0 * jxy, jxx - jyy) * 180.0 / 3.14159265358979323846;
+  const double trace = jxx + jyy;
+  coherence = trace > 0.0 ? std::sqrt((jxx - jyy) * (jxx - jyy) + 4.0 * jxy * jxy) / trace : 0.0;
+}
+
+double LineDifference(double a, double b)
+{
+  double d = std::fmod(std::fabs(a - b), 180.0);
+  return d > 90.0 ? 180.0 - d : d;
+}
+
 std::string Num(double value)
 {
   std::ostringstream s;

@@ -90,6 +90,18 @@ bool Says(
 /// Number of bytes that differ between two images' scalars (-1 if not comparable).
 long DifferingBytes(vtkImageData* a, vtkImageData* b);
 
+/**
+ * Dominant orientation of the luminance gradient inside [x0,x1) x [y0,y1) from the
+ * structure tensor (the sum of the gradient's outer products, central differences):
+ * `angle` in degrees (0 = horizontal, counter-clockwise, in (-90, 90]), across the
+ * strokes; `coherence` in [0, 1] (1: one orientation only, 0: none dominates).
+ */
+void Orientation(
+  vtkImageData* image, int x0, int x1, int y0, int y1, double& angle, double& coherence);
+
+/// Unsigned difference of two line orientations in degrees, in [0, 90].
+double LineDifference(double a, double b);
+
 /// A number as text, for messages.
 std::string Num(double value);
 }
