@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// GPU resource lifecycle: ReleaseGraphicsResources then render again; one mapper in
-// two render windows; a window destroyed (and its context finalized) and created
-// again; the stroke map changed between frames (one upload per change); offscreen and
-// onscreen switches. Each step compares the picture with the first one, byte for byte.
+// GPU resource lifecycle: ReleaseGraphicsResources then render again (the pattern
+// uploaded once more); one mapper in two render windows (at most one upload per frame
+// while it alternates between them); a window destroyed (and its context finalized)
+// and created again; the stroke map changed between frames (one upload per change);
+// offscreen and onscreen switches. Each step compares the picture with the first one,
+// byte for byte.
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTestGL.h"
@@ -112,8 +114,12 @@ int TestReliabilityLifecycle(int, char*[])
         "first window again, round " + std::to_string(round));
       ok &= Check(GLErrors(scene.Window) == 0, "first window: no GL error");
     }
-    std::cout << "uploads for 6 frames alternating between two windows: "
-              << mapper->GetPatternUploadCount() - uploads << std::endl;
+    // the mapper keeps one pattern texture, for the context it drew into last: each
+    // frame in the other window uploads it again (6 here), never more than once a frame
+    const int alternating = mapper->GetPatternUploadCount() - uploads;
+    ok &= Check(alternating >= 1 && alternating <= 6,
+      "6 frames alternating between two windows: at most one upload per frame (" +
+        Num(alternating) + ")");
     window2->RemoveRenderer(renderer2);
     renderer2->RemoveActor(actor2);
     mapper->ReleaseGraphicsResources(window2);
