@@ -2,7 +2,7 @@
 // vtkTonalArtMapSource: nested multi-level tonal art maps.
 //
 // - Tones: at every level the strokes of tone j reach its target (j + 1) / n (within
-//   0.05 above it) and a threshold at c inks c of the map (within 0.01).
+//   0.01 above it; measured 0.004) and a threshold at c inks c of the map (within 0.01).
 // - Nesting across tones: the ink of a lighter tone is inside the ink of every darker
 //   one, at every level.
 // - Nesting across levels (Praun): the ink of tone j at level l is inside the ink of
@@ -170,7 +170,7 @@ int TestCoherenceTonalArtMap(int argc, char* argv[])
         lighter = ink;
       }
     }
-    ok &= Check(worstTarget <= 0.05,
+    ok &= Check(worstTarget <= 0.01,
       name + ": every tone's strokes reach its target at every level (at most " +
         vtkHatchingTest::Num(worstTarget) + " above)");
     ok &= Check(worstThreshold <= 0.01,

@@ -3,10 +3,10 @@
 // in the fragment shader from the per-cell buffer (gl_PrimitiveID). A quad of 32 x 4
 // cells, 8 pixels per cell, carries a cell array equal to the cell column's centre
 // x in [0,1]; the ink measured inside every cell (away from its edges) must follow the
-// transfer function at the cell's value and be flat inside the cell. Then cells made
-// of several triangles (polygons, strips), the tone together with the light, a tone
-// function edit (rebuilds the cell buffer once, not the shader) and a cell array that
-// also carries regions (one buffer for both).
+// transfer function at the cell's value (within 0.02) and be flat inside the cell.
+// Then cells made of several triangles (polygons, strips), the tone together with the
+// light, a tone function edit (rebuilds the cell buffer once, not the shader) and a
+// cell array that also carries regions (one buffer for both).
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingRegionTable.h"
 #include "vtkHatchingStyle.h"
@@ -33,6 +33,10 @@ using vtkHatchingTest::Num;
 
 namespace
 {
+// the worst ink error of a cell against the transfer function (measured 0.009: the
+// lightest cell's strokes are few)
+const double CellToneBound = 0.02;
+
 constexpr int Size = 256;
 constexpr int Columns = 32;
 constexpr int Rows = 4;
@@ -132,7 +136,8 @@ int TestHatchingCellTone(int argc, char* argv[])
   std::string profile;
   double spread = 0.0;
   double error = CellError(image, profile, &spread);
-  ok &= Check(error < 0.05 && spread < 0.02 && !messages->GetWarning() && !messages->GetError(),
+  ok &= Check(
+    error < CellToneBound && spread < 0.02 && !messages->GetWarning() && !messages->GetError(),
     "quads: ink per cell follows the transfer function (worst " + Num(error) +
       ", worst spread between rows " + Num(spread) + "; ink/expected %:" + profile + ")");
 
@@ -143,7 +148,7 @@ int TestHatchingCellTone(int argc, char* argv[])
   scene.Mapper->SetInputData(triangles->GetOutput());
   scene.Window->Render();
   error = CellError(vtkHatchingTest::Capture(scene.Window), profile);
-  ok &= Check(error < 0.05, "triangles: per cell (worst " + Num(error) + ")");
+  ok &= Check(error < CellToneBound, "triangles: per cell (worst " + Num(error) + ")");
   vtkNew<vtkStripper> strips;
   strips->SetInputData(triangles->GetOutput());
   strips->PassCellDataAsFieldDataOff();
@@ -186,7 +191,7 @@ int TestHatchingCellTone(int argc, char* argv[])
   scene.Mapper->SetInputData(shifted);
   scene.Window->Render();
   error = CellError(vtkHatchingTest::Capture(scene.Window), profile);
-  ok &= Check(error < 0.05 && !messages->GetWarning(),
+  ok &= Check(error < CellToneBound && !messages->GetWarning(),
     "with vertices and lines first: per cell (worst " + Num(error) + ";" + profile + ")");
 
   // a tone function edit: the cell buffer is rebuilt once, the shader is not
@@ -245,7 +250,7 @@ int TestHatchingCellTone(int argc, char* argv[])
     worst = std::max(worst, std::abs(ink - Expected((c + 0.5) / Columns)));
   }
   const double blank = vtkHatchingTest::MeanInk(image, Size / 2, Size, 0, Size);
-  ok &= Check(worst < 0.05 && blank < 0.01,
+  ok &= Check(worst < CellToneBound && blank < 0.01,
     "tone and regions from one buffer: left follows the tone (worst " + Num(worst) +
       "), right blank (ink " + Num(blank) + ")");
   ok &= Check(!messages->GetError() && !messages->GetWarning(), "no other message");
