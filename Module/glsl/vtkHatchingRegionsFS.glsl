@@ -86,7 +86,7 @@ float hatchRegionPaperAt(vec2 p, float I)
   }
   I = clamp(I * q.y, 0.0, 1.0);
 #if defined(HATCH_THRESHOLD_ANTIALIASED)
-  float edge = clamp(0.5 + (T + I - 1.0) / max(w, 1e-4), 0.0, 1.0);
+  float edge = hatchRamp(T, 1.0 - I, w); // the tone snippet's ramp, as hatchThresholdAntialiased
   // screens finer than a pixel fade to the flat tone (as the halftone threshold does)
   return kind == 5 ? edge : mix(edge, I, smoothstep(0.5, 1.0, w));
 #elif defined(HATCH_THRESHOLD_SEED)
