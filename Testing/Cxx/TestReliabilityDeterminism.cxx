@@ -2,17 +2,24 @@
 // Determinism: two stroke maps generated separately from the same settings and seed
 // are equal byte for byte (and a different seed gives a different map, so the check
 // can fail); two scenes built separately in one process draw the same picture byte for
-// byte, and so does a scene drawn again.
+// byte, and so does a scene drawn again. It prints the stroke map's and the picture's
+// hashes and the GL renderer: TestReliabilityDeterminismProcesses runs it in two
+// processes and compares them with each other and with Testing/Data/Hashes
+// (Testing/SameInTwoProcesses.cmake; the picture's hash only on the renderer it was
+// stored for).
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTestUtilities.h"
 #include "vtkStrokeMapSource.h"
+
+#include "vtkOpenGLError.h" // GL loader, glGetString
 
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <sstream>
+#include <string>
 
 using vtkHatchingTest::Check;
 using vtkHatchingTest::DifferingBytes;
@@ -42,7 +49,7 @@ vtkSmartPointer<vtkStrokeMapSource> MakeStrokes(unsigned int seed)
   return strokes;
 }
 
-vtkSmartPointer<vtkImageData> Render(unsigned int seed)
+vtkSmartPointer<vtkImageData> Render(unsigned int seed, std::string* renderer = nullptr)
 {
   auto sphere = vtkHatchingTest::MakeSphere();
   vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(sphere->GetOutputPort(), 200, 200);
@@ -50,6 +57,13 @@ vtkSmartPointer<vtkImageData> Render(unsigned int seed)
   scene.Mapper->GetStyle()->SetStrokeMapConnection(strokes->GetOutputPort());
   scene.Mapper->GetStyle()->SetAngle(20.0);
   scene.Window->Render();
+  if (renderer)
+  {
+    scene.Window->MakeCurrent();
+    const char* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const char* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    *renderer = std::string(name ? name : "?") + " / " + (version ? version : "?");
+  }
   return vtkHatchingTest::Capture(scene.Window);
 }
 }
@@ -71,7 +85,9 @@ int TestReliabilityDeterminism(int, char*[])
     "same seed: stroke maps equal byte for byte (" + std::to_string(ab) + " bytes differ)");
   ok &= Check(ac > 0, "another seed: the maps differ (" + std::to_string(ac) + " bytes)");
 
-  auto first = Render(42);
+  std::string renderer;
+  auto first = Render(42, &renderer);
+  std::cout << "renderer: " << renderer << std::endl;
   auto second = Render(42);
   auto other = Render(43);
   std::cout << "picture hash (seed 42): " << std::hex << Hash(first) << std::dec << std::endl;

@@ -1,12 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Soak: 5,000 frames in a 128x128 window with sharpness, scale, angle, ink and paper
-// colours and the light intensity changing every frame. Resident memory must
-// grow by less than 1 MB between frame 500 and frame 5000, no GL error may be raised,
-// and no shader may be rebuilt nor the pattern uploaded again after the first frame.
-// First each parameter is changed alone for 3 frames to attribute shader rebuilds: the
-// actor's colour (a vtkProperty) is reported, not asserted, since VTK 9.1's
-// vtkOpenGLPolyDataMapper regenerates shader source whenever the actor's MTime changes.
-// Pass -frames N to run another number of frames.
+// colours and the light intensity changing every frame. The heap in use (bytes the
+// program holds from malloc/new: glibc's mallinfo2, or the sanitizer allocator's count
+// under AddressSanitizer) must grow by less than 1 MB from frame 500 to frame 5000, so
+// a leak of 256 bytes per frame (1.15 MB over those 4,500 frames) fails. Resident memory
+// is reported and bounded loosely (4 MB): the allocator's arenas make it move in steps.
+// No GL error may be raised, and no shader may be rebuilt nor the pattern uploaded
+// again after the first frame. First each parameter is changed alone for 3 frames to
+// attribute shader rebuilds: the actor's colour (a vtkProperty) is reported, not
+// asserted, since VTK 9.1's vtkOpenGLPolyDataMapper regenerates shader source whenever
+// the actor's MTime changes.
+// Pass -frames N to run another number of frames (the bound is then the same per frame:
+// 1 MB per 4,500 frames, from frame N/10 on). Pass -inject-leak B to keep B more bytes
+// allocated every frame: the test then passes only if the heap check catches it (the
+// negative control TestReliabilitySoakLeak runs it with 256 bytes).
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTestUtilities.h"
@@ -19,13 +26,29 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <sstream>
 #include <unistd.h>
 #include <vector>
+
+#if defined(__SANITIZE_ADDRESS__)
+#define VTKHATCHING_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define VTKHATCHING_ASAN 1
+#endif
+#endif
+#if defined(VTKHATCHING_ASAN)
+// the sanitizer runtime's count (sanitizer/allocator_interface.h, which GCC does not ship)
+extern "C" std::size_t __sanitizer_get_current_allocated_bytes();
+#elif defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 using vtkHatchingTest::Check;
 using vtkHatchingTest::Num;
@@ -42,22 +65,40 @@ long ResidentBytes()
   return resident * sysconf(_SC_PAGESIZE);
 }
 
+// bytes allocated and not yet freed (malloc, new), or -1 where unknown
+long HeapInUse()
+{
+#if defined(VTKHATCHING_ASAN)
+  return static_cast<long>(__sanitizer_get_current_allocated_bytes());
+#elif defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+  const struct mallinfo2 info = mallinfo2();
+  return static_cast<long>(info.uordblks + info.hblkhd); // small chunks + mmapped blocks
+#else
+  return -1;
+#endif
+}
+
 }
 
 int TestReliabilitySoak(int argc, char* argv[])
 {
   int frames = 5000;
+  long injectLeak = 0;
   for (int i = 1; i + 1 < argc; ++i)
   {
     if (!std::strcmp(argv[i], "-frames"))
     {
       frames = std::max(600, std::atoi(argv[i + 1]));
     }
+    if (!std::strcmp(argv[i], "-inject-leak"))
+    {
+      injectLeak = std::max(0, std::atoi(argv[i + 1]));
+    }
   }
-  // memory is measured from the first ink capture on, so the capture's own buffers and
-  // the allocator's first step are in the baseline; a leak of 256 bytes per frame still
-  // exceeds the bound over the remaining frames
-  const int Baseline = frames / 5;
+  // memory is measured from the first ink capture on (frame 500 of 5000), so the
+  // capture's own buffers are in the baseline
+  const int Baseline = frames / 10;
+  const double HeapBound = 1048576.0 * (frames - Baseline) / 4500.0;
   bool ok = true;
   vtkNew<vtkTest::ErrorObserver> observer;
   auto sphere = vtkHatchingTest::MakeSphere(64);
@@ -112,10 +153,16 @@ int TestReliabilitySoak(int argc, char* argv[])
     }
   }
 
+  // the injected leak: blocks held until the end (so LeakSanitizer stays quiet), the
+  // list reserved now so that it does not grow during the run
+  std::vector<std::unique_ptr<char[]>> leaked;
+  leaked.reserve(injectLeak > 0 ? frames : 0);
+
   const int builds = scene.Mapper->GetShaderBuildCount();
   const int uploads = scene.Mapper->GetPatternUploadCount();
   long rssBaseline = 0;
-  std::vector<long> rssSamples; // at every ink capture from the baseline on
+  long heapBaseline = 0;
+  std::vector<long> heapSamples; // at every ink capture from the baseline on
   long glErrors = 0;
   double inkMin = 1.0;
   double inkMax = 0.0;
@@ -131,6 +178,11 @@ int TestReliabilitySoak(int argc, char* argv[])
     style->SetPaperColor(1.0, 1.0 - 0.1 * (0.5 + 0.5 * std::sin(t)), 0.9 + 0.1 * std::cos(t));
     light->SetIntensity(0.4 + 0.6 * (0.5 + 0.5 * std::sin(0.7 * t)));
     scene.Window->Render();
+    if (injectLeak > 0)
+    {
+      leaked.emplace_back(new char[injectLeak]);
+      std::memset(leaked.back().get(), f & 0xff, injectLeak);
+    }
     GLenum e;
     int n = 0;
     while ((e = glGetError()) != GL_NO_ERROR && n++ < 16)
@@ -140,50 +192,67 @@ int TestReliabilitySoak(int argc, char* argv[])
         std::cout << "GL error 0x" << std::hex << e << std::dec << " at frame " << f << std::endl;
       }
     }
-    if (f % (frames / 5) == 0)
+    if (f % Baseline == 0)
     {
       const double ink = vtkHatchingTest::MeanInk(vtkHatchingTest::Capture(scene.Window));
       inkMin = std::min(inkMin, ink);
       inkMax = std::max(inkMax, ink);
+      heapSamples.push_back(HeapInUse());
     }
     if (f == Baseline)
     {
       rssBaseline = ResidentBytes();
+      heapBaseline = HeapInUse();
       startBaseline = std::chrono::steady_clock::now();
-    }
-    if (f >= Baseline && f % (frames / 5) == 0)
-    {
-      rssSamples.push_back(ResidentBytes());
     }
   }
   scene.Window->WaitForCompletion();
   const auto end = std::chrono::steady_clock::now();
   const long rssEnd = ResidentBytes();
+  const long heapEnd = HeapInUse();
   const double seconds = std::chrono::duration<double>(end - start).count();
   const double steady = std::chrono::duration<double>(end - startBaseline).count();
   const double growth = (rssEnd - rssBaseline) / 1024.0;
+  const double heapGrowth = static_cast<double>(heapEnd - heapBaseline);
   std::cout << "frames: " << frames << ", " << seconds << " s, " << frames / seconds
             << " frames/s (" << (frames - Baseline) / steady << " frames/s after frame " << Baseline
             << ")\n"
             << "resident memory at frame " << Baseline << ": " << rssBaseline / 1024
             << " KiB, at frame " << frames << ": " << rssEnd / 1024 << " KiB, growth " << growth
-            << " KiB" << std::endl;
-  // A leak grows in every interval; the allocator's arenas grow in steps (a 1 MB step
-  // shows up now and then under load). So: some interval of frames/5 frames must not
-  // grow by more than 256 KiB (a leak of 256 bytes per frame would), and the whole run
-  // by less than 4 MB.
-  double quietest = 1e30;
-  std::cout << "resident memory growth per " << frames / 5 << " frames (KiB):";
-  for (size_t i = 1; i < rssSamples.size(); ++i)
+            << " KiB\n"
+            << "heap in use at frame " << Baseline << ": " << heapBaseline << " bytes, at frame "
+            << frames << ": " << heapEnd << " bytes, growth " << heapGrowth << " bytes ("
+            << heapGrowth / (frames - Baseline) << " per frame)";
+  if (injectLeak > 0)
   {
-    const double step = (rssSamples[i] - rssSamples[i - 1]) / 1024.0;
-    quietest = std::min(quietest, step);
-    std::cout << " " << step;
+    std::cout << "; injected leak " << injectLeak << " bytes per frame";
+  }
+  std::cout << "\nheap growth per " << Baseline << " frames (bytes):";
+  for (size_t i = 1; i < heapSamples.size(); ++i)
+  {
+    std::cout << " " << heapSamples[i] - heapSamples[i - 1];
   }
   std::cout << std::endl;
-  ok &= Check(rssSamples.size() >= 3 && quietest < 256.0,
-    "an interval without steady growth (least growth " + Num(quietest) + " KiB)");
-  ok &= Check(growth < 4096.0, "resident memory grows by less than 4 MB (" + Num(growth) + " KiB)");
+  ok &= Check(
+    heapBaseline > 0, "the heap in use is known (" + std::to_string(heapBaseline) + " bytes)");
+  const bool heapHeld = heapGrowth < HeapBound;
+  if (injectLeak > 0)
+  {
+    ok &= Check(!heapHeld,
+      "the injected leak of " + std::to_string(injectLeak) +
+        " bytes per frame is caught: the heap grows by " +
+        std::to_string(static_cast<long>(heapGrowth)) + " bytes, bound " +
+        std::to_string(static_cast<long>(HeapBound)));
+  }
+  else
+  {
+    ok &= Check(heapHeld,
+      "heap in use grows by less than " + std::to_string(static_cast<long>(HeapBound)) +
+        " bytes from frame " + Num(Baseline) + " to " + Num(frames) + " (" +
+        std::to_string(static_cast<long>(heapGrowth)) + ")");
+  }
+  ok &= Check(growth < 4096.0 + (injectLeak * frames) / 1024.0,
+    "resident memory grows by less than 4 MB (" + Num(growth) + " KiB)");
   ok &= Check(glErrors == 0, "no GL error (" + Num(glErrors) + ")");
   ok &= Check(scene.Mapper->GetShaderBuildCount() == builds,
     "no shader rebuilt (" + Num(scene.Mapper->GetShaderBuildCount() - builds) + ")");
