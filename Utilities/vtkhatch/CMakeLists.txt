@@ -9,7 +9,7 @@ foreach (component IN LISTS vtkhatch_components)
   endif ()
 endforeach ()
 
-add_executable(vtkhatch vtkhatch.cxx)
+add_executable(vtkhatch vtkhatch.cxx vtkhatchInputCheck.cxx)
 target_compile_definitions(vtkhatch PRIVATE "VTKHATCHING_VERSION=\"${PROJECT_VERSION}\"")
 target_link_libraries(vtkhatch PRIVATE vtkHatching::Hatching
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath

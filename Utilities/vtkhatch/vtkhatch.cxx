@@ -9,6 +9,7 @@
 #include "vtkHatchingOutlinePass.h"
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
+#include "vtkhatchInputCheck.h"
 
 #include "vtkActor.h"
 #include "vtkAlgorithm.h"
@@ -56,6 +57,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <new>
 #include <sstream>
 #include <string>
 #include <sys/stat.h>
@@ -661,6 +663,12 @@ int Read(const Options& o, vtkRenderWindow* window, vtkSmartPointer<vtkDataObjec
     r->SetFileName(o.Input.c_str());
     reader = r.Get();
     valid = vtkPLYReader::CanReadFile(o.Input.c_str()) != 0;
+    // VTK's PLY reader reads what the header announces, whatever the file holds
+    const std::string why = valid ? vtkhatch::CheckPLY(o.Input) : std::string();
+    if (!why.empty())
+    {
+      return Fail(ExitBadInput, "cannot read " + o.Input + " as " + kind + ": " + why);
+    }
   }
   else if (EndsWith(name, ".stl"))
   {
@@ -713,9 +721,28 @@ int Read(const Options& o, vtkRenderWindow* window, vtkSmartPointer<vtkDataObjec
   errors.Watch(reader);
   ProgressReporter progress;
   progress.Watch(reader, "reading");
-  reader->Update();
+  const std::string tooLarge = vtkhatch::CheckExtent(reader);
+  if (!tooLarge.empty())
+  {
+    return Fail(ExitBadInput, "cannot read " + o.Input + " as " + kind + ": " + tooLarge);
+  }
+  vtkhatch::MessageRecorder printed; // the messages of readers inside readers
+  try
+  {
+    reader->Update();
+  }
+  catch (const std::bad_alloc&)
+  {
+    // a size in the file (points, cells, an image's extent) beyond the memory
+    return Fail(ExitBadInput,
+      "cannot read " + o.Input + " as " + kind + ": it announces more data than fits in memory");
+  }
   data = reader->GetOutputDataObject(0);
   const unsigned long code = reader->GetErrorCode();
+  if (errors.Errors.empty() && !printed.ReadError().empty())
+  {
+    errors.Errors.push_back(printed.ReadError()); // e.g. a legacy file cut short
+  }
   if (!errors.Errors.empty() || code != 0 || !data)
   {
     std::string why = Describe(errors.Errors);
@@ -724,6 +751,12 @@ int Read(const Options& o, vtkRenderWindow* window, vtkSmartPointer<vtkDataObjec
       why = code != 0 ? "read error" : "no data";
     }
     return Fail(ExitBadInput, "cannot read " + o.Input + " as " + kind + ": " + why);
+  }
+  // the readers do not check the cells they return; the filters after them trust them
+  const std::string broken = vtkhatch::CheckCells(data);
+  if (!broken.empty())
+  {
+    return Fail(ExitBadInput, "cannot read " + o.Input + " as " + kind + ": " + broken);
   }
   if (auto nifti = vtkNIFTIImageReader::SafeDownCast(reader))
   {

@@ -155,3 +155,21 @@ if (VTK_VERSION VERSION_LESS "9.4" AND NOT APPLE AND NOT WIN32)
 endif ()
 vtkhatch_test(error-write EXIT 3 MATCH "cannot write .*no-such-folder"
   ARGS ${small} "${d}/sphere.vtp" "${d}/no-such-folder/out.png")
+
+# fuzzed input: a seeded set of truncated, bit-flipped and oversized variants of every
+# file type above, made at test time; vtkhatch must end each run with exit 0, 1 or 3
+# and a message, never a crash or a hang (vtkhatchFuzz.cxx)
+add_executable(vtkhatchFuzz vtkhatchFuzz.cxx)
+add_test(NAME vtkhatch-fuzzed-input
+  COMMAND vtkhatchFuzz "$<TARGET_FILE:vtkhatch>" "${vtkhatch_test_dir}"
+    "${vtkhatch_test_dir}/fuzz" -seed 1 -timeout 30 -jobs 2)
+add_test(NAME vtkhatch-fuzzed-input-dir
+  COMMAND "${CMAKE_COMMAND}" -E make_directory "${vtkhatch_test_dir}/fuzz")
+set_tests_properties(vtkhatch-fuzzed-input-dir PROPERTIES LABELS cli
+  FIXTURES_REQUIRED vtkhatch-dir FIXTURES_SETUP vtkhatch-fuzz-dir)
+set_tests_properties(vtkhatch-fuzzed-input PROPERTIES LABELS cli TIMEOUT 600
+  FIXTURES_REQUIRED "vtkhatch-inputs;vtkhatch-fuzz-dir"
+  FAIL_REGULAR_EXPRESSION "ERROR: ")
+if (vtkhatch_preload)
+  set_property(TEST vtkhatch-fuzzed-input APPEND PROPERTY ENVIRONMENT "${vtkhatch_preload}")
+endif ()

@@ -5,9 +5,9 @@
 //   vtkhatchTestData <folder>
 //
 // Surfaces: a sphere (with a point array "Height") as .vtp, legacy .vtk, .ply, .stl,
-// .obj; a block of voxels as .vtu; volumes: a sampled sphere distance field as .vti,
-// .nii, .nii.gz and a legacy .vtk image. Broken: garbage bytes, an empty file, a text
-// file named .nii, polydata with lines only.
+// .obj (PLY and STL also as text); a block of voxels as .vtu; volumes: a sampled sphere distance
+// field as .vti, .nii, .nii.gz and a legacy .vtk image. Broken: garbage bytes, an empty file, a
+// text file named .nii, polydata with lines only.
 #include "vtkAppendFilter.h"
 #include "vtkCellData.h"
 #include "vtkDataSetWriter.h"
@@ -91,12 +91,19 @@ int main(int argc, char* argv[])
   ply->SetInputData(surface);
   ply->SetFileName((dir + "sphere.ply").c_str());
   ok &= Check(ply->Write() == 1, "sphere.ply");
+  // the text forms of PLY and STL too (the fuzzed-input test breaks both parsers)
+  ply->SetFileTypeToASCII();
+  ply->SetFileName((dir + "sphere-ascii.ply").c_str());
+  ok &= Check(ply->Write() == 1, "sphere-ascii.ply");
 
   vtkNew<vtkSTLWriter> stl;
   stl->SetInputData(surface);
   stl->SetFileTypeToBinary();
   stl->SetFileName((dir + "sphere.stl").c_str());
   ok &= Check(stl->Write() == 1, "sphere.stl");
+  stl->SetFileTypeToASCII();
+  stl->SetFileName((dir + "sphere-ascii.stl").c_str());
+  ok &= Check(stl->Write() == 1, "sphere-ascii.stl");
 
   vtkNew<vtkOBJWriter> obj;
   obj->SetInputData(surface);
