@@ -10,6 +10,7 @@ vtkhatching_add_tests(reliability
   TestReliabilitySharedUpload.cxx,NO_VALID
   TestReliabilitySoak.cxx,NO_VALID
   TestReliabilityDeterminism.cxx,NO_VALID
+  TestReliabilityFuzzedImages.cxx,NO_VALID
   )
 # the tests read GL errors themselves (glGetError; VTK's own check is compiled out in
 # Debian's release build), so they link the GL library
