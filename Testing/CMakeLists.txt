@@ -17,6 +17,17 @@ if (X11_FOUND AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   set(_vtk_testing_ld_preload
     "${CMAKE_BINARY_DIR}/Testing/lib/libvtkHatchingXOpenDisplayRetry.so")
 endif ()
+# more libraries to preload into every test (Scripts/sanitize.sh: Mesa's driver, so that
+# AddressSanitizer's module map has it from the start)
+set(VTKHATCHING_TEST_PRELOAD "" CACHE STRING
+  "Libraries preloaded into every test (:-separated), after the X-connection retry library")
+if (VTKHATCHING_TEST_PRELOAD)
+  if (_vtk_testing_ld_preload)
+    string(APPEND _vtk_testing_ld_preload ":${VTKHATCHING_TEST_PRELOAD}")
+  else ()
+    set(_vtk_testing_ld_preload "${VTKHATCHING_TEST_PRELOAD}")
+  endif ()
+endif ()
 
 add_subdirectory(Cxx)
 

@@ -13,8 +13,8 @@
 // - Deterministic: the same seed gives the same bytes at every level, another seed
 //   other bytes. Also for the stipple kind.
 // - Speed: the time for 1024x1024, 8 tones, all levels (down to 16x16) is printed; its
-//   CPU time (the machine may be shared) must stay under 2 s (target 1 s in a Release
-//   build; measured about 0.6 s).
+//   CPU time (the machine may be shared) must stay under 2 s (10 s under
+//   AddressSanitizer; target 1 s in a Release build; measured about 0.6 s).
 // - Use: the finest level as the style's stroke map draws 1 - I on a flat quad (within
 //   0.05) with scale coherence.
 #include "vtkHatchingPolyDataMapper.h"
@@ -35,6 +35,15 @@
 #include <ctime>
 #include <sstream>
 #include <vector>
+
+namespace
+{
+#if defined(__SANITIZE_ADDRESS__)
+const double CpuBound = 10.0; // AddressSanitizer makes the generator 2-4 times slower
+#else
+const double CpuBound = 2.0;
+#endif
+}
 
 using vtkHatchingTest::Check;
 
@@ -237,9 +246,9 @@ int TestCoherenceTonalArtMap(int argc, char* argv[])
     std::ostringstream what;
     what << "1024x1024, 8 tones, " << big->GetNumberOfOutputLevels() << " levels ("
          << big->GetNumberOfStrokes(big->GetNumberOfOutputLevels() - 1)
-         << " strokes in the finest) made in " << cpu << " s of CPU time (< 2 s), " << seconds
-         << " s on the clock";
-    ok &= Check(cpu < 2.0 && big->GetNumberOfOutputLevels() == 7, what.str());
+         << " strokes in the finest) made in " << cpu << " s of CPU time (< " << CpuBound << " s), "
+         << seconds << " s on the clock";
+    ok &= Check(cpu < CpuBound && big->GetNumberOfOutputLevels() == 7, what.str());
   }
 
   // use: the finest level as a stroke map reproduces the tone
