@@ -15,6 +15,7 @@ add_executable(vtkhatch
   vtkhatch.cxx
   vtkhatchDisplay.cxx
   vtkhatchInput.cxx
+  vtkhatchInputCheck.cxx
   vtkhatchIsoValue.cxx
   vtkhatchOptions.cxx
   vtkhatchScene.cxx
