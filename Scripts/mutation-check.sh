@@ -20,8 +20,6 @@ WORK_DIR=${WORK_DIR:-/tmp/vtkhatching-mutation}
 JOBS=${JOBS:-2}
 TABLE=${TABLE:-$WORK_DIR/mutation-check.md}
 scratch="$WORK_DIR/src"
-# the build inside the source copy, as in a working tree (build/), so that ccache
-# (CCACHE_BASEDIR=/) finds the objects a normal build made
 build="$scratch/build"
 pristine="$WORK_DIR/pristine"
 
@@ -46,16 +44,26 @@ want() {
   return 1
 }
 
-# the scratch copy: the files git knows, as they are in the working tree
+# the scratch copy: the files git knows, as they are in the working tree. A file whose
+# content changed since the last run gets a new time stamp (its own could be older than
+# the object built from the previous copy, and make would not rebuild it).
 mkdir -p "$scratch" "$pristine" "$build"
-(cd "$SRC" && git ls-files -z --cached --others --exclude-standard |
-  xargs -0 tar -cf - 2> /dev/null) | tar -xf - -C "$scratch"
+rm -rf "$pristine"
+mkdir -p "$pristine"
 (cd "$SRC" && git ls-files -z --cached --others --exclude-standard |
   xargs -0 tar -cf - 2> /dev/null) | tar -xf - -C "$pristine"
+(cd "$pristine" && find . -type f -print0) | while IFS= read -r -d '' f; do
+  if ! cmp -s "$pristine/$f" "$scratch/$f"; then
+    mkdir -p "$(dirname "$scratch/$f")"
+    cp "$pristine/$f" "$scratch/$f"
+  fi
+done
 
 launcher=()
 [ -x "$(command -v ccache)" ] && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-export CCACHE_BASEDIR="${CCACHE_BASEDIR:-/}"
+# ccache only within the scratch tree: with a base directory covering another tree it
+# returned an object of an older version of a changed file here
+export CCACHE_BASEDIR="$WORK_DIR"
 cmake -S "$scratch" -B "$build" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" \
   ${VTK_DIR:+-DVTK_DIR="$VTK_DIR"} -DVTKHATCHING_BUILD_EXAMPLES=OFF -DVTKHATCHING_WRAP_PYTHON=OFF \
   "-DVTKHATCHING_TEST_GROUPS=benchmark;core;regions;illustration;illustration-lightmap" \
@@ -113,8 +121,11 @@ for m in "${mutants[@]}"; do
   fi
   diff -u "$pristine/$file" "$scratch/$file" | sed -n '/^[-+][^-+]/p' | sed 's/^/  /'
   if ! build_tree; then
-    result="the build fails"
-    caught="yes (build)"
+    # not a test noticing: the change must build for the check to mean anything
+    cp "$WORK_DIR/build.log" "$WORK_DIR/build-$name.log"
+    result="the build failed (build-$name.log)"
+    caught="**error**"
+    survivors=$((survivors + 1))
   else
     failed=$(run_labels "$name" "^($label)\$")
     if [ -n "$failed" ]; then
