@@ -122,6 +122,12 @@ vtkhatch_test(options-halftone EXIT 0 INK 0.02 0.6 COMPARE pattern
     --elevation 20 --zoom 1.2 "${d}/sphere.vtp" @OUT@
   WITHOUT ${small} --coords screen --light 1,1,1 --azimuth 30 --elevation 20 --zoom 1.2
     "${d}/sphere.vtp")
+# the screen alone: dots against the default line screen, both halftone
+vtkhatch_test(options-screen EXIT 0 INK 0.02 0.6 COMPARE pattern
+  ARGS ${small} --style halftone --screen dot --coords screen --light 1,1,1 --azimuth 30
+    --elevation 20 --zoom 1.2 "${d}/sphere.vtp" @OUT@
+  WITHOUT ${small} --style halftone --coords screen --light 1,1,1 --azimuth 30 --elevation 20
+    --zoom 1.2 "${d}/sphere.vtp")
 # Height rises from the bottom (0) to the top (1): ink follows it up, where the light
 # from the upper left leaves the top lighter
 vtkhatch_test(options-tone-array EXIT 0 INK 0.02 0.6 COMPARE darker-top
