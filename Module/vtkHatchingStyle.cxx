@@ -262,6 +262,7 @@ void vtkHatchingStyle::SetStrokeMapData(vtkImageData* image)
   }
   this->StrokeMapData = image;
   this->StrokeMapConnection = nullptr;
+  this->StrokeMapProducer = nullptr;
   this->TonalArtMap = nullptr;
   this->Modified();
 }
@@ -274,6 +275,7 @@ void vtkHatchingStyle::SetStrokeMapConnection(vtkAlgorithmOutput* output)
     return;
   }
   this->StrokeMapConnection = output;
+  this->StrokeMapProducer = output ? output->GetProducer() : nullptr;
   this->StrokeMapData = nullptr;
   this->TonalArtMap = nullptr;
   this->Modified();
@@ -289,6 +291,7 @@ void vtkHatchingStyle::SetTonalArtMap(vtkTonalArtMapSource* source)
   // its finest level (output port 0) is the stroke map; the coarser ones are uploaded
   // as its mip levels
   this->StrokeMapConnection = source ? source->GetOutputPort() : nullptr;
+  this->StrokeMapProducer = nullptr; // TonalArtMap holds it
   this->StrokeMapData = nullptr;
   this->TonalArtMap = source;
   this->Modified();

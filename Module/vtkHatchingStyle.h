@@ -43,6 +43,7 @@
 #include <utility> // for std::pair
 #include <vector>  // for GetPatternTexels
 
+class vtkAlgorithm;
 class vtkAlgorithmOutput;
 class vtkImageData;
 class vtkDataArray;
@@ -533,6 +534,9 @@ protected:
 
   vtkSmartPointer<vtkImageData> StrokeMapData;
   vtkSmartPointer<vtkAlgorithmOutput> StrokeMapConnection;
+  // the connection's source: an output port does not keep its algorithm alive, a
+  // pipeline input does (vtkExecutive holds the producer), so the style holds it too
+  vtkSmartPointer<vtkAlgorithm> StrokeMapProducer;
   vtkSmartPointer<vtkStrokeMapSource> DefaultStrokeMap;
   vtkSmartPointer<vtkTonalArtMapSource> TonalArtMap;
   int PatternLevels = 0;

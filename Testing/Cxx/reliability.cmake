@@ -1,4 +1,4 @@
-# Reliability (issue 9): bad input, GPU resource lifecycle, soak, determinism.
+# Reliability: bad input, GPU resource lifecycle, soak, determinism.
 # Every test measures (messages, ink amounts, counts, bytes); none needs a baseline.
 # Sanitizer and valgrind runs are scripts, not tests: Scripts/sanitize.sh,
 # Scripts/valgrind-core.sh.
@@ -11,6 +11,7 @@ vtkhatching_add_tests(reliability
   TestReliabilitySoak.cxx,NO_VALID
   TestReliabilityDeterminism.cxx,NO_VALID
   TestReliabilityFuzzedImages.cxx,NO_VALID
+  TestReliabilityStrokeMapLifetime.cxx,NO_VALID
   )
 # the tests read GL errors themselves (glGetError; VTK's own check is compiled out in
 # Debian's release build), so they link the GL library
