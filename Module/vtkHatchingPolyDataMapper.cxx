@@ -591,6 +591,17 @@ void vtkHatchingPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act
 
   if (this->Hatching)
   {
+    // the light's tone, from VTK's colour state once the buffers are built: scalar
+    // colours (point, cell, or through the colour texture), textures, or the colour
+    const bool scalarColors = this->VBOs->GetNumberOfComponents("scalarColor") != 0 ||
+      this->HaveCellScalars || this->HaveTextures(act);
+    const bool lightOnly =
+      this->Style->UsesLightOnlyTone(scalarColors, act->GetProperty()->GetDiffuseColor());
+    if (lightOnly != this->LightOnlyTone)
+    {
+      this->LightOnlyTone = lightOnly;
+      this->ShaderKeyTime.Modified();
+    }
     this->UpdatePatternTexture(ren);
     this->UpdateIllustrationTextures(ren);
   }
@@ -734,6 +745,8 @@ void vtkHatchingPolyDataMapper::ComputeShaderState(vtkRenderer* ren, vtkActor* a
   state.RegionMap =
     this->Regions && (this->RegionPatterns & (1 << vtkHatchingRegionTable::StrokeMap)) != 0;
   state.InkFromColor = style->GetInkFromColor();
+  // an unlit surface has no light to take the tone from: it keeps its colour's
+  state.LightOnly = this->LightOnlyTone && state.Lit;
   state.ToneCurve = this->ToneCurveCompiled;
   // VTK's edge code (a geometry shader computing emix) runs for the triangles of a
   // surface with visible edges
@@ -814,10 +827,15 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
   const bool hatched = this->HatchedShaderBuilt;
   if (hatched)
   {
-    // Declarations go before VTK's lighting uniforms, which consume the tag.
+    // Declarations go before VTK's lighting uniforms, which consume the tag; the
+    // material statements before VTK's lighting code (which replaces the first tag and
+    // re-appends it), after its colour code.
     std::string fs = shaders[vtkShader::Fragment]->GetSource();
     vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec",
       vtkHatchingShaderComposer::FragmentDeclarations(*this->ShaderState) + "//VTK::Light::Dec");
+    vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",
+      vtkHatchingShaderComposer::MaterialImplementation(*this->ShaderState) + "//VTK::Light::Impl",
+      false);
     shaders[vtkShader::Fragment]->SetSource(fs);
   }
 

@@ -300,7 +300,8 @@ protected:
   // or object space when it asks for texture coordinates the input does not have
   int Coordinates = 1;
   bool HaveNormals = false;
-  int Tone = 0; // vtkHatchingStyle::ToneSourceType in use
+  int Tone = 0;               // vtkHatchingStyle::ToneSourceType in use
+  bool LightOnlyTone = false; // the lights on a white material set the tone (LightTone)
   vtkTimeStamp ToneBuildTime;
   vtkMTimeType WarnedToneTime = 0;
 

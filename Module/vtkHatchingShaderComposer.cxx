@@ -27,8 +27,9 @@ bool vtkHatchingShaderState::operator==(const vtkHatchingShaderState& o) const
     this->PaperOnSurface == o.PaperOnSurface && this->Tone == o.Tone &&
     this->CellTone == o.CellTone && this->Regions == o.Regions &&
     this->RegionScreens == o.RegionScreens && this->RegionMap == o.RegionMap &&
-    this->InkFromColor == o.InkFromColor && this->ToneCurve == o.ToneCurve &&
-    this->Edges == o.Edges && this->EdgeOpacity == o.EdgeOpacity && this->Lit == o.Lit;
+    this->InkFromColor == o.InkFromColor && this->LightOnly == o.LightOnly &&
+    this->ToneCurve == o.ToneCurve && this->Edges == o.Edges &&
+    this->EdgeOpacity == o.EdgeOpacity && this->Lit == o.Lit;
 }
 
 //------------------------------------------------------------------------------
@@ -94,6 +95,7 @@ std::string vtkHatchingShaderComposer::ToneDefines(const State& state)
   {
     defines += "#define HATCH_TONE_DATA_LIGHT\n";
   }
+  defines += state.LightOnly ? "#define HATCH_LIGHT_ONLY\n" : "";
   defines += state.ToneCurve ? "#define HATCH_TONE_CURVE\n" : "";
   return defines;
 }
@@ -199,6 +201,16 @@ std::string vtkHatchingShaderComposer::FragmentImplementation(const State& state
 {
   // HATCH_LIT: the tone is VTK's lit colour (colour ink divides by the colour's own)
   return std::string(state.Lit ? "\n#define HATCH_LIT\n" : "") + vtkHatchingInkFS;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkHatchingShaderComposer::MaterialImplementation(const State& state)
+{
+  // the tone from the light alone: VTK's lighting code (any light complexity, PBR too)
+  // lights a white material of the surface's intensities; the colour is kept for the ink
+  return state.LightOnly ? "  vec3 hatchSurfaceColor = hatchWhiteMaterial(ambientColor, "
+                           "diffuseColor, ambientIntensity, diffuseIntensity);\n"
+                         : "";
 }
 
 //------------------------------------------------------------------------------

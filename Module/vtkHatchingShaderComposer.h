@@ -43,6 +43,7 @@ struct vtkHatchingShaderState
   bool RegionScreens = false;  ///< regions use the built-in screens
   bool RegionMap = false;      ///< regions use the style's pattern
   bool InkFromColor = false;
+  bool LightOnly = false;   ///< VTK's lights on a white material set the tone
   bool ToneCurve = false;   ///< gamma and curve code compiled in
   bool Edges = false;       ///< VTK draws the edges of this surface (its emix)
   bool EdgeOpacity = false; ///< VTK's edge code fades the edges by edgeOpacity
@@ -60,12 +61,15 @@ public:
   ///@{
   /**
    * Shader text for `state`. FragmentDeclarations() goes before VTK's lighting
-   * declarations, FragmentImplementation() after VTK's lighting code (it reads
+   * declarations, MaterialImplementation() before VTK's lighting code (after its colour
+   * code), FragmentImplementation() after VTK's lighting code (it reads
    * gl_FragData[0]). The vertex outputs are declarations and statements for the vertex
    * shader's and (when VTK uses one) the geometry shader's texture-coordinate tags.
    */
   static std::string FragmentDeclarations(const State& state);
   static std::string FragmentImplementation(const State& state);
+  /// Statements that go before VTK's lighting code (they set its material).
+  static std::string MaterialImplementation(const State& state);
   struct Outputs
   {
     std::string VertexDeclarations;

@@ -118,6 +118,27 @@ void vtkHatchingStyle::SetToneSource(int source)
 }
 
 //------------------------------------------------------------------------------
+bool vtkHatchingStyle::UsesLightOnlyTone(bool scalarColors, const double rgb[3]) const
+{
+  switch (this->LightTone)
+  {
+    case LitColorTone:
+      return false;
+    case LightOnlyTone:
+      return true;
+    default:
+      break;
+  }
+  if (scalarColors || this->InkFromColor)
+  {
+    return true;
+  }
+  // a hue (not a grey): more than a couple of 8-bit levels between the channels
+  const double spread = std::max({ rgb[0], rgb[1], rgb[2] }) - std::min({ rgb[0], rgb[1], rgb[2] });
+  return spread > 2.0 / 255.0;
+}
+
+//------------------------------------------------------------------------------
 void vtkHatchingStyle::SetToneArrayName(const char* name)
 {
   const std::string value = name ? name : "";
@@ -733,6 +754,8 @@ void vtkHatchingStyle::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CoordinateMode: " << coordinates[this->CoordinateMode] << "\n";
   static const char* tones[] = { "Light", "Data", "DataAndLight" };
   os << indent << "ToneSource: " << tones[this->ToneSource] << "\n";
+  static const char* lightTones[] = { "Automatic", "LitColor", "LightOnly" };
+  os << indent << "LightTone: " << lightTones[this->LightTone] << "\n";
   os << indent << "ToneArrayName: " << this->ToneArrayName << "\n";
   os << indent << "ToneFunction: " << this->ToneFunction.GetPointer() << "\n";
   os << indent << "Sharpness: " << this->Sharpness << "\n";

@@ -195,6 +195,46 @@ public:
   const char* GetToneArrayName() const { return this->ToneArrayName.c_str(); }
   ///@}
 
+  enum LightToneType
+  {
+    /// LightOnlyTone for a surface coloured by scalars, by a texture or by a colour with a
+    /// hue, and with colour ink; LitColorTone for white and grey surfaces (default)
+    AutomaticLightTone = 0,
+    /// the luminance of VTK's lit colour: a dark or saturated colour draws dark
+    LitColorTone = 1,
+    /// VTK's lights on a white material: the shape alone sets the tone
+    LightOnlyTone = 2
+  };
+
+  ///@{
+  /**
+   * What the light's tone (ToneFromLight, and the light of ToneFromDataAndLight) is taken
+   * from. A black ink can not show a hue, so the luminance of VTK's lit colour mixes two
+   * things: the shape (how the light falls) and the colour (a red of luminance 0.2 draws
+   * 80% ink where fully lit, a colormap sets the tone across the surface). With
+   * LightOnlyTone, VTK's own lighting code (ambient, diffuse and specular of every light,
+   * in every light complexity, PBR included) runs on a white material of the surface's
+   * ambient and diffuse intensities, as an illustrator shades: the tone follows the
+   * shape, and the surface colour goes into the ink with InkFromColor or is left out.
+   * A white surface draws the same in both. A grey surface is taken as a request for a
+   * darker tone: AutomaticLightTone keeps its lit colour, and uses the light alone where
+   * the colour is a colormap, a texture or a hue (or is the ink). An unlit surface has no
+   * light to take a tone from and keeps its colour's tone in every setting.
+   */
+  vtkSetClampMacro(LightTone, int, AutomaticLightTone, LightOnlyTone);
+  vtkGetMacro(LightTone, int);
+  void SetLightToneToAutomatic() { this->SetLightTone(AutomaticLightTone); }
+  void SetLightToneToLitColor() { this->SetLightTone(LitColorTone); }
+  void SetLightToneToLightOnly() { this->SetLightTone(LightOnlyTone); }
+  ///@}
+
+  /**
+   * Whether the tone comes from the light alone for a surface coloured so (the
+   * LightTone setting resolved): `scalarColors` when it is coloured by scalars or a
+   * texture, `rgb` its colour otherwise. Used by the mapper.
+   */
+  bool UsesLightOnlyTone(bool scalarColors, const double rgb[3]) const;
+
   ///@{
   /**
    * Maps the tone array's values to intensity (clamped to [0,1]). Null (default): the
@@ -261,9 +301,10 @@ public:
   ///@{
   /**
    * Draw the ink in the surface's own colour (the actor's colour or its scalar colours)
-   * instead of InkColor. The tone then comes from the light alone (the lit colour's
-   * luminance divided by the surface colour's), so a red and a blue region under the
-   * same light get the same amount of ink, in red and in blue. Unlit surfaces keep the
+   * instead of InkColor. The tone then comes from the light alone, so a red and a blue
+   * region under the same light get the same amount of ink, in red and in blue: VTK's
+   * lights on a white material (LightTone automatic or light only), or with LitColorTone
+   * the lit colour's luminance divided by the surface colour's. Unlit surfaces keep the
    * tone of their colour. Default off.
    */
   void SetInkFromColor(bool on);
@@ -525,6 +566,7 @@ protected:
   std::string CurvatureCoordinatesArrayName = "CurvatureStrokeCoordinates";
   double Angle = 0.0;
   int ToneSource = ToneFromLight;
+  int LightTone = AutomaticLightTone;
   std::string ToneArrayName;
   vtkSmartPointer<vtkPiecewiseFunction> ToneFunction;
   vtkTimeStamp ToneTime;

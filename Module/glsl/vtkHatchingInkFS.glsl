@@ -1,6 +1,6 @@
-  // Hatching: VTK's lit colour above sets the target intensity I; specular
-  // highlights raise it to paper white. The pattern at this fragment decides between
-  // ink and paper. Written here, inside Light::Impl, so that render passes that
+  // Hatching: VTK's lit colour above (of a white material with HATCH_LIGHT_ONLY) sets
+  // the target intensity I; specular highlights raise it to paper white. The pattern at
+  // this fragment decides between ink and paper. Written here, inside Light::Impl, so that render passes that
   // rewrite the lighting lines (shadows) or read the result later still work.
   {
     float hatchI = clamp(hatchLuminance(gl_FragData[0].rgb), 0.0, 1.0);
@@ -10,7 +10,10 @@
     hatchI *= hatchToneVSOutput; // the data sets how dark, the light modulates it
 #endif
     vec3 hatchInk = hatchInkColor;
-#if defined(HATCH_INK_FROM_COLOR)
+#if defined(HATCH_INK_FROM_COLOR) && defined(HATCH_LIGHT_ONLY)
+    // the surface's colour is the ink; the light alone set the tone
+    hatchInk = hatchSurfaceColor;
+#elif defined(HATCH_INK_FROM_COLOR)
     // the surface's colour is the ink; under VTK's lighting the tone is the light's
     // share of it (lit luminance over the colour's), so colours differ in hue only
     hatchInk = clamp(ambientColor + diffuseColor, 0.0, 1.0);

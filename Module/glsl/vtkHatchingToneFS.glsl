@@ -31,6 +31,21 @@ float hatchLuminance(vec3 rgb)
   return dot(rgb, vec3(0.2126, 0.7152, 0.0722));
 }
 
+#if defined(HATCH_LIGHT_ONLY)
+// The tone from the light alone, as an illustrator shades: called before VTK's lighting
+// code, it makes the material white (of the surface's ambient and diffuse intensities ka
+// and kd; the specular colour is the property's own) so that VTK's lit colour is the
+// lights' alone, as vtkLightingMapPass's luminance pass does. Returns the surface
+// colour, for the colour ink.
+vec3 hatchWhiteMaterial(inout vec3 ambient, inout vec3 diffuse, float ka, float kd)
+{
+  vec3 surface = clamp(ambient + diffuse, 0.0, 1.0);
+  ambient = vec3(ka);
+  diffuse = vec3(kd);
+  return surface;
+}
+#endif
+
 // Freudenberg's smooth threshold taken literally.
 float hatchThresholdSeed(float T, float I, float c)
 {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Scalar colouring drives the tone: VTK's lit colour is the intensity I, so a quad whose
+// Scalar colouring drives the tone when the tone comes from the lit colour
+// (vtkHatchingStyle::LitColorTone): VTK's lit colour is the intensity I, so a quad whose
 // halves get two colours from a data array is hatched with 1 - I ink in each half.
 //
 // A unit quad fills the window face-on under the headlight (diffuse 1, ambient 0, so
@@ -7,7 +8,9 @@
 // direct RGB cell colours, point scalars through a lookup table (colours interpolated
 // per vertex), and the same with InterpolateScalarsBeforeMapping (VTK then colours
 // through a 1D texture and texture coordinates of its own, a separate shader path).
-// Each half's mean ink must be within 0.06 of 1 - luminance(colour).
+// Each half's mean ink must be within 0.06 of 1 - luminance(colour). With the default
+// light tone (automatic: light only for scalar colours) the cell colours draw the
+// light's tone instead, paper white in both halves (ink below 0.06).
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTestUtilities.h"
@@ -87,6 +90,7 @@ int TestIllustrationScalarColors(int argc, char* argv[])
   style->SetModeToHalftone();
   style->SetScreenToLine();
   style->SetCoordinateModeToScreenSpace();
+  style->SetLightToneToLitColor();
 
   // 1. direct cell colours
   scene.Mapper->SetScalarModeToUseCellFieldData();
@@ -103,6 +107,17 @@ int TestIllustrationScalarColors(int argc, char* argv[])
     "cell colours, dark half: ink " + Num(left) + ", expected " + Num(1 - Luminance(dark)));
   ok &= Check(std::abs(right - (1 - Luminance(light))) < 0.06,
     "cell colours, light half: ink " + Num(right) + ", expected " + Num(1 - Luminance(light)));
+
+  // the default light tone: the light alone, the same in both halves
+  style->SetLightToneToAutomatic();
+  scene.Window->Render();
+  image = vtkHatchingTest::Capture(scene.Window);
+  left = vtkHatchingTest::MeanInk(image, 10, 140, 10, 290);
+  right = vtkHatchingTest::MeanInk(image, 160, 290, 10, 290);
+  ok &= Check(left < 0.06 && right < 0.06,
+    "cell colours, default light tone: ink " + Num(left) + " and " + Num(right) +
+      ", expected the light's paper white in both halves");
+  style->SetLightToneToLitColor();
 
   // 2. and 3. point scalars through a lookup table, colours interpolated after and
   // before mapping; the quarter columns x = 0.25 and 0.75 of the width have values
