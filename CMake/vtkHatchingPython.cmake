@@ -94,6 +94,16 @@ add_test(NAME vtkHatching-Python-InstalledImport
     -P "${vtkhatching_python_tests}/InstalledImport.cmake")
 set_tests_properties(vtkHatching-Python-Render vtkHatching-Python-Import
   PROPERTIES LABELS python TIMEOUT 120 ENVIRONMENT "${vtkhatching_python_env}")
+# vedo, a VTK front end, hatched through the object factory with its own defaults; the
+# picture is checked by vtkhatchInk (Utilities/vtkhatch). Skipped without python3-vedo,
+# the bunny of glmark2-data or vtkhatchInk.
+add_test(NAME vtkHatching-Python-Vedo
+  COMMAND "${Python3_EXECUTABLE}" "${vtkhatching_python_tests}/TestHatchingVedo.py"
+    /usr/share/glmark2/models/bunny.obj
+    "$<$<TARGET_EXISTS:vtkhatchInk>:$<TARGET_FILE:vtkhatchInk>>"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set_tests_properties(vtkHatching-Python-Vedo PROPERTIES LABELS python TIMEOUT 120
+  SKIP_RETURN_CODE 125 ENVIRONMENT "${vtkhatching_python_env}")
 set_tests_properties(vtkHatching-Python-InstalledImport PROPERTIES LABELS python TIMEOUT 300
   ENVIRONMENT "${vtkhatching_python_env}"
   # installs into its own prefix: not at the same time as the other install tests
