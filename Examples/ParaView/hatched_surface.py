@@ -19,6 +19,7 @@ MODES = {"halftone": "Halftone screen", "strokemap": "Stroke map"}
 SCREENS = {"lines": "Lines", "dots": "Dots", "crosshatch": "Cross-hatching"}
 COORDINATES = {"texture": "Texture coordinates", "screen": "Screen space", "object": "Object space"}
 TONES = {"light": "Light", "data": "Data", "dataandlight": "Data and light"}
+LIGHT_TONES = {"automatic": "Automatic", "litcolor": "Lit colour", "lightonly": "Light only"}
 
 
 def parse(argv):
@@ -30,6 +31,11 @@ def parse(argv):
     parser.add_argument("--screen", choices=SCREENS, default="crosshatch")
     parser.add_argument("--coordinates", choices=COORDINATES, default="object")
     parser.add_argument("--tone", choices=TONES, default="light")
+    parser.add_argument("--light-tone", choices=LIGHT_TONES, default="automatic",
+                        help="the light's tone: automatic, the lit colour, or the light only")
+    parser.add_argument("--color-by", default="",
+                        help="colour the surface by this point array (ParaView's default "
+                             "colormap), as ParaView does when a data set has one")
     parser.add_argument("--stroke-scale", type=float, default=1.0)
     parser.add_argument("--angle", type=float, default=0.0)
     parser.add_argument("--sharpness", type=float, default=4.0)
@@ -77,12 +83,17 @@ def main(argv):
 
     rep = simple.Show(elevation, view)
     rep.SetRepresentationType(args.representation)
-    rep.ColorArrayName = ["POINTS", ""]
     rep.DiffuseColor = [1.0, 1.0, 1.0]
+    if args.color_by:
+        simple.ColorBy(rep, ("POINTS", args.color_by))
+        rep.SetScalarBarVisibility(view, False)
+    else:
+        rep.ColorArrayName = ["POINTS", ""]
     rep.HatchingMode = MODES[args.mode]
     rep.HatchingScreen = SCREENS[args.screen]
     rep.HatchingCoordinateMode = COORDINATES[args.coordinates]
     rep.HatchingToneSource = TONES[args.tone]
+    rep.HatchingLightTone = LIGHT_TONES[args.light_tone]
     rep.HatchingToneArray = ["POINTS", "Elevation"]
     rep.HatchingStrokeScale = args.stroke_scale
     rep.HatchingAngle = args.angle

@@ -30,6 +30,7 @@ if (NOT pv_dir)
   endif ()
 endif ()
 find_program(VTKHATCHING_PVBATCH pvbatch)
+find_program(VTKHATCHING_PARAVIEW_GUI paraview)
 find_program(VTKHATCHING_MPIEXEC NAMES mpiexec mpirun)
 find_program(VTKHATCHING_PYTHON NAMES python3 python)
 
@@ -53,7 +54,8 @@ elseif (NOT EXISTS "${pv_dir}/../../../python3/dist-packages/paraview/simple.py"
 endif ()
 
 set(pv_tests paraview-PluginBuild paraview-HatchedSurface paraview-Distributed
-  paraview-DistributedPerPiece paraview-DistributedTone)
+  paraview-DistributedPerPiece paraview-DistributedTone paraview-ColorByArray
+  paraview-ColorByArrayLitColor paraview-GUI)
 if (pv_skip)
   message(STATUS "vtkHatching: the paraview tests will be skipped: ${pv_skip}")
   foreach (test IN LISTS pv_tests)
@@ -113,6 +115,20 @@ vtkhatching_paraview_test(paraview-HatchedSurface ParaViewHatchedSurface.png
   LIMIT=0.02 "CHECK_ARGS=--min-ink,0.05,--max-ink,0.6,--max-grey,0.25")
 set_tests_properties(paraview-HatchedSurface PROPERTIES FIXTURES_SETUP paraview-one-rank)
 
+# ParaView's default when a data set has an array: coloured by it through the default
+# colormap. The light alone sets the tone by default, so the picture is the white
+# surface's (strokes whose tone follows the light, not the colormap); with the tone from
+# the lit colour (the negative control) the colormap darkens it
+vtkhatching_paraview_test(paraview-ColorByArray ParaViewColorByArray.png
+  "SCRIPT_ARGS=--color-by,Elevation"
+  COMPARE=same "REFERENCE=${pv_work}/ParaViewHatchedSurface.png" LIMIT=0.02
+  "CHECK_ARGS=--min-ink,0.05,--max-ink,0.6,--max-grey,0.25")
+vtkhatching_paraview_test(paraview-ColorByArrayLitColor ParaViewColorByArrayLitColor.png
+  "SCRIPT_ARGS=--color-by,Elevation,--light-tone,litcolor"
+  COMPARE=differ "REFERENCE=${pv_work}/ParaViewHatchedSurface.png" LIMIT=0.05)
+set_tests_properties(paraview-ColorByArray paraview-ColorByArrayLitColor PROPERTIES
+  FIXTURES_REQUIRED "paraview-plugin;paraview-one-rank")
+
 if (VTKHATCHING_MPIEXEC)
   # two ranks, each hatching its piece, composited by IceT: the one-rank picture
   vtkhatching_paraview_test(paraview-Distributed ParaViewDistributed.png
@@ -140,4 +156,22 @@ else ()
       COMMAND sh -c "echo \"skipped: $1\"; exit 125" sh "mpiexec not found (openmpi-bin)")
     set_tests_properties(${test} PROPERTIES LABELS paraview SKIP_RETURN_CODE 125)
   endforeach ()
+endif ()
+
+# the GUI: the plugin loaded by paraview's command line, Hatched Surface picked in the
+# representation menu, its panel's settings, the render view against a baseline
+if (VTKHATCHING_PARAVIEW_GUI)
+  add_test(NAME paraview-GUI
+    COMMAND "${CMAKE_COMMAND}"
+      "-DSOURCE_DIR=${pv_source}"
+      "-DPLUGIN_GLOB=${pv_work}/build/lib/*/HatchedSurface.so"
+      "-DPARAVIEW=${VTKHATCHING_PARAVIEW_GUI}" "-DWORK_DIR=${pv_work}/GUI"
+      -P "${pv_source}/Testing/ParaView/RunGUI.cmake")
+  set_tests_properties(paraview-GUI PROPERTIES
+    LABELS paraview TIMEOUT 600 FIXTURES_REQUIRED paraview-plugin
+    ENVIRONMENT "${pv_environment}")
+else ()
+  add_test(NAME paraview-GUI
+    COMMAND sh -c "echo \"skipped: $1\"; exit 125" sh "the ParaView GUI (paraview) not found")
+  set_tests_properties(paraview-GUI PROPERTIES LABELS paraview SKIP_RETURN_CODE 125)
 endif ()

@@ -7,8 +7,8 @@
       base_proxygroup="representations"
       base_proxyname="SurfaceRepresentation">
       <Documentation>
-        Pen-and-ink hatching of the surface (vtkHatching): the lit colour's
-        luminance, or a point array, sets how much ink a stroke pattern leaves.
+        Pen-and-ink hatching of the surface (vtkHatching): the light, or a point
+        array, sets how much ink a stroke pattern leaves.
       </Documentation>
 
       <IntVectorProperty name="HatchingMode" command="SetHatchingMode"
@@ -94,6 +94,20 @@
         </EnumerationDomain>
       </IntVectorProperty>
 
+      <IntVectorProperty name="HatchingLightTone" command="SetHatchingLightTone"
+        number_of_elements="1" default_values="0" label="Light Tone">
+        <EnumerationDomain name="enum">
+          <Entry text="Automatic" value="0" />
+          <Entry text="Lit colour" value="1" />
+          <Entry text="Light only" value="2" />
+        </EnumerationDomain>
+        <Documentation>What the light's tone is taken from. Light only: the lights on a
+          white material (the shape, as an illustrator shades; the colour map does not
+          darken the ink). Lit colour: the luminance of the coloured, lit surface.
+          Automatic: light only for a surface coloured by an array or a colour with a
+          hue, the lit colour for a white or grey one.</Documentation>
+      </IntVectorProperty>
+
       <StringVectorProperty name="HatchingToneArray" command="SetHatchingToneArray"
         number_of_elements="5" element_types="0 0 0 0 2" label="Tone Array"
         default_values="0 0 0 0 ">
@@ -139,6 +153,7 @@
             <Property name="HatchingSharpness" />
             <Property name="HatchingAngle" />
             <Property name="HatchingToneSource" />
+            <Property name="HatchingLightTone" />
             <Property name="HatchingToneArray" />
             <Property name="HatchingInkColor" />
             <Property name="HatchingPaperColor" />

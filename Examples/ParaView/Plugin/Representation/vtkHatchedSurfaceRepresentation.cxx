@@ -282,6 +282,12 @@ void vtkHatchedSurfaceRepresentation::SetHatchingToneSource(int source)
 }
 
 //------------------------------------------------------------------------------
+void vtkHatchedSurfaceRepresentation::SetHatchingLightTone(int lightTone)
+{
+  this->Style->SetLightTone(lightTone);
+}
+
+//------------------------------------------------------------------------------
 void vtkHatchedSurfaceRepresentation::SetHatchingObjectUnit(double length)
 {
   if (!std::isfinite(length) || length < 0.0)

@@ -71,6 +71,7 @@ public:
   void SetHatchingInkColor(double r, double g, double b);
   void SetHatchingPaperColor(double r, double g, double b);
   void SetHatchingToneSource(int source);
+  void SetHatchingLightTone(int lightTone);
   ///@}
 
   ///@{
