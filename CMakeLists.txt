@@ -50,7 +50,7 @@ set(vtkhatching_vtk_optional_components
   InteractionStyle
   TestingCore
   TestingRendering)
-# the command-line renderer's readers and filters (Utilities/vtkhatch)
+# the command-line renderer's readers and filters (Applications/vtkhatch)
 list(APPEND vtkhatching_vtk_optional_components
   FiltersGeometry IOLegacy IOPLY IOXML RenderingAnnotation RenderingUI)
 # Python wrapping (CMake/vtkHatchingPython.cmake): VTK's Python, found through VTK
@@ -123,7 +123,7 @@ include("${CMAKE_CURRENT_SOURCE_DIR}/CMake/vtkHatchingPython.cmake")
 # the command-line renderer, installed
 option(VTKHATCHING_BUILD_VTKHATCH "Build the vtkhatch command-line renderer" ON)
 if (VTKHATCHING_BUILD_VTKHATCH)
-  add_subdirectory(Utilities/vtkhatch)
+  add_subdirectory(Applications/vtkhatch)
 endif ()
 
 if (VTKHATCHING_BUILD_EXAMPLES)

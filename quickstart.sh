@@ -109,7 +109,7 @@ case "$what" in
     mkdir -p "$folder"
     # the gallery program, then real data files drawn by vtkhatch, under one display
     "${headless[@]}" bash -c '"$1" "$2" && { [ ! -x "$4" ] || "$3" "$4" "$2"; }' gallery \
-      "$build/bin/vtkHatchingGallery" "$folder" "$here/Utilities/vtkhatch/gallery.sh" "$build/bin/vtkhatch"
+      "$build/bin/vtkHatchingGallery" "$folder" "$here/Applications/vtkhatch/gallery.sh" "$build/bin/vtkhatch"
     echo "quickstart: gallery in $folder"
     ;;
   test)

@@ -59,7 +59,7 @@ if (BUILD_TESTING AND TARGET vtkhatch AND vtkhatching_vtk_is_debian)
       "-DVTK_PYTHONPATH=${VTKHATCHING_VTK_PYTHONPATH}"
       "-DINPUTS=${CMAKE_BINARY_DIR}/Testing/Temporary/vtkhatch"
       "-DINK=$<TARGET_FILE:vtkhatchInk>"
-      -P "${CMAKE_CURRENT_SOURCE_DIR}/Utilities/vtkhatch/Testing/DebianPackage.cmake")
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/Applications/vtkhatch/Testing/DebianPackage.cmake")
   set_tests_properties(vtkhatching-DebianPackage PROPERTIES LABELS cli TIMEOUT 600
     FIXTURES_REQUIRED vtkhatch-inputs RESOURCE_LOCK vtkhatching-install
     SKIP_REGULAR_EXPRESSION "DebianPackage: SKIP")

@@ -31,8 +31,8 @@ mutants=(
   "dots|Module/vtkStrokeMapSource.cxx|s/\(const double d[xy] = ([^;]*\) \* 0\.5 \* strokeLength;/\1 * 0.0 * strokeLength;/|core|stroke maps of dots instead of lines (every stroke shrunk to its width)"
   "turned-15|Module/vtkHatchingPolyDataMapper.cxx|s/const double angle = style->GetAngle() \* M_PI \/ 180\.0;/const double angle = (style->GetAngle() + 15.0) * M_PI \/ 180.0;/|core|the pattern turned by 15 degrees"
   "regions-default|Module/glsl/vtkHatchingCoordinatesFS.glsl|s/^\( *\)return hatchRegionPaperAt(p, I);/\1\/\/ regions ignored/|regions|regions drawn with the style's pattern"
-  "vtkhatch-screen|Utilities/vtkhatch/vtkhatchScene.cxx|s/^\( *\)style->SetScreen(o\.Screen);/\1\/\/ --screen ignored/|cli|vtkhatch ignores --screen"
-  "vtkhatch-dpi|Utilities/vtkhatch/vtkhatchOptions.cxx|s/const double factor = o\.Dpi \/ 96\.0;/const double factor = 1.0;/|cli|vtkhatch ignores --dpi"
+  "vtkhatch-screen|Applications/vtkhatch/vtkhatchScene.cxx|s/^\( *\)style->SetScreen(o\.Screen);/\1\/\/ --screen ignored/|cli|vtkhatch ignores --screen"
+  "vtkhatch-dpi|Applications/vtkhatch/vtkhatchOptions.cxx|s/const double factor = o\.Dpi \/ 96\.0;/const double factor = 1.0;/|cli|vtkhatch ignores --dpi"
   "outlines-off|Module/glsl/vtkHatchingOutlineCompositeFS.glsl|s/return clamp(0\.5 \* hatchOutlineWidth + 0\.5 - nearest, 0\.0, 1\.0);/return 0.0;/|illustration|outlines off (the outline pass draws no ink)"
 )
 

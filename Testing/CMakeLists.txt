@@ -41,7 +41,7 @@ add_test(NAME vtkHatching-ConsumerBuild
     "-DSOURCE_DIR=${CMAKE_SOURCE_DIR}"
     "-DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/ConsumerBuild"
     "-DVTK_DIR=${VTK_DIR}"
-    # the picture must be a drawing in strokes (Utilities/vtkhatch/Testing), when built
+    # the picture must be a drawing in strokes (Applications/vtkhatch/Testing), when built
     "-DINK=$<$<TARGET_EXISTS:vtkhatchInk>:$<TARGET_FILE:vtkhatchInk>>"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/ConsumerBuild.cmake")
 set_tests_properties(vtkHatching-ConsumerBuild PROPERTIES LABELS "core" TIMEOUT 600)

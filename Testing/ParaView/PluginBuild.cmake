@@ -1,4 +1,4 @@
-# Configures and builds the ParaView plugin (Examples/ParaView) against ParaView's own
+# Configures and builds the ParaView plugin (Plugins/ParaView) against ParaView's own
 # VTK, as a project of its own. Run by ctest (test paraview-PluginBuild, the fixture
 # the other `paraview` tests need).
 #
@@ -29,7 +29,7 @@ if (UNPACKED)
   set(paraview_dir "${WORK_DIR}/prefix/lib/${arch}/cmake/${config_name}")
 endif ()
 
-set(args -S "${SOURCE_DIR}/Examples/ParaView" -B "${WORK_DIR}/build"
+set(args -S "${SOURCE_DIR}/Plugins/ParaView" -B "${WORK_DIR}/build"
   "-DParaView_DIR=${paraview_dir}" -DCMAKE_BUILD_TYPE=Release)
 if (PYTHON)
   list(APPEND args "-DPython3_EXECUTABLE=${PYTHON}")

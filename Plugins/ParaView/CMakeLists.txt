@@ -3,7 +3,7 @@
 # vtkHatching module from ../../Module inside the plugin, so the plugin is one
 # shared library plus the module's.
 #
-#   cmake -S Examples/ParaView -B build-paraview -DCMAKE_BUILD_TYPE=Release
+#   cmake -S Plugins/ParaView -B build-paraview -DCMAKE_BUILD_TYPE=Release
 #   cmake --build build-paraview
 #   pvbatch Examples/ParaView/hatched_surface.py --plugin build-paraview/.../HatchedSurface.so
 #
@@ -37,7 +37,7 @@ if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif ()
 
 paraview_plugin_scan(
-  PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+  PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/HatchedSurface/paraview.plugin"
   ENABLE_BY_DEFAULT ON
   PROVIDES_PLUGINS  plugins)
 
