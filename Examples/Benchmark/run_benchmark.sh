@@ -5,13 +5,19 @@
 #
 #   Examples/Benchmark/run_benchmark.sh <output folder> [benchmark options]
 #
+# The benchmark options go to vtkHatchingBenchmark as they are (its --help): the
+# matrix (--quick, --scenes, --sizes, --modes, --frames, --rounds, --min-rounds), the
+# data (--bunny, --brain, --brain-iso), the cost limits (--max-cost, --case-budget,
+# --max-curvature) and what is measured (--unchanged, --unchanged-sizes, --callgrind,
+# --trace-allocations, --no-strokemap-timing).
+#
 # e.g. run_benchmark.sh /tmp/bench --quick      (a couple of minutes)
 #      run_benchmark.sh /tmp/bench              (the whole matrix: long on llvmpipe)
 # Environment: BUILD_DIR (default /tmp/bench-build), JOBS (default 2), SKIP_APT=1.
 set -euo pipefail
 
 if [ $# -lt 1 ]; then
-  sed -n '2,11p' "$0"
+  sed -n '2,16p' "$0"
   exit 2
 fi
 out=$(mkdir -p "$1" && cd "$1" && pwd)

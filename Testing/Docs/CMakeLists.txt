@@ -1,6 +1,8 @@
-# The README and Documentation/*.md say what the code does (label docs): their code
-# blocks are compiled and run (C++), run (Python) or checked (sh), copies of examples
-# match the examples, and links and images exist. Testing/Docs/check_docs.py says how.
+# The README and the other Markdown pages (Documentation/ and its subfolders, the
+# READMEs of source folders) say what the code does (label docs): their code blocks are
+# compiled and run (C++), run (Python) or checked (sh), copies of examples match the
+# examples, links and images exist, and the README's Layout names the folders there
+# are. Testing/Docs/check_docs.py says how.
 if (NOT Python3_EXECUTABLE)
   find_package(Python3 COMPONENTS Interpreter QUIET)
 endif ()
@@ -16,7 +18,7 @@ set(vtkhatching_docs_build)
 if (vtkhatching_python_wrapped)
   set(vtkhatching_docs_build --build "${CMAKE_BINARY_DIR}")
 endif ()
-foreach (check IN ITEMS Links Copies Shell)
+foreach (check IN ITEMS Links Copies Shell Layout)
   string(TOLOWER "${check}" what)
   add_test(NAME vtkHatching-Docs${check}
     COMMAND "${Python3_EXECUTABLE}" "${vtkhatching_docs_check}" ${what}
@@ -45,13 +47,15 @@ foreach (component IN LISTS vtkhatching_docs_components)
     return ()
   endif ()
 endforeach ()
-file(GLOB vtkhatching_docs_pages CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/Documentation/*.md")
+file(GLOB_RECURSE vtkhatching_docs_pages CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/Documentation/*.md"
+  "${CMAKE_SOURCE_DIR}/Applications/*.md" "${CMAKE_SOURCE_DIR}/Examples/*.md"
+  "${CMAKE_SOURCE_DIR}/Plugins/*.md")
 set(vtkhatching_docs_harness "${CMAKE_CURRENT_BINARY_DIR}/vtkHatchingDocsSnippets.cxx")
 add_custom_command(OUTPUT "${vtkhatching_docs_harness}"
   COMMAND "${Python3_EXECUTABLE}" "${vtkhatching_docs_check}" cxx-harness
     --source "${CMAKE_SOURCE_DIR}" --output "${vtkhatching_docs_harness}"
   DEPENDS "${CMAKE_SOURCE_DIR}/README.md" ${vtkhatching_docs_pages} "${vtkhatching_docs_check}"
-  COMMENT "Extracting the C++ blocks of the README and Documentation/")
+  COMMENT "Extracting the C++ blocks of the README and the other pages")
 add_executable(vtkHatchingDocsSnippets EXCLUDE_FROM_ALL "${vtkhatching_docs_harness}")
 target_link_libraries(vtkHatchingDocsSnippets PRIVATE vtkHatching::Hatching
   VTK::CommonComputationalGeometry VTK::CommonCore VTK::CommonDataModel
