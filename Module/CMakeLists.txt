@@ -49,7 +49,8 @@ endforeach ()
 
 # Classes used by the mapper alone: not installed, not wrapped.
 set(private_classes
-  vtkHatchingShaderComposer)
+  vtkHatchingShaderComposer
+  vtkHatchingTextureCache)
 set(private_sources)
 # the GLSL twins and pattern maths (C++ templates over GLM): the module's own
 set(private_headers

@@ -5,6 +5,7 @@
 #include "vtkHatchingRegionTable.h"
 #include "vtkHatchingShaderComposer.h"
 #include "vtkHatchingStyle.h"
+#include "vtkHatchingTextureCache.h"
 #include "vtkHatchingWindowToImageFilter.h"
 
 #include "vtkAOSDataArrayTemplate.h"
@@ -306,7 +307,13 @@ void vtkHatchingPolyDataMapper::SetHatching(bool on)
 //------------------------------------------------------------------------------
 void vtkHatchingPolyDataMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
-  this->Style->ReleaseGraphicsResources(window);
+  // the style's pattern texture in this window (the window's cache keeps it for all its
+  // mappers); VTK also calls this with no window (a renderer joining its first window),
+  // which must not release the textures of every window
+  if (window)
+  {
+    vtkHatchingTextureCache::Release(window, this->Style);
+  }
   this->ReleaseContextResources(window);
 }
 
@@ -323,10 +330,7 @@ void vtkHatchingPolyDataMapper::ReleaseContextResources(vtkWindow* window)
   {
     this->CellBuffer->ReleaseGraphicsResources();
   }
-  if (this->RegionScreens)
-  {
-    this->RegionScreens->ReleaseGraphicsResources(window);
-  }
+  this->RegionScreens = nullptr; // the window's (vtkHatchingTextureCache)
   for (vtkTextureObject* texture : { this->LightmapTexture.Get(), this->PaperTexture.Get() })
   {
     if (texture)
@@ -625,9 +629,10 @@ void vtkHatchingPolyDataMapper::UpdatePatternTexture(vtkRenderer* ren)
   {
     return;
   }
-  // the style keeps one texture per context for all the mappers that share it
+  // the window keeps one texture per style for all the mappers that share it
   bool uploaded = false;
-  this->ActiveTexture = this->Style->GetPatternTexture(renWin, &uploaded);
+  vtkHatchingTextureCache* cache = vtkHatchingTextureCache::For(renWin);
+  this->ActiveTexture = cache->GetPatternTexture(this->Style, &uploaded, &this->PatternLevels);
   if (uploaded)
   {
     ++this->PatternUploadCount;
@@ -1073,8 +1078,7 @@ void vtkHatchingPolyDataMapper::SetCoherenceParameters(
   if (program->IsUniformUsed("hatchTamLevels"))
   {
     // the levels of the last upload (none if the map could not be used: the finest alone)
-    program->SetUniformf(
-      "hatchTamLevels", static_cast<float>(std::max(1, style->GetPatternLevels())));
+    program->SetUniformf("hatchTamLevels", static_cast<float>(std::max(1, this->PatternLevels)));
   }
   // tone curve: uniforms only (the style resamples the curve when it changes); none
   // until it is first used (ComputeShaderKey)
@@ -1192,61 +1196,6 @@ void vtkHatchingPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
 namespace
 {
 constexpr int RegionSlots = vtkHatchingRegionTable::MaximumNumberOfRegions;
-constexpr int RegionScreenSize = 64;
-
-// Stipple: 8 x 8 dots on a jittered grid per tile, the distance to the nearest dot
-// centre (wrapped), histogram-equalized so a threshold inks exactly 1 - I.
-std::vector<float> MakeStipple(int size)
-{
-  const int cells = 8;
-  const float cell = static_cast<float>(size) / cells;
-  std::vector<float> cx(cells * cells);
-  std::vector<float> cy(cells * cells);
-  unsigned int seed = 12345u;
-  auto random = [&seed]()
-  {
-    seed = seed * 1664525u + 1013904223u;
-    return static_cast<float>((seed >> 8) & 0xffffu) / 65535.0f;
-  };
-  for (int j = 0; j < cells; ++j)
-  {
-    for (int i = 0; i < cells; ++i)
-    {
-      cx[j * cells + i] = (i + 0.2f + 0.6f * random()) * cell;
-      cy[j * cells + i] = (j + 0.2f + 0.6f * random()) * cell;
-    }
-  }
-  std::vector<float> tile(static_cast<std::size_t>(size) * size);
-  for (int y = 0; y < size; ++y)
-  {
-    for (int x = 0; x < size; ++x)
-    {
-      const float px = x + 0.5f;
-      const float py = y + 0.5f;
-      const int ci = static_cast<int>(px / cell);
-      const int cj = static_cast<int>(py / cell);
-      float best = 1e30f;
-      for (int dj = -1; dj <= 1; ++dj)
-      {
-        for (int di = -1; di <= 1; ++di)
-        {
-          const int i = ((ci + di) % cells + cells) % cells;
-          const int j = ((cj + dj) % cells + cells) % cells;
-          // the neighbour's centre, moved by whole tiles to the nearest copy
-          float dx = cx[j * cells + i] - px;
-          float dy = cy[j * cells + i] - py;
-          dx -= size * std::round(dx / size);
-          dy -= size * std::round(dy / size);
-          best = std::min(best, dx * dx + dy * dy);
-        }
-      }
-      tile[static_cast<std::size_t>(y) * size + x] = std::sqrt(best);
-    }
-  }
-  vtkHatching::EqualizeHistogram(tile);
-  return tile;
-}
-
 bool IsInteger(double v)
 {
   return std::isfinite(v) && v == std::floor(v);
@@ -1471,32 +1420,11 @@ void vtkHatchingPolyDataMapper::UpdateRegionScreens(vtkRenderer* ren)
   {
     return;
   }
-  if (!this->RegionScreens || !this->RegionScreens->GetHandle() ||
-    this->RegionScreens->GetContext() != renWin)
+  // the built-in screens, one texture for every mapper of the window
+  this->RegionScreens = vtkHatchingTextureCache::For(renWin)->GetRegionScreens();
+  if (!this->RegionScreens)
   {
-    // the built-in screens as one RGBA texture, uploaded once per context
-    const int n = RegionScreenSize;
-    const std::vector<float> line = vtkHatching::MakeScreen(vtkHatching::Screen::Line, n);
-    const std::vector<float> dot = vtkHatching::MakeScreen(vtkHatching::Screen::Dot, n);
-    const std::vector<float> cross = vtkHatching::MakeScreen(vtkHatching::Screen::CrossHatch, n);
-    const std::vector<float> stipple = MakeStipple(n);
-    std::vector<float> texels(4 * static_cast<std::size_t>(n) * n);
-    for (std::size_t i = 0; i < line.size(); ++i)
-    {
-      texels[4 * i + 0] = line[i];
-      texels[4 * i + 1] = dot[i];
-      texels[4 * i + 2] = cross[i];
-      texels[4 * i + 3] = stipple[i];
-    }
-    this->RegionScreens = vtkSmartPointer<vtkTextureObject>::New();
-    this->RegionScreens->SetContext(renWin);
-    this->RegionScreens->SetWrapS(vtkTextureObject::Repeat);
-    this->RegionScreens->SetWrapT(vtkTextureObject::Repeat);
-    this->RegionScreens->SetMagnificationFilter(vtkTextureObject::Linear);
-    this->RegionScreens->SetMinificationFilter(vtkTextureObject::Linear);
-    this->RegionScreens->Create2DFromRaw(
-      static_cast<unsigned int>(n), static_cast<unsigned int>(n), 4, VTK_FLOAT, texels.data());
-    vtkOpenGLCheckErrorMacro("failed after uploading the region screens");
+    return;
   }
   this->RegionScreens->Activate();
   this->RegionScreensBound = true;

@@ -278,6 +278,7 @@ protected:
 
   vtkTextureObject* ActiveTexture = nullptr; // the style's, bound while drawing
   bool PatternTextureBound = false;          // activated for this render (sampled)
+  int PatternLevels = 0;                     // tonal art map levels of that texture
   int PatternUploadCount = 0;
   int ShaderBuildCount = 0;
 
@@ -320,10 +321,10 @@ protected:
   vtkSmartPointer<vtkHatchingRegionTable> RegionTable;
   vtkSmartPointer<vtkTextureObject> CellTexture;
   vtkSmartPointer<vtkOpenGLBufferObject> CellBuffer;
-  vtkSmartPointer<vtkTextureObject> RegionScreens;
-  bool CellTone = false;         // the tone array is a cell array
-  bool Regions = false;          // a usable region array is drawn
-  bool CellTextureBound = false; // activated for this render
+  vtkTextureObject* RegionScreens = nullptr; // the window's, bound while drawing
+  bool CellTone = false;                     // the tone array is a cell array
+  bool Regions = false;                      // a usable region array is drawn
+  bool CellTextureBound = false;             // activated for this render
   bool RegionScreensBound = false;
   std::string CellAttributeState; // what the cell buffer holds; a change rebuilds it
   vtkTimeStamp CellAttributeTime;

@@ -2,6 +2,7 @@
 #include "vtkHatchingStyle.h"
 
 #include "vtkHatchingMath.h"
+#include "vtkHatchingTextureCache.h"
 #include "vtkStrokeMapSource.h"
 #include "vtkTonalArtMapSource.h"
 
@@ -10,12 +11,10 @@
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpenGLError.h" // also brings in the GL loader
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkTexture.h"
-#include "vtkTextureObject.h"
 
 #include <algorithm>
 #include <cmath>
@@ -432,177 +431,66 @@ bool vtkHatchingStyle::GetPatternTexels(std::vector<float>& texels, int& width, 
 }
 
 //------------------------------------------------------------------------------
-vtkTextureObject* vtkHatchingStyle::GetPatternTexture(
-  vtkOpenGLRenderWindow* context, bool* uploaded)
+int vtkHatchingStyle::GetPatternMipLevels(std::vector<vtkImageData*>& levels, bool report)
 {
-  if (uploaded)
+  levels.clear();
+  if (this->Mode != StrokeMap || !this->TonalArtMap)
   {
-    *uploaded = false;
+    return 0;
   }
-  if (!context)
+  int finest[3] = { 0, 0, 0 };
+  this->GetUsableStrokeMap(this->GetStrokeMapImage(), false)->GetDimensions(finest);
+  for (int l = this->TonalArtMap->GetNumberOfOutputLevels() - 2; l >= 0; --l)
   {
-    return nullptr;
-  }
-  PatternTextureEntry* entry = nullptr;
-  for (auto& item : this->PatternTextures)
-  {
-    if (item.first == context)
+    vtkImageData* level = this->TonalArtMap->GetLevelImage(l);
+    int dims[3] = { 0, 0, 0 };
+    if (level)
     {
-      entry = &item.second;
+      level->GetDimensions(dims);
     }
-  }
-  if (!entry)
-  {
-    this->PatternTextures.emplace_back(context, PatternTextureEntry());
-    entry = &this->PatternTextures.back().second;
-  }
-  if (!entry->Texture || !entry->Texture->GetHandle() || entry->Texture->GetContext() != context)
-  {
-    // new, or released with its context (a window destroyed and another one created,
-    // perhaps at the same address): start from a fresh texture object
-    entry->Texture = vtkSmartPointer<vtkTextureObject>::New();
-    entry->Time = 0;
-    entry->Texture->SetContext(context);
-    entry->Texture->SetWrapS(vtkTextureObject::Repeat);
-    entry->Texture->SetWrapT(vtkTextureObject::Repeat);
-    entry->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
-  }
-  const vtkMTimeType patternTime = this->GetPatternMTime();
-  if (patternTime == entry->Time && this->Mode == entry->Mode && entry->Texture->GetHandle())
-  {
-    return entry->Texture;
-  }
-
-  std::vector<float> texels;
-  int width = 0;
-  int height = 0;
-  if (!this->GetPatternTexels(texels, width, height) || texels.empty())
-  {
-    // cannot happen with the built-in fallbacks; draw paper rather than garbage
-    texels.assign(1, 1.0f);
-    width = height = 1;
-  }
-  bool croppedPattern = false;
-  const int maxSize = vtkTextureObject::GetMaximumTextureSize(context);
-  if (maxSize > 0 && (width > maxSize || height > maxSize))
-  {
-    vtkWarningMacro("The pattern ("
-      << width << "x" << height << ") exceeds the largest texture this context takes (" << maxSize
-      << "); it is cropped to " << maxSize << ".");
-    const int w = std::min(width, maxSize);
-    const int h = std::min(height, maxSize);
-    std::vector<float> cropped(static_cast<std::size_t>(w) * h);
-    for (int y = 0; y < h; ++y)
+    const int shift = static_cast<int>(levels.size()) + 1;
+    if (!level || dims[0] != (finest[0] >> shift) || dims[1] != (finest[1] >> shift) ||
+      !level->GetPointData()->GetScalars())
     {
-      std::copy_n(texels.begin() + static_cast<std::ptrdiff_t>(y) * width, w,
-        cropped.begin() + static_cast<std::ptrdiff_t>(y) * w);
-    }
-    texels.swap(cropped);
-    width = w;
-    height = h;
-    croppedPattern = true;
-  }
-
-  // Halftone screens are sampled without mipmaps: averaging a screen turns it into a
-  // flat grey that a threshold cannot reproduce; the antialiased threshold fades to the
-  // flat tone itself. Stroke maps are mipmapped so distant strokes blend to tone.
-  vtkTextureObject* texture = entry->Texture;
-  const bool mipmaps = this->Mode == StrokeMap;
-  texture->SetMinificationFilter(
-    mipmaps ? vtkTextureObject::LinearMipmapLinear : vtkTextureObject::Linear);
-  texture->Create2DFromRaw(static_cast<unsigned int>(width), static_cast<unsigned int>(height), 1,
-    VTK_FLOAT, texels.data());
-  // a tonal art map's levels are the mip levels (finest first); other maps get GL's
-  // box-filtered ones
-  std::vector<vtkImageData*> levels;
-  if (mipmaps && this->TonalArtMap && !croppedPattern)
-  {
-    for (int l = this->TonalArtMap->GetNumberOfOutputLevels() - 2; l >= 0; --l)
-    {
-      vtkImageData* level = this->TonalArtMap->GetLevelImage(l);
-      int dims[3] = { 0, 0, 0 };
-      if (level)
-      {
-        level->GetDimensions(dims);
-      }
-      const int expected = width >> (levels.size() + 1);
-      if (!level || dims[0] != expected || dims[1] != (height >> (levels.size() + 1)) ||
-        !level->GetPointData()->GetScalars())
+      if (report)
       {
         vtkWarningMacro("Tonal art map level " << l << " is not half the size of the next "
                                                << "finer one; the coarser levels are not used.");
-        break;
       }
-      levels.push_back(level);
+      break;
     }
+    levels.push_back(level);
   }
-  this->PatternLevels = levels.empty() ? 0 : static_cast<int>(levels.size()) + 1;
-  if (mipmaps)
+  return levels.empty() ? 0 : static_cast<int>(levels.size()) + 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkHatchingStyle::GetPatternLevels()
+{
+  std::vector<vtkImageData*> levels;
+  return this->GetPatternMipLevels(levels, false);
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkHatchingStyle::GetPatternTexture(
+  vtkOpenGLRenderWindow* context, bool* uploaded)
+{
+  vtkHatchingTextureCache* cache = vtkHatchingTextureCache::For(context);
+  if (!cache)
   {
-    texture->Activate();
-    if (levels.empty())
+    if (uploaded)
     {
-      // (vtkTextureObject's MaxLevel is 0: the octaves sample level 0, which their tone
-      // table is measured on; the generated levels are there for a larger MaxLevel)
-      texture->SetMaxLevel(0);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
-      glGenerateMipmap(GL_TEXTURE_2D);
+      *uploaded = false;
     }
-    else
-    {
-      const GLint format = static_cast<GLint>(texture->GetInternalFormat(VTK_FLOAT, 1, false));
-      std::vector<float> values;
-      for (std::size_t m = 0; m < levels.size(); ++m)
-      {
-        vtkDataArray* scalars = levels[m]->GetPointData()->GetScalars();
-        const int w = width >> (m + 1);
-        const int h = height >> (m + 1);
-        values.resize(static_cast<std::size_t>(w) * h);
-        // threshold maps are unsigned char (255 = paper), as the finest level
-        const double scale =
-          scalars->GetDataType() == VTK_FLOAT || scalars->GetDataType() == VTK_DOUBLE ? 1.0
-                                                                                      : 1.0 / 255.0;
-        for (std::size_t i = 0; i < values.size(); ++i)
-        {
-          values[i] = static_cast<float>(
-            Clamp01(scalars->GetComponent(static_cast<vtkIdType>(i), 0) * scale));
-        }
-        glTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(m + 1), format, w, h, 0, GL_RED, GL_FLOAT,
-          values.data());
-      }
-      texture->SetMaxLevel(static_cast<int>(levels.size()));
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, static_cast<GLint>(levels.size()));
-    }
-    texture->Deactivate();
+    return nullptr;
   }
-  vtkOpenGLCheckErrorMacro("failed after uploading the hatching pattern");
-  entry->Time = patternTime;
-  entry->Mode = this->Mode;
-  if (uploaded)
-  {
-    *uploaded = true;
-  }
-  return texture;
+  return cache->GetPatternTexture(this, uploaded);
 }
 
 //------------------------------------------------------------------------------
 void vtkHatchingStyle::ReleaseGraphicsResources(vtkWindow* window)
 {
-  for (auto it = this->PatternTextures.begin(); it != this->PatternTextures.end();)
-  {
-    if (!window || it->first == static_cast<vtkOpenGLRenderWindow*>(window))
-    {
-      if (window && it->second.Texture)
-      {
-        it->second.Texture->ReleaseGraphicsResources(window);
-      }
-      it = this->PatternTextures.erase(it);
-    }
-    else
-    {
-      ++it;
-    }
-  }
+  vtkHatchingTextureCache::Release(window, this);
 }
 
 //------------------------------------------------------------------------------

@@ -37,7 +37,8 @@
 
 #include "vtkHatchingModule.h" // for export macro
 #include "vtkObject.h"
-#include "vtkSmartPointer.h" // for members
+#include "vtkSmartPointer.h"  // for members
+#include "vtkWrappingHints.h" // for VTK_WRAPEXCLUDE
 
 #include <string>  // for ToneArrayName
 #include <utility> // for std::pair
@@ -304,10 +305,19 @@ public:
   ///@}
 
   /**
-   * Number of tonal art map levels the pattern texture of the last upload holds as mip
-   * levels: 0 without a map (ordinary mipmaps). Used by the mapper.
+   * Number of tonal art map levels the pattern texture holds as mip levels: the map's
+   * levels that each halve the size of the finer one, counted from the finest (the
+   * stroke map); 0 without a map (ordinary mipmaps) or in Halftone mode.
    */
-  int GetPatternLevels() const { return this->PatternLevels; }
+  int GetPatternLevels();
+
+  /**
+   * The tonal art map's levels below the finest, finest first, that the pattern
+   * texture holds as its mip levels 1, 2, ...: they stop (with a warning when `report`)
+   * at the first level that is not half the size of the one before. Returns
+   * GetPatternLevels(). Used by the rendering side when it uploads the pattern.
+   */
+  VTK_WRAPEXCLUDE int GetPatternMipLevels(std::vector<vtkImageData*>& levels, bool report);
 
   /**
    * The pattern the mapper uploads as texels in [0,1] (row-major, y up): the built-in
@@ -330,16 +340,15 @@ public:
   void GetPatternTileUnits(double units[2]);
 
   /**
-   * The pattern as a texture of `context`, shared by every mapper that draws with this
-   * style: uploaded (and `*uploaded` set) only when the pattern changed since the last
-   * upload to that context. Patterns larger than the context's maximum texture size
-   * are cropped with a warning. Used by vtkHatchingPolyDataMapper while it renders.
+   * The pattern as a texture of `context`: the texture that the window's hatching
+   * texture cache keeps for this style, shared by every mapper that draws with it
+   * there, uploaded (and `*uploaded` set) only when the pattern changed since its last
+   * upload to that window. The style itself holds no GPU objects.
    */
   vtkTextureObject* GetPatternTexture(vtkOpenGLRenderWindow* context, bool* uploaded = nullptr);
 
   /**
-   * Release the pattern texture of the context `window`. Null forgets every texture
-   * without touching their contexts (which release them themselves).
+   * Release this style's pattern texture in `window` (in every window when null).
    */
   void ReleaseGraphicsResources(vtkWindow* window);
 
@@ -539,21 +548,11 @@ protected:
   vtkSmartPointer<vtkAlgorithm> StrokeMapProducer;
   vtkSmartPointer<vtkStrokeMapSource> DefaultStrokeMap;
   vtkSmartPointer<vtkTonalArtMapSource> TonalArtMap;
-  int PatternLevels = 0;
 
   // cache of the built-in screen texels
   int CachedScreen = -1;
   std::vector<float> ScreenTexels;
   vtkTimeStamp ScreenTime;
-
-  // GPU copies of the pattern, one per OpenGL context
-  struct PatternTextureEntry
-  {
-    vtkSmartPointer<vtkTextureObject> Texture;
-    vtkMTimeType Time = 0;
-    int Mode = -1;
-  };
-  std::vector<std::pair<vtkOpenGLRenderWindow*, PatternTextureEntry>> PatternTextures;
 
   // scale coherence and tone curve (issue coherence)
   bool ScaleCoherence = true;

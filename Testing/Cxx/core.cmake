@@ -20,5 +20,6 @@ vtkhatching_add_tests(core
   TestHatchingBadInput.cxx,NO_VALID
   TestHatchingShaderPaths.cxx,NO_VALID
   TestHatchingCombinations.cxx,NO_VALID
+  TestHatchingTextureSharing.cxx,NO_VALID
   TestStrokeMapSource.cxx,NO_VALID
   )
