@@ -21,5 +21,6 @@ vtkhatching_add_tests(core
   TestHatchingShaderPaths.cxx,NO_VALID
   TestHatchingCombinations.cxx,NO_VALID
   TestHatchingLightTone.cxx,NO_VALID
+  TestHatchingTextureSharing.cxx,NO_VALID
   TestStrokeMapSource.cxx,NO_VALID
   )
