@@ -95,7 +95,7 @@ add_test(NAME vtkHatching-Python-InstalledImport
 set_tests_properties(vtkHatching-Python-Render vtkHatching-Python-Import
   PROPERTIES LABELS python TIMEOUT 120 ENVIRONMENT "${vtkhatching_python_env}")
 # vedo, a VTK front end, hatched through the object factory with its own defaults; the
-# picture is checked by vtkhatchInk (Utilities/vtkhatch). Skipped without python3-vedo,
+# picture is checked by vtkhatchInk (Applications/vtkhatch). Skipped without python3-vedo,
 # the bunny of glmark2-data or vtkhatchInk.
 add_test(NAME vtkHatching-Python-Vedo
   COMMAND "${Python3_EXECUTABLE}" "${vtkhatching_python_tests}/TestHatchingVedo.py"
