@@ -169,7 +169,7 @@ if (VTKHATCHING_PARAVIEW_GUI)
       -P "${pv_source}/Testing/ParaView/RunGUI.cmake")
   set_tests_properties(paraview-GUI PROPERTIES
     LABELS paraview TIMEOUT 600 FIXTURES_REQUIRED paraview-plugin
-    ENVIRONMENT "${pv_environment}")
+    SKIP_REGULAR_EXPRESSION "RunGUI: skipped" ENVIRONMENT "${pv_environment}")
 else ()
   add_test(NAME paraview-GUI
     COMMAND sh -c "echo \"skipped: $1\"; exit 125" sh "the ParaView GUI (paraview) not found")
