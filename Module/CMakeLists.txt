@@ -49,6 +49,7 @@ endforeach ()
 
 # Classes used by the mapper alone: not installed, not wrapped.
 set(private_classes
+  vtkHatchingCellAttributes
   vtkHatchingShaderComposer
   vtkHatchingTextureCache)
 set(private_sources)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHatchingPolyDataMapper.h"
 
+#include "vtkHatchingCellAttributes.h"
 #include "vtkHatchingMath.h"
 #include "vtkHatchingRegionTable.h"
 #include "vtkHatchingShaderComposer.h"
@@ -273,6 +274,7 @@ vtkHatchingPolyDataMapper::vtkHatchingPolyDataMapper()
   : ShaderState(new vtkHatchingShaderState)
 {
   this->Style = vtkSmartPointer<vtkHatchingStyle>::New();
+  this->Cells->SetOwner(this);
 }
 
 //------------------------------------------------------------------------------
@@ -322,15 +324,7 @@ void vtkHatchingPolyDataMapper::ReleaseContextResources(vtkWindow* window)
 {
   this->ActiveTexture = nullptr;
   this->PatternTextureBound = false;
-  if (this->CellTexture)
-  {
-    this->CellTexture->ReleaseGraphicsResources(window);
-  }
-  if (this->CellBuffer)
-  {
-    this->CellBuffer->ReleaseGraphicsResources();
-  }
-  this->RegionScreens = nullptr; // the window's (vtkHatchingTextureCache)
+  this->Cells->ReleaseGraphicsResources(window);
   for (vtkTextureObject* texture : { this->LightmapTexture.Get(), this->PaperTexture.Get() })
   {
     if (texture)
@@ -340,7 +334,6 @@ void vtkHatchingPolyDataMapper::ReleaseContextResources(vtkWindow* window)
   }
   this->LightmapUploaded = nullptr;
   this->PaperUploaded = nullptr;
-  this->CellAttributeTime.Modified(); // rebuild the cell buffer on the next render
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
@@ -425,28 +418,9 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
   // per-cell attributes: tone from a cell array, regions
   vtkDataArray* toneArray =
     this->Tone != vtkHatchingStyle::ToneFromLight ? this->GetToneArray() : nullptr;
-  this->CellTone = toneArray &&
-    this->CurrentInput->GetPointData()->GetAbstractArray(style->GetToneArrayName()) != toneArray;
-  bool regionIsCell = false;
-  vtkAbstractArray* regionArray = this->GetRegionArray(&regionIsCell);
-  this->Regions = regionArray != nullptr;
-  key |= this->Regions ? KeyRegions : 0;
-  key |= this->CellTone ? KeyCellTone : 0;
-  std::ostringstream state;
-  if (this->CellTone)
-  {
-    state << "tone " << toneArray << " " << toneArray->GetMTime() << ";";
-  }
-  if (this->Regions)
-  {
-    state << "regions " << regionArray << " " << regionArray->GetMTime() << " " << regionIsCell
-          << ";";
-  }
-  if (state.str() != this->CellAttributeState)
-  {
-    this->CellAttributeState = state.str();
-    this->CellAttributeTime.Modified();
-  }
+  this->Cells->Update(this->CurrentInput, toneArray, this->RegionTable);
+  key |= this->Cells->GetRegions() ? KeyRegions : 0;
+  key |= this->Cells->GetCellTone() ? KeyCellTone : 0;
   key |= style->GetMode() == vtkHatchingStyle::Halftone &&
       style->GetScreen() == vtkHatchingStyle::LineScreen
     ? KeyLineScreen
@@ -562,7 +536,7 @@ bool vtkHatchingPolyDataMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, 
   return rebuild ||
     (this->Tone != vtkHatchingStyle::ToneFromLight &&
       this->Style->GetToneMTime() > this->ToneBuildTime.GetMTime()) ||
-    ((this->Regions || this->CellTone) && this->CellAttributeTime > this->CellBuildTime);
+    this->Cells->NeedsRebuild();
 }
 
 //------------------------------------------------------------------------------
@@ -599,24 +573,10 @@ void vtkHatchingPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act
     this->UpdateIllustrationTextures(ren);
   }
   // per-cell attributes, built with the buffer objects above
-  this->CellTextureBound = false;
-  this->RegionScreensBound = false;
-  if (this->Hatching && (this->Regions || this->CellTone) && this->CellTexture)
+  if (this->Hatching &&
+    this->Cells->Bind(vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow())))
   {
-    this->CellTexture->Activate();
-    this->CellTextureBound = true;
-  }
-  if (this->Hatching && this->Regions)
-  {
-    this->UpdateRegionScreens(ren);
-    // the shader samples only the patterns the regions use: a table edit that brings
-    // in another kind of pattern rebuilds it once (the buffers are built by now)
-    const int patterns = this->ComputeRegionPatterns();
-    if (patterns != this->RegionPatterns)
-    {
-      this->RegionPatterns = patterns;
-      this->ShaderKeyTime.Modified();
-    }
+    this->ShaderKeyTime.Modified(); // the regions use other kinds of pattern
   }
 }
 
@@ -650,16 +610,7 @@ void vtkHatchingPolyDataMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* ac
   }
   this->ActiveTexture = nullptr;
   this->PatternTextureBound = false;
-  if (this->CellTextureBound)
-  {
-    this->CellTexture->Deactivate();
-    this->CellTextureBound = false;
-  }
-  if (this->RegionScreensBound)
-  {
-    this->RegionScreens->Deactivate();
-    this->RegionScreensBound = false;
-  }
+  this->Cells->Unbind();
   if (this->LightmapBound)
   {
     this->LightmapTexture->Deactivate();
@@ -731,13 +682,14 @@ void vtkHatchingPolyDataMapper::ComputeShaderState(vtkRenderer* ren, vtkActor* a
   state.PaperImage = this->PaperImage;
   state.PaperOnSurface = this->PaperOnSurface;
   state.Tone = this->Tone;
-  state.CellTone = this->CellTone;
-  state.Regions = this->Regions;
+  state.CellTone = this->Cells->GetCellTone();
+  state.Regions = this->Cells->GetRegions();
+  const int regionPatterns = this->Cells->GetRegionPatterns();
   const int screens = (1 << vtkHatchingRegionTable::CrossHatch) |
     (1 << vtkHatchingRegionTable::Dots) | (1 << vtkHatchingRegionTable::Stipple);
-  state.RegionScreens = this->Regions && (this->RegionPatterns & screens) != 0;
+  state.RegionScreens = state.Regions && (regionPatterns & screens) != 0;
   state.RegionMap =
-    this->Regions && (this->RegionPatterns & (1 << vtkHatchingRegionTable::StrokeMap)) != 0;
+    state.Regions && (regionPatterns & (1 << vtkHatchingRegionTable::StrokeMap)) != 0;
   state.InkFromColor = style->GetInkFromColor();
   state.ToneCurve = this->ToneCurveCompiled;
   // VTK's edge code (a geometry shader computing emix) runs for the triangles of a
@@ -901,7 +853,8 @@ void vtkHatchingPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* a
     "hatchCurvatureMC", this->GetCurvatureCoordinates(), renWin->GetVBOCache(), VTK_FLOAT);
 
   // tone from data: the array through the tone function, once per change
-  vtkDataArray* toneArray = this->Tone != vtkHatchingStyle::ToneFromLight && !this->CellTone
+  vtkDataArray* toneArray =
+    this->Tone != vtkHatchingStyle::ToneFromLight && !this->Cells->GetCellTone()
     ? this->GetToneArray()
     : nullptr;
   vtkNew<vtkFloatArray> tone;
@@ -925,10 +878,9 @@ void vtkHatchingPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* a
   this->VBOs->CacheDataArray("hatchLightmapMC", lightmap, renWin->GetVBOCache(), VTK_FLOAT);
   this->ToneBuildTime.Modified();
   this->Superclass::BuildBufferObjects(ren, act);
-  if (this->Regions || this->CellTone)
-  {
-    this->BuildCellAttributes(ren, act);
-  }
+  this->Cells->Build(renWin, this->CurrentInput, this->Style,
+    this->Cells->GetCellTone() ? this->GetToneArray() : nullptr, this->CellCellMap,
+    act->GetProperty()->GetRepresentation());
 }
 
 //------------------------------------------------------------------------------
@@ -994,11 +946,11 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   program->SetUniformf("hatchSharpness", static_cast<float>(style->GetSharpness()));
   program->SetUniform3f("hatchInkColor", style->GetInkColor());
   program->SetUniform3f("hatchPaperColor", style->GetPaperColor());
-  if (this->CellTextureBound && program->IsUniformUsed("hatchCellData"))
+  if (this->Cells->GetCellDataUnit() >= 0 && program->IsUniformUsed("hatchCellData"))
   {
-    program->SetUniformi("hatchCellData", this->CellTexture->GetTextureUnit());
+    program->SetUniformi("hatchCellData", this->Cells->GetCellDataUnit());
   }
-  if (this->Regions)
+  if (this->Cells->GetRegions())
   {
     this->SetRegionParameters(program, unit, strokeScale);
   }
@@ -1179,7 +1131,7 @@ void vtkHatchingPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CoordinateModeOverride: " << this->CoordinateModeOverride << "\n";
   os << indent << "PatternUploadCount: " << this->PatternUploadCount << "\n";
   os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
-  os << indent << "CellBufferUploadCount: " << this->CellBufferUploadCount << "\n";
+  os << indent << "CellBufferUploadCount: " << this->GetCellBufferUploadCount() << "\n";
   os << indent << "ImageUploadCount: " << this->ImageUploadCount << "\n";
   os << indent << "Style:\n";
   this->Style->PrintSelf(os, indent.GetNextIndent());
@@ -1196,10 +1148,6 @@ void vtkHatchingPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
 namespace
 {
 constexpr int RegionSlots = vtkHatchingRegionTable::MaximumNumberOfRegions;
-bool IsInteger(double v)
-{
-  return std::isfinite(v) && v == std::floor(v);
-}
 }
 
 //------------------------------------------------------------------------------
@@ -1217,217 +1165,9 @@ vtkHatchingRegionTable* vtkHatchingPolyDataMapper::GetRegionTable()
 }
 
 //------------------------------------------------------------------------------
-vtkAbstractArray* vtkHatchingPolyDataMapper::GetRegionArray(bool* isCellArray)
+int vtkHatchingPolyDataMapper::GetCellBufferUploadCount()
 {
-  vtkHatchingRegionTable* table = this->RegionTable;
-  vtkPolyData* input = this->CurrentInput;
-  if (!table || !input || !this->Hatching)
-  {
-    return nullptr;
-  }
-  const std::string name = table->GetArrayName();
-  vtkAbstractArray* cell = input->GetCellData()->GetAbstractArray(name.c_str());
-  vtkAbstractArray* array = cell ? cell : input->GetPointData()->GetAbstractArray(name.c_str());
-  if (isCellArray)
-  {
-    *isCellArray = cell != nullptr;
-  }
-  const vtkMTimeType checked = std::max(input->GetMTime(), array ? array->GetMTime() : 0);
-  if (checked == this->RegionCheckedTime && name == this->RegionCheckedName)
-  {
-    return this->RegionArrayUsable ? array : nullptr;
-  }
-  this->RegionCheckedTime = checked;
-  this->RegionCheckedName = name;
-  this->RegionArrayUsable = false;
-  const char* fallback = "; the style's pattern is drawn everywhere instead.";
-  vtkDataArray* data = vtkDataArray::SafeDownCast(array);
-  if (!array)
-  {
-    vtkErrorMacro(
-      "The input has no cell or point array '" << name << "' for the regions" << fallback);
-  }
-  else if (vtkStringArray::SafeDownCast(array))
-  {
-    this->RegionArrayUsable = array->GetNumberOfComponents() == 1;
-    if (!this->RegionArrayUsable)
-    {
-      vtkErrorMacro("The region array '" << name << "' has " << array->GetNumberOfComponents()
-                                         << " components; region labels have one" << fallback);
-    }
-  }
-  else if (!data)
-  {
-    vtkErrorMacro("The region array '" << name << "' is neither numeric nor strings ("
-                                       << array->GetClassName() << ")" << fallback);
-  }
-  else if (data->GetNumberOfComponents() != 1)
-  {
-    vtkErrorMacro("The region array '" << name << "' has " << data->GetNumberOfComponents()
-                                       << " components; region ids have one" << fallback);
-  }
-  else
-  {
-    const vtkIdType n = data->GetNumberOfTuples();
-    vtkIdType bad = -1;
-    for (vtkIdType i = 0; i < n && bad < 0; ++i)
-    {
-      if (!IsInteger(data->GetComponent(i, 0)))
-      {
-        bad = i;
-      }
-    }
-    if (bad >= 0)
-    {
-      vtkErrorMacro("The region array '" << name << "' is not integer valued (value "
-                                         << data->GetComponent(bad, 0) << " at tuple " << bad
-                                         << "): regions take integer ids or strings" << fallback);
-    }
-    else
-    {
-      this->RegionArrayUsable = true;
-    }
-  }
-  return this->RegionArrayUsable ? array : nullptr;
-}
-
-//------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::ComputeRegionSlots(
-  vtkAbstractArray* array, bool isCellArray, std::vector<float>& slots)
-{
-  vtkPolyData* input = this->CurrentInput;
-  const vtkIdType numCells = input->GetNumberOfCells();
-  slots.assign(static_cast<std::size_t>(numCells), 0.0f);
-  this->RegionSlotValues.clear();
-  this->RegionSlotLabels.clear();
-
-  // the region of every cell: a value, or a string's rank among the strings
-  vtkStringArray* strings = vtkStringArray::SafeDownCast(array);
-  std::vector<double> cellCategory;
-  std::vector<std::string> names;
-  vtkHatchingRegionTable::ComputeCellRegions(input, array, isCellArray, cellCategory, names);
-
-  // a slot per distinct category, in increasing order; the last slot takes the values
-  // past the maximum
-  std::map<double, int> slotOf;
-  for (double v : cellCategory)
-  {
-    slotOf.emplace(v, 0);
-  }
-  this->RegionOverflow = static_cast<int>(slotOf.size()) > RegionSlots;
-  if (this->RegionOverflow)
-  {
-    vtkWarningMacro("The region array '" << array->GetName() << "' has " << slotOf.size()
-                                         << " distinct values; the values past the first "
-                                         << RegionSlots - 1 << " are drawn with the default "
-                                         << "region pattern.");
-  }
-  int next = 0;
-  for (auto& item : slotOf)
-  {
-    item.second = std::min(next, RegionSlots - 1);
-    if (next < RegionSlots)
-    {
-      this->RegionSlotValues.push_back(item.first);
-      this->RegionSlotLabels.push_back(
-        strings && item.first < names.size() ? names[static_cast<std::size_t>(item.first)] : "");
-    }
-    ++next;
-  }
-  for (vtkIdType c = 0; c < numCells; ++c)
-  {
-    slots[static_cast<std::size_t>(c)] =
-      static_cast<float>(slotOf[cellCategory[static_cast<std::size_t>(c)]]);
-  }
-  if (!strings)
-  {
-    this->RegionSlotLabels.clear();
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::BuildCellAttributes(vtkRenderer* ren, vtkActor* act)
-{
-  vtkPolyData* poly = this->CurrentInput;
-  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  if (!poly || !renWin)
-  {
-    return;
-  }
-  const vtkIdType numCells = poly->GetNumberOfCells();
-  std::vector<float> tone(static_cast<std::size_t>(numCells), 1.0f);
-  std::vector<float> slots(static_cast<std::size_t>(numCells), 0.0f);
-  if (this->CellTone)
-  {
-    vtkDataArray* toneArray = this->GetToneArray();
-    if (toneArray)
-    {
-      std::vector<float> values;
-      const vtkIdType nans = this->Style->MapTone(toneArray, values);
-      if (nans > 0)
-      {
-        vtkWarningMacro("The tone array '" << toneArray->GetName() << "' has " << nans
-                                           << " NaN or infinite values; they are drawn as paper.");
-      }
-      std::copy_n(values.begin(), std::min(values.size(), tone.size()), tone.begin());
-    }
-  }
-  if (this->Regions)
-  {
-    bool isCell = false;
-    vtkAbstractArray* regions = this->GetRegionArray(&isCell);
-    if (regions)
-    {
-      this->ComputeRegionSlots(regions, isCell, slots);
-    }
-  }
-
-  // one texel per OpenGL primitive, through the superclass's cell map
-  vtkCellArray* prims[4] = { poly->GetVerts(), poly->GetLines(), poly->GetPolys(),
-    poly->GetStrips() };
-  this->CellCellMap->Update(prims, act->GetProperty()->GetRepresentation(), poly->GetPoints());
-  const std::size_t numPrimitives = this->CellCellMap->GetSize();
-  std::vector<float> texels(4 * std::max<std::size_t>(numPrimitives, 1), 0.0f);
-  for (std::size_t i = 0; i < numPrimitives; ++i)
-  {
-    const vtkIdType cell = this->CellCellMap->GetValue(i);
-    if (cell >= 0 && cell < numCells)
-    {
-      texels[4 * i + 0] = tone[static_cast<std::size_t>(cell)];
-      texels[4 * i + 1] = slots[static_cast<std::size_t>(cell)];
-    }
-  }
-  if (!this->CellTexture)
-  {
-    this->CellTexture = vtkSmartPointer<vtkTextureObject>::New();
-    this->CellBuffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
-    this->CellBuffer->SetType(vtkOpenGLBufferObject::TextureBuffer);
-  }
-  this->CellTexture->SetContext(renWin);
-  this->CellBuffer->Upload(texels, vtkOpenGLBufferObject::TextureBuffer);
-  this->CellTexture->CreateTextureBuffer(
-    static_cast<unsigned int>(texels.size() / 4), 4, VTK_FLOAT, this->CellBuffer);
-  vtkOpenGLCheckErrorMacro("failed after uploading the per-cell hatching attributes");
-  ++this->CellBufferUploadCount;
-  this->CellBuildTime.Modified();
-}
-
-//------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::UpdateRegionScreens(vtkRenderer* ren)
-{
-  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  if (!renWin)
-  {
-    return;
-  }
-  // the built-in screens, one texture for every mapper of the window
-  this->RegionScreens = vtkHatchingTextureCache::For(renWin)->GetRegionScreens();
-  if (!this->RegionScreens)
-  {
-    return;
-  }
-  this->RegionScreens->Activate();
-  this->RegionScreensBound = true;
+  return this->Cells->GetUploadCount();
 }
 
 //------------------------------------------------------------------------------
@@ -1438,23 +1178,23 @@ void vtkHatchingPolyDataMapper::SetRegionParameters(
   {
     return;
   }
-  if (this->RegionScreensBound)
+  if (this->Cells->GetRegionScreensUnit() >= 0)
   {
-    program->SetUniformi("hatchRegionScreens", this->RegionScreens->GetTextureUnit());
+    program->SetUniformi("hatchRegionScreens", this->Cells->GetRegionScreensUnit());
   }
   vtkHatchingStyle* style = this->Style;
   double mapUnits[2];
   style->GetPatternTileUnits(mapUnits);
   float matrices[RegionSlots][4] = {};
   float params[RegionSlots][4] = {};
-  const int used = std::min<int>(RegionSlots, static_cast<int>(this->RegionSlotValues.size()));
+  const int used = this->Cells->GetNumberOfSlots();
   for (int slot = 0; slot < used; ++slot)
   {
     int pattern = vtkHatchingRegionTable::Lines;
     double angle = 0.0;
     double spacing = 1.0;
     double intensity = 0.5;
-    this->LookUpRegionSlot(slot, pattern, angle, spacing, intensity);
+    this->Cells->LookUpSlot(slot, pattern, angle, spacing, intensity);
     // screens span 8 units per period, the style's map its own tile
     const bool map = pattern == vtkHatchingRegionTable::StrokeMap;
     const double a = (style->GetAngle() + angle) * M_PI / 180.0;
@@ -1470,42 +1210,6 @@ void vtkHatchingPolyDataMapper::SetRegionParameters(
   }
   program->SetUniform4fv("hatchRegionMatrix", RegionSlots, matrices);
   program->SetUniform4fv("hatchRegionParams", RegionSlots, params);
-}
-
-//------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::LookUpRegionSlot(
-  int slot, int& pattern, double& angle, double& spacing, double& intensity)
-{
-  vtkHatchingRegionTable* table = this->RegionTable;
-  if (this->RegionOverflow && slot == RegionSlots - 1)
-  {
-    table->GetDefaultRegion(pattern, angle, spacing, intensity);
-  }
-  else if (!this->RegionSlotLabels.empty())
-  {
-    table->LookUpLabel(this->RegionSlotLabels[static_cast<std::size_t>(slot)], slot, pattern, angle,
-      spacing, intensity);
-  }
-  else
-  {
-    table->LookUp(
-      this->RegionSlotValues[static_cast<std::size_t>(slot)], pattern, angle, spacing, intensity);
-  }
-}
-
-//------------------------------------------------------------------------------
-int vtkHatchingPolyDataMapper::ComputeRegionPatterns()
-{
-  int patterns = 0;
-  const int used = std::min<int>(RegionSlots, static_cast<int>(this->RegionSlotValues.size()));
-  for (int slot = 0; slot < used; ++slot)
-  {
-    int pattern = vtkHatchingRegionTable::Lines;
-    double angle, spacing, intensity;
-    this->LookUpRegionSlot(slot, pattern, angle, spacing, intensity);
-    patterns |= 1 << pattern;
-  }
-  return patterns;
 }
 
 //------------------------------------------------------------------------------

@@ -44,6 +44,7 @@
 #define vtkHatchingPolyDataMapper_h
 
 #include "vtkHatchingModule.h" // for export macro
+#include "vtkNew.h"            // for members
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkSmartPointer.h" // for members
 #include "vtkWeakPointer.h"  // for the last window
@@ -54,6 +55,7 @@
 
 class vtkAbstractArray;
 class vtkDataArray;
+class vtkHatchingCellAttributes;
 class vtkHatchingRegionTable;
 class vtkHatchingStyle;
 class vtkImageData;
@@ -96,7 +98,7 @@ public:
    * for tests: it is rebuilt when the input, the arrays or the tone function change,
    * never for an unchanged frame.
    */
-  vtkGetMacro(CellBufferUploadCount, int);
+  int GetCellBufferUploadCount();
 
   ///@{
   /**
@@ -188,25 +190,7 @@ protected:
   /// The model length of one pattern unit (ObjectUnit, or 1/512 of the bounds' diagonal),
   /// shared by object-space and curvature-aligned coordinates.
   void SetObjectUnitParameters(vtkShaderProgram* program);
-  ///@{
-  /**
-   * Per-cell attributes (tone from a cell array, region slots): one RGBA32F buffer
-   * texture with a texel per OpenGL primitive, indexed in the fragment shader by
-   * gl_PrimitiveID + PrimitiveIDOffset through the superclass's cell map, as VTK's
-   * mapper does cell scalars. See vtkHatchingRegionsFS.glsl.
-   */
-  /// The region array (cell array first, then point array), or null with an error once.
-  vtkAbstractArray* GetRegionArray(bool* isCellArray = nullptr);
-  /// Region slot of every VTK cell of the input; fills RegionSlotValues / Labels.
-  void ComputeRegionSlots(vtkAbstractArray* array, bool isCellArray, std::vector<float>& slots);
-  void BuildCellAttributes(vtkRenderer* ren, vtkActor* act);
-  void UpdateRegionScreens(vtkRenderer* ren);
   void SetRegionParameters(vtkShaderProgram* program, double unit, double strokeScale);
-  /// The pattern of a region slot (its value's entry, the default past the last slot).
-  void LookUpRegionSlot(int slot, int& pattern, double& angle, double& spacing, double& intensity);
-  /// Which patterns (bit per vtkHatchingRegionTable::PatternType) the slots use.
-  int ComputeRegionPatterns();
-  ///@}
   /// Screen-space pattern matrix and offset for tiled (magnified) rendering.
   void SetTileParameters(vtkRenderer* ren, float matrix[4], float offset[2]);
 
@@ -319,24 +303,7 @@ protected:
   std::string WarnedCurvatureName;
   // per-cell attributes and regions
   vtkSmartPointer<vtkHatchingRegionTable> RegionTable;
-  vtkSmartPointer<vtkTextureObject> CellTexture;
-  vtkSmartPointer<vtkOpenGLBufferObject> CellBuffer;
-  vtkTextureObject* RegionScreens = nullptr; // the window's, bound while drawing
-  bool CellTone = false;                     // the tone array is a cell array
-  bool Regions = false;                      // a usable region array is drawn
-  bool CellTextureBound = false;             // activated for this render
-  bool RegionScreensBound = false;
-  std::string CellAttributeState; // what the cell buffer holds; a change rebuilds it
-  vtkTimeStamp CellAttributeTime;
-  vtkTimeStamp CellBuildTime;
-  int CellBufferUploadCount = 0;
-  std::vector<double> RegionSlotValues;      // value of each slot (numeric arrays)
-  std::vector<std::string> RegionSlotLabels; // value of each slot (string arrays)
-  bool RegionOverflow = false;               // the last slot holds the extra values
-  vtkMTimeType RegionCheckedTime = 0;        // region array validated for this time
-  std::string RegionCheckedName;
-  bool RegionArrayUsable = false;
-  int RegionPatterns = 0; // patterns in use (the shader samples only what they need)
+  vtkNew<vtkHatchingCellAttributes> Cells; // the per-cell buffer and the region slots
 
   // the window the last draw went to: the mapper's own GPU objects belong to its context
   vtkWeakPointer<vtkRenderWindow> LastWindow;
