@@ -50,6 +50,7 @@ endforeach ()
 # Classes used by the mapper alone: not installed, not wrapped.
 set(private_classes
   vtkHatchingCellAttributes
+  vtkHatchingIllustrationTextures
   vtkHatchingShaderComposer
   vtkHatchingTextureCache)
 set(private_sources)

@@ -2,6 +2,7 @@
 #include "vtkHatchingPolyDataMapper.h"
 
 #include "vtkHatchingCellAttributes.h"
+#include "vtkHatchingIllustrationTextures.h"
 #include "vtkHatchingMath.h"
 #include "vtkHatchingRegionTable.h"
 #include "vtkHatchingShaderComposer.h"
@@ -275,6 +276,7 @@ vtkHatchingPolyDataMapper::vtkHatchingPolyDataMapper()
 {
   this->Style = vtkSmartPointer<vtkHatchingStyle>::New();
   this->Cells->SetOwner(this);
+  this->Textures->SetOwner(this);
 }
 
 //------------------------------------------------------------------------------
@@ -322,18 +324,8 @@ void vtkHatchingPolyDataMapper::ReleaseGraphicsResources(vtkWindow* window)
 //------------------------------------------------------------------------------
 void vtkHatchingPolyDataMapper::ReleaseContextResources(vtkWindow* window)
 {
-  this->ActiveTexture = nullptr;
-  this->PatternTextureBound = false;
+  this->Textures->ReleaseGraphicsResources(window);
   this->Cells->ReleaseGraphicsResources(window);
-  for (vtkTextureObject* texture : { this->LightmapTexture.Get(), this->PaperTexture.Get() })
-  {
-    if (texture)
-    {
-      texture->ReleaseGraphicsResources(window);
-    }
-  }
-  this->LightmapUploaded = nullptr;
-  this->PaperUploaded = nullptr;
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
@@ -435,10 +427,10 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
   this->ToneCurveCompiled = this->ToneCurveCompiled || style->GetToneGamma() != 1.0 ||
     style->GetToneCurveSamples() != nullptr;
   key |= this->ToneCurveCompiled ? KeyToneCurve : 0;
-  this->ResolveIllustration(haveTCoords);
-  key |= this->Lightmap == 1 ? KeyLightmapArray : 0;
-  key |= this->Lightmap == 2 ? KeyLightmapImage : 0;
-  key |= this->PaperImage ? KeyPaperImage : 0;
+  this->Textures->Resolve(this->CurrentInput, style, haveTCoords);
+  key |= this->Textures->GetLightmap() == 1 ? KeyLightmapArray : 0;
+  key |= this->Textures->GetLightmap() == 2 ? KeyLightmapImage : 0;
+  key |= this->Textures->GetPaperImage() ? KeyPaperImage : 0;
   return key;
 }
 
@@ -529,7 +521,8 @@ bool vtkHatchingPolyDataMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, 
     return true;
   }
   // the lightmap attribute is taken from the array the style names
-  if (this->LightmapArrayBuilt != (this->Lightmap == 1 ? this->Style->GetLightmapArrayName() : ""))
+  if (this->LightmapArrayBuilt !=
+    (this->Textures->GetLightmap() == 1 ? this->Style->GetLightmapArrayName() : ""))
   {
     return true;
   }
@@ -558,10 +551,11 @@ void vtkHatchingPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act
   this->LastWindow = window;
 
   const int key = this->ComputeShaderKey();
-  if (key != this->ShaderKey || this->PaperOnSurface != this->PaperOnSurfaceBuilt)
+  const bool paperOnSurface = this->Textures->GetPaperOnSurface();
+  if (key != this->ShaderKey || paperOnSurface != this->PaperOnSurfaceBuilt)
   {
     this->ShaderKey = key;
-    this->PaperOnSurfaceBuilt = this->PaperOnSurface;
+    this->PaperOnSurfaceBuilt = paperOnSurface;
     this->ShaderKeyTime.Modified();
   }
 
@@ -569,8 +563,7 @@ void vtkHatchingPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act
 
   if (this->Hatching)
   {
-    this->UpdatePatternTexture(ren);
-    this->UpdateIllustrationTextures(ren);
+    this->Textures->Bind(vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()), this->Style);
   }
   // per-cell attributes, built with the buffer objects above
   if (this->Hatching &&
@@ -581,46 +574,10 @@ void vtkHatchingPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act
 }
 
 //------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::UpdatePatternTexture(vtkRenderer* ren)
-{
-  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  this->ActiveTexture = nullptr;
-  if (!renWin)
-  {
-    return;
-  }
-  // the window keeps one texture per style for all the mappers that share it
-  bool uploaded = false;
-  vtkHatchingTextureCache* cache = vtkHatchingTextureCache::For(renWin);
-  this->ActiveTexture = cache->GetPatternTexture(this->Style, &uploaded, &this->PatternLevels);
-  if (uploaded)
-  {
-    ++this->PatternUploadCount;
-  }
-  // activated in SetMapperShaderParameters, only for shaders that sample it
-  this->PatternTextureBound = false;
-}
-
-//------------------------------------------------------------------------------
 void vtkHatchingPolyDataMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* act)
 {
-  if (this->ActiveTexture && this->PatternTextureBound)
-  {
-    this->ActiveTexture->Deactivate();
-  }
-  this->ActiveTexture = nullptr;
-  this->PatternTextureBound = false;
+  this->Textures->Unbind();
   this->Cells->Unbind();
-  if (this->LightmapBound)
-  {
-    this->LightmapTexture->Deactivate();
-    this->LightmapBound = false;
-  }
-  if (this->PaperBound)
-  {
-    this->PaperTexture->Deactivate();
-    this->PaperBound = false;
-  }
   this->Superclass::RenderPieceFinish(ren, act);
 }
 
@@ -678,9 +635,9 @@ void vtkHatchingPolyDataMapper::ComputeShaderState(vtkRenderer* ren, vtkActor* a
   state.Octaves = this->UseOctaves();
   state.OctaveAxes = this->UseOctaveAxes();
   state.TonalArtMap = this->UseTonalArtMap();
-  state.Lightmap = this->Lightmap;
-  state.PaperImage = this->PaperImage;
-  state.PaperOnSurface = this->PaperOnSurface;
+  state.Lightmap = this->Textures->GetLightmap();
+  state.PaperImage = this->Textures->GetPaperImage();
+  state.PaperOnSurface = this->Textures->GetPaperOnSurface();
   state.Tone = this->Tone;
   state.CellTone = this->Cells->GetCellTone();
   state.Regions = this->Cells->GetRegions();
@@ -873,7 +830,9 @@ void vtkHatchingPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* a
   this->VBOs->CacheDataArray(
     "hatchToneMC", toneArray ? tone.GetPointer() : nullptr, renWin->GetVBOCache(), VTK_FLOAT);
   // the lightmap's point array
-  vtkDataArray* lightmap = this->Lightmap == 1 ? this->GetLightmapArray() : nullptr;
+  vtkDataArray* lightmap = this->Textures->GetLightmap() == 1
+    ? vtkHatchingIllustrationTextures::GetLightmapArray(poly, this->Style)
+    : nullptr;
   this->LightmapArrayBuilt = lightmap ? this->Style->GetLightmapArrayName() : "";
   this->VBOs->CacheDataArray("hatchLightmapMC", lightmap, renWin->GetVBOCache(), VTK_FLOAT);
   this->ToneBuildTime.Modified();
@@ -898,16 +857,14 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
     return;
   }
   vtkHatchingStyle* style = this->Style;
-  if (this->ActiveTexture && program->IsUniformUsed("hatchPattern"))
+  if (program->IsUniformUsed("hatchPattern"))
   {
-    // bound only when sampled (the line screen is computed): every activation costs an
-    // allocation in VTK's texture-unit bookkeeping (vtkOpenGLState::ActivateTexture)
-    if (!this->PatternTextureBound)
+    // bound only when sampled (the line screen is computed)
+    const int patternUnit = this->Textures->BindPattern();
+    if (patternUnit >= 0)
     {
-      this->ActiveTexture->Activate();
-      this->PatternTextureBound = true;
+      program->SetUniformi("hatchPattern", patternUnit);
     }
-    program->SetUniformi("hatchPattern", this->ActiveTexture->GetTextureUnit());
   }
 
   // pattern matrix: rotate the hatch coordinates, then scale one tile to [0,1]
@@ -1030,7 +987,8 @@ void vtkHatchingPolyDataMapper::SetCoherenceParameters(
   if (program->IsUniformUsed("hatchTamLevels"))
   {
     // the levels of the last upload (none if the map could not be used: the finest alone)
-    program->SetUniformf("hatchTamLevels", static_cast<float>(std::max(1, this->PatternLevels)));
+    program->SetUniformf(
+      "hatchTamLevels", static_cast<float>(std::max(1, this->Textures->GetPatternLevels())));
   }
   // tone curve: uniforms only (the style resamples the curve when it changes); none
   // until it is first used (ComputeShaderKey)
@@ -1129,10 +1087,10 @@ void vtkHatchingPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Hatching: " << (this->Hatching ? "On" : "Off") << "\n";
   os << indent << "CoordinateModeOverride: " << this->CoordinateModeOverride << "\n";
-  os << indent << "PatternUploadCount: " << this->PatternUploadCount << "\n";
+  os << indent << "PatternUploadCount: " << this->GetPatternUploadCount() << "\n";
   os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
   os << indent << "CellBufferUploadCount: " << this->GetCellBufferUploadCount() << "\n";
-  os << indent << "ImageUploadCount: " << this->ImageUploadCount << "\n";
+  os << indent << "ImageUploadCount: " << this->GetImageUploadCount() << "\n";
   os << indent << "Style:\n";
   this->Style->PrintSelf(os, indent.GetNextIndent());
   os << indent << "RegionTable: " << this->RegionTable.GetPointer() << "\n";
@@ -1162,6 +1120,18 @@ void vtkHatchingPolyDataMapper::SetRegionTable(vtkHatchingRegionTable* table)
 vtkHatchingRegionTable* vtkHatchingPolyDataMapper::GetRegionTable()
 {
   return this->RegionTable;
+}
+
+//------------------------------------------------------------------------------
+int vtkHatchingPolyDataMapper::GetPatternUploadCount()
+{
+  return this->Textures->GetPatternUploadCount();
+}
+
+//------------------------------------------------------------------------------
+int vtkHatchingPolyDataMapper::GetImageUploadCount()
+{
+  return this->Textures->GetImageUploadCount();
 }
 
 //------------------------------------------------------------------------------
@@ -1213,297 +1183,6 @@ void vtkHatchingPolyDataMapper::SetRegionParameters(
 }
 
 //------------------------------------------------------------------------------
-// Lightmap and paper texture (vtkHatchingIllustrationFS.glsl)
-//------------------------------------------------------------------------------
-namespace
-{
-// The texels of an image's first slice, in [0,1]: unsigned char and unsigned short
-// scaled to [0,1], other types taken as they are (clamped). `rgba`: colour (grey
-// repeated) and in alpha the luminance normalized to the image's own range; else one
-// channel, the luminance (the first component of grey images).
-bool ImageTexels(vtkImageData* image, bool rgba, std::vector<float>& texels, int size[2])
-{
-  vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
-  if (!scalars || scalars->GetNumberOfComponents() < 1 || scalars->GetNumberOfComponents() > 4)
-  {
-    return false;
-  }
-  int dims[3];
-  image->GetDimensions(dims);
-  if (dims[0] < 1 || dims[1] < 1 || scalars->GetNumberOfTuples() < vtkIdType(dims[0]) * dims[1])
-  {
-    return false;
-  }
-  size[0] = dims[0];
-  size[1] = dims[1];
-  const int type = scalars->GetDataType();
-  const double scale = type == VTK_UNSIGNED_CHAR ? 1.0 / 255.0
-    : type == VTK_UNSIGNED_SHORT                 ? 1.0 / 65535.0
-                                                 : 1.0;
-  const int comps = scalars->GetNumberOfComponents();
-  const std::size_t n = static_cast<std::size_t>(dims[0]) * dims[1];
-  texels.assign(n * (rgba ? 4 : 1), 0.0f);
-  float lo = 1.0f;
-  float hi = 0.0f;
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    double rgb[3];
-    for (int c = 0; c < 3; ++c)
-    {
-      const double v = scalars->GetComponent(static_cast<vtkIdType>(i), comps >= 3 ? c : 0);
-      rgb[c] = std::isfinite(v) ? std::min(1.0, std::max(0.0, v * scale)) : 0.0;
-    }
-    const float lum = static_cast<float>(0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]);
-    if (rgba)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        texels[4 * i + c] = static_cast<float>(rgb[c]);
-      }
-      texels[4 * i + 3] = lum;
-      lo = std::min(lo, lum);
-      hi = std::max(hi, lum);
-    }
-    else
-    {
-      texels[i] = lum;
-    }
-  }
-  if (rgba)
-  {
-    const float span = hi - lo;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      texels[4 * i + 3] = span > 0.0f ? (texels[4 * i + 3] - lo) / span : 0.0f;
-    }
-  }
-  return true;
-}
-
-// Upload (again) when the image, its contents or the context changed.
-bool UpdateImageTexture(vtkSmartPointer<vtkTextureObject>& texture, vtkOpenGLRenderWindow* renWin,
-  vtkImageData* image, bool rgba, vtkImageData*& uploaded, vtkMTimeType& time, int size[2])
-{
-  if (texture && texture->GetHandle() && texture->GetContext() == renWin && uploaded == image &&
-    time == image->GetMTime())
-  {
-    return false;
-  }
-  std::vector<float> texels;
-  if (!ImageTexels(image, rgba, texels, size))
-  {
-    return false;
-  }
-  if (!texture)
-  {
-    texture = vtkSmartPointer<vtkTextureObject>::New();
-  }
-  texture->SetContext(renWin);
-  texture->SetWrapS(vtkTextureObject::Repeat);
-  texture->SetWrapT(vtkTextureObject::Repeat);
-  texture->SetMagnificationFilter(vtkTextureObject::Linear);
-  texture->SetMinificationFilter(vtkTextureObject::Linear);
-  if (rgba)
-  {
-    // paper: 8 bits per channel are enough, and much cheaper to filter than floats
-    std::vector<unsigned char> bytes(texels.size());
-    std::transform(texels.begin(), texels.end(), bytes.begin(),
-      [](float v) { return static_cast<unsigned char>(std::lround(v * 255.0f)); });
-    texture->Create2DFromRaw(static_cast<unsigned int>(size[0]), static_cast<unsigned int>(size[1]),
-      4, VTK_UNSIGNED_CHAR, bytes.data());
-  }
-  else
-  {
-    texture->Create2DFromRaw(static_cast<unsigned int>(size[0]), static_cast<unsigned int>(size[1]),
-      1, VTK_FLOAT, texels.data());
-  }
-  vtkOpenGLStaticCheckErrorMacro("failed after uploading a lightmap or paper image");
-  uploaded = image;
-  time = image->GetMTime();
-  return true;
-}
-
-bool IsUsableImage(vtkImageData* image)
-{
-  vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
-  return scalars && image->GetNumberOfPoints() > 0 && scalars->GetNumberOfComponents() >= 1 &&
-    scalars->GetNumberOfComponents() <= 4;
-}
-}
-
-//------------------------------------------------------------------------------
-vtkDataArray* vtkHatchingPolyDataMapper::GetLightmapArray()
-{
-  const char* name = this->Style->GetLightmapArrayName();
-  if (*name == '\0' || !this->CurrentInput)
-  {
-    return nullptr;
-  }
-  vtkDataArray* data =
-    vtkDataArray::SafeDownCast(this->CurrentInput->GetPointData()->GetAbstractArray(name));
-  return data && data->GetNumberOfComponents() == 1 ? data : nullptr;
-}
-
-//------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::ResolveIllustration(bool haveTCoords)
-{
-  vtkHatchingStyle* style = this->Style;
-  vtkPolyData* input = this->CurrentInput;
-  vtkImageData* lightmapImage = style->GetEffectiveLightmapImage();
-  vtkImageData* paperImage = style->GetEffectivePaperImage();
-  const char* name = style->GetLightmapArrayName(); // never null
-  const bool named = *name != '\0';
-  vtkAbstractArray* array =
-    input && named ? input->GetPointData()->GetAbstractArray(name) : nullptr;
-
-  // errors once per change of what is checked (compared field by field: nothing is
-  // allocated on unchanged frames, which this runs on)
-  IllustrationInputs seen;
-  seen.Input = input;
-  seen.InputTime = input ? input->GetMTime() : 0;
-  seen.HaveTCoords = haveTCoords;
-  seen.Lightmap = lightmapImage;
-  seen.LightmapTime = lightmapImage ? lightmapImage->GetMTime() : 0;
-  seen.Paper = paperImage;
-  seen.PaperTime = paperImage ? paperImage->GetMTime() : 0;
-  seen.PaperPlacement = style->GetPaperPlacement();
-  const bool report =
-    !(seen == this->IllustrationChecked) || name != this->IllustrationCheckedArray;
-  if (report)
-  {
-    this->IllustrationChecked = seen;
-    this->IllustrationCheckedArray = name;
-  }
-
-  this->Lightmap = 0;
-  const char* fallback = "; drawing without a lightmap (full detail) instead.";
-  if (lightmapImage)
-  {
-    if (!IsUsableImage(lightmapImage))
-    {
-      if (report)
-      {
-        vtkErrorMacro(
-          "The lightmap image is empty or has no scalars of 1 to 4 components" << fallback);
-      }
-    }
-    else if (!haveTCoords)
-    {
-      if (report)
-      {
-        vtkErrorMacro("A lightmap image is placed by the texture coordinates, and the input has "
-                      "none (use a point array for the lightmap, or generate coordinates)"
-          << fallback);
-      }
-    }
-    else
-    {
-      this->Lightmap = 2;
-    }
-  }
-  else if (named && input)
-  {
-    vtkDataArray* data = vtkDataArray::SafeDownCast(array);
-    if (!array)
-    {
-      if (report)
-      {
-        vtkErrorMacro("The input has no point array '" << name << "' for the lightmap" << fallback);
-      }
-    }
-    else if (!data)
-    {
-      if (report)
-      {
-        vtkErrorMacro("The lightmap array '" << name << "' is not numeric ("
-                                             << array->GetClassName() << ")" << fallback);
-      }
-    }
-    else if (data->GetNumberOfComponents() != 1)
-    {
-      if (report)
-      {
-        vtkErrorMacro("The lightmap array '" << name << "' has " << data->GetNumberOfComponents()
-                                             << " components; the detail has one" << fallback);
-      }
-    }
-    else
-    {
-      this->Lightmap = 1;
-    }
-  }
-
-  this->PaperImage = false;
-  this->PaperOnSurface = false;
-  if (paperImage)
-  {
-    if (!IsUsableImage(paperImage))
-    {
-      if (report)
-      {
-        vtkErrorMacro("The paper image is empty or has no scalars of 1 to 4 components; drawing "
-                      "the flat paper colour instead.");
-      }
-    }
-    else
-    {
-      this->PaperImage = true;
-      this->PaperOnSurface = style->GetPaperPlacement() == vtkHatchingStyle::PaperOnSurface;
-      if (this->PaperOnSurface && !haveTCoords)
-      {
-        this->PaperOnSurface = false;
-        if (report)
-        {
-          vtkWarningMacro("Paper on the surface is placed by the texture coordinates, and the "
-                          "input has none; the paper is placed on screen instead.");
-        }
-      }
-    }
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::UpdateIllustrationTextures(vtkRenderer* ren)
-{
-  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  this->LightmapBound = false;
-  this->PaperBound = false;
-  if (!renWin)
-  {
-    return;
-  }
-  int size[2] = { 1, 1 };
-  if (this->Lightmap == 2)
-  {
-    if (UpdateImageTexture(this->LightmapTexture, renWin, this->Style->GetEffectiveLightmapImage(),
-          false, this->LightmapUploaded, this->LightmapUploadTime, size))
-    {
-      ++this->ImageUploadCount;
-    }
-    if (this->LightmapTexture && this->LightmapTexture->GetHandle())
-    {
-      this->LightmapTexture->Activate();
-      this->LightmapBound = true;
-    }
-  }
-  if (this->PaperImage)
-  {
-    if (UpdateImageTexture(this->PaperTexture, renWin, this->Style->GetEffectivePaperImage(), true,
-          this->PaperUploaded, this->PaperUploadTime, size))
-    {
-      ++this->ImageUploadCount;
-      this->PaperSize[0] = size[0];
-      this->PaperSize[1] = size[1];
-    }
-    if (this->PaperTexture && this->PaperTexture->GetHandle())
-    {
-      this->PaperTexture->Activate();
-      this->PaperBound = true;
-    }
-  }
-}
-
-//------------------------------------------------------------------------------
 void vtkHatchingPolyDataMapper::SetIllustrationParameters(
   vtkShaderProgram* program, vtkRenderer* ren)
 {
@@ -1512,24 +1191,25 @@ void vtkHatchingPolyDataMapper::SetIllustrationParameters(
   {
     program->SetUniformf("hatchLightmapOctaves", static_cast<float>(style->GetLightmapOctaves()));
   }
-  if (this->LightmapBound && program->IsUniformUsed("hatchLightmap"))
+  if (this->Textures->GetLightmapUnit() >= 0 && program->IsUniformUsed("hatchLightmap"))
   {
-    program->SetUniformi("hatchLightmap", this->LightmapTexture->GetTextureUnit());
+    program->SetUniformi("hatchLightmap", this->Textures->GetLightmapUnit());
   }
   if (!program->IsUniformUsed("hatchPaperImage"))
   {
     return;
   }
-  if (this->PaperBound)
+  if (this->Textures->GetPaperUnit() >= 0)
   {
-    program->SetUniformi("hatchPaperImage", this->PaperTexture->GetTextureUnit());
+    program->SetUniformi("hatchPaperImage", this->Textures->GetPaperUnit());
   }
+  const bool paperOnSurface = this->Textures->GetPaperOnSurface();
   // on screen the paper's texels follow the strokes' units in print export
   const double scale = style->GetPaperScale() *
-    (this->PaperOnSurface ? 1.0 : vtkHatchingWindowToImageFilter::GetStrokeFactor(ren));
+    (paperOnSurface ? 1.0 : vtkHatchingWindowToImageFilter::GetStrokeFactor(ren));
   float matrix[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
   float offset[2] = { 0.0f, 0.0f };
-  if (this->PaperOnSurface)
+  if (paperOnSurface)
   {
     // one image spans PaperScale texture-coordinate units
     matrix[0] = matrix[3] = static_cast<float>(1.0 / scale);
@@ -1537,8 +1217,9 @@ void vtkHatchingPolyDataMapper::SetIllustrationParameters(
   else
   {
     // one texel spans PaperScale pixels, in the whole picture's pixels when tiled
-    matrix[0] = static_cast<float>(1.0 / (scale * this->PaperSize[0]));
-    matrix[3] = static_cast<float>(1.0 / (scale * this->PaperSize[1]));
+    const int* paperSize = this->Textures->GetPaperSize();
+    matrix[0] = static_cast<float>(1.0 / (scale * paperSize[0]));
+    matrix[3] = static_cast<float>(1.0 / (scale * paperSize[1]));
     this->SetTileParameters(ren, matrix, offset);
   }
   program->SetUniform4f("hatchPaperMatrix", matrix);

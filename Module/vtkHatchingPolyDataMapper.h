@@ -56,6 +56,7 @@
 class vtkAbstractArray;
 class vtkDataArray;
 class vtkHatchingCellAttributes;
+class vtkHatchingIllustrationTextures;
 class vtkHatchingRegionTable;
 class vtkHatchingStyle;
 class vtkImageData;
@@ -138,7 +139,7 @@ public:
    * its texture: the first to draw a changed pattern uploads it), and of shader
    * programs built (for tests and benchmarks: unchanged frames must leave both alone).
    */
-  vtkGetMacro(PatternUploadCount, int);
+  int GetPatternUploadCount();
   vtkGetMacro(ShaderBuildCount, int);
   ///@}
 
@@ -146,7 +147,7 @@ public:
    * Number of uploads of the lightmap and paper images: once per
    * image change and context, never for an unchanged frame.
    */
-  vtkGetMacro(ImageUploadCount, int);
+  int GetImageUploadCount();
 
 protected:
   vtkHatchingPolyDataMapper();
@@ -173,9 +174,6 @@ protected:
 
   /// True when the primitive being built is a surface that gets hatched.
   bool IsHatchedPrimitive(vtkActor* act) const;
-
-  /// Get the style's pattern texture for this context (uploaded if changed), bind it.
-  void UpdatePatternTexture(vtkRenderer* ren);
 
   /// The point array that sets the tone, or null (with a warning once) when unusable.
   vtkDataArray* GetToneArray();
@@ -210,60 +208,17 @@ protected:
     vtkShaderProgram* program, vtkRenderer* ren, const double tileUnits[2]);
   ///@}
 
-  ///@{
-  /// Lightmap and paper texture (vtkHatchingIllustrationFS.glsl):
-  /// which the input can use (errors once per change otherwise), their shader code,
-  /// textures and uniforms.
-  void ResolveIllustration(bool haveTCoords);
-  vtkDataArray* GetLightmapArray();
-  void UpdateIllustrationTextures(vtkRenderer* ren);
+  /// Uniforms of the lightmap and the paper image (vtkHatchingIllustrationFS.glsl).
   void SetIllustrationParameters(vtkShaderProgram* program, vtkRenderer* ren);
-  int Lightmap = 0;            // 0 none, 1 point array, 2 image
-  bool PaperImage = false;     // a paper image is drawn
-  bool PaperOnSurface = false; // placed by the texture coordinates
-  bool PaperOnSurfaceBuilt = false;
-  // what the lightmap and paper checks last saw: they report once per change of it
-  struct IllustrationInputs
-  {
-    const void* Input = nullptr;
-    vtkMTimeType InputTime = 0;
-    bool HaveTCoords = false;
-    const void* Lightmap = nullptr;
-    vtkMTimeType LightmapTime = 0;
-    const void* Paper = nullptr;
-    vtkMTimeType PaperTime = 0;
-    int PaperPlacement = 0;
-    bool operator==(const IllustrationInputs& o) const
-    {
-      return this->Input == o.Input && this->InputTime == o.InputTime &&
-        this->HaveTCoords == o.HaveTCoords && this->Lightmap == o.Lightmap &&
-        this->LightmapTime == o.LightmapTime && this->Paper == o.Paper &&
-        this->PaperTime == o.PaperTime && this->PaperPlacement == o.PaperPlacement;
-    }
-  };
-  IllustrationInputs IllustrationChecked;
-  std::string IllustrationCheckedArray; // the lightmap array name of that check
-  std::string LightmapArrayBuilt;       // the array in the buffers
-  bool OctaveAxesBuilt = false;         // the buffers hold hatchTCoordMetricMC
-  vtkSmartPointer<vtkTextureObject> LightmapTexture;
-  vtkSmartPointer<vtkTextureObject> PaperTexture;
-  vtkImageData* LightmapUploaded = nullptr; // image and time of the uploads
-  vtkMTimeType LightmapUploadTime = 0;
-  vtkImageData* PaperUploaded = nullptr;
-  vtkMTimeType PaperUploadTime = 0;
-  bool LightmapBound = false;
-  bool PaperBound = false;
-  int PaperSize[2] = { 1, 1 };
-  int ImageUploadCount = 0;
-  ///@}
+  bool PaperOnSurfaceBuilt = false; // the shader places the paper by the coordinates
+  std::string LightmapArrayBuilt;   // the array in the buffers
+  bool OctaveAxesBuilt = false;     // the buffers hold hatchTCoordMetricMC
+  // the pattern, lightmap and paper textures of the draw
+  vtkNew<vtkHatchingIllustrationTextures> Textures;
 
   vtkSmartPointer<vtkHatchingStyle> Style;
   bool Hatching = true;
 
-  vtkTextureObject* ActiveTexture = nullptr; // the style's, bound while drawing
-  bool PatternTextureBound = false;          // activated for this render (sampled)
-  int PatternLevels = 0;                     // tonal art map levels of that texture
-  int PatternUploadCount = 0;
   int ShaderBuildCount = 0;
 
   int ShaderKey = -1;
