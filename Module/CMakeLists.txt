@@ -52,7 +52,8 @@ set(private_classes
   vtkHatchingCellAttributes
   vtkHatchingIllustrationTextures
   vtkHatchingShaderComposer
-  vtkHatchingTextureCache)
+  vtkHatchingTextureCache
+  vtkHatchingUniforms)
 set(private_sources)
 # the GLSL twins and pattern maths (C++ templates over GLM): the module's own
 set(private_headers

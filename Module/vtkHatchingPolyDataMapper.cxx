@@ -8,6 +8,7 @@
 #include "vtkHatchingShaderComposer.h"
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTextureCache.h"
+#include "vtkHatchingUniforms.h"
 #include "vtkHatchingWindowToImageFilter.h"
 
 #include "vtkAOSDataArrayTemplate.h"
@@ -56,10 +57,6 @@ vtkStandardNewMacro(vtkHatchingPolyDataMapper);
 
 namespace
 {
-// Size of one coordinate unit (see vtkHatchingStyle) per coordinate mode.
-constexpr double TCoordUnit = 1.0 / 256.0;
-constexpr double ScreenUnit = 1.0;
-
 enum ShaderKeyBits
 {
   KeyHatching = 1 << 0,
@@ -848,79 +845,15 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
 {
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
 
-  vtkShaderProgram* program = cellBO.Program;
-  // (the pattern matrix: the ink colour is unused when the ink comes from the colour)
-  // (region patterns use their own matrices: hatchRegionParams)
-  if (!program ||
-    (!program->IsUniformUsed("hatchPatternMatrix") && !program->IsUniformUsed("hatchRegionParams")))
-  {
-    return;
-  }
-  vtkHatchingStyle* style = this->Style;
-  if (program->IsUniformUsed("hatchPattern"))
-  {
-    // bound only when sampled (the line screen is computed)
-    const int patternUnit = this->Textures->BindPattern();
-    if (patternUnit >= 0)
-    {
-      program->SetUniformi("hatchPattern", patternUnit);
-    }
-  }
-
-  // pattern matrix: rotate the hatch coordinates, then scale one tile to [0,1]
-  double tileUnits[2];
-  style->GetPatternTileUnits(tileUnits);
-  double unit = ScreenUnit;
-  if (this->Coordinates == vtkHatchingStyle::TextureCoordinates)
-  {
-    unit = TCoordUnit;
-  }
-  else if (this->Coordinates == vtkHatchingStyle::ObjectSpace)
-  {
-    unit = 1.0; // the shader converts model lengths to units (hatchObjectScale)
-    this->SetObjectSpaceParameters(program);
-  }
-  else if (this->Coordinates == vtkHatchingStyle::CurvatureAligned)
-  {
-    unit = 1.0; // as in object space
-    this->SetObjectUnitParameters(program);
-  }
-  const double angle = style->GetAngle() * M_PI / 180.0;
-  const double c = std::cos(angle);
-  const double s = std::sin(angle);
-  const double strokeScale = this->GetStrokeScale(ren);
-  const double sx = 1.0 / (unit * strokeScale * tileUnits[0]);
-  const double sy = 1.0 / (unit * strokeScale * tileUnits[1]);
-  float matrix[4] = { static_cast<float>(sx * c), static_cast<float>(sx * s),
-    static_cast<float>(-sy * s), static_cast<float>(sy * c) };
-  float offset[2] = { 0.0f, 0.0f };
-  if (this->Coordinates == vtkHatchingStyle::ScreenSpace)
-  {
-    this->SetTileParameters(ren, matrix, offset);
-  }
-  program->SetUniform4f("hatchPatternMatrix", matrix);
-  program->SetUniform2f("hatchPatternOffset", offset);
-  program->SetUniformf("hatchSharpness", static_cast<float>(style->GetSharpness()));
-  program->SetUniform3f("hatchInkColor", style->GetInkColor());
-  program->SetUniform3f("hatchPaperColor", style->GetPaperColor());
-  if (this->Cells->GetCellDataUnit() >= 0 && program->IsUniformUsed("hatchCellData"))
-  {
-    program->SetUniformi("hatchCellData", this->Cells->GetCellDataUnit());
-  }
-  if (this->Cells->GetRegions())
-  {
-    this->SetRegionParameters(program, unit, strokeScale);
-  }
-  this->SetCoherenceParameters(program, ren, tileUnits);
-  this->SetIllustrationParameters(program, ren);
-}
-
-//------------------------------------------------------------------------------
-double vtkHatchingPolyDataMapper::GetStrokeScale(vtkRenderer* ren) const
-{
-  // the style's, times the factor of a print export in progress (read here, at render
-  // time: the style is the user's and stays as it is)
-  return this->Style->GetStrokeScale() * vtkHatchingWindowToImageFilter::GetStrokeFactor(ren);
+  vtkHatchingUniforms::Draw draw;
+  draw.Style = this->Style;
+  draw.Renderer = ren;
+  draw.Coordinates = this->Coordinates;
+  draw.Input = this->CurrentInput;
+  draw.Positions = this->VBOs->GetVBO("vertexMC");
+  draw.Textures = this->Textures;
+  draw.Cells = this->Cells;
+  vtkHatchingUniforms::Set(cellBO.Program, draw);
 }
 
 //------------------------------------------------------------------------------
@@ -950,138 +883,6 @@ bool vtkHatchingPolyDataMapper::UseOctaveAxes() const
 }
 
 //------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::SetCoherenceParameters(
-  vtkShaderProgram* program, vtkRenderer* ren, const double tileUnits[2])
-{
-  vtkHatchingStyle* style = this->Style;
-  if (program->IsUniformUsed("hatchOctaveRate"))
-  {
-    // octaves: one tile spans StrokeScale * tileUnits pixels, as in screen space; in a
-    // magnified picture drawn in tiles (SetTileParameters) that many window pixels
-    // times the tile scale, so the picture is the window's, magnified
-    const double tile = 0.5 * (tileUnits[0] + tileUnits[1]);
-    int scale[2] = { 1, 1 };
-    vtkWindow* window = ren ? ren->GetVTKWindow() : nullptr;
-    if (window)
-    {
-      window->GetTileScale(scale);
-    }
-    const double magnification = 0.5 * (std::max(scale[0], 1) + std::max(scale[1], 1));
-    program->SetUniformf("hatchOctaveRate",
-      static_cast<float>(1.0 / (this->GetStrokeScale(ren) * tile * magnification)));
-  }
-  // (a tonal art map uses the table alone: its tone correction)
-  if (program->IsUniformUsed("hatchOctaveShare") || program->IsUniformUsed("hatchOctaveTable"))
-  {
-    float share = 0.5f;
-    const std::vector<float>* table = style->GetOctaveTable(share);
-    if (table && program->IsUniformUsed("hatchOctaveTable"))
-    {
-      program->SetUniform1fv("hatchOctaveTable", static_cast<int>(table->size()), table->data());
-    }
-    if (program->IsUniformUsed("hatchOctaveShare"))
-    {
-      program->SetUniformf("hatchOctaveShare", share);
-    }
-  }
-  if (program->IsUniformUsed("hatchTamLevels"))
-  {
-    // the levels of the last upload (none if the map could not be used: the finest alone)
-    program->SetUniformf(
-      "hatchTamLevels", static_cast<float>(std::max(1, this->Textures->GetPatternLevels())));
-  }
-  // tone curve: uniforms only (the style resamples the curve when it changes); none
-  // until it is first used (ComputeShaderKey)
-  if (!program->IsUniformUsed("hatchToneGamma") && !program->IsUniformUsed("hatchToneCurveOn"))
-  {
-    return;
-  }
-  program->SetUniformf("hatchToneGamma", static_cast<float>(style->GetToneGamma()));
-  const std::vector<float>* curve = style->GetToneCurveSamples();
-  program->SetUniformi("hatchToneCurveOn", curve ? 1 : 0);
-  if (curve && program->IsUniformUsed("hatchToneCurve"))
-  {
-    program->SetUniform1fv("hatchToneCurve", static_cast<int>(curve->size()), curve->data());
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::SetTileParameters(
-  vtkRenderer* ren, float matrix[4], float offset[2])
-{
-  // A magnified picture (vtkRenderLargeImage, vtkWindowToImageFilter::SetScale) is drawn
-  // in tiles: the window shows the tile whose lower left corner is at TileViewport times
-  // the picture's size (the window's size times the tile scale). Screen-space patterns are placed
-  // in the picture's pixels divided by the tile scale, so tiles join without seams and
-  // the picture looks like the window, magnified. On screen: no change.
-  vtkWindow* window = ren ? ren->GetVTKWindow() : nullptr;
-  if (!window)
-  {
-    return;
-  }
-  int scale[2];
-  window->GetTileScale(scale);
-  double tile[4];
-  window->GetTileViewport(tile);
-  const int* size = window->GetSize();
-  if (scale[0] < 1 || scale[1] < 1 ||
-    (scale[0] == 1 && scale[1] == 1 && tile[0] == 0.0 && tile[1] == 0.0))
-  {
-    return;
-  }
-  // GetSize() is the whole picture's size while tiling (window size times tile scale)
-  const double origin[2] = { std::round(tile[0] * size[0]), std::round(tile[1] * size[1]) };
-  for (int row = 0; row < 2; ++row)
-  {
-    matrix[2 * row] /= scale[0];
-    matrix[2 * row + 1] /= scale[1];
-    // the pattern repeats with period 1 in its coordinates: keep the offset small
-    const double st = matrix[2 * row] * origin[0] + matrix[2 * row + 1] * origin[1];
-    offset[row] = static_cast<float>(st - std::floor(st));
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::SetObjectSpaceParameters(vtkShaderProgram* program)
-{
-  float shift[3] = { 0.0f, 0.0f, 0.0f };
-  float scale[3] = { 1.0f, 1.0f, 1.0f };
-  vtkOpenGLVertexBufferObject* positions = this->VBOs->GetVBO("vertexMC");
-  if (positions && positions->GetCoordShiftAndScaleEnabled())
-  {
-    const std::vector<double>& s = positions->GetShift();
-    const std::vector<double>& k = positions->GetScale();
-    for (std::size_t i = 0; i < 3 && i < s.size() && i < k.size(); ++i)
-    {
-      shift[i] = static_cast<float>(s[i]);
-      scale[i] = static_cast<float>(k[i] != 0.0 ? k[i] : 1.0);
-    }
-  }
-  program->SetUniform3f("hatchVertexShift", shift);
-  program->SetUniform3f("hatchVertexScale", scale);
-  this->SetObjectUnitParameters(program);
-}
-
-//------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::SetObjectUnitParameters(vtkShaderProgram* program)
-{
-  // the stroke coordinates are model lengths: one unit is ObjectUnit, as in object
-  // space (0: 1/512 of the bounds' diagonal)
-  double length = this->Style->GetObjectUnit();
-  if (length <= 0.0)
-  {
-    double bounds[6];
-    this->CurrentInput->GetBounds(bounds);
-    const double dx = bounds[1] - bounds[0];
-    const double dy = bounds[3] - bounds[2];
-    const double dz = bounds[5] - bounds[4];
-    const double diagonal = std::sqrt(dx * dx + dy * dy + dz * dz);
-    length = (std::isfinite(diagonal) && diagonal > 0.0 ? diagonal : 1.0) / 512.0;
-  }
-  program->SetUniformf("hatchObjectScale", static_cast<float>(1.0 / length));
-}
-
-//------------------------------------------------------------------------------
 void vtkHatchingPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -1103,10 +904,6 @@ void vtkHatchingPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
 //------------------------------------------------------------------------------
 // Per-cell attributes and regions (vtkHatchingRegionsFS.glsl)
 //------------------------------------------------------------------------------
-namespace
-{
-constexpr int RegionSlots = vtkHatchingRegionTable::MaximumNumberOfRegions;
-}
 
 //------------------------------------------------------------------------------
 void vtkHatchingPolyDataMapper::SetRegionTable(vtkHatchingRegionTable* table)
@@ -1138,91 +935,4 @@ int vtkHatchingPolyDataMapper::GetImageUploadCount()
 int vtkHatchingPolyDataMapper::GetCellBufferUploadCount()
 {
   return this->Cells->GetUploadCount();
-}
-
-//------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::SetRegionParameters(
-  vtkShaderProgram* program, double unit, double strokeScale)
-{
-  if (!program->IsUniformUsed("hatchRegionParams"))
-  {
-    return;
-  }
-  if (this->Cells->GetRegionScreensUnit() >= 0)
-  {
-    program->SetUniformi("hatchRegionScreens", this->Cells->GetRegionScreensUnit());
-  }
-  vtkHatchingStyle* style = this->Style;
-  double mapUnits[2];
-  style->GetPatternTileUnits(mapUnits);
-  float matrices[RegionSlots][4] = {};
-  float params[RegionSlots][4] = {};
-  const int used = this->Cells->GetNumberOfSlots();
-  for (int slot = 0; slot < used; ++slot)
-  {
-    int pattern = vtkHatchingRegionTable::Lines;
-    double angle = 0.0;
-    double spacing = 1.0;
-    double intensity = 0.5;
-    this->Cells->LookUpSlot(slot, pattern, angle, spacing, intensity);
-    // screens span 8 units per period, the style's map its own tile
-    const bool map = pattern == vtkHatchingRegionTable::StrokeMap;
-    const double a = (style->GetAngle() + angle) * M_PI / 180.0;
-    const double base = unit * strokeScale * spacing;
-    const double sx = 1.0 / (base * (map ? mapUnits[0] : 8.0));
-    const double sy = 1.0 / (base * (map ? mapUnits[1] : 8.0));
-    matrices[slot][0] = static_cast<float>(sx * std::cos(a));
-    matrices[slot][1] = static_cast<float>(sx * std::sin(a));
-    matrices[slot][2] = static_cast<float>(-sy * std::sin(a));
-    matrices[slot][3] = static_cast<float>(sy * std::cos(a));
-    params[slot][0] = static_cast<float>(pattern);
-    params[slot][1] = static_cast<float>(intensity);
-  }
-  program->SetUniform4fv("hatchRegionMatrix", RegionSlots, matrices);
-  program->SetUniform4fv("hatchRegionParams", RegionSlots, params);
-}
-
-//------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::SetIllustrationParameters(
-  vtkShaderProgram* program, vtkRenderer* ren)
-{
-  vtkHatchingStyle* style = this->Style;
-  if (program->IsUniformUsed("hatchLightmapOctaves"))
-  {
-    program->SetUniformf("hatchLightmapOctaves", static_cast<float>(style->GetLightmapOctaves()));
-  }
-  if (this->Textures->GetLightmapUnit() >= 0 && program->IsUniformUsed("hatchLightmap"))
-  {
-    program->SetUniformi("hatchLightmap", this->Textures->GetLightmapUnit());
-  }
-  if (!program->IsUniformUsed("hatchPaperImage"))
-  {
-    return;
-  }
-  if (this->Textures->GetPaperUnit() >= 0)
-  {
-    program->SetUniformi("hatchPaperImage", this->Textures->GetPaperUnit());
-  }
-  const bool paperOnSurface = this->Textures->GetPaperOnSurface();
-  // on screen the paper's texels follow the strokes' units in print export
-  const double scale = style->GetPaperScale() *
-    (paperOnSurface ? 1.0 : vtkHatchingWindowToImageFilter::GetStrokeFactor(ren));
-  float matrix[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
-  float offset[2] = { 0.0f, 0.0f };
-  if (paperOnSurface)
-  {
-    // one image spans PaperScale texture-coordinate units
-    matrix[0] = matrix[3] = static_cast<float>(1.0 / scale);
-  }
-  else
-  {
-    // one texel spans PaperScale pixels, in the whole picture's pixels when tiled
-    const int* paperSize = this->Textures->GetPaperSize();
-    matrix[0] = static_cast<float>(1.0 / (scale * paperSize[0]));
-    matrix[3] = static_cast<float>(1.0 / (scale * paperSize[1]));
-    this->SetTileParameters(ren, matrix, offset);
-  }
-  program->SetUniform4f("hatchPaperMatrix", matrix);
-  program->SetUniform2f("hatchPaperOffset", offset);
-  program->SetUniformf("hatchPaperGrain", static_cast<float>(style->GetPaperGrain()));
 }

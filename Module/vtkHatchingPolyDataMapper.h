@@ -178,22 +178,12 @@ protected:
   /// The point array that sets the tone, or null (with a warning once) when unusable.
   vtkDataArray* GetToneArray();
 
-  /// Uniforms of the object-space (triplanar) coordinates.
-  void SetObjectSpaceParameters(vtkShaderProgram* program);
 
   /// The point array of curvature-aligned stroke coordinates, or null (with a warning
   /// once per input or name change) when the input has none.
   vtkDataArray* GetCurvatureCoordinates();
 
-  /// The model length of one pattern unit (ObjectUnit, or 1/512 of the bounds' diagonal),
-  /// shared by object-space and curvature-aligned coordinates.
-  void SetObjectUnitParameters(vtkShaderProgram* program);
-  void SetRegionParameters(vtkShaderProgram* program, double unit, double strokeScale);
-  /// Screen-space pattern matrix and offset for tiled (magnified) rendering.
-  void SetTileParameters(vtkRenderer* ren, float matrix[4], float offset[2]);
 
-  /// The style's stroke scale times the print export's factor of `ren`.
-  double GetStrokeScale(vtkRenderer* ren) const;
 
   /// Shader-affecting choices, packed; a change rebuilds the shaders.
   int ComputeShaderKey();
@@ -204,12 +194,8 @@ protected:
   bool UseOctaves() const;
   bool UseTonalArtMap() const;
   bool UseOctaveAxes() const;
-  void SetCoherenceParameters(
-    vtkShaderProgram* program, vtkRenderer* ren, const double tileUnits[2]);
   ///@}
 
-  /// Uniforms of the lightmap and the paper image (vtkHatchingIllustrationFS.glsl).
-  void SetIllustrationParameters(vtkShaderProgram* program, vtkRenderer* ren);
   bool PaperOnSurfaceBuilt = false; // the shader places the paper by the coordinates
   std::string LightmapArrayBuilt;   // the array in the buffers
   bool OctaveAxesBuilt = false;     // the buffers hold hatchTCoordMetricMC
