@@ -27,7 +27,7 @@ install_packages() {
   [ "${SKIP_APT:-0}" = 1 ] && return 0
   command -v dpkg-query > /dev/null || { echo "quickstart: no dpkg; install VTK 9, GLM, cmake and Xvfb yourself (SKIP_APT=1)"; return 0; }
   # dpkg-dev: dpkg-shlibdeps for the Debian package (CPack)
-  local wanted=(cmake make g++ dpkg-dev libglm-dev libeigen3-dev libosmesa6-dev libx11-dev xvfb xauth glmark2-data
+  local wanted=(cmake make g++ dpkg-dev libglm-dev libeigen3-dev libsuitesparse-dev libopenblas0-pthread libosmesa6-dev libx11-dev xvfb xauth glmark2-data
     mricron-data)
   # python3-vtk9: the Python package and its tests (libvtk9-dev depends on it today)
   [ -z "${VTK_DIR:-}" ] && wanted+=(libvtk9-dev python3-vtk9)

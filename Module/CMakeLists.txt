@@ -4,6 +4,19 @@
 # Eigen: the sparse solvers of the curvature filters (header-only, used in .cxx files
 # only, so a private, build-time dependency that the installed package does not need).
 vtk_module_find_package(PRIVATE PACKAGE Eigen3)
+# CHOLMOD (SuiteSparse): the supernodal factorisation the curvature filters use when it
+# is there (vtkHatchingSparseCholesky.h); SuiteSparse ships no CMake package on Debian 12,
+# so the header and library are found directly. A private, shared-library dependency.
+option(VTKHATCHING_USE_CHOLMOD "Factor the curvature filters' systems with CHOLMOD when found" ON)
+if (VTKHATCHING_USE_CHOLMOD)
+  find_path(VTKHATCHING_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(VTKHATCHING_CHOLMOD_LIBRARY cholmod)
+  if (VTKHATCHING_CHOLMOD_INCLUDE_DIR AND VTKHATCHING_CHOLMOD_LIBRARY)
+    message(STATUS "vtkHatching: curvature filters factor with CHOLMOD (${VTKHATCHING_CHOLMOD_LIBRARY})")
+  else ()
+    message(STATUS "vtkHatching: CHOLMOD not found (libsuitesparse-dev); the curvature filters use Eigen's SimplicialLDLT")
+  endif ()
+endif ()
 
 set(classes
   vtkCurvatureStrokeCoordinates
@@ -53,7 +66,8 @@ set(private_classes
 set(private_sources)
 # the GLSL twins and pattern maths (C++ templates over GLM): the module's own
 set(private_headers
-  vtkHatchingMath.h)
+  vtkHatchingMath.h
+  vtkHatchingSparseCholesky.h)
 foreach (class IN LISTS private_classes)
   list(APPEND private_sources "${class}.cxx")
   list(APPEND private_headers "${class}.h")
@@ -65,3 +79,8 @@ vtk_module_add_module(vtkHatching::Hatching
   PRIVATE_HEADERS ${shader_headers} ${private_headers})
 
 vtk_module_link(vtkHatching::Hatching PRIVATE glm::glm $<BUILD_INTERFACE:Eigen3::Eigen>)
+if (VTKHATCHING_USE_CHOLMOD AND VTKHATCHING_CHOLMOD_INCLUDE_DIR AND VTKHATCHING_CHOLMOD_LIBRARY)
+  vtk_module_include(vtkHatching::Hatching PRIVATE "${VTKHATCHING_CHOLMOD_INCLUDE_DIR}")
+  vtk_module_link(vtkHatching::Hatching PRIVATE "${VTKHATCHING_CHOLMOD_LIBRARY}")
+  vtk_module_definitions(vtkHatching::Hatching PRIVATE VTKHATCHING_HAS_CHOLMOD)
+endif ()

@@ -6,6 +6,7 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkHatchingSparseCholesky.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -14,9 +15,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-
-#include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <array>
@@ -635,9 +633,10 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
     A.resize(nOut, nOut);
     A.setFromTriplets(entries.begin(), entries.end());
   };
-  // one sparse Cholesky (LDL^T) factorisation per coordinate, on one shared ordering
+  // one sparse Cholesky factorisation per coordinate, on one shared ordering
   std::vector<double> solution[2];
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  vtkHatchingSparse::Cholesky<double> solver;
+  vtkHatchingSparse::Quiet(solver);
   bool failed = false;
   for (int fam = 0; fam < 2; ++fam)
   {
@@ -746,6 +745,7 @@ void vtkCurvatureStrokeCoordinates::SetFieldSymmetry(int symmetry)
 void vtkCurvatureStrokeCoordinates::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Sparse factorisation: " << vtkHatchingSparse::CholeskyName() << "\n";
   os << indent
      << "DirectionArrayName: " << (this->DirectionArrayName ? this->DirectionArrayName : "(none)")
      << "\n";

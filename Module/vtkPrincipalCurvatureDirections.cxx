@@ -5,6 +5,7 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkHatchingSparseCholesky.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -17,7 +18,6 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
-#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
 
 #include <algorithm>
@@ -347,7 +347,8 @@ bool SolveField(const std::vector<V3>& P, const std::vector<V3>& N, const std::v
   A.setFromTriplets(triplets.begin(), triplets.end());
   triplets.clear();
   triplets.shrink_to_fit();
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<Complex>> solver;
+  vtkHatchingSparse::Cholesky<Complex> solver;
+  vtkHatchingSparse::Quiet(solver);
   solver.compute(A);
   if (solver.info() != Eigen::Success)
   {
@@ -971,6 +972,7 @@ void vtkPrincipalCurvatureDirections::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   auto name = [](const char* s) { return s ? s : "(none)"; };
+  os << indent << "Sparse factorisation: " << vtkHatchingSparse::CholeskyName() << "\n";
   os << indent
      << "FieldSmoothing: " << (this->FieldSmoothing == GlobalSmoothing ? "Global" : "Local")
      << "\n";

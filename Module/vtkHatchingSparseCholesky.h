@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file    vtkHatchingSparseCholesky.h
+ * @brief   The sparse Cholesky factorisation of the curvature filters.
+ *
+ * vtkPrincipalCurvatureDirections (the global direction field, a complex Hermitian
+ * system with one unknown per point) and vtkCurvatureStrokeCoordinates (two real
+ * least-squares systems on one pattern) factor a symmetric positive definite matrix
+ * the size of the mesh. On a surface mesh the factor's fill is large enough that a
+ * supernodal factorisation, which does the work on dense blocks with BLAS, is several
+ * times faster than a simplicial one: with SuiteSparse present (Debian's
+ * `libsuitesparse-dev`), the module is built with CHOLMOD's supernodal LL^T through
+ * Eigen's CholmodSupport (CHOLMOD orders with METIS or AMD, whichever fills less);
+ * without it, Eigen's own SimplicialLDLT gives the same solution more slowly.
+ *
+ * Private to the module: not installed, not wrapped.
+ */
+
+#ifndef vtkHatchingSparseCholesky_h
+#define vtkHatchingSparseCholesky_h
+
+#include <Eigen/Sparse>
+
+#ifdef VTKHATCHING_HAS_CHOLMOD
+#include <Eigen/CholmodSupport>
+#else
+#include <Eigen/SparseCholesky>
+#endif
+
+namespace vtkHatchingSparse
+{
+#ifdef VTKHATCHING_HAS_CHOLMOD
+/// Factorisation of a symmetric (Hermitian) positive definite matrix; reads its lower half.
+template <typename Scalar>
+using Cholesky = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<Scalar>, Eigen::Lower>;
+/// The name given in messages and printed by the filters.
+inline const char* CholeskyName()
+{
+  return "CHOLMOD supernodal LL^T";
+}
+/// CHOLMOD prints its own warnings (a matrix not positive definite) to stdout; the
+/// filters report a failed factorisation with their own VTK message instead.
+template <typename Solver>
+void Quiet(Solver& solver)
+{
+  solver.cholmod().print = 0;
+}
+#else
+template <typename Scalar>
+using Cholesky = Eigen::SimplicialLDLT<Eigen::SparseMatrix<Scalar>, Eigen::Lower>;
+inline const char* CholeskyName()
+{
+  return "Eigen SimplicialLDLT";
+}
+template <typename Solver>
+void Quiet(Solver&)
+{
+}
+#endif
+}
+
+#endif
+// VTK-HeaderTest-Exclude: vtkHatchingSparseCholesky.h
