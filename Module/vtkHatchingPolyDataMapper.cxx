@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHatchingPolyDataMapper.h"
 
+#include "vtkHatchingCellAttributes.h"
+#include "vtkHatchingIllustrationTextures.h"
 #include "vtkHatchingMath.h"
 #include "vtkHatchingRegionTable.h"
 #include "vtkHatchingShaderComposer.h"
@@ -273,6 +275,8 @@ vtkHatchingPolyDataMapper::vtkHatchingPolyDataMapper()
   : ShaderState(new vtkHatchingShaderState)
 {
   this->Style = vtkSmartPointer<vtkHatchingStyle>::New();
+  this->Cells->SetOwner(this);
+  this->Textures->SetOwner(this);
 }
 
 //------------------------------------------------------------------------------
@@ -320,27 +324,8 @@ void vtkHatchingPolyDataMapper::ReleaseGraphicsResources(vtkWindow* window)
 //------------------------------------------------------------------------------
 void vtkHatchingPolyDataMapper::ReleaseContextResources(vtkWindow* window)
 {
-  this->ActiveTexture = nullptr;
-  this->PatternTextureBound = false;
-  if (this->CellTexture)
-  {
-    this->CellTexture->ReleaseGraphicsResources(window);
-  }
-  if (this->CellBuffer)
-  {
-    this->CellBuffer->ReleaseGraphicsResources();
-  }
-  this->RegionScreens = nullptr; // the window's (vtkHatchingTextureCache)
-  for (vtkTextureObject* texture : { this->LightmapTexture.Get(), this->PaperTexture.Get() })
-  {
-    if (texture)
-    {
-      texture->ReleaseGraphicsResources(window);
-    }
-  }
-  this->LightmapUploaded = nullptr;
-  this->PaperUploaded = nullptr;
-  this->CellAttributeTime.Modified(); // rebuild the cell buffer on the next render
+  this->Textures->ReleaseGraphicsResources(window);
+  this->Cells->ReleaseGraphicsResources(window);
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
@@ -425,28 +410,9 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
   // per-cell attributes: tone from a cell array, regions
   vtkDataArray* toneArray =
     this->Tone != vtkHatchingStyle::ToneFromLight ? this->GetToneArray() : nullptr;
-  this->CellTone = toneArray &&
-    this->CurrentInput->GetPointData()->GetAbstractArray(style->GetToneArrayName()) != toneArray;
-  bool regionIsCell = false;
-  vtkAbstractArray* regionArray = this->GetRegionArray(&regionIsCell);
-  this->Regions = regionArray != nullptr;
-  key |= this->Regions ? KeyRegions : 0;
-  key |= this->CellTone ? KeyCellTone : 0;
-  std::ostringstream state;
-  if (this->CellTone)
-  {
-    state << "tone " << toneArray << " " << toneArray->GetMTime() << ";";
-  }
-  if (this->Regions)
-  {
-    state << "regions " << regionArray << " " << regionArray->GetMTime() << " " << regionIsCell
-          << ";";
-  }
-  if (state.str() != this->CellAttributeState)
-  {
-    this->CellAttributeState = state.str();
-    this->CellAttributeTime.Modified();
-  }
+  this->Cells->Update(this->CurrentInput, toneArray, this->RegionTable);
+  key |= this->Cells->GetRegions() ? KeyRegions : 0;
+  key |= this->Cells->GetCellTone() ? KeyCellTone : 0;
   key |= style->GetMode() == vtkHatchingStyle::Halftone &&
       style->GetScreen() == vtkHatchingStyle::LineScreen
     ? KeyLineScreen
@@ -461,10 +427,10 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
   this->ToneCurveCompiled = this->ToneCurveCompiled || style->GetToneGamma() != 1.0 ||
     style->GetToneCurveSamples() != nullptr;
   key |= this->ToneCurveCompiled ? KeyToneCurve : 0;
-  this->ResolveIllustration(haveTCoords);
-  key |= this->Lightmap == 1 ? KeyLightmapArray : 0;
-  key |= this->Lightmap == 2 ? KeyLightmapImage : 0;
-  key |= this->PaperImage ? KeyPaperImage : 0;
+  this->Textures->Resolve(this->CurrentInput, style, haveTCoords);
+  key |= this->Textures->GetLightmap() == 1 ? KeyLightmapArray : 0;
+  key |= this->Textures->GetLightmap() == 2 ? KeyLightmapImage : 0;
+  key |= this->Textures->GetPaperImage() ? KeyPaperImage : 0;
   return key;
 }
 
@@ -555,14 +521,15 @@ bool vtkHatchingPolyDataMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, 
     return true;
   }
   // the lightmap attribute is taken from the array the style names
-  if (this->LightmapArrayBuilt != (this->Lightmap == 1 ? this->Style->GetLightmapArrayName() : ""))
+  if (this->LightmapArrayBuilt !=
+    (this->Textures->GetLightmap() == 1 ? this->Style->GetLightmapArrayName() : ""))
   {
     return true;
   }
   return rebuild ||
     (this->Tone != vtkHatchingStyle::ToneFromLight &&
       this->Style->GetToneMTime() > this->ToneBuildTime.GetMTime()) ||
-    ((this->Regions || this->CellTone) && this->CellAttributeTime > this->CellBuildTime);
+    this->Cells->NeedsRebuild();
 }
 
 //------------------------------------------------------------------------------
@@ -584,10 +551,11 @@ void vtkHatchingPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act
   this->LastWindow = window;
 
   const int key = this->ComputeShaderKey();
-  if (key != this->ShaderKey || this->PaperOnSurface != this->PaperOnSurfaceBuilt)
+  const bool paperOnSurface = this->Textures->GetPaperOnSurface();
+  if (key != this->ShaderKey || paperOnSurface != this->PaperOnSurfaceBuilt)
   {
     this->ShaderKey = key;
-    this->PaperOnSurfaceBuilt = this->PaperOnSurface;
+    this->PaperOnSurfaceBuilt = paperOnSurface;
     this->ShaderKeyTime.Modified();
   }
 
@@ -595,81 +563,21 @@ void vtkHatchingPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act
 
   if (this->Hatching)
   {
-    this->UpdatePatternTexture(ren);
-    this->UpdateIllustrationTextures(ren);
+    this->Textures->Bind(vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()), this->Style);
   }
   // per-cell attributes, built with the buffer objects above
-  this->CellTextureBound = false;
-  this->RegionScreensBound = false;
-  if (this->Hatching && (this->Regions || this->CellTone) && this->CellTexture)
+  if (this->Hatching &&
+    this->Cells->Bind(vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow())))
   {
-    this->CellTexture->Activate();
-    this->CellTextureBound = true;
+    this->ShaderKeyTime.Modified(); // the regions use other kinds of pattern
   }
-  if (this->Hatching && this->Regions)
-  {
-    this->UpdateRegionScreens(ren);
-    // the shader samples only the patterns the regions use: a table edit that brings
-    // in another kind of pattern rebuilds it once (the buffers are built by now)
-    const int patterns = this->ComputeRegionPatterns();
-    if (patterns != this->RegionPatterns)
-    {
-      this->RegionPatterns = patterns;
-      this->ShaderKeyTime.Modified();
-    }
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::UpdatePatternTexture(vtkRenderer* ren)
-{
-  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  this->ActiveTexture = nullptr;
-  if (!renWin)
-  {
-    return;
-  }
-  // the window keeps one texture per style for all the mappers that share it
-  bool uploaded = false;
-  vtkHatchingTextureCache* cache = vtkHatchingTextureCache::For(renWin);
-  this->ActiveTexture = cache->GetPatternTexture(this->Style, &uploaded, &this->PatternLevels);
-  if (uploaded)
-  {
-    ++this->PatternUploadCount;
-  }
-  // activated in SetMapperShaderParameters, only for shaders that sample it
-  this->PatternTextureBound = false;
 }
 
 //------------------------------------------------------------------------------
 void vtkHatchingPolyDataMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* act)
 {
-  if (this->ActiveTexture && this->PatternTextureBound)
-  {
-    this->ActiveTexture->Deactivate();
-  }
-  this->ActiveTexture = nullptr;
-  this->PatternTextureBound = false;
-  if (this->CellTextureBound)
-  {
-    this->CellTexture->Deactivate();
-    this->CellTextureBound = false;
-  }
-  if (this->RegionScreensBound)
-  {
-    this->RegionScreens->Deactivate();
-    this->RegionScreensBound = false;
-  }
-  if (this->LightmapBound)
-  {
-    this->LightmapTexture->Deactivate();
-    this->LightmapBound = false;
-  }
-  if (this->PaperBound)
-  {
-    this->PaperTexture->Deactivate();
-    this->PaperBound = false;
-  }
+  this->Textures->Unbind();
+  this->Cells->Unbind();
   this->Superclass::RenderPieceFinish(ren, act);
 }
 
@@ -727,17 +635,18 @@ void vtkHatchingPolyDataMapper::ComputeShaderState(vtkRenderer* ren, vtkActor* a
   state.Octaves = this->UseOctaves();
   state.OctaveAxes = this->UseOctaveAxes();
   state.TonalArtMap = this->UseTonalArtMap();
-  state.Lightmap = this->Lightmap;
-  state.PaperImage = this->PaperImage;
-  state.PaperOnSurface = this->PaperOnSurface;
+  state.Lightmap = this->Textures->GetLightmap();
+  state.PaperImage = this->Textures->GetPaperImage();
+  state.PaperOnSurface = this->Textures->GetPaperOnSurface();
   state.Tone = this->Tone;
-  state.CellTone = this->CellTone;
-  state.Regions = this->Regions;
+  state.CellTone = this->Cells->GetCellTone();
+  state.Regions = this->Cells->GetRegions();
+  const int regionPatterns = this->Cells->GetRegionPatterns();
   const int screens = (1 << vtkHatchingRegionTable::CrossHatch) |
     (1 << vtkHatchingRegionTable::Dots) | (1 << vtkHatchingRegionTable::Stipple);
-  state.RegionScreens = this->Regions && (this->RegionPatterns & screens) != 0;
+  state.RegionScreens = state.Regions && (regionPatterns & screens) != 0;
   state.RegionMap =
-    this->Regions && (this->RegionPatterns & (1 << vtkHatchingRegionTable::StrokeMap)) != 0;
+    state.Regions && (regionPatterns & (1 << vtkHatchingRegionTable::StrokeMap)) != 0;
   state.InkFromColor = style->GetInkFromColor();
   state.ToneCurve = this->ToneCurveCompiled;
   // VTK's edge code (a geometry shader computing emix) runs for the triangles of a
@@ -901,7 +810,8 @@ void vtkHatchingPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* a
     "hatchCurvatureMC", this->GetCurvatureCoordinates(), renWin->GetVBOCache(), VTK_FLOAT);
 
   // tone from data: the array through the tone function, once per change
-  vtkDataArray* toneArray = this->Tone != vtkHatchingStyle::ToneFromLight && !this->CellTone
+  vtkDataArray* toneArray =
+    this->Tone != vtkHatchingStyle::ToneFromLight && !this->Cells->GetCellTone()
     ? this->GetToneArray()
     : nullptr;
   vtkNew<vtkFloatArray> tone;
@@ -920,15 +830,16 @@ void vtkHatchingPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* a
   this->VBOs->CacheDataArray(
     "hatchToneMC", toneArray ? tone.GetPointer() : nullptr, renWin->GetVBOCache(), VTK_FLOAT);
   // the lightmap's point array
-  vtkDataArray* lightmap = this->Lightmap == 1 ? this->GetLightmapArray() : nullptr;
+  vtkDataArray* lightmap = this->Textures->GetLightmap() == 1
+    ? vtkHatchingIllustrationTextures::GetLightmapArray(poly, this->Style)
+    : nullptr;
   this->LightmapArrayBuilt = lightmap ? this->Style->GetLightmapArrayName() : "";
   this->VBOs->CacheDataArray("hatchLightmapMC", lightmap, renWin->GetVBOCache(), VTK_FLOAT);
   this->ToneBuildTime.Modified();
   this->Superclass::BuildBufferObjects(ren, act);
-  if (this->Regions || this->CellTone)
-  {
-    this->BuildCellAttributes(ren, act);
-  }
+  this->Cells->Build(renWin, this->CurrentInput, this->Style,
+    this->Cells->GetCellTone() ? this->GetToneArray() : nullptr, this->CellCellMap,
+    act->GetProperty()->GetRepresentation());
 }
 
 //------------------------------------------------------------------------------
@@ -946,16 +857,14 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
     return;
   }
   vtkHatchingStyle* style = this->Style;
-  if (this->ActiveTexture && program->IsUniformUsed("hatchPattern"))
+  if (program->IsUniformUsed("hatchPattern"))
   {
-    // bound only when sampled (the line screen is computed): every activation costs an
-    // allocation in VTK's texture-unit bookkeeping (vtkOpenGLState::ActivateTexture)
-    if (!this->PatternTextureBound)
+    // bound only when sampled (the line screen is computed)
+    const int patternUnit = this->Textures->BindPattern();
+    if (patternUnit >= 0)
     {
-      this->ActiveTexture->Activate();
-      this->PatternTextureBound = true;
+      program->SetUniformi("hatchPattern", patternUnit);
     }
-    program->SetUniformi("hatchPattern", this->ActiveTexture->GetTextureUnit());
   }
 
   // pattern matrix: rotate the hatch coordinates, then scale one tile to [0,1]
@@ -994,11 +903,11 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   program->SetUniformf("hatchSharpness", static_cast<float>(style->GetSharpness()));
   program->SetUniform3f("hatchInkColor", style->GetInkColor());
   program->SetUniform3f("hatchPaperColor", style->GetPaperColor());
-  if (this->CellTextureBound && program->IsUniformUsed("hatchCellData"))
+  if (this->Cells->GetCellDataUnit() >= 0 && program->IsUniformUsed("hatchCellData"))
   {
-    program->SetUniformi("hatchCellData", this->CellTexture->GetTextureUnit());
+    program->SetUniformi("hatchCellData", this->Cells->GetCellDataUnit());
   }
-  if (this->Regions)
+  if (this->Cells->GetRegions())
   {
     this->SetRegionParameters(program, unit, strokeScale);
   }
@@ -1078,7 +987,8 @@ void vtkHatchingPolyDataMapper::SetCoherenceParameters(
   if (program->IsUniformUsed("hatchTamLevels"))
   {
     // the levels of the last upload (none if the map could not be used: the finest alone)
-    program->SetUniformf("hatchTamLevels", static_cast<float>(std::max(1, this->PatternLevels)));
+    program->SetUniformf(
+      "hatchTamLevels", static_cast<float>(std::max(1, this->Textures->GetPatternLevels())));
   }
   // tone curve: uniforms only (the style resamples the curve when it changes); none
   // until it is first used (ComputeShaderKey)
@@ -1177,10 +1087,10 @@ void vtkHatchingPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Hatching: " << (this->Hatching ? "On" : "Off") << "\n";
   os << indent << "CoordinateModeOverride: " << this->CoordinateModeOverride << "\n";
-  os << indent << "PatternUploadCount: " << this->PatternUploadCount << "\n";
+  os << indent << "PatternUploadCount: " << this->GetPatternUploadCount() << "\n";
   os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
-  os << indent << "CellBufferUploadCount: " << this->CellBufferUploadCount << "\n";
-  os << indent << "ImageUploadCount: " << this->ImageUploadCount << "\n";
+  os << indent << "CellBufferUploadCount: " << this->GetCellBufferUploadCount() << "\n";
+  os << indent << "ImageUploadCount: " << this->GetImageUploadCount() << "\n";
   os << indent << "Style:\n";
   this->Style->PrintSelf(os, indent.GetNextIndent());
   os << indent << "RegionTable: " << this->RegionTable.GetPointer() << "\n";
@@ -1196,10 +1106,6 @@ void vtkHatchingPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
 namespace
 {
 constexpr int RegionSlots = vtkHatchingRegionTable::MaximumNumberOfRegions;
-bool IsInteger(double v)
-{
-  return std::isfinite(v) && v == std::floor(v);
-}
 }
 
 //------------------------------------------------------------------------------
@@ -1217,217 +1123,21 @@ vtkHatchingRegionTable* vtkHatchingPolyDataMapper::GetRegionTable()
 }
 
 //------------------------------------------------------------------------------
-vtkAbstractArray* vtkHatchingPolyDataMapper::GetRegionArray(bool* isCellArray)
+int vtkHatchingPolyDataMapper::GetPatternUploadCount()
 {
-  vtkHatchingRegionTable* table = this->RegionTable;
-  vtkPolyData* input = this->CurrentInput;
-  if (!table || !input || !this->Hatching)
-  {
-    return nullptr;
-  }
-  const std::string name = table->GetArrayName();
-  vtkAbstractArray* cell = input->GetCellData()->GetAbstractArray(name.c_str());
-  vtkAbstractArray* array = cell ? cell : input->GetPointData()->GetAbstractArray(name.c_str());
-  if (isCellArray)
-  {
-    *isCellArray = cell != nullptr;
-  }
-  const vtkMTimeType checked = std::max(input->GetMTime(), array ? array->GetMTime() : 0);
-  if (checked == this->RegionCheckedTime && name == this->RegionCheckedName)
-  {
-    return this->RegionArrayUsable ? array : nullptr;
-  }
-  this->RegionCheckedTime = checked;
-  this->RegionCheckedName = name;
-  this->RegionArrayUsable = false;
-  const char* fallback = "; the style's pattern is drawn everywhere instead.";
-  vtkDataArray* data = vtkDataArray::SafeDownCast(array);
-  if (!array)
-  {
-    vtkErrorMacro(
-      "The input has no cell or point array '" << name << "' for the regions" << fallback);
-  }
-  else if (vtkStringArray::SafeDownCast(array))
-  {
-    this->RegionArrayUsable = array->GetNumberOfComponents() == 1;
-    if (!this->RegionArrayUsable)
-    {
-      vtkErrorMacro("The region array '" << name << "' has " << array->GetNumberOfComponents()
-                                         << " components; region labels have one" << fallback);
-    }
-  }
-  else if (!data)
-  {
-    vtkErrorMacro("The region array '" << name << "' is neither numeric nor strings ("
-                                       << array->GetClassName() << ")" << fallback);
-  }
-  else if (data->GetNumberOfComponents() != 1)
-  {
-    vtkErrorMacro("The region array '" << name << "' has " << data->GetNumberOfComponents()
-                                       << " components; region ids have one" << fallback);
-  }
-  else
-  {
-    const vtkIdType n = data->GetNumberOfTuples();
-    vtkIdType bad = -1;
-    for (vtkIdType i = 0; i < n && bad < 0; ++i)
-    {
-      if (!IsInteger(data->GetComponent(i, 0)))
-      {
-        bad = i;
-      }
-    }
-    if (bad >= 0)
-    {
-      vtkErrorMacro("The region array '" << name << "' is not integer valued (value "
-                                         << data->GetComponent(bad, 0) << " at tuple " << bad
-                                         << "): regions take integer ids or strings" << fallback);
-    }
-    else
-    {
-      this->RegionArrayUsable = true;
-    }
-  }
-  return this->RegionArrayUsable ? array : nullptr;
+  return this->Textures->GetPatternUploadCount();
 }
 
 //------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::ComputeRegionSlots(
-  vtkAbstractArray* array, bool isCellArray, std::vector<float>& slots)
+int vtkHatchingPolyDataMapper::GetImageUploadCount()
 {
-  vtkPolyData* input = this->CurrentInput;
-  const vtkIdType numCells = input->GetNumberOfCells();
-  slots.assign(static_cast<std::size_t>(numCells), 0.0f);
-  this->RegionSlotValues.clear();
-  this->RegionSlotLabels.clear();
-
-  // the region of every cell: a value, or a string's rank among the strings
-  vtkStringArray* strings = vtkStringArray::SafeDownCast(array);
-  std::vector<double> cellCategory;
-  std::vector<std::string> names;
-  vtkHatchingRegionTable::ComputeCellRegions(input, array, isCellArray, cellCategory, names);
-
-  // a slot per distinct category, in increasing order; the last slot takes the values
-  // past the maximum
-  std::map<double, int> slotOf;
-  for (double v : cellCategory)
-  {
-    slotOf.emplace(v, 0);
-  }
-  this->RegionOverflow = static_cast<int>(slotOf.size()) > RegionSlots;
-  if (this->RegionOverflow)
-  {
-    vtkWarningMacro("The region array '" << array->GetName() << "' has " << slotOf.size()
-                                         << " distinct values; the values past the first "
-                                         << RegionSlots - 1 << " are drawn with the default "
-                                         << "region pattern.");
-  }
-  int next = 0;
-  for (auto& item : slotOf)
-  {
-    item.second = std::min(next, RegionSlots - 1);
-    if (next < RegionSlots)
-    {
-      this->RegionSlotValues.push_back(item.first);
-      this->RegionSlotLabels.push_back(
-        strings && item.first < names.size() ? names[static_cast<std::size_t>(item.first)] : "");
-    }
-    ++next;
-  }
-  for (vtkIdType c = 0; c < numCells; ++c)
-  {
-    slots[static_cast<std::size_t>(c)] =
-      static_cast<float>(slotOf[cellCategory[static_cast<std::size_t>(c)]]);
-  }
-  if (!strings)
-  {
-    this->RegionSlotLabels.clear();
-  }
+  return this->Textures->GetImageUploadCount();
 }
 
 //------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::BuildCellAttributes(vtkRenderer* ren, vtkActor* act)
+int vtkHatchingPolyDataMapper::GetCellBufferUploadCount()
 {
-  vtkPolyData* poly = this->CurrentInput;
-  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  if (!poly || !renWin)
-  {
-    return;
-  }
-  const vtkIdType numCells = poly->GetNumberOfCells();
-  std::vector<float> tone(static_cast<std::size_t>(numCells), 1.0f);
-  std::vector<float> slots(static_cast<std::size_t>(numCells), 0.0f);
-  if (this->CellTone)
-  {
-    vtkDataArray* toneArray = this->GetToneArray();
-    if (toneArray)
-    {
-      std::vector<float> values;
-      const vtkIdType nans = this->Style->MapTone(toneArray, values);
-      if (nans > 0)
-      {
-        vtkWarningMacro("The tone array '" << toneArray->GetName() << "' has " << nans
-                                           << " NaN or infinite values; they are drawn as paper.");
-      }
-      std::copy_n(values.begin(), std::min(values.size(), tone.size()), tone.begin());
-    }
-  }
-  if (this->Regions)
-  {
-    bool isCell = false;
-    vtkAbstractArray* regions = this->GetRegionArray(&isCell);
-    if (regions)
-    {
-      this->ComputeRegionSlots(regions, isCell, slots);
-    }
-  }
-
-  // one texel per OpenGL primitive, through the superclass's cell map
-  vtkCellArray* prims[4] = { poly->GetVerts(), poly->GetLines(), poly->GetPolys(),
-    poly->GetStrips() };
-  this->CellCellMap->Update(prims, act->GetProperty()->GetRepresentation(), poly->GetPoints());
-  const std::size_t numPrimitives = this->CellCellMap->GetSize();
-  std::vector<float> texels(4 * std::max<std::size_t>(numPrimitives, 1), 0.0f);
-  for (std::size_t i = 0; i < numPrimitives; ++i)
-  {
-    const vtkIdType cell = this->CellCellMap->GetValue(i);
-    if (cell >= 0 && cell < numCells)
-    {
-      texels[4 * i + 0] = tone[static_cast<std::size_t>(cell)];
-      texels[4 * i + 1] = slots[static_cast<std::size_t>(cell)];
-    }
-  }
-  if (!this->CellTexture)
-  {
-    this->CellTexture = vtkSmartPointer<vtkTextureObject>::New();
-    this->CellBuffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
-    this->CellBuffer->SetType(vtkOpenGLBufferObject::TextureBuffer);
-  }
-  this->CellTexture->SetContext(renWin);
-  this->CellBuffer->Upload(texels, vtkOpenGLBufferObject::TextureBuffer);
-  this->CellTexture->CreateTextureBuffer(
-    static_cast<unsigned int>(texels.size() / 4), 4, VTK_FLOAT, this->CellBuffer);
-  vtkOpenGLCheckErrorMacro("failed after uploading the per-cell hatching attributes");
-  ++this->CellBufferUploadCount;
-  this->CellBuildTime.Modified();
-}
-
-//------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::UpdateRegionScreens(vtkRenderer* ren)
-{
-  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  if (!renWin)
-  {
-    return;
-  }
-  // the built-in screens, one texture for every mapper of the window
-  this->RegionScreens = vtkHatchingTextureCache::For(renWin)->GetRegionScreens();
-  if (!this->RegionScreens)
-  {
-    return;
-  }
-  this->RegionScreens->Activate();
-  this->RegionScreensBound = true;
+  return this->Cells->GetUploadCount();
 }
 
 //------------------------------------------------------------------------------
@@ -1438,23 +1148,23 @@ void vtkHatchingPolyDataMapper::SetRegionParameters(
   {
     return;
   }
-  if (this->RegionScreensBound)
+  if (this->Cells->GetRegionScreensUnit() >= 0)
   {
-    program->SetUniformi("hatchRegionScreens", this->RegionScreens->GetTextureUnit());
+    program->SetUniformi("hatchRegionScreens", this->Cells->GetRegionScreensUnit());
   }
   vtkHatchingStyle* style = this->Style;
   double mapUnits[2];
   style->GetPatternTileUnits(mapUnits);
   float matrices[RegionSlots][4] = {};
   float params[RegionSlots][4] = {};
-  const int used = std::min<int>(RegionSlots, static_cast<int>(this->RegionSlotValues.size()));
+  const int used = this->Cells->GetNumberOfSlots();
   for (int slot = 0; slot < used; ++slot)
   {
     int pattern = vtkHatchingRegionTable::Lines;
     double angle = 0.0;
     double spacing = 1.0;
     double intensity = 0.5;
-    this->LookUpRegionSlot(slot, pattern, angle, spacing, intensity);
+    this->Cells->LookUpSlot(slot, pattern, angle, spacing, intensity);
     // screens span 8 units per period, the style's map its own tile
     const bool map = pattern == vtkHatchingRegionTable::StrokeMap;
     const double a = (style->GetAngle() + angle) * M_PI / 180.0;
@@ -1473,333 +1183,6 @@ void vtkHatchingPolyDataMapper::SetRegionParameters(
 }
 
 //------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::LookUpRegionSlot(
-  int slot, int& pattern, double& angle, double& spacing, double& intensity)
-{
-  vtkHatchingRegionTable* table = this->RegionTable;
-  if (this->RegionOverflow && slot == RegionSlots - 1)
-  {
-    table->GetDefaultRegion(pattern, angle, spacing, intensity);
-  }
-  else if (!this->RegionSlotLabels.empty())
-  {
-    table->LookUpLabel(this->RegionSlotLabels[static_cast<std::size_t>(slot)], slot, pattern, angle,
-      spacing, intensity);
-  }
-  else
-  {
-    table->LookUp(
-      this->RegionSlotValues[static_cast<std::size_t>(slot)], pattern, angle, spacing, intensity);
-  }
-}
-
-//------------------------------------------------------------------------------
-int vtkHatchingPolyDataMapper::ComputeRegionPatterns()
-{
-  int patterns = 0;
-  const int used = std::min<int>(RegionSlots, static_cast<int>(this->RegionSlotValues.size()));
-  for (int slot = 0; slot < used; ++slot)
-  {
-    int pattern = vtkHatchingRegionTable::Lines;
-    double angle, spacing, intensity;
-    this->LookUpRegionSlot(slot, pattern, angle, spacing, intensity);
-    patterns |= 1 << pattern;
-  }
-  return patterns;
-}
-
-//------------------------------------------------------------------------------
-// Lightmap and paper texture (vtkHatchingIllustrationFS.glsl)
-//------------------------------------------------------------------------------
-namespace
-{
-// The texels of an image's first slice, in [0,1]: unsigned char and unsigned short
-// scaled to [0,1], other types taken as they are (clamped). `rgba`: colour (grey
-// repeated) and in alpha the luminance normalized to the image's own range; else one
-// channel, the luminance (the first component of grey images).
-bool ImageTexels(vtkImageData* image, bool rgba, std::vector<float>& texels, int size[2])
-{
-  vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
-  if (!scalars || scalars->GetNumberOfComponents() < 1 || scalars->GetNumberOfComponents() > 4)
-  {
-    return false;
-  }
-  int dims[3];
-  image->GetDimensions(dims);
-  if (dims[0] < 1 || dims[1] < 1 || scalars->GetNumberOfTuples() < vtkIdType(dims[0]) * dims[1])
-  {
-    return false;
-  }
-  size[0] = dims[0];
-  size[1] = dims[1];
-  const int type = scalars->GetDataType();
-  const double scale = type == VTK_UNSIGNED_CHAR ? 1.0 / 255.0
-    : type == VTK_UNSIGNED_SHORT                 ? 1.0 / 65535.0
-                                                 : 1.0;
-  const int comps = scalars->GetNumberOfComponents();
-  const std::size_t n = static_cast<std::size_t>(dims[0]) * dims[1];
-  texels.assign(n * (rgba ? 4 : 1), 0.0f);
-  float lo = 1.0f;
-  float hi = 0.0f;
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    double rgb[3];
-    for (int c = 0; c < 3; ++c)
-    {
-      const double v = scalars->GetComponent(static_cast<vtkIdType>(i), comps >= 3 ? c : 0);
-      rgb[c] = std::isfinite(v) ? std::min(1.0, std::max(0.0, v * scale)) : 0.0;
-    }
-    const float lum = static_cast<float>(0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]);
-    if (rgba)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        texels[4 * i + c] = static_cast<float>(rgb[c]);
-      }
-      texels[4 * i + 3] = lum;
-      lo = std::min(lo, lum);
-      hi = std::max(hi, lum);
-    }
-    else
-    {
-      texels[i] = lum;
-    }
-  }
-  if (rgba)
-  {
-    const float span = hi - lo;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      texels[4 * i + 3] = span > 0.0f ? (texels[4 * i + 3] - lo) / span : 0.0f;
-    }
-  }
-  return true;
-}
-
-// Upload (again) when the image, its contents or the context changed.
-bool UpdateImageTexture(vtkSmartPointer<vtkTextureObject>& texture, vtkOpenGLRenderWindow* renWin,
-  vtkImageData* image, bool rgba, vtkImageData*& uploaded, vtkMTimeType& time, int size[2])
-{
-  if (texture && texture->GetHandle() && texture->GetContext() == renWin && uploaded == image &&
-    time == image->GetMTime())
-  {
-    return false;
-  }
-  std::vector<float> texels;
-  if (!ImageTexels(image, rgba, texels, size))
-  {
-    return false;
-  }
-  if (!texture)
-  {
-    texture = vtkSmartPointer<vtkTextureObject>::New();
-  }
-  texture->SetContext(renWin);
-  texture->SetWrapS(vtkTextureObject::Repeat);
-  texture->SetWrapT(vtkTextureObject::Repeat);
-  texture->SetMagnificationFilter(vtkTextureObject::Linear);
-  texture->SetMinificationFilter(vtkTextureObject::Linear);
-  if (rgba)
-  {
-    // paper: 8 bits per channel are enough, and much cheaper to filter than floats
-    std::vector<unsigned char> bytes(texels.size());
-    std::transform(texels.begin(), texels.end(), bytes.begin(),
-      [](float v) { return static_cast<unsigned char>(std::lround(v * 255.0f)); });
-    texture->Create2DFromRaw(static_cast<unsigned int>(size[0]), static_cast<unsigned int>(size[1]),
-      4, VTK_UNSIGNED_CHAR, bytes.data());
-  }
-  else
-  {
-    texture->Create2DFromRaw(static_cast<unsigned int>(size[0]), static_cast<unsigned int>(size[1]),
-      1, VTK_FLOAT, texels.data());
-  }
-  vtkOpenGLStaticCheckErrorMacro("failed after uploading a lightmap or paper image");
-  uploaded = image;
-  time = image->GetMTime();
-  return true;
-}
-
-bool IsUsableImage(vtkImageData* image)
-{
-  vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
-  return scalars && image->GetNumberOfPoints() > 0 && scalars->GetNumberOfComponents() >= 1 &&
-    scalars->GetNumberOfComponents() <= 4;
-}
-}
-
-//------------------------------------------------------------------------------
-vtkDataArray* vtkHatchingPolyDataMapper::GetLightmapArray()
-{
-  const char* name = this->Style->GetLightmapArrayName();
-  if (*name == '\0' || !this->CurrentInput)
-  {
-    return nullptr;
-  }
-  vtkDataArray* data =
-    vtkDataArray::SafeDownCast(this->CurrentInput->GetPointData()->GetAbstractArray(name));
-  return data && data->GetNumberOfComponents() == 1 ? data : nullptr;
-}
-
-//------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::ResolveIllustration(bool haveTCoords)
-{
-  vtkHatchingStyle* style = this->Style;
-  vtkPolyData* input = this->CurrentInput;
-  vtkImageData* lightmapImage = style->GetEffectiveLightmapImage();
-  vtkImageData* paperImage = style->GetEffectivePaperImage();
-  const char* name = style->GetLightmapArrayName(); // never null
-  const bool named = *name != '\0';
-  vtkAbstractArray* array =
-    input && named ? input->GetPointData()->GetAbstractArray(name) : nullptr;
-
-  // errors once per change of what is checked (compared field by field: nothing is
-  // allocated on unchanged frames, which this runs on)
-  IllustrationInputs seen;
-  seen.Input = input;
-  seen.InputTime = input ? input->GetMTime() : 0;
-  seen.HaveTCoords = haveTCoords;
-  seen.Lightmap = lightmapImage;
-  seen.LightmapTime = lightmapImage ? lightmapImage->GetMTime() : 0;
-  seen.Paper = paperImage;
-  seen.PaperTime = paperImage ? paperImage->GetMTime() : 0;
-  seen.PaperPlacement = style->GetPaperPlacement();
-  const bool report =
-    !(seen == this->IllustrationChecked) || name != this->IllustrationCheckedArray;
-  if (report)
-  {
-    this->IllustrationChecked = seen;
-    this->IllustrationCheckedArray = name;
-  }
-
-  this->Lightmap = 0;
-  const char* fallback = "; drawing without a lightmap (full detail) instead.";
-  if (lightmapImage)
-  {
-    if (!IsUsableImage(lightmapImage))
-    {
-      if (report)
-      {
-        vtkErrorMacro(
-          "The lightmap image is empty or has no scalars of 1 to 4 components" << fallback);
-      }
-    }
-    else if (!haveTCoords)
-    {
-      if (report)
-      {
-        vtkErrorMacro("A lightmap image is placed by the texture coordinates, and the input has "
-                      "none (use a point array for the lightmap, or generate coordinates)"
-          << fallback);
-      }
-    }
-    else
-    {
-      this->Lightmap = 2;
-    }
-  }
-  else if (named && input)
-  {
-    vtkDataArray* data = vtkDataArray::SafeDownCast(array);
-    if (!array)
-    {
-      if (report)
-      {
-        vtkErrorMacro("The input has no point array '" << name << "' for the lightmap" << fallback);
-      }
-    }
-    else if (!data)
-    {
-      if (report)
-      {
-        vtkErrorMacro("The lightmap array '" << name << "' is not numeric ("
-                                             << array->GetClassName() << ")" << fallback);
-      }
-    }
-    else if (data->GetNumberOfComponents() != 1)
-    {
-      if (report)
-      {
-        vtkErrorMacro("The lightmap array '" << name << "' has " << data->GetNumberOfComponents()
-                                             << " components; the detail has one" << fallback);
-      }
-    }
-    else
-    {
-      this->Lightmap = 1;
-    }
-  }
-
-  this->PaperImage = false;
-  this->PaperOnSurface = false;
-  if (paperImage)
-  {
-    if (!IsUsableImage(paperImage))
-    {
-      if (report)
-      {
-        vtkErrorMacro("The paper image is empty or has no scalars of 1 to 4 components; drawing "
-                      "the flat paper colour instead.");
-      }
-    }
-    else
-    {
-      this->PaperImage = true;
-      this->PaperOnSurface = style->GetPaperPlacement() == vtkHatchingStyle::PaperOnSurface;
-      if (this->PaperOnSurface && !haveTCoords)
-      {
-        this->PaperOnSurface = false;
-        if (report)
-        {
-          vtkWarningMacro("Paper on the surface is placed by the texture coordinates, and the "
-                          "input has none; the paper is placed on screen instead.");
-        }
-      }
-    }
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkHatchingPolyDataMapper::UpdateIllustrationTextures(vtkRenderer* ren)
-{
-  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  this->LightmapBound = false;
-  this->PaperBound = false;
-  if (!renWin)
-  {
-    return;
-  }
-  int size[2] = { 1, 1 };
-  if (this->Lightmap == 2)
-  {
-    if (UpdateImageTexture(this->LightmapTexture, renWin, this->Style->GetEffectiveLightmapImage(),
-          false, this->LightmapUploaded, this->LightmapUploadTime, size))
-    {
-      ++this->ImageUploadCount;
-    }
-    if (this->LightmapTexture && this->LightmapTexture->GetHandle())
-    {
-      this->LightmapTexture->Activate();
-      this->LightmapBound = true;
-    }
-  }
-  if (this->PaperImage)
-  {
-    if (UpdateImageTexture(this->PaperTexture, renWin, this->Style->GetEffectivePaperImage(), true,
-          this->PaperUploaded, this->PaperUploadTime, size))
-    {
-      ++this->ImageUploadCount;
-      this->PaperSize[0] = size[0];
-      this->PaperSize[1] = size[1];
-    }
-    if (this->PaperTexture && this->PaperTexture->GetHandle())
-    {
-      this->PaperTexture->Activate();
-      this->PaperBound = true;
-    }
-  }
-}
-
-//------------------------------------------------------------------------------
 void vtkHatchingPolyDataMapper::SetIllustrationParameters(
   vtkShaderProgram* program, vtkRenderer* ren)
 {
@@ -1808,24 +1191,25 @@ void vtkHatchingPolyDataMapper::SetIllustrationParameters(
   {
     program->SetUniformf("hatchLightmapOctaves", static_cast<float>(style->GetLightmapOctaves()));
   }
-  if (this->LightmapBound && program->IsUniformUsed("hatchLightmap"))
+  if (this->Textures->GetLightmapUnit() >= 0 && program->IsUniformUsed("hatchLightmap"))
   {
-    program->SetUniformi("hatchLightmap", this->LightmapTexture->GetTextureUnit());
+    program->SetUniformi("hatchLightmap", this->Textures->GetLightmapUnit());
   }
   if (!program->IsUniformUsed("hatchPaperImage"))
   {
     return;
   }
-  if (this->PaperBound)
+  if (this->Textures->GetPaperUnit() >= 0)
   {
-    program->SetUniformi("hatchPaperImage", this->PaperTexture->GetTextureUnit());
+    program->SetUniformi("hatchPaperImage", this->Textures->GetPaperUnit());
   }
+  const bool paperOnSurface = this->Textures->GetPaperOnSurface();
   // on screen the paper's texels follow the strokes' units in print export
   const double scale = style->GetPaperScale() *
-    (this->PaperOnSurface ? 1.0 : vtkHatchingWindowToImageFilter::GetStrokeFactor(ren));
+    (paperOnSurface ? 1.0 : vtkHatchingWindowToImageFilter::GetStrokeFactor(ren));
   float matrix[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
   float offset[2] = { 0.0f, 0.0f };
-  if (this->PaperOnSurface)
+  if (paperOnSurface)
   {
     // one image spans PaperScale texture-coordinate units
     matrix[0] = matrix[3] = static_cast<float>(1.0 / scale);
@@ -1833,8 +1217,9 @@ void vtkHatchingPolyDataMapper::SetIllustrationParameters(
   else
   {
     // one texel spans PaperScale pixels, in the whole picture's pixels when tiled
-    matrix[0] = static_cast<float>(1.0 / (scale * this->PaperSize[0]));
-    matrix[3] = static_cast<float>(1.0 / (scale * this->PaperSize[1]));
+    const int* paperSize = this->Textures->GetPaperSize();
+    matrix[0] = static_cast<float>(1.0 / (scale * paperSize[0]));
+    matrix[3] = static_cast<float>(1.0 / (scale * paperSize[1]));
     this->SetTileParameters(ren, matrix, offset);
   }
   program->SetUniform4f("hatchPaperMatrix", matrix);
