@@ -30,7 +30,8 @@ install_packages() {
   local wanted=(cmake make g++ dpkg-dev libglm-dev libeigen3-dev libsuitesparse-dev libopenblas0-pthread libosmesa6-dev libx11-dev xvfb xauth glmark2-data
     mricron-data)
   # python3-vtk9: the Python package and its tests (libvtk9-dev depends on it today)
-  [ -z "${VTK_DIR:-}" ] && wanted+=(libvtk9-dev python3-vtk9)
+  # python3-vedo: a VTK front end hatched through the object factory (a Python test)
+  [ -z "${VTK_DIR:-}" ] && wanted+=(libvtk9-dev python3-vtk9 python3-vedo)
   # the ParaView plugin's tests: ParaView 5.11 (pvbatch, headers), MPI's mpiexec
   [ "${SKIP_PARAVIEW:-0}" = 1 ] || wanted+=(paraview-dev openmpi-bin)
   local missing=()
