@@ -489,10 +489,20 @@ vtkPolyData vtkPolyDataNormals vtkProperty vtkRenderWindow vtkRenderer vtkSmartP
 vtkTexture vtkTexturedSphereSource vtkTrivialProducer""".split()
 
 
+def public_classes(source):
+    """The module's installed classes (`set(classes ...)` of Module/CMakeLists.txt): what
+    a user's program can include. Private headers may need what only the module builds
+    with (Eigen, GLM)."""
+    text = open(os.path.join(source, "Module", "CMakeLists.txt"), encoding="utf-8").read()
+    m = re.search(r"^set\(classes\s+([^)]*)\)", text, re.M)
+    if not m:
+        raise SystemExit("check_docs: no set(classes ...) in Module/CMakeLists.txt")
+    return sorted(re.findall(r"\w+", re.sub(r"#[^\n]*", "", m.group(1))))
+
+
 def cxx_harness(source, output):
     found = checked(source, ("cpp", "c++", "cxx"))
-    modules = sorted(os.path.basename(p) for p in glob.glob(os.path.join(source, "Module", "*.h"))
-                     if not p.endswith("vtkHatchingMath.h"))
+    modules = [name + ".h" for name in public_classes(source)]
     includes = ['#include "%s"' % h for h in modules] + ['#include "%s.h"' % h for h in VTK_HEADERS]
     includes += ["#include <cstdlib>", "#include <iostream>"]
     functions = []
