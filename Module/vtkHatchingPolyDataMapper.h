@@ -44,6 +44,7 @@
 #define vtkHatchingPolyDataMapper_h
 
 #include "vtkHatchingModule.h" // for export macro
+#include "vtkNew.h"            // for members
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkSmartPointer.h" // for members
 #include "vtkWeakPointer.h"  // for the last window
@@ -54,6 +55,8 @@
 
 class vtkAbstractArray;
 class vtkDataArray;
+class vtkHatchingCellAttributes;
+class vtkHatchingIllustrationTextures;
 class vtkHatchingRegionTable;
 class vtkHatchingStyle;
 class vtkImageData;
@@ -96,7 +99,7 @@ public:
    * for tests: it is rebuilt when the input, the arrays or the tone function change,
    * never for an unchanged frame.
    */
-  vtkGetMacro(CellBufferUploadCount, int);
+  int GetCellBufferUploadCount();
 
   ///@{
   /**
@@ -136,7 +139,7 @@ public:
    * its texture: the first to draw a changed pattern uploads it), and of shader
    * programs built (for tests and benchmarks: unchanged frames must leave both alone).
    */
-  vtkGetMacro(PatternUploadCount, int);
+  int GetPatternUploadCount();
   vtkGetMacro(ShaderBuildCount, int);
   ///@}
 
@@ -144,7 +147,7 @@ public:
    * Number of uploads of the lightmap and paper images: once per
    * image change and context, never for an unchanged frame.
    */
-  vtkGetMacro(ImageUploadCount, int);
+  int GetImageUploadCount();
 
 protected:
   vtkHatchingPolyDataMapper();
@@ -172,46 +175,15 @@ protected:
   /// True when the primitive being built is a surface that gets hatched.
   bool IsHatchedPrimitive(vtkActor* act) const;
 
-  /// Get the style's pattern texture for this context (uploaded if changed), bind it.
-  void UpdatePatternTexture(vtkRenderer* ren);
-
   /// The point array that sets the tone, or null (with a warning once) when unusable.
   vtkDataArray* GetToneArray();
 
-  /// Uniforms of the object-space (triplanar) coordinates.
-  void SetObjectSpaceParameters(vtkShaderProgram* program);
 
   /// The point array of curvature-aligned stroke coordinates, or null (with a warning
   /// once per input or name change) when the input has none.
   vtkDataArray* GetCurvatureCoordinates();
 
-  /// The model length of one pattern unit (ObjectUnit, or 1/512 of the bounds' diagonal),
-  /// shared by object-space and curvature-aligned coordinates.
-  void SetObjectUnitParameters(vtkShaderProgram* program);
-  ///@{
-  /**
-   * Per-cell attributes (tone from a cell array, region slots): one RGBA32F buffer
-   * texture with a texel per OpenGL primitive, indexed in the fragment shader by
-   * gl_PrimitiveID + PrimitiveIDOffset through the superclass's cell map, as VTK's
-   * mapper does cell scalars. See vtkHatchingRegionsFS.glsl.
-   */
-  /// The region array (cell array first, then point array), or null with an error once.
-  vtkAbstractArray* GetRegionArray(bool* isCellArray = nullptr);
-  /// Region slot of every VTK cell of the input; fills RegionSlotValues / Labels.
-  void ComputeRegionSlots(vtkAbstractArray* array, bool isCellArray, std::vector<float>& slots);
-  void BuildCellAttributes(vtkRenderer* ren, vtkActor* act);
-  void UpdateRegionScreens(vtkRenderer* ren);
-  void SetRegionParameters(vtkShaderProgram* program, double unit, double strokeScale);
-  /// The pattern of a region slot (its value's entry, the default past the last slot).
-  void LookUpRegionSlot(int slot, int& pattern, double& angle, double& spacing, double& intensity);
-  /// Which patterns (bit per vtkHatchingRegionTable::PatternType) the slots use.
-  int ComputeRegionPatterns();
-  ///@}
-  /// Screen-space pattern matrix and offset for tiled (magnified) rendering.
-  void SetTileParameters(vtkRenderer* ren, float matrix[4], float offset[2]);
 
-  /// The style's stroke scale times the print export's factor of `ren`.
-  double GetStrokeScale(vtkRenderer* ren) const;
 
   /// Shader-affecting choices, packed; a change rebuilds the shaders.
   int ComputeShaderKey();
@@ -222,64 +194,17 @@ protected:
   bool UseOctaves() const;
   bool UseTonalArtMap() const;
   bool UseOctaveAxes() const;
-  void SetCoherenceParameters(
-    vtkShaderProgram* program, vtkRenderer* ren, const double tileUnits[2]);
   ///@}
 
-  ///@{
-  /// Lightmap and paper texture (vtkHatchingIllustrationFS.glsl):
-  /// which the input can use (errors once per change otherwise), their shader code,
-  /// textures and uniforms.
-  void ResolveIllustration(bool haveTCoords);
-  vtkDataArray* GetLightmapArray();
-  void UpdateIllustrationTextures(vtkRenderer* ren);
-  void SetIllustrationParameters(vtkShaderProgram* program, vtkRenderer* ren);
-  int Lightmap = 0;            // 0 none, 1 point array, 2 image
-  bool PaperImage = false;     // a paper image is drawn
-  bool PaperOnSurface = false; // placed by the texture coordinates
-  bool PaperOnSurfaceBuilt = false;
-  // what the lightmap and paper checks last saw: they report once per change of it
-  struct IllustrationInputs
-  {
-    const void* Input = nullptr;
-    vtkMTimeType InputTime = 0;
-    bool HaveTCoords = false;
-    const void* Lightmap = nullptr;
-    vtkMTimeType LightmapTime = 0;
-    const void* Paper = nullptr;
-    vtkMTimeType PaperTime = 0;
-    int PaperPlacement = 0;
-    bool operator==(const IllustrationInputs& o) const
-    {
-      return this->Input == o.Input && this->InputTime == o.InputTime &&
-        this->HaveTCoords == o.HaveTCoords && this->Lightmap == o.Lightmap &&
-        this->LightmapTime == o.LightmapTime && this->Paper == o.Paper &&
-        this->PaperTime == o.PaperTime && this->PaperPlacement == o.PaperPlacement;
-    }
-  };
-  IllustrationInputs IllustrationChecked;
-  std::string IllustrationCheckedArray; // the lightmap array name of that check
-  std::string LightmapArrayBuilt;       // the array in the buffers
-  bool OctaveAxesBuilt = false;         // the buffers hold hatchTCoordMetricMC
-  vtkSmartPointer<vtkTextureObject> LightmapTexture;
-  vtkSmartPointer<vtkTextureObject> PaperTexture;
-  vtkImageData* LightmapUploaded = nullptr; // image and time of the uploads
-  vtkMTimeType LightmapUploadTime = 0;
-  vtkImageData* PaperUploaded = nullptr;
-  vtkMTimeType PaperUploadTime = 0;
-  bool LightmapBound = false;
-  bool PaperBound = false;
-  int PaperSize[2] = { 1, 1 };
-  int ImageUploadCount = 0;
-  ///@}
+  bool PaperOnSurfaceBuilt = false; // the shader places the paper by the coordinates
+  std::string LightmapArrayBuilt;   // the array in the buffers
+  bool OctaveAxesBuilt = false;     // the buffers hold hatchTCoordMetricMC
+  // the pattern, lightmap and paper textures of the draw
+  vtkNew<vtkHatchingIllustrationTextures> Textures;
 
   vtkSmartPointer<vtkHatchingStyle> Style;
   bool Hatching = true;
 
-  vtkTextureObject* ActiveTexture = nullptr; // the style's, bound while drawing
-  bool PatternTextureBound = false;          // activated for this render (sampled)
-  int PatternLevels = 0;                     // tonal art map levels of that texture
-  int PatternUploadCount = 0;
   int ShaderBuildCount = 0;
 
   int ShaderKey = -1;
@@ -320,24 +245,7 @@ protected:
   std::string WarnedCurvatureName;
   // per-cell attributes and regions
   vtkSmartPointer<vtkHatchingRegionTable> RegionTable;
-  vtkSmartPointer<vtkTextureObject> CellTexture;
-  vtkSmartPointer<vtkOpenGLBufferObject> CellBuffer;
-  vtkTextureObject* RegionScreens = nullptr; // the window's, bound while drawing
-  bool CellTone = false;                     // the tone array is a cell array
-  bool Regions = false;                      // a usable region array is drawn
-  bool CellTextureBound = false;             // activated for this render
-  bool RegionScreensBound = false;
-  std::string CellAttributeState; // what the cell buffer holds; a change rebuilds it
-  vtkTimeStamp CellAttributeTime;
-  vtkTimeStamp CellBuildTime;
-  int CellBufferUploadCount = 0;
-  std::vector<double> RegionSlotValues;      // value of each slot (numeric arrays)
-  std::vector<std::string> RegionSlotLabels; // value of each slot (string arrays)
-  bool RegionOverflow = false;               // the last slot holds the extra values
-  vtkMTimeType RegionCheckedTime = 0;        // region array validated for this time
-  std::string RegionCheckedName;
-  bool RegionArrayUsable = false;
-  int RegionPatterns = 0; // patterns in use (the shader samples only what they need)
+  vtkNew<vtkHatchingCellAttributes> Cells; // the per-cell buffer and the region slots
 
   // the window the last draw went to: the mapper's own GPU objects belong to its context
   vtkWeakPointer<vtkRenderWindow> LastWindow;
