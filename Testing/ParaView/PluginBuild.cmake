@@ -34,6 +34,14 @@ set(args -S "${SOURCE_DIR}/Plugins/ParaView" -B "${WORK_DIR}/build"
 if (PYTHON)
   list(APPEND args "-DPython3_EXECUTABLE=${PYTHON}")
 endif ()
+# a build folder configured from another source folder (the plugin's folder moved) is
+# started afresh: CMake refuses to reuse a cache made for another source
+if (EXISTS "${WORK_DIR}/build/CMakeCache.txt")
+  file(STRINGS "${WORK_DIR}/build/CMakeCache.txt" home REGEX "^CMAKE_HOME_DIRECTORY:")
+  if (NOT home STREQUAL "CMAKE_HOME_DIRECTORY:INTERNAL=${SOURCE_DIR}/Plugins/ParaView")
+    file(REMOVE_RECURSE "${WORK_DIR}/build")
+  endif ()
+endif ()
 run("${CMAKE_COMMAND}" ${args})
 run("${CMAKE_COMMAND}" --build "${WORK_DIR}/build" -j 2)
 file(GLOB_RECURSE plugin "${WORK_DIR}/build/lib/*/HatchedSurface.so")
