@@ -64,6 +64,7 @@ endforeach ()
 set(private_classes
   vtkHatchingCellAttributes
   vtkHatchingIllustrationTextures
+  vtkHatchingPointAttributes
   vtkHatchingShaderComposer
   vtkHatchingTextureCache
   vtkHatchingUniforms)

@@ -3,35 +3,24 @@
 
 #include "vtkHatchingCellAttributes.h"
 #include "vtkHatchingIllustrationTextures.h"
-#include "vtkHatchingMath.h"
+#include "vtkHatchingPointAttributes.h"
 #include "vtkHatchingRegionTable.h"
 #include "vtkHatchingShaderComposer.h"
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTextureCache.h"
 #include "vtkHatchingUniforms.h"
-#include "vtkHatchingWindowToImageFilter.h"
 
-#include "vtkAOSDataArrayTemplate.h"
 #include "vtkActor.h"
-#include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkFloatArray.h"
-#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationObjectBaseVectorKey.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpenGLBufferObject.h"
-#include "vtkOpenGLCellToVTKCellMap.h"
-#include "vtkOpenGLError.h" // also brings in the GL loader (glew in 9.1, glad in 9.4+)
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLRenderPass.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
-#include "vtkOpenGLVertexBufferObject.h"
-#include "vtkOpenGLVertexBufferObjectCache.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -41,16 +30,10 @@
 #include "vtkShader.h"
 #include "vtkShaderProgram.h"
 #include "vtkShadowMapPass.h"
-#include "vtkStringArray.h"
-#include "vtkTextureObject.h"
 #include "vtkVersion.h"
 #include "vtkWindow.h"
 
-#include <algorithm>
-#include <cmath>
-#include <cstdint>
 #include <map>
-#include <sstream>
 #include <vector>
 
 vtkStandardNewMacro(vtkHatchingPolyDataMapper);
@@ -81,135 +64,6 @@ constexpr int KeyLightmapArray = 1 << 26;
 constexpr int KeyLightmapImage = 1 << 27;
 constexpr int KeyPaperImage = 1 << 28;
 
-// Adds every triangle's metric (times its area) into the sums of its corners, metric
-// as (H_ss, H_st), H_tt being 1 - H_ss, and the areas into weight. Points xyz and
-// coordinates st of the types that the arrays hold, `pc` and `sc` components each.
-template <typename PointType, typename CoordType>
-void AddTriangleMetrics(vtkPolyData* poly, const PointType* xyz, int pc, const CoordType* st,
-  int sc, float* sum, float* weight)
-{
-  const vtkIdType n = poly->GetNumberOfPoints();
-  auto addTriangle = [&](vtkIdType i0, vtkIdType i1, vtkIdType i2)
-  {
-    const vtkIdType ids[3] = { i0, i1, i2 };
-    for (const vtkIdType id : ids)
-    {
-      if (id < 0 || id >= n)
-      {
-        return; // a malformed cell: no metric from it (and no read past the arrays)
-      }
-    }
-    glm::dvec3 p[3];
-    glm::dvec2 c[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      const PointType* x = xyz + ids[k] * pc;
-      const CoordType* t = st + ids[k] * sc;
-      p[k] = glm::dvec3(x[0], x[1], x[2]);
-      c[k] = glm::dvec2(t[0], t[1]);
-    }
-    glm::dvec3 H;
-    if (vtkHatching::TriangleTCoordMetric(p, c, H))
-    {
-      const double area = glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
-      for (const vtkIdType id : ids)
-      {
-        sum[2 * id] += static_cast<float>(area * H.x);
-        sum[2 * id + 1] += static_cast<float>(area * H.y);
-        weight[id] += static_cast<float>(area);
-      }
-    }
-  };
-  vtkIdType npts = 0;
-  const vtkIdType* pts = nullptr;
-  // polygons as fans, strips as their triangles
-  auto polys = vtk::TakeSmartPointer(poly->GetPolys()->NewIterator());
-  for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
-  {
-    polys->GetCurrentCell(npts, pts);
-    for (vtkIdType k = 2; k < npts; ++k)
-    {
-      addTriangle(pts[0], pts[k - 1], pts[k]);
-    }
-  }
-  auto strips = vtk::TakeSmartPointer(poly->GetStrips()->NewIterator());
-  for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
-  {
-    strips->GetCurrentCell(npts, pts);
-    for (vtkIdType k = 2; k < npts; ++k)
-    {
-      addTriangle(pts[k - 2], pts[k - 1], pts[k]);
-    }
-  }
-}
-
-// The values of an array of T in place, or a copy as T of an array of another type.
-template <typename T>
-const T* ValuesOf(vtkDataArray* array, std::vector<T>& copy)
-{
-  if (auto* typed = vtkAOSDataArrayTemplate<T>::FastDownCast(array))
-  {
-    return typed->GetPointer(0);
-  }
-  copy.resize(static_cast<std::size_t>(array->GetNumberOfValues()));
-  for (vtkIdType i = 0; i < array->GetNumberOfValues(); ++i)
-  {
-    copy[static_cast<std::size_t>(i)] = static_cast<T>(array->GetVariantValue(i).ToDouble());
-  }
-  return copy.data();
-}
-
-// The metric of the texture coordinates at every point (vtkHatching::TriangleTCoordMetric
-// of the triangles around it, weighted by their areas; isotropic where none has area)
-// as (H_ss, H_st) (the trace is 1), from which the vertex shader takes the per-axis
-// octaves of the style's pattern axes (vtkHatching::OctaveAxes). Computed when the
-// buffers are built, so the fragment shader takes one input instead of the position's
-// derivatives and a log2 per pixel. The sums go straight into the output (fresh memory
-// is paid for by the page on millions of points: as little of it as possible).
-void ComputeTCoordMetric(vtkPolyData* poly, vtkDataArray* tcoords, vtkFloatArray* out)
-{
-  const vtkIdType n = poly->GetNumberOfPoints();
-  out->SetNumberOfComponents(2);
-  out->SetNumberOfTuples(n);
-  float* sum = out->GetPointer(0);
-  std::fill(sum, sum + 2 * n, 0.0f);
-  std::vector<float> weight(static_cast<std::size_t>(n), 0.0f);
-  vtkDataArray* points = poly->GetPoints()->GetData();
-  const int pc = points->GetNumberOfComponents();
-  const int sc = tcoords->GetNumberOfComponents();
-  std::vector<float> floatPoints;
-  std::vector<double> doublePoints;
-  std::vector<float> floatCoords;
-  std::vector<double> doubleCoords;
-  const bool doubleP = points->GetDataType() == VTK_DOUBLE;
-  const bool doubleC = tcoords->GetDataType() == VTK_DOUBLE;
-  if (doubleP && doubleC)
-  {
-    AddTriangleMetrics(poly, ValuesOf(points, doublePoints), pc, ValuesOf(tcoords, doubleCoords),
-      sc, sum, weight.data());
-  }
-  else if (doubleP)
-  {
-    AddTriangleMetrics(poly, ValuesOf(points, doublePoints), pc, ValuesOf(tcoords, floatCoords), sc,
-      sum, weight.data());
-  }
-  else if (doubleC)
-  {
-    AddTriangleMetrics(poly, ValuesOf(points, floatPoints), pc, ValuesOf(tcoords, doubleCoords), sc,
-      sum, weight.data());
-  }
-  else
-  {
-    AddTriangleMetrics(poly, ValuesOf(points, floatPoints), pc, ValuesOf(tcoords, floatCoords), sc,
-      sum, weight.data());
-  }
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const float w = weight[static_cast<std::size_t>(i)];
-    sum[2 * i] = w > 0.0f ? sum[2 * i] / w : 0.5f; // none with area: isotropic
-    sum[2 * i + 1] = w > 0.0f ? sum[2 * i + 1] / w : 0.0f;
-  }
-}
 }
 
 namespace
@@ -274,6 +128,7 @@ vtkHatchingPolyDataMapper::vtkHatchingPolyDataMapper()
   this->Style = vtkSmartPointer<vtkHatchingStyle>::New();
   this->Cells->SetOwner(this);
   this->Textures->SetOwner(this);
+  this->Points->SetOwner(this);
 }
 
 //------------------------------------------------------------------------------
@@ -434,37 +289,7 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
 //------------------------------------------------------------------------------
 vtkDataArray* vtkHatchingPolyDataMapper::GetToneArray()
 {
-  vtkHatchingStyle* style = this->Style;
-  if (style->GetToneSource() == vtkHatchingStyle::ToneFromLight || !this->CurrentInput)
-  {
-    return nullptr;
-  }
-  vtkAbstractArray* array =
-    this->CurrentInput->GetPointData()->GetAbstractArray(style->GetToneArrayName());
-  if (!array)
-  {
-    // a cell array: one flat tone per cell, through the per-cell buffer
-    array = this->CurrentInput->GetCellData()->GetAbstractArray(style->GetToneArrayName());
-  }
-  vtkDataArray* data = vtkDataArray::SafeDownCast(array);
-  const vtkMTimeType checked = std::max(this->CurrentInput->GetMTime(), style->GetToneMTime());
-  if (!data && checked != this->WarnedToneTime)
-  {
-    this->WarnedToneTime = checked;
-    if (array)
-    {
-      vtkWarningMacro("The tone array '" << style->GetToneArrayName() << "' is not numeric ("
-                                         << array->GetClassName()
-                                         << "); the light sets the tone instead.");
-    }
-    else
-    {
-      vtkWarningMacro("The input has no point array '" << style->GetToneArrayName()
-                                                       << "' (nor cell array) for the tone; the "
-                                                          "light sets the tone instead.");
-    }
-  }
-  return data;
+  return this->Points->GetToneArray(this->CurrentInput, this->Style);
 }
 
 //------------------------------------------------------------------------------
@@ -477,55 +302,17 @@ int vtkHatchingPolyDataMapper::GetRequestedCoordinateMode()
 //------------------------------------------------------------------------------
 vtkDataArray* vtkHatchingPolyDataMapper::GetCurvatureCoordinates()
 {
-  if (!this->CurrentInput)
-  {
-    return nullptr;
-  }
-  const char* name = this->Style->GetCurvatureCoordinatesArrayName();
-  vtkAbstractArray* array = this->CurrentInput->GetPointData()->GetAbstractArray(name);
-  vtkDataArray* data = vtkDataArray::SafeDownCast(array);
-  if (data && data->GetNumberOfComponents() == 2)
-  {
-    return data;
-  }
-  if (this->GetRequestedCoordinateMode() == vtkHatchingStyle::CurvatureAligned &&
-    (this->CurrentInput->GetMTime() != this->WarnedCurvatureTime ||
-      this->WarnedCurvatureName != name))
-  {
-    this->WarnedCurvatureTime = this->CurrentInput->GetMTime();
-    this->WarnedCurvatureName = name;
-    vtkWarningMacro("Curvature-aligned strokes need the 2-component numeric point array '"
-      << name << "'" << (array ? " (the input's has the wrong type or size)" : "")
-      << " made by vtkCurvatureStrokeCoordinates (after vtkPrincipalCurvatureDirections); "
-         "the strokes are placed in object space (triplanar) instead.");
-  }
-  return nullptr;
+  return this->Points->GetCurvatureCoordinates(this->CurrentInput, this->Style,
+    this->GetRequestedCoordinateMode() == vtkHatchingStyle::CurvatureAligned);
 }
 
 //------------------------------------------------------------------------------
 bool vtkHatchingPolyDataMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act)
 {
-  // the tone attribute depends on the style's tone settings, not on the mapper's time
   const bool rebuild = this->Superclass::GetNeedToRebuildBufferObjects(ren, act);
-  // the curvature attribute is taken from the array the style names
-  if (this->CurvatureArrayBuilt != this->Style->GetCurvatureCoordinatesArrayName())
-  {
-    return true;
-  }
-  // the per-axis octave attribute, built once the shader needs it (and then kept)
-  if (this->UseOctaveAxes() && !this->OctaveAxesBuilt)
-  {
-    return true;
-  }
-  // the lightmap attribute is taken from the array the style names
-  if (this->LightmapArrayBuilt !=
-    (this->Textures->GetLightmap() == 1 ? this->Style->GetLightmapArrayName() : ""))
-  {
-    return true;
-  }
   return rebuild ||
-    (this->Tone != vtkHatchingStyle::ToneFromLight &&
-      this->Style->GetToneMTime() > this->ToneBuildTime.GetMTime()) ||
+    this->Points->NeedsRebuild(this->Style, this->UseOctaveAxes(),
+      this->Textures->GetLightmap() == 1, this->Tone != vtkHatchingStyle::ToneFromLight) ||
     this->Cells->NeedsRebuild();
 }
 
@@ -801,56 +588,19 @@ void vtkHatchingPolyDataMapper::ReplaceShaderTCoord(
 void vtkHatchingPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
 {
   vtkPolyData* poly = this->CurrentInput;
-  vtkDataArray* tcoords = poly ? poly->GetPointData()->GetTCoords() : nullptr;
-  if (tcoords && tcoords->GetNumberOfComponents() != 2 && tcoords->GetNumberOfComponents() != 3)
-  {
-    tcoords = nullptr;
-  }
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  this->VBOs->CacheDataArray("hatchTCoordMC", tcoords, renWin->GetVBOCache(), VTK_FLOAT);
-  // the per-axis octave measure of 2D patterns on those coordinates, when drawn so
-  vtkNew<vtkFloatArray> metric;
-  this->OctaveAxesBuilt = tcoords && poly && this->UseOctaveAxes();
-  if (this->OctaveAxesBuilt)
-  {
-    ComputeTCoordMetric(poly, tcoords, metric);
-  }
-  this->VBOs->CacheDataArray("hatchTCoordMetricMC",
-    this->OctaveAxesBuilt ? metric.GetPointer() : nullptr, renWin->GetVBOCache(), VTK_FLOAT);
-
-  // curvature-aligned stroke coordinates, whatever the mode (a mode change then needs
-  // no rebuild); CurrentInput is the input being built
-  this->CurvatureArrayBuilt = this->Style->GetCurvatureCoordinatesArrayName();
-  this->VBOs->CacheDataArray(
-    "hatchCurvatureMC", this->GetCurvatureCoordinates(), renWin->GetVBOCache(), VTK_FLOAT);
-
-  // tone from data: the array through the tone function, once per change
-  vtkDataArray* toneArray =
+  // tone from data through the per-point buffer, unless it is a cell array
+  vtkDataArray* pointTone =
     this->Tone != vtkHatchingStyle::ToneFromLight && !this->Cells->GetCellTone()
     ? this->GetToneArray()
     : nullptr;
-  vtkNew<vtkFloatArray> tone;
-  if (toneArray)
-  {
-    std::vector<float> values;
-    const vtkIdType nans = this->Style->MapTone(toneArray, values);
-    if (nans > 0)
-    {
-      vtkWarningMacro("The tone array '" << toneArray->GetName() << "' has " << nans
-                                         << " NaN or infinite values; they are drawn as paper.");
-    }
-    tone->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-    std::copy(values.begin(), values.end(), tone->GetPointer(0));
-  }
-  this->VBOs->CacheDataArray(
-    "hatchToneMC", toneArray ? tone.GetPointer() : nullptr, renWin->GetVBOCache(), VTK_FLOAT);
-  // the lightmap's point array
   vtkDataArray* lightmap = this->Textures->GetLightmap() == 1
     ? vtkHatchingIllustrationTextures::GetLightmapArray(poly, this->Style)
     : nullptr;
-  this->LightmapArrayBuilt = lightmap ? this->Style->GetLightmapArrayName() : "";
-  this->VBOs->CacheDataArray("hatchLightmapMC", lightmap, renWin->GetVBOCache(), VTK_FLOAT);
-  this->ToneBuildTime.Modified();
+  // curvature-aligned stroke coordinates whatever the mode (a mode change then needs no
+  // rebuild); CurrentInput is the input being built
+  this->Points->Build(this->VBOs, renWin, poly, this->Style, this->UseOctaveAxes(),
+    this->GetCurvatureCoordinates(), pointTone, lightmap);
   this->Superclass::BuildBufferObjects(ren, act);
   this->Cells->Build(renWin, this->CurrentInput, this->Style,
     this->Cells->GetCellTone() ? this->GetToneArray() : nullptr, this->CellCellMap,

@@ -57,6 +57,7 @@ class vtkAbstractArray;
 class vtkDataArray;
 class vtkHatchingCellAttributes;
 class vtkHatchingIllustrationTextures;
+class vtkHatchingPointAttributes;
 class vtkHatchingRegionTable;
 class vtkHatchingStyle;
 class vtkImageData;
@@ -178,12 +179,9 @@ protected:
   /// The point array that sets the tone, or null (with a warning once) when unusable.
   vtkDataArray* GetToneArray();
 
-
   /// The point array of curvature-aligned stroke coordinates, or null (with a warning
   /// once per input or name change) when the input has none.
   vtkDataArray* GetCurvatureCoordinates();
-
-
 
   /// Shader-affecting choices, packed; a change rebuilds the shaders.
   int ComputeShaderKey();
@@ -197,8 +195,6 @@ protected:
   ///@}
 
   bool PaperOnSurfaceBuilt = false; // the shader places the paper by the coordinates
-  std::string LightmapArrayBuilt;   // the array in the buffers
-  bool OctaveAxesBuilt = false;     // the buffers hold hatchTCoordMetricMC
   // the pattern, lightmap and paper textures of the draw
   vtkNew<vtkHatchingIllustrationTextures> Textures;
 
@@ -228,8 +224,6 @@ protected:
   bool HaveNormals = false;
   int Tone = 0;               // vtkHatchingStyle::ToneSourceType in use
   bool LightOnlyTone = false; // the lights on a white material set the tone (LightTone)
-  vtkTimeStamp ToneBuildTime;
-  vtkMTimeType WarnedToneTime = 0;
 
   // input checks, once per input change
   vtkMTimeType CheckedInputTime = 0;
@@ -239,10 +233,9 @@ protected:
   /// The coordinate mode asked for: the override, else the style's.
   int GetRequestedCoordinateMode();
 
-  // curvature-aligned coordinates: the array name in the buffers, and the last warning
-  std::string CurvatureArrayBuilt;
-  vtkMTimeType WarnedCurvatureTime = 0;
-  std::string WarnedCurvatureName;
+  // the per-point buffers (texture coordinates and their metric, curvature, tone,
+  // lightmap)
+  vtkNew<vtkHatchingPointAttributes> Points;
   // per-cell attributes and regions
   vtkSmartPointer<vtkHatchingRegionTable> RegionTable;
   vtkNew<vtkHatchingCellAttributes> Cells; // the per-cell buffer and the region slots

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkHatchingPointAttributes
+ * @brief   The per-point data the hatching shader reads, as vertex buffers.
+ *
+ * VTK's mapper passes texture coordinates only to textured actors, so the hatching
+ * shader takes its per-point inputs under its own attribute names, added to the
+ * mapper's vertex buffer group before the superclass builds it: a copy of the texture
+ * coordinates (hatchTCoordMC), their metric for per-axis octaves (hatchTCoordMetricMC,
+ * computed here, so the fragment shader needs no derivatives of it), the
+ * curvature-aligned stroke coordinates (hatchCurvatureMC), the tone array through the
+ * style's tone function (hatchToneMC) and the lightmap's point array
+ * (hatchLightmapMC). It finds the tone and curvature arrays in the input (a warning
+ * once per change when they cannot be used) and says when the buffers hold other
+ * arrays than a draw needs, so they are rebuilt only then.
+ *
+ * Errors and warnings are reported by the owner (the mapper), whose observers see
+ * them. Private to the module: not installed, not wrapped.
+ *
+ * @sa vtkHatchingPolyDataMapper vtkHatchingCellAttributes
+ */
+
+#ifndef vtkHatchingPointAttributes_h
+#define vtkHatchingPointAttributes_h
+
+#include "vtkObject.h"
+
+#include <string> // for members
+
+class vtkDataArray;
+class vtkHatchingStyle;
+class vtkOpenGLRenderWindow;
+class vtkOpenGLVertexBufferObjectGroup;
+class vtkPolyData;
+
+class vtkHatchingPointAttributes : public vtkObject
+{
+public:
+  static vtkHatchingPointAttributes* New();
+  vtkTypeMacro(vtkHatchingPointAttributes, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The object whose errors and warnings these are (not referenced).
+  void SetOwner(vtkObject* owner) { this->Owner = owner; }
+
+  /**
+   * The numeric point array (else cell array) of `input` that sets the tone, or null:
+   * with the tone from the light, or with a warning once per change when the array is
+   * missing or not numeric.
+   */
+  vtkDataArray* GetToneArray(vtkPolyData* input, vtkHatchingStyle* style);
+
+  /**
+   * The style's 2-component numeric point array of curvature-aligned stroke
+   * coordinates, or null (with a warning once per input or name change when `warn`).
+   */
+  vtkDataArray* GetCurvatureCoordinates(vtkPolyData* input, vtkHatchingStyle* style, bool warn);
+
+  /**
+   * The buffers hold other arrays than a draw with `style` needs: `octaveAxes` (the
+   * texture coordinates' metric), `lightmapArray` (the lightmap's point array),
+   * `toneFromData` (the tone through the tone function).
+   */
+  bool NeedsRebuild(
+    vtkHatchingStyle* style, bool octaveAxes, bool lightmapArray, bool toneFromData) const;
+
+  /**
+   * Put the arrays of `input` into `vbos` (through `window`'s buffer cache): the
+   * texture coordinates and, with `octaveAxes`, their metric; `curvature`;
+   * `pointTone` through the style's tone function; `lightmap`. Null arrays are left out.
+   */
+  void Build(vtkOpenGLVertexBufferObjectGroup* vbos, vtkOpenGLRenderWindow* window,
+    vtkPolyData* input, vtkHatchingStyle* style, bool octaveAxes, vtkDataArray* curvature,
+    vtkDataArray* pointTone, vtkDataArray* lightmap);
+
+protected:
+  vtkHatchingPointAttributes();
+  ~vtkHatchingPointAttributes() override;
+
+  vtkObject* Owner = nullptr;
+  std::string CurvatureArrayBuilt; // the arrays in the buffers
+  std::string LightmapArrayBuilt;
+  bool OctaveAxesBuilt = false;
+  vtkTimeStamp ToneBuildTime;
+  vtkMTimeType WarnedToneTime = 0;
+  vtkMTimeType WarnedCurvatureTime = 0;
+  std::string WarnedCurvatureName;
+
+private:
+  vtkHatchingPointAttributes(const vtkHatchingPointAttributes&) = delete;
+  void operator=(const vtkHatchingPointAttributes&) = delete;
+};
+
+#endif
