@@ -88,26 +88,6 @@ bool Compiles(vtkOpenGLRenderWindow* renWin, std::map<vtkShader::Type, vtkShader
   return renWin->GetShaderCache()->ReadyShaderProgram(copies) != nullptr;
 }
 
-// A vtkShadowMapPass is among the render passes drawing `act` (they list themselves
-// in its property keys while they render).
-bool UnderShadowMapPass(vtkActor* act)
-{
-  vtkInformation* keys = act->GetPropertyKeys();
-  vtkInformationObjectBaseVectorKey* passes = vtkOpenGLRenderPass::RenderPasses();
-  if (!keys || !keys->Has(passes))
-  {
-    return false;
-  }
-  for (int i = 0; i < keys->Length(passes); ++i)
-  {
-    if (vtkShadowMapPass::SafeDownCast(keys->Get(passes, i)))
-    {
-      return true;
-    }
-  }
-  return false;
-}
-
 // A program that compiles and draws nothing (the superclass needs one).
 void SetEmptyProgram(std::map<vtkShader::Type, vtkShader*>& shaders)
 {
@@ -462,22 +442,6 @@ void vtkHatchingPolyDataMapper::BuildShaders(
 {
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   this->HatchedShaderBuilt = false;
-  // vtkShadowMapPass adds code reading vertexVC to the lighting code, and VTK declares
-  // vertexVC only for lit surfaces: an unlit surface under it does not compile, with
-  // VTK's own mapper either (VTK 9.1)
-  if (this->IsHatchedPrimitive(act) && !act->GetProperty()->GetLighting() &&
-    UnderShadowMapPass(act))
-  {
-    if (!this->WarnedUnlitShadows)
-    {
-      this->WarnedUnlitShadows = true;
-      vtkWarningMacro("An unlit surface under vtkShadowMapPass cannot be drawn (VTK's "
-                      "shadow code needs its lighting code): the surface is left out. "
-                      "Turn lighting on to draw it with shadows.");
-    }
-    SetEmptyProgram(shaders);
-    return;
-  }
   // the primitive being built is bound (LastBoundBO), its light complexity known
   this->HatchedShaderBuilt = this->IsHatchedPrimitive(act);
   if (this->HatchedShaderBuilt)
@@ -515,6 +479,39 @@ void vtkHatchingPolyDataMapper::BuildShaders(
   }
   vtkErrorMacro("VTK's own shader for this draw failed to compile as well; it is left out.");
   SetEmptyProgram(shaders);
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::ReplaceShaderRenderPass(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act, bool prePass)
+{
+  // vtkShadowMapPass dims the lights in VTK's lighting code, and its code reads
+  // vertexVC, which VTK declares only for lit draws: an unlit draw under it does not
+  // compile (VTK 9.1's own mapper then crashes). Unlit, there is no light to dim, so the
+  // shadow pass is left out of this draw's shader (its uniforms then go unused) and the
+  // other passes edit it as usual.
+  vtkInformation* keys = act->GetPropertyKeys();
+  vtkInformationObjectBaseVectorKey* passes = vtkOpenGLRenderPass::RenderPasses();
+  std::vector<vtkObjectBase*> shadowPasses;
+  if (!act->GetProperty()->GetLighting() && keys && keys->Has(passes))
+  {
+    for (int i = 0; i < keys->Length(passes); ++i)
+    {
+      if (vtkShadowMapPass::SafeDownCast(keys->Get(passes, i)))
+      {
+        shadowPasses.push_back(keys->Get(passes, i));
+      }
+    }
+  }
+  for (vtkObjectBase* pass : shadowPasses)
+  {
+    passes->Remove(keys, pass);
+  }
+  this->Superclass::ReplaceShaderRenderPass(shaders, ren, act, prePass);
+  for (vtkObjectBase* pass : shadowPasses)
+  {
+    passes->Append(keys, pass); // the pass removes itself when it is done
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -159,6 +159,9 @@ protected:
   void RenderPieceFinish(vtkRenderer* ren, vtkActor* act) override;
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   bool GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
+  /// Leaves vtkShadowMapPass out of unlit draws (it needs the lighting code).
+  void ReplaceShaderRenderPass(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
+    vtkActor* act, bool prePass) override;
   void ReplaceShaderLight(
     std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void ReplaceShaderTCoord(
@@ -213,7 +216,6 @@ protected:
   /// The composer's state for the primitive being built, from the style, the input and
   /// VTK's state (light complexity, vertex buffer components, edges).
   void ComputeShaderState(vtkRenderer* ren, vtkActor* act);
-  bool WarnedUnlitShadows = false;
   bool ShaderFailed() const;
   // the tone curve's code is in the shader from the first frame with a gamma or a curve
   // on, and stays (see ComputeShaderKey)

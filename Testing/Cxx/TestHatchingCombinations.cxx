@@ -21,10 +21,11 @@
 // - the sphere draws ink (more than 60 pixels darker than 0.35) and paper (more than 60
 //   pixels whose every channel is above 0.7) on a green background that is neither;
 // - a second frame builds no shader and uploads no pattern, image or cell buffer.
-// One combination cannot work: an unlit surface under vtkShadowMapPass (VTK's shadow
-// code reads the lighting code's vertexVC; VTK's own mapper does not compile it and
-// crashes in VTK 9.1). Rows with it must give the mapper's warning naming
-// vtkShadowMapPass and no other message, and leave the surface out (no ink).
+// Rows with an unlit surface under vtkShadowMapPass (whose code reads the lighting
+// code's vertexVC: VTK 9.1's own mapper does not compile it and crashes) must draw,
+// with no message, but only ink is asserted for them: some of these combinations are
+// dark without the pass too (TestIllustrationShadows asserts that an unlit draw is the
+// same with and without the pass).
 // It fails if a combination emits a declaration twice (a compile error) or if the
 // fallback of a failed compile draws the surface unhatched (no ink pattern).
 #include "vtkHatchingOutlinePass.h"
@@ -567,17 +568,15 @@ int TestHatchingCombinations(int argc, char* argv[])
       paperPixels += std::min(cr, std::min(cg, cb)) > 0.7 ? 1 : 0;
     }
     bool rowOk = true;
-    const bool invalid = row[Shadows] == 1 && row[Lighting] == 1;
-    const bool warned = mapperErrors->GetWarning() &&
-      mapperErrors->GetWarningMessage().find("vtkShadowMapPass") != std::string::npos;
-    rowOk &= Check((invalid ? warned : !mapperErrors->GetWarning()) && !mapperErrors->GetError() &&
+    rowOk &= Check(!mapperErrors->GetWarning() && !mapperErrors->GetError() &&
         !windowErrors->GetError() && !windowErrors->GetWarning() && output->Messages.empty(),
-      name + (invalid ? ": the shadow warning alone" : ": no message") +
+      name + ": no message" +
         (output->Messages.empty() ? std::string() : ", got: " + output->Messages.substr(0, 600)) +
         mapperErrors->GetErrorMessage() + mapperErrors->GetWarningMessage() +
         windowErrors->GetErrorMessage() + windowErrors->GetWarningMessage());
-    rowOk &= Check(invalid ? ink < 20 : ink > 60 && paperPixels > 60,
-      name + (invalid ? ": left out" : ": ink and paper") + " (" + std::to_string(ink) +
+    const bool unlitShadows = row[Shadows] == 1 && row[Lighting] == 1;
+    rowOk &= Check(ink > 60 && (unlitShadows || paperPixels > 60),
+      name + (unlitShadows ? ": drawn" : ": ink and paper") + " (" + std::to_string(ink) +
         " ink pixels, " + std::to_string(paperPixels) + " paper pixels)");
     rowOk &= Check(first == second,
       name + ": the second frame rebuilds nothing (shaders " + std::to_string(first.Shaders) +

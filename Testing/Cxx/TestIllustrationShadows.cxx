@@ -8,7 +8,11 @@
 // centre of the sphere's shadow (computed from the light direction) and at a lit
 // point of the floor, with and without the pass: in the shadow it must rise by more
 // than 0.3 (about the light's share of the tone), at the lit point stay within 0.05.
-// The picture is also compared with a baseline.
+// The picture is also compared with a baseline. Then the sphere's lighting is turned
+// off (and its colour made grey, so that it hatches): under the pass it must draw,
+// hatched (ink and paper in the middle of its disc) and with VTK's own shading
+// (hatching off), with no error or warning from any object, and its pixels there must
+// be those it has without the pass (an unlit surface has no light for a shadow to dim).
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTestUtilities.h"
@@ -24,8 +28,12 @@
 #include "vtkSequencePass.h"
 #include "vtkShadowMapBakerPass.h"
 #include "vtkShadowMapPass.h"
+#include "vtkTestErrorObserver.h"
+
+#include "vtkOutputWindow.h"
 
 #include <cmath>
+#include <vector>
 
 using vtkHatchingTest::Check;
 using vtkHatchingTest::Num;
@@ -115,6 +123,63 @@ int TestIllustrationShadows(int argc, char* argv[])
   ok &= Check(std::abs(litAfter - litBefore) < 0.05,
     "a lit point of the floor keeps its tone: ink " + Num(litBefore) + " -> " + Num(litAfter));
   const int result = vtkRegressionTestImage(scene.Window);
+
+  // the sphere unlit: drawn under the pass as without it
+  {
+    vtkNew<vtkTest::ErrorObserver> observer;
+    for (vtkObject* object : std::vector<vtkObject*>{
+           scene.Mapper, floorMapper, scene.Window, shadows, vtkOutputWindow::GetInstance() })
+    {
+      object->AddObserver(vtkCommand::ErrorEvent, observer);
+      object->AddObserver(vtkCommand::WarningEvent, observer);
+    }
+    scene.Actor->GetProperty()->LightingOff();
+    scene.Actor->GetProperty()->SetColor(0.5, 0.5, 0.5);
+    int centre[2];
+    const double sphereCentre[3] = { 0.0, 1.0, 0.0 };
+    ToDisplay(scene.Renderer, sphereCentre, centre);
+    // the pixels of a box inside the sphere's disc
+    auto same = [&](vtkImageData* a, vtkImageData* b)
+    {
+      long differing = 0;
+      for (int y = centre[1] - 12; y <= centre[1] + 12; ++y)
+      {
+        for (int x = centre[0] - 12; x <= centre[0] + 12; ++x)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            differing += a->GetScalarComponentAsDouble(x, y, 0, c) !=
+              b->GetScalarComponentAsDouble(x, y, 0, c);
+          }
+        }
+      }
+      return differing;
+    };
+    for (const bool hatching : { true, false })
+    {
+      const std::string what = hatching ? "an unlit hatched sphere" : "an unlit sphere, stock";
+      scene.Mapper->SetHatching(hatching);
+      scene.Window->Render();
+      scene.Window->Render();
+      auto unlitShadowed = vtkHatchingTest::Capture(scene.Window);
+      scene.Renderer->SetPass(nullptr);
+      scene.Window->Render();
+      auto unlitPlain = vtkHatchingTest::Capture(scene.Window);
+      scene.Renderer->SetPass(cameraPass);
+      const double ink = vtkHatchingTest::MeanInk(
+        unlitShadowed, centre[0] - 12, centre[0] + 12, centre[1] - 12, centre[1] + 12);
+      ok &= Check(hatching ? ink > 0.05 && ink < 0.95 : true,
+        what + " under the pass draws ink and paper (ink " + Num(ink) + ")");
+      ok &= Check(same(unlitShadowed, unlitPlain) == 0,
+        what + ": the same pixels with and without the pass (" +
+          Num(same(unlitShadowed, unlitPlain)) + " differ)");
+    }
+    ok &= Check(!observer->GetError() && !observer->GetWarning(),
+      "unlit under the pass: no error or warning" +
+        (observer->GetError() || observer->GetWarning()
+            ? ": " + observer->GetErrorMessage() + observer->GetWarningMessage()
+            : std::string()));
+  }
   scene.Renderer->SetPass(nullptr);
   cameraPass->ReleaseGraphicsResources(scene.Window);
   shadows->ReleaseGraphicsResources(scene.Window);
