@@ -29,20 +29,6 @@ if (UNPACKED)
   set(paraview_dir "${WORK_DIR}/prefix/lib/${arch}/cmake/${config_name}")
 endif ()
 
-# a build folder configured from another source folder (the plugin was moved) makes
-# CMake refuse to configure: start that one afresh
-set(cache "${WORK_DIR}/build/CMakeCache.txt")
-if (EXISTS "${cache}")
-  file(STRINGS "${cache}" home REGEX "^CMAKE_HOME_DIRECTORY:INTERNAL=")
-  string(REPLACE "CMAKE_HOME_DIRECTORY:INTERNAL=" "" home "${home}")
-  get_filename_component(wanted "${SOURCE_DIR}/Plugins/ParaView" REALPATH)
-  get_filename_component(home "${home}" REALPATH)
-  if (NOT home STREQUAL wanted)
-    message(STATUS "PluginBuild: ${WORK_DIR}/build was configured from ${home}; building afresh")
-    file(REMOVE_RECURSE "${WORK_DIR}/build")
-  endif ()
-endif ()
-
 set(args -S "${SOURCE_DIR}/Plugins/ParaView" -B "${WORK_DIR}/build"
   "-DParaView_DIR=${paraview_dir}" -DCMAKE_BUILD_TYPE=Release)
 if (PYTHON)
