@@ -53,53 +53,79 @@ float hatchPaperAmount(float I)
   return hatchPaperAt(hatchTCoordVSOutput, I);
 }
 #elif defined(HATCH_COORDINATES_OBJECT)
-// triplanar: three axis-aligned projections of the model coordinates, blended by the
-// normal. Each projection is thresholded on its own and their paper amounts are
-// blended, so every blend zone keeps the tone (each projection draws 1 - I ink).
+// Triplanar: three axis-aligned projections of the model coordinates. A fragment draws
+// the projection its normal faces most (axis a) and, in a narrow band where the next
+// axis b faces it almost as much, blends in b's, half and half where the two are equal
+// (so the picture is continuous where a and b trade places). Each projection draws
+// 1 - I ink and their paper amounts are blended, so the tone holds in the bands too.
+// Two projections instead of three, and outside the bands the second has no weight.
 in vec3 hatchPositionVSOutput;
 #if defined(HATCH_HAVE_NORMALS)
 in vec3 hatchNormalVSOutput;
 #endif
 flat in float hatchObjectScaleVSOutput; // model units -> coordinate units (flat: see vtkHatchingToneFS)
 #define hatchObjectScale hatchObjectScaleVSOutput
+// width of the blend bands: b is blended in where |n_b| > (1 - band) |n_a|
+#define HATCH_TRIPLANAR_BAND 0.2
+
+// the 2D coordinates of v in the projection along axis 0 (x), 1 (y) or 2 (z)
+vec2 hatchProject(vec3 v, float axis)
+{
+  return axis < 0.5 ? v.yz : (axis < 1.5 ? v.zx : v.xy);
+}
+
 float hatchPaperAmount(float I)
 {
   vec3 p = hatchPositionVSOutput * hatchObjectScale;
 #if defined(HATCH_HAVE_NORMALS)
-  vec3 n = abs(normalize(hatchNormalVSOutput));
+  vec3 n = abs(hatchNormalVSOutput); // only ratios of its components are used
 #else
-  vec3 n = abs(normalize(cross(dFdx(hatchPositionVSOutput), dFdy(hatchPositionVSOutput))));
+  vec3 n = abs(cross(dFdx(hatchPositionVSOutput), dFdy(hatchPositionVSOutput)));
 #endif
-  // n^8: narrow blend zones (each shows two patterns at partial strength)
-  vec3 w = n * n;
-  w = w * w;
-  w = w * w;
-  w /= (w.x + w.y + w.z);
-  // all three are evaluated every time, so fwidth stays in uniform control flow
+  // a: the largest component, b: the middle one
+  float na = max(n.x, max(n.y, n.z));
+  float nb = n.x + n.y + n.z - na - min(n.x, min(n.y, n.z));
+  float a = n.x >= na ? 0.0 : (n.y >= na ? 1.0 : 2.0);
+  float b = a == 0.0 ? (n.y >= n.z ? 1.0 : 2.0)
+                     : (a == 1.0 ? (n.x >= n.z ? 0.0 : 2.0) : (n.x >= n.y ? 0.0 : 1.0));
+  float t = 0.5 * smoothstep(1.0 - HATCH_TRIPLANAR_BAND, 1.0, nb / max(na, 1e-30));
 #if defined(HATCH_OCTAVES) && !defined(HATCH_REGIONS) && !defined(HATCH_TONAL_ART_MAP)
-  // Scale coherence: one octave and one pair of ink coverages for all three, those of
-  // the projection that faces the normal most (exact where it is drawn alone; in the
-  // blend zones the other projection follows it). Its derivatives come from the
-  // position's, selected per pixel: a selected coordinate would jump where the choice
-  // changes within a pixel quad, its derivative does not. This does the octave choice
-  // and the coverage table once instead of three times.
+  // Scale coherence: one octave and one pair of ink coverages for both projections,
+  // from their screen frequencies blended like their pictures (a's alone outside the
+  // bands, the mean where a and b trade places: continuous everywhere but near the
+  // corners where three axes face the normal alike). The derivatives come from the
+  // position's, projected per pixel: a projected coordinate jumps where the projection
+  // changes within a pixel quad, its derivative does not.
   vec3 dpx = dFdx(p);
   vec3 dpy = dFdy(p);
-  bool facesX = w.x >= max(w.y, w.z);
-  bool facesY = !facesX && w.y >= w.z;
-  vec2 dx = facesX ? dpx.yz : (facesY ? dpx.zx : dpx.xy);
-  vec2 dy = facesX ? dpy.yz : (facesY ? dpy.zx : dpy.xy);
-  vec4 o = hatchOctaveOf(hatchPatternVector(dx), hatchPatternVector(dy));
+  vec2 extra;
+  float ra = hatchOctaveRateOf(
+    hatchPatternVector(hatchProject(dpx, a)), hatchPatternVector(hatchProject(dpy, a)), extra);
+  float rb = hatchOctaveRateOf(
+    hatchPatternVector(hatchProject(dpx, b)), hatchPatternVector(hatchProject(dpy, b)), extra);
+  vec4 o = hatchOctaveLevel(mix(ra, rb, t), extra);
   vec2 ink = hatchOctaveInk(I, o.y);
-  float x = hatchOctavePaperAt(hatchPatternVector(p.yz) + hatchPatternOffset, o, ink);
-  float y = hatchOctavePaperAt(hatchPatternVector(p.zx) + hatchPatternOffset, o, ink);
-  float z = hatchOctavePaperAt(hatchPatternVector(p.xy) + hatchPatternOffset, o, ink);
+  // a neighbour in the pixel quad that draws another projection or octave gives no slope
+  // (hatchOctaveSlope)
+  float ca = a + 4.0 * o.x;
+  float cb = b + 4.0 * o.x;
+  vec2 va = vec2(equal(vec2(dFdx(ca), dFdy(ca)), vec2(0.0)));
+  vec2 vb = vec2(equal(vec2(dFdx(cb), dFdy(cb)), vec2(0.0)));
+  float pa =
+    hatchOctavePaperAtValid(hatchPatternVector(hatchProject(p, a)) + hatchPatternOffset, o, ink, va);
+  float pb =
+    hatchOctavePaperAtValid(hatchPatternVector(hatchProject(p, b)) + hatchPatternOffset, o, ink, vb);
+  return mix(pa, pb, t);
 #else
+  // each projection on its own (its own fwidth), all three in uniform control flow so
+  // that their derivatives are continuous; the weights are those of a and b
+  vec3 w = vec3(a == 0.0 ? 1.0 - t : (b == 0.0 ? t : 0.0),
+    a == 1.0 ? 1.0 - t : (b == 1.0 ? t : 0.0), a == 2.0 ? 1.0 - t : (b == 2.0 ? t : 0.0));
   float x = hatchPaperAt(p.yz, I);
   float y = hatchPaperAt(p.zx, I);
   float z = hatchPaperAt(p.xy, I);
-#endif
   return w.x * x + w.y * y + w.z * z;
+#endif
 }
 #elif defined(HATCH_COORDINATES_CURVATURE)
 // curvature-aligned: the stroke coordinates (u, v) of vtkCurvatureStrokeCoordinates, in

@@ -32,26 +32,25 @@ uniform float hatchOctaveTable[HATCH_OCTAVE_ROWS * HATCH_OCTAVE_COLUMNS];
 in float hatchOctaveAxesVSOutput;
 #endif
 
-// Octave k (x), blend f (y) and the extra octaves of each axis (zw) of pattern
-// coordinates whose screen derivatives are dx and dy (dFdx(st), dFdy(st), or what the
-// triplanar mode shares among its projections). The line screen goes by the change of st.y
-// alone (across its lines; a stretch along them does not show). A 2D pattern follows
-// its more compressed axis on screen (no moire); on a mesh's texture coordinates
-// (HATCH_OCTAVE_AXES) the axis along which the coordinates change more slowly on the
-// surface itself (a sphere's u near the poles) is drawn at 2^n times that frequency, n
-// the rounded log2 of the ratio of |grad s| and |grad t| measured on the surface (per
-// triangle from its positions, averaged per vertex by the mapper: the ratio does not
-// depend on the view), so dots stay round and strokes keep their length instead of
-// being stretched n octaves long. n does not change with the zoom or the view, so these
-// still only blend octaves; it steps on fixed lines of the surface (where the
-// interpolated ratio crosses a half octave), where the finer side holds every stroke
+// The screen frequency that picks the octave, of pattern coordinates whose screen
+// derivatives are dx and dy (dFdx(st), dFdy(st), or what the triplanar mode shares among
+// its projections), and the extra octaves of each axis. The line screen goes by the
+// change of st.y alone (across its lines; a stretch along them does not show). A 2D
+// pattern follows its more compressed axis on screen (no moire); on a mesh's texture
+// coordinates (HATCH_OCTAVE_AXES) the axis along which the coordinates change more
+// slowly on the surface itself (a sphere's u near the poles) is drawn at 2^n times that
+// frequency, n the rounded log2 of the ratio of |grad s| and |grad t| measured on the
+// surface (per triangle from its positions, averaged per vertex by the mapper: the
+// ratio does not depend on the view), so dots stay round and strokes keep their length
+// instead of being stretched n octaves long. n does not change with the zoom or the
+// view, so these still only blend octaves; it steps on fixed lines of the surface (where
+// the interpolated ratio crosses a half octave), where the finer side holds every stroke
 // of the coarser one (integer multiples of a tile tile the same).
-vec4 hatchOctaveOf(vec2 dx, vec2 dy)
+float hatchOctaveRateOf(vec2 dx, vec2 dy, out vec2 extra)
 {
-  vec2 extra = vec2(0.0);
-#if !defined(HATCH_OCTAVE_FIXED)
+  extra = vec2(0.0);
 #if defined(HATCH_LINE_SCREEN)
-  float rate = length(vec2(dx.y, dy.y));
+  return length(vec2(dx.y, dy.y));
 #else
 #if defined(HATCH_OCTAVE_AXES)
   // the axis whose coordinate changes more slowly along the surface gets the rounded
@@ -64,8 +63,15 @@ vec4 hatchOctaveOf(vec2 dx, vec2 dy)
 #else
   vec2 rates = sqrt(dx * dx + dy * dy);
 #endif
-  float rate = max(rates.x, rates.y);
+  return max(rates.x, rates.y);
 #endif
+}
+
+// Octave k (x), blend f (y) and the extra octaves of each axis (zw) at screen frequency
+// `rate` (hatchOctaveRateOf).
+vec4 hatchOctaveLevel(float rate, vec2 extra)
+{
+#if !defined(HATCH_OCTAVE_FIXED)
   float L = clamp(log2(hatchOctaveRate / max(rate, 1e-12)), -40.0, 40.0);
 #else
   float L = 0.0; // a lightmap without scale coherence: the pattern's own size
@@ -78,6 +84,14 @@ vec4 hatchOctaveOf(vec2 dx, vec2 dy)
   L = abs(L - n) < 1e-3 ? n : L;
   float k = floor(L);
   return vec4(k, L - k, extra);
+}
+
+// the octave of pattern coordinates whose screen derivatives are dx and dy
+vec4 hatchOctaveOf(vec2 dx, vec2 dy)
+{
+  vec2 extra;
+  float rate = hatchOctaveRateOf(dx, dy, extra);
+  return hatchOctaveLevel(rate, extra);
 }
 
 // g of the union at coverage c and blend f (bilinear in the table)
@@ -99,18 +113,15 @@ float hatchOctaveCoverage(float c, float f)
 #endif
 }
 
-// Paper amount of one octave's value T at ink coverage a: hatchRamp, w wide in T: the
-// pattern's change across one pixel (antialiased; the length of its gradient, so edges
-// are one pixel wide in every direction) or 1/c.
-float hatchOctaveThreshold(float T, float a)
+// Paper amount of one octave's value T at ink coverage a with a ramp w wide in T
+// (hatchRamp), or 1/c wide for the calibrated threshold.
+float hatchOctaveThresholdWidth(float T, float a, float w)
 {
 #if defined(HATCH_THRESHOLD_SEED)
   return hatchThresholdSeed(T, 1.0 - a, hatchSharpness);
 #else
-#if defined(HATCH_THRESHOLD_ANTIALIASED)
-  float w = max(length(vec2(dFdx(T), dFdy(T))), 1e-4);
-#else
-  float w = 1.0 / hatchSharpness;
+#if !defined(HATCH_THRESHOLD_ANTIALIASED)
+  w = 1.0 / hatchSharpness;
 #endif
   float paper = hatchRamp(T, a, w);
 #if defined(HATCH_HALFTONE) && defined(HATCH_THRESHOLD_ANTIALIASED)
@@ -119,6 +130,23 @@ float hatchOctaveThreshold(float T, float a)
 #endif
   return paper;
 #endif
+}
+
+// The change of a sampled pattern value T across one pixel: the length of its gradient,
+// so edges are one pixel wide in every direction. `valid` zeroes a direction in which
+// the neighbour pixel sampled another projection or octave (its difference would be
+// the jump between two patterns, not the pattern's slope: a wide ramp, a grey or dark
+// seam); with neither left the threshold is a step there, a line of pixels.
+float hatchOctaveSlope(float T, vec2 valid)
+{
+  return length(vec2(dFdx(T), dFdy(T)) * valid);
+}
+
+// Paper amount of one octave's value T at ink coverage a: the ramp a pixel wide
+// (antialiased) or 1/c wide.
+float hatchOctaveThreshold(float T, float a)
+{
+  return hatchOctaveThresholdWidth(T, a, hatchOctaveSlope(T, vec2(1.0)));
 }
 
 // the frequency of octave k of each axis, 2^(k + extra)
@@ -143,15 +171,16 @@ vec2 hatchOctaveInk(float I, float f)
 }
 
 // paper amount of the octave-blended pattern at st, with octave o (hatchOctaveOf) and ink
-// coverages ink (hatchOctaveInk)
-float hatchOctavePaperAt(vec2 st, vec4 o, vec2 ink)
+// coverages ink (hatchOctaveInk); `valid` as in hatchOctaveSlope
+float hatchOctavePaperAtValid(vec2 st, vec4 o, vec2 ink, vec2 valid)
 {
 #if defined(HATCH_LINE_SCREEN)
   float s = exp2(o.x);
   // every octave has a line at st.y = 0, so octave k + 1 holds octave k's lines
   float tk = abs(2.0 * fract(s * st.y + 0.5) - 1.0);
   float tk1 = abs(2.0 * fract(2.0 * s * st.y + 0.5) - 1.0);
-#elif defined(HATCH_HALFTONE)
+#else
+#if defined(HATCH_HALFTONE)
   vec2 s = hatchOctaveScale(o);
   // texture screens: dots and crossings at integer points of every octave (texel x of
   // the tile holds u = x / 64, the dot centre is at u = 1/2)
@@ -165,10 +194,16 @@ float hatchOctavePaperAt(vec2 st, vec4 o, vec2 ink)
   float tk = textureLod(hatchPattern, s * st, 0.0).r;
   float tk1 = textureLod(hatchPattern, 2.0 * s * st, 0.0).r;
 #endif
-  float pk = hatchOctaveThreshold(tk, ink.x);
-  float pk1 = hatchOctaveThreshold(tk1, ink.y);
+#endif
+  float pk = hatchOctaveThresholdWidth(tk, ink.x, hatchOctaveSlope(tk, valid));
+  float pk1 = hatchOctaveThresholdWidth(tk1, ink.y, hatchOctaveSlope(tk1, valid));
   // ink where either octave is ink
   return pk * pk1;
+}
+
+float hatchOctavePaperAt(vec2 st, vec4 o, vec2 ink)
+{
+  return hatchOctavePaperAtValid(st, o, ink, vec2(1.0));
 }
 
 // paper amount of the octave-blended pattern at st for intensity I
