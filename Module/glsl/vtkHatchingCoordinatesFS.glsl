@@ -66,7 +66,7 @@ in vec3 hatchNormalVSOutput;
 flat in float hatchObjectScaleVSOutput; // model units -> coordinate units (flat: see vtkHatchingToneFS)
 #define hatchObjectScale hatchObjectScaleVSOutput
 // width of the blend bands: b is blended in where |n_b| > (1 - band) |n_a|
-#define HATCH_TRIPLANAR_BAND 0.2
+#define HATCH_TRIPLANAR_BAND 0.1
 
 // the 2D coordinates of v in the projection along axis 0 (x), 1 (y) or 2 (z)
 vec2 hatchProject(vec3 v, float axis)

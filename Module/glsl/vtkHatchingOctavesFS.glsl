@@ -176,9 +176,11 @@ float hatchOctavePaperAtValid(vec2 st, vec4 o, vec2 ink, vec2 valid)
 {
 #if defined(HATCH_LINE_SCREEN)
   float s = exp2(o.x);
-  // every octave has a line at st.y = 0, so octave k + 1 holds octave k's lines
+  // every octave has a line at st.y = 0, so octave k + 1 holds octave k's lines; its
+  // triangle wave at twice the frequency is a function of octave k's,
+  // |2 fract(2 x + 1/2) - 1| = 1 - |1 - 2 |2 fract(x + 1/2) - 1||
   float tk = abs(2.0 * fract(s * st.y + 0.5) - 1.0);
-  float tk1 = abs(2.0 * fract(2.0 * s * st.y + 0.5) - 1.0);
+  float tk1 = 1.0 - abs(1.0 - 2.0 * tk);
 #else
 #if defined(HATCH_HALFTONE)
   vec2 s = hatchOctaveScale(o);
