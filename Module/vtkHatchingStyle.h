@@ -89,8 +89,9 @@ public:
     TextureCoordinates = 0,
     /// Fixed to the paper, in pixels: strokes do not follow the surface.
     ScreenSpace = 1,
-    /// Triplanar: three axis-aligned projections of the model coordinates blended by
-    /// the normal. Needs no texture coordinates; strokes stay on the surface.
+    /// Triplanar: axis-aligned projections of the model coordinates, the one the normal
+    /// faces most, two blended in narrow bands where they trade places. Needs no
+    /// texture coordinates; strokes stay on the surface.
     ObjectSpace = 2,
     /// Strokes along the principal curvature directions: the point array
     /// CurvatureCoordinatesArrayName (made by vtkCurvatureStrokeCoordinates), in model
