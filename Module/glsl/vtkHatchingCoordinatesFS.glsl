@@ -55,10 +55,9 @@ float hatchPaperAmount(float I)
 #elif defined(HATCH_COORDINATES_OBJECT)
 // Triplanar: three axis-aligned projections of the model coordinates. A fragment draws
 // the projection its normal faces most (axis a) and, in a narrow band where the next
-// axis b faces it almost as much, blends in b's, half and half where the two are equal
-// (so the picture is continuous where a and b trade places). Each projection draws
-// 1 - I ink and their paper amounts are blended, so the tone holds in the bands too.
-// Two projections instead of three, and outside the bands the second has no weight.
+// axis b faces it almost as much, b's on a share t of the pixels, half where the two
+// are equal (so the picture is continuous where a and b trade places). Each projection
+// draws 1 - I ink, so the tone holds in the bands too.
 in vec3 hatchPositionVSOutput;
 #if defined(HATCH_HAVE_NORMALS)
 in vec3 hatchNormalVSOutput;
@@ -105,17 +104,20 @@ float hatchPaperAmount(float I)
     hatchPatternVector(hatchProject(dpx, b)), hatchPatternVector(hatchProject(dpy, b)), extra);
   vec4 o = hatchOctaveLevel(mix(ra, rb, t), extra);
   vec2 ink = hatchOctaveInk(I, o.y);
+  // One projection per pixel, b's share of the pixels in the band being t (an
+  // interleaved-gradient dither, fixed to the screen): the pattern switches by
+  // coverage, each pixel keeps a whole black or white stroke of one projection, and a
+  // pixel costs one projection's fetches and thresholds (llvmpipe runs both sides of a
+  // branch, so a second projection evaluated only in the bands would cost everywhere).
+  vec2 q = gl_FragCoord.xy;
+  float dither = fract(52.9829189 * fract(dot(q, vec2(0.06711056, 0.00583715))));
+  float axis = t > dither ? b : a;
   // a neighbour in the pixel quad that draws another projection or octave gives no slope
   // (hatchOctaveSlope)
-  float ca = a + 4.0 * o.x;
-  float cb = b + 4.0 * o.x;
-  vec2 va = vec2(equal(vec2(dFdx(ca), dFdy(ca)), vec2(0.0)));
-  vec2 vb = vec2(equal(vec2(dFdx(cb), dFdy(cb)), vec2(0.0)));
-  float pa =
-    hatchOctavePaperAtValid(hatchPatternVector(hatchProject(p, a)) + hatchPatternOffset, o, ink, va);
-  float pb =
-    hatchOctavePaperAtValid(hatchPatternVector(hatchProject(p, b)) + hatchPatternOffset, o, ink, vb);
-  return mix(pa, pb, t);
+  float code = axis + 4.0 * o.x;
+  vec2 valid = vec2(equal(vec2(dFdx(code), dFdy(code)), vec2(0.0)));
+  return hatchOctavePaperAtValid(
+    hatchPatternVector(hatchProject(p, axis)) + hatchPatternOffset, o, ink, valid);
 #else
   // each projection on its own (its own fwidth), all three in uniform control flow so
   // that their derivatives are continuous; the weights are those of a and b
