@@ -34,6 +34,7 @@ set(vtkhatching_vtk_components
   CommonDataModel
   CommonExecutionModel
   CommonSystem
+  FiltersCore
   RenderingCore
   RenderingFreeType
   RenderingOpenGL2)
@@ -41,7 +42,6 @@ set(vtkhatching_vtk_optional_components
   CommonComputationalGeometry
   CommonTransforms
   FiltersGeneral
-  FiltersCore
   FiltersSources
   FiltersTexture
   IOGeometry

@@ -92,8 +92,15 @@ add_test(NAME vtkHatching-Python-InstalledImport
     "-DVTK_PYTHONPATH=${VTKHATCHING_VTK_PYTHONPATH}"
     "-DSCRIPT=${vtkhatching_python_tests}/TestPythonImport.py"
     -P "${vtkhatching_python_tests}/InstalledImport.cmake")
+# vector export from Python (vtkHatchingVectorExporter)
+add_test(NAME vtkHatching-Python-Vector
+  COMMAND "${Python3_EXECUTABLE}" "${vtkhatching_python_tests}/TestHatchingVectorPython.py"
+    "${CMAKE_CURRENT_LIST_DIR}/../Examples/Python"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary")
 set_tests_properties(vtkHatching-Python-Render vtkHatching-Python-Import
   PROPERTIES LABELS python TIMEOUT 120 ENVIRONMENT "${vtkhatching_python_env}")
+set_tests_properties(vtkHatching-Python-Vector PROPERTIES LABELS "python;vector" TIMEOUT 120
+  ENVIRONMENT "${vtkhatching_python_env}" SKIP_RETURN_CODE 125)
 set_tests_properties(vtkHatching-Python-InstalledImport PROPERTIES LABELS python TIMEOUT 300
   ENVIRONMENT "${vtkhatching_python_env}"
   # installs into its own prefix: not at the same time as the other install tests

@@ -4,6 +4,11 @@
 # Eigen: the sparse solvers of the curvature filters (header-only, used in .cxx files
 # only, so a private, build-time dependency that the installed package does not need).
 vtk_module_find_package(PRIVATE PACKAGE Eigen3)
+# cairo: the SVG and PDF surfaces of vtkHatchingVectorExporter (found with pkg-config;
+# used in its .cxx only, so a private dependency: consumers of the package need none of
+# its headers)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 set(classes
   vtkCurvatureStrokeCoordinates
@@ -17,6 +22,7 @@ set(classes
   vtkHatchingRegionLegendSource
   vtkHatchingRegionTable
   vtkHatchingStyle
+  vtkHatchingVectorExporter
   vtkHatchingWindowToImageFilter
   vtkPrincipalCurvatureDirections
   vtkStrokeMapSource
@@ -64,4 +70,5 @@ vtk_module_add_module(vtkHatching::Hatching
   SOURCES ${shader_sources} ${private_sources}
   PRIVATE_HEADERS ${shader_headers} ${private_headers})
 
-vtk_module_link(vtkHatching::Hatching PRIVATE glm::glm $<BUILD_INTERFACE:Eigen3::Eigen>)
+vtk_module_link(vtkHatching::Hatching PRIVATE glm::glm $<BUILD_INTERFACE:Eigen3::Eigen>
+  $<BUILD_INTERFACE:PkgConfig::CAIRO>)

@@ -5,6 +5,7 @@
 #include "vtkHatchingRegionTable.h"
 #include "vtkHatchingShaderComposer.h"
 #include "vtkHatchingStyle.h"
+#include "vtkHatchingVectorExporter.h"
 #include "vtkHatchingWindowToImageFilter.h"
 
 #include "vtkAOSDataArrayTemplate.h"
@@ -80,6 +81,8 @@ constexpr int KeyToneCurve = 1 << 29;
 constexpr int KeyLightmapArray = 1 << 26;
 constexpr int KeyLightmapImage = 1 << 27;
 constexpr int KeyPaperImage = 1 << 28;
+// the stroke coverage alone, for vtkHatchingVectorExporter's render
+constexpr int KeyCoverage = 1 << 30;
 
 // Adds every triangle's metric (times its area) into the sums of its corners, metric
 // as (H_ss, H_st), H_tt being 1 - H_ss, and the areas into weight. Points xyz and
@@ -579,7 +582,8 @@ void vtkHatchingPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act
   }
   this->LastWindow = window;
 
-  const int key = this->ComputeShaderKey();
+  const int key = this->ComputeShaderKey() |
+    (this->Hatching && vtkHatchingVectorExporter::IsCoverageRender(ren) ? KeyCoverage : 0);
   if (key != this->ShaderKey || this->PaperOnSurface != this->PaperOnSurfaceBuilt)
   {
     this->ShaderKey = key;
@@ -717,6 +721,7 @@ void vtkHatchingPolyDataMapper::ComputeShaderState(vtkRenderer* ren, vtkActor* a
   const int lights = info != this->PrimitiveInfo.end() ? info->second.LastLightCount : 0;
   const bool pbr = act->GetProperty()->GetInterpolation() == VTK_PBR;
   state.Lit = complexity > 0 && (pbr || lights > 0);
+  state.Coverage = (this->ShaderKey & KeyCoverage) != 0;
   state.NormalMC = this->Coordinates == vtkHatchingStyle::ObjectSpace && this->HaveNormals &&
     complexity > 0 && this->VBOs->GetNumberOfComponents("normalMC") == 3;
   state.Octaves = this->UseOctaves();

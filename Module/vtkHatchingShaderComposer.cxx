@@ -28,7 +28,8 @@ bool vtkHatchingShaderState::operator==(const vtkHatchingShaderState& o) const
     this->CellTone == o.CellTone && this->Regions == o.Regions &&
     this->RegionScreens == o.RegionScreens && this->RegionMap == o.RegionMap &&
     this->InkFromColor == o.InkFromColor && this->ToneCurve == o.ToneCurve &&
-    this->Edges == o.Edges && this->EdgeOpacity == o.EdgeOpacity && this->Lit == o.Lit;
+    this->Edges == o.Edges && this->EdgeOpacity == o.EdgeOpacity && this->Lit == o.Lit &&
+    this->Coverage == o.Coverage;
 }
 
 //------------------------------------------------------------------------------
@@ -198,7 +199,9 @@ std::string vtkHatchingShaderComposer::FragmentDeclarations(const State& state)
 std::string vtkHatchingShaderComposer::FragmentImplementation(const State& state)
 {
   // HATCH_LIT: the tone is VTK's lit colour (colour ink divides by the colour's own)
-  return std::string(state.Lit ? "\n#define HATCH_LIT\n" : "") + vtkHatchingInkFS;
+  // HATCH_COVERAGE: the ink coverage and a mark of hatched pixels, for the vector export
+  return std::string(state.Lit ? "\n#define HATCH_LIT\n" : "") +
+    (state.Coverage ? "#define HATCH_COVERAGE\n" : "") + vtkHatchingInkFS;
 }
 
 //------------------------------------------------------------------------------

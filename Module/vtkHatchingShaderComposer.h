@@ -47,6 +47,7 @@ struct vtkHatchingShaderState
   bool Edges = false;       ///< VTK draws the edges of this surface (its emix)
   bool EdgeOpacity = false; ///< VTK's edge code fades the edges by edgeOpacity
   bool Lit = false;         ///< VTK's lighting code ran (else the unlit colour)
+  bool Coverage = false;    ///< write the ink coverage, not colours (vector export)
 
   bool operator==(const vtkHatchingShaderState& o) const;
   bool operator!=(const vtkHatchingShaderState& o) const { return !(*this == o); }

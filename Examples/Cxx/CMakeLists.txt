@@ -28,3 +28,10 @@ target_link_libraries(vtkHatchingPrintExport PRIVATE vtkHatching::Hatching
   VTK::CommonComputationalGeometry VTK::CommonSystem VTK::FiltersSources VTK::IOImage
   VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS vtkHatchingPrintExport MODULES vtkHatching::Hatching VTK::RenderingOpenGL2)
+
+# a figure as SVG and PDF, every stroke a path
+add_executable(vtkHatchingVectorExport VectorExport/VectorExport.cxx)
+target_link_libraries(vtkHatchingVectorExport PRIVATE vtkHatching::Hatching
+  VTK::FiltersCore VTK::FiltersSources VTK::CommonComputationalGeometry VTK::IOGeometry
+  VTK::IOImage VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS vtkHatchingVectorExport MODULES vtkHatching::Hatching VTK::RenderingOpenGL2)

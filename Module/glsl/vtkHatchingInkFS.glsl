@@ -32,4 +32,13 @@
 #if defined(HATCH_EDGE_MIX)
     gl_FragData[0].rgb = mix(gl_FragData[0].rgb, edgeColor, HATCH_EDGE_MIX);
 #endif
+#if defined(HATCH_COVERAGE)
+    // vector export (vtkHatchingVectorExporter): r the ink coverage, g marks a hatched
+    // pixel; the colours are read from an ordinary render
+    float hatchCoverage = 1.0 - hatchPaper;
+#if defined(HATCH_EDGE_MIX)
+    hatchCoverage = mix(hatchCoverage, 1.0, HATCH_EDGE_MIX);
+#endif
+    gl_FragData[0].rgb = vec3(hatchCoverage, 1.0, 0.0);
+#endif
   }
