@@ -4,6 +4,19 @@
 # Eigen: the sparse solvers of the curvature filters (header-only, used in .cxx files
 # only, so a private, build-time dependency that the installed package does not need).
 vtk_module_find_package(PRIVATE PACKAGE Eigen3)
+# CHOLMOD (SuiteSparse): the supernodal factorisation the curvature filters use when it
+# is there (vtkHatchingSparseCholesky.h); SuiteSparse ships no CMake package on Debian 12,
+# so the header and library are found directly. A private, shared-library dependency.
+option(VTKHATCHING_USE_CHOLMOD "Factor the curvature filters' systems with CHOLMOD when found" ON)
+if (VTKHATCHING_USE_CHOLMOD)
+  find_path(VTKHATCHING_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(VTKHATCHING_CHOLMOD_LIBRARY cholmod)
+  if (VTKHATCHING_CHOLMOD_INCLUDE_DIR AND VTKHATCHING_CHOLMOD_LIBRARY)
+    message(STATUS "vtkHatching: curvature filters factor with CHOLMOD (${VTKHATCHING_CHOLMOD_LIBRARY})")
+  else ()
+    message(STATUS "vtkHatching: CHOLMOD not found (libsuitesparse-dev); the curvature filters use Eigen's SimplicialLDLT")
+  endif ()
+endif ()
 # cairo: the SVG and PDF surfaces of vtkHatchingVectorExporter (found with pkg-config;
 # used in its .cxx only, so a private dependency: consumers of the package need none of
 # its headers)
@@ -55,11 +68,16 @@ endforeach ()
 
 # Classes used by the mapper alone: not installed, not wrapped.
 set(private_classes
-  vtkHatchingShaderComposer)
+  vtkHatchingCellAttributes
+  vtkHatchingIllustrationTextures
+  vtkHatchingShaderComposer
+  vtkHatchingTextureCache
+  vtkHatchingUniforms)
 set(private_sources)
 # the GLSL twins and pattern maths (C++ templates over GLM): the module's own
 set(private_headers
-  vtkHatchingMath.h)
+  vtkHatchingMath.h
+  vtkHatchingSparseCholesky.h)
 foreach (class IN LISTS private_classes)
   list(APPEND private_sources "${class}.cxx")
   list(APPEND private_headers "${class}.h")
@@ -72,3 +90,8 @@ vtk_module_add_module(vtkHatching::Hatching
 
 vtk_module_link(vtkHatching::Hatching PRIVATE glm::glm $<BUILD_INTERFACE:Eigen3::Eigen>
   $<BUILD_INTERFACE:PkgConfig::CAIRO>)
+if (VTKHATCHING_USE_CHOLMOD AND VTKHATCHING_CHOLMOD_INCLUDE_DIR AND VTKHATCHING_CHOLMOD_LIBRARY)
+  vtk_module_include(vtkHatching::Hatching PRIVATE "${VTKHATCHING_CHOLMOD_INCLUDE_DIR}")
+  vtk_module_link(vtkHatching::Hatching PRIVATE "${VTKHATCHING_CHOLMOD_LIBRARY}")
+  vtk_module_definitions(vtkHatching::Hatching PRIVATE VTKHATCHING_HAS_CHOLMOD)
+endif ()
