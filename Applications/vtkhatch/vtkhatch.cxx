@@ -18,6 +18,7 @@
 #include "vtkCommand.h"
 #include "vtkDataObject.h"
 #include "vtkHatchingPolyDataMapper.h"
+#include "vtkHatchingVectorExporter.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -31,6 +32,7 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <cctype>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -105,6 +107,40 @@ int WritePicture(
       "nothing was drawn, the picture is blank paper: the model is out of view "
       "(--view, --zoom) or its points are far apart or broken (bounds " +
         b.str() + "); no file written");
+  }
+
+  std::string lower = o.Output;
+  for (char& c : lower)
+  {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  const std::string extension = lower.size() > 4 ? lower.substr(lower.size() - 4) : "";
+  if (extension == ".svg" || extension == ".pdf")
+  {
+    // every stroke and outline a filled path, from the same view
+    vtkNew<vtkHatchingVectorExporter> exporter;
+    ErrorCollector exportErrors;
+    exporter->AddObserver(vtkCommand::ErrorEvent, exportErrors.Command);
+    exporter->SetRenderWindow(window);
+    exporter->SetFileName(o.Output.c_str());
+    exporter->SetDPI(o.Dpi * 72.0 / 96.0); // the PDF page: the --size at 96 dpi
+    exporter->Write();
+    if (!exporter->GetWritten())
+    {
+      return Fail(ExitRenderFailed,
+        "cannot write " + o.Output + ": " +
+          (exportErrors.Errors.empty() ? std::string("write error")
+                                       : Describe(exportErrors.Errors)));
+    }
+    timer->StopTimer();
+    char summary[200];
+    std::snprintf(summary, sizeof(summary),
+      "wrote %s (%dx%d, %lld stroke outlines%s, %.1f%% ink, %.2f s)", o.Output.c_str(),
+      o.Size[0], o.Size[1], static_cast<long long>(exporter->GetNumberOfPaths()),
+      exporter->GetStrokesAsRaster() ? " embedded as a raster" : "", 100.0 * ink,
+      timer->GetElapsedTime());
+    Progress(summary);
+    return ExitOk;
   }
 
   vtkNew<vtkPNGWriter> writer;

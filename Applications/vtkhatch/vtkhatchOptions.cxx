@@ -21,10 +21,12 @@ namespace vtkhatch
 namespace
 {
 const char* const Usage = R"(usage: vtkhatch [options] INPUT OUTPUT.png     draw into a PNG file
+       vtkhatch [options] INPUT OUTPUT.svg     every stroke a vector path (or .pdf)
        vtkhatch [options] INPUT                the interactive viewer
 
-Renders INPUT as a pen-and-ink drawing (vtkHatching) into the PNG file OUTPUT, or,
-without OUTPUT (or with --interactive), in a window to turn around and restyle.
+Renders INPUT as a pen-and-ink drawing (vtkHatching) into the file OUTPUT (PNG; SVG
+or PDF with every stroke a filled path, by the extension), or, without OUTPUT (or with
+--interactive), in a window to turn around and restyle.
 
 Input files:
   surfaces  .vtp  .vtk  .vtu (outer surface)  .ply  .stl  .obj
@@ -414,11 +416,13 @@ int ParseArguments(int argc, char* argv[], Options& o)
   o.Input = positional[0];
   o.Output = positional.size() == 2 ? positional[1] : std::string();
   o.Interactive = o.Interactive || o.Output.empty() || !o.PlayEvents.empty();
-  if (!o.Output.empty() && !EndsWith(Lower(o.Output), ".png"))
+  const std::string lower = Lower(o.Output);
+  const bool vector = !o.Interactive && (EndsWith(lower, ".svg") || EndsWith(lower, ".pdf"));
+  if (!o.Output.empty() && !EndsWith(lower, ".png") && !vector)
   {
     return Fail(ExitUsage,
-      std::string(o.Interactive ? "the screenshots' name" : "the output file") +
-        " must end in .png: " + o.Output);
+      o.Interactive ? "the screenshots' name must end in .png: " + o.Output
+                    : "the output file must end in .png, .svg or .pdf: " + o.Output);
   }
   if (std::equal(o.Ink, o.Ink + 3, o.Paper))
   {

@@ -272,3 +272,14 @@ set_tests_properties(vtkhatch-fuzzed-input PROPERTIES LABELS cli TIMEOUT 600
 if (vtkhatch_preload)
   set_property(TEST vtkhatch-fuzzed-input APPEND PROPERTY ENVIRONMENT "${vtkhatch_preload}")
 endif ()
+
+# vector output by the extension (vtkHatchingVectorExporter): an SVG and a PDF with the
+# strokes as paths; a folder that does not exist fails with the exporter's message
+vtkhatch_test(vector-svg EXIT 0 MATCH "wrote .*vector-svg\\.svg \\(300x300, [1-9][0-9]+ stroke outlines,"
+  ARGS ${small} "${d}/sphere.vtp" "${vtkhatch_test_dir}/vector-svg.svg")
+vtkhatch_test(vector-pdf EXIT 0 MATCH "wrote .*vector-pdf\\.pdf \\(300x300, [1-9][0-9]+ stroke outlines,"
+  ARGS ${small} --style halftone "${d}/sphere.vtp" "${vtkhatch_test_dir}/vector-pdf.pdf")
+vtkhatch_test(vector-unwritable EXIT 3 MATCH "cannot write .*Cannot write"
+  ARGS ${small} "${d}/sphere.vtp" /nonexistent-folder-of-the-test/out.svg)
+set_property(TEST vtkhatch-vector-svg vtkhatch-vector-pdf vtkhatch-vector-unwritable
+  APPEND PROPERTY LABELS vector)
