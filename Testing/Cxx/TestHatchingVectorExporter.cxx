@@ -7,7 +7,8 @@
 // differs by at most 0.02. Views: a lit sphere (texture coordinates) in each mode,
 // halftone (line screen) and stroke map, at 400 x 400; the Stanford bunny (glmark2-data,
 // triplanar strokes) at 800 x 800, whose SVG is at most 2 MB and written in at most
-// 1 s (2.5 s under a sanitizer or a loaded machine: VTKHATCHING_VECTOR_SECONDS). The
+// 1 s (the quickest of three writes; another bound in VTKHATCHING_VECTOR_SECONDS, for
+// a sanitizer build). The
 // bunny is skipped with a message when glmark2-data is missing; the test reports
 // skipped (125) without rsvg-convert or pdftoppm.
 #include "vtkHatchingPolyDataMapper.h"
@@ -87,10 +88,13 @@ int TestHatchingVectorExporter(int argc, char* argv[])
   vtkHatchingVectorTest::Result svg, again;
   ok &=
     vtkHatchingVectorTest::Faithful(exporter, scene.Window, "vector-bunny.svg", argc, argv, &svg);
-  // the quicker of two writes (the first compiles the coverage shader; the machine may
-  // be shared)
-  vtkHatchingVectorTest::Faithful(exporter, scene.Window, "vector-bunny.svg", argc, argv, &again);
-  svg.Seconds = std::min(svg.Seconds, again.Seconds);
+  // the quickest of three writes (the first compiles the coverage shader; the machine
+  // may be shared)
+  for (int repeat = 0; repeat < 2; ++repeat)
+  {
+    vtkHatchingVectorTest::Faithful(exporter, scene.Window, "vector-bunny.svg", argc, argv, &again);
+    svg.Seconds = std::min(svg.Seconds, again.Seconds);
+  }
   const char* limit = std::getenv("VTKHATCHING_VECTOR_SECONDS");
   const double seconds = limit ? std::atof(limit) : 1.0;
   ok &= Check(

@@ -23,3 +23,5 @@ target_compile_definitions(vtkHatchingTests-vector PRIVATE
   "VTKHATCHING_PDFTOPPM=\"${VTKHATCHING_PDFTOPPM}\"")
 # the bunny (vtkOBJReader)
 target_link_libraries(vtkHatchingTests-vector PRIVATE VTK::IOGeometry)
+# the bunny's write time is checked: not beside another test
+set_tests_properties(vtkHatching::HatchingCxx-TestHatchingVectorExporter PROPERTIES RUN_SERIAL ON)
