@@ -70,6 +70,7 @@ endforeach ()
 set(private_classes
   vtkHatchingCellAttributes
   vtkHatchingIllustrationTextures
+  vtkHatchingPointAttributes
   vtkHatchingShaderComposer
   vtkHatchingTextureCache
   vtkHatchingUniforms)
