@@ -17,6 +17,11 @@ if (VTKHATCHING_USE_CHOLMOD)
     message(STATUS "vtkHatching: CHOLMOD not found (libsuitesparse-dev); the curvature filters use Eigen's SimplicialLDLT")
   endif ()
 endif ()
+# cairo: the SVG and PDF surfaces of vtkHatchingVectorExporter (found with pkg-config;
+# used in its .cxx only, so a private dependency: consumers of the package need none of
+# its headers)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 set(classes
   vtkCurvatureStrokeCoordinates
@@ -30,6 +35,7 @@ set(classes
   vtkHatchingRegionLegendSource
   vtkHatchingRegionTable
   vtkHatchingStyle
+  vtkHatchingVectorExporter
   vtkHatchingWindowToImageFilter
   vtkPrincipalCurvatureDirections
   vtkStrokeMapSource
@@ -83,7 +89,8 @@ vtk_module_add_module(vtkHatching::Hatching
   SOURCES ${shader_sources} ${private_sources}
   PRIVATE_HEADERS ${shader_headers} ${private_headers})
 
-vtk_module_link(vtkHatching::Hatching PRIVATE glm::glm $<BUILD_INTERFACE:Eigen3::Eigen>)
+vtk_module_link(vtkHatching::Hatching PRIVATE glm::glm $<BUILD_INTERFACE:Eigen3::Eigen>
+  $<BUILD_INTERFACE:PkgConfig::CAIRO>)
 if (VTKHATCHING_USE_CHOLMOD AND VTKHATCHING_CHOLMOD_INCLUDE_DIR AND VTKHATCHING_CHOLMOD_LIBRARY)
   vtk_module_include(vtkHatching::Hatching PRIVATE "${VTKHATCHING_CHOLMOD_INCLUDE_DIR}")
   vtk_module_link(vtkHatching::Hatching PRIVATE "${VTKHATCHING_CHOLMOD_LIBRARY}")

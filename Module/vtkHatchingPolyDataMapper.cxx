@@ -9,6 +9,7 @@
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTextureCache.h"
 #include "vtkHatchingUniforms.h"
+#include "vtkHatchingVectorExporter.h"
 
 #include "vtkActor.h"
 #include "vtkCellData.h"
@@ -63,6 +64,8 @@ constexpr int KeyToneCurve = 1 << 29;
 constexpr int KeyLightmapArray = 1 << 26;
 constexpr int KeyLightmapImage = 1 << 27;
 constexpr int KeyPaperImage = 1 << 28;
+// the stroke coverage alone, for vtkHatchingVectorExporter's render
+constexpr int KeyCoverage = 1 << 30;
 
 }
 
@@ -314,7 +317,8 @@ void vtkHatchingPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act
   }
   this->LastWindow = window;
 
-  const int key = this->ComputeShaderKey();
+  const int key = this->ComputeShaderKey() |
+    (this->Hatching && vtkHatchingVectorExporter::IsCoverageRender(ren) ? KeyCoverage : 0);
   const bool paperOnSurface = this->Textures->GetPaperOnSurface();
   if (key != this->ShaderKey || paperOnSurface != this->PaperOnSurfaceBuilt)
   {
@@ -405,6 +409,7 @@ void vtkHatchingPolyDataMapper::ComputeShaderState(vtkRenderer* ren, vtkActor* a
   const int lights = info != this->PrimitiveInfo.end() ? info->second.LastLightCount : 0;
   const bool pbr = act->GetProperty()->GetInterpolation() == VTK_PBR;
   state.Lit = complexity > 0 && (pbr || lights > 0);
+  state.Coverage = (this->ShaderKey & KeyCoverage) != 0;
   state.NormalMC = this->Coordinates == vtkHatchingStyle::ObjectSpace && this->HaveNormals &&
     complexity > 0 && this->VBOs->GetNumberOfComponents("normalMC") == 3;
   state.Octaves = this->UseOctaves();
