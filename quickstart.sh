@@ -26,8 +26,9 @@ esac
 install_packages() {
   [ "${SKIP_APT:-0}" = 1 ] && return 0
   command -v dpkg-query > /dev/null || { echo "quickstart: no dpkg; install VTK 9, GLM, cmake and Xvfb yourself (SKIP_APT=1)"; return 0; }
-  # dpkg-dev: dpkg-shlibdeps for the Debian package (CPack)
-  local wanted=(cmake make g++ dpkg-dev libglm-dev libeigen3-dev libsuitesparse-dev libopenblas0-pthread libosmesa6-dev libx11-dev xvfb xauth glmark2-data
+  # dpkg-dev: dpkg-shlibdeps for the Debian package (CPack); cairo: the vector export;
+  # rsvg-convert and pdftoppm: its tests rasterize the files it writes
+  local wanted=(cmake make g++ dpkg-dev libglm-dev libeigen3-dev libsuitesparse-dev libopenblas0-pthread libcairo2-dev librsvg2-bin poppler-utils libosmesa6-dev libx11-dev xvfb xauth glmark2-data
     mricron-data)
   # python3-vtk9: the Python package and its tests (libvtk9-dev depends on it today)
   # python3-vedo: a VTK front end hatched through the object factory (a Python test)
