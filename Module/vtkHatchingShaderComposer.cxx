@@ -39,13 +39,6 @@ bool vtkHatchingShaderComposer::UsesOctaveCode(const State& state)
 }
 
 //------------------------------------------------------------------------------
-bool vtkHatchingShaderComposer::UsesVertexOctaveLevel(const State& state)
-{
-  return state.Coordinates == vtkHatchingStyle::ObjectSpace && state.NormalMC && state.Octaves &&
-    !state.TonalArtMap && !state.Regions;
-}
-
-//------------------------------------------------------------------------------
 std::string vtkHatchingShaderComposer::ThresholdDefines(const State& state)
 {
   switch (state.Threshold)
@@ -146,7 +139,6 @@ std::string vtkHatchingShaderComposer::OctaveDefines(const State& state)
   else if (state.Octaves)
   {
     defines += "#define HATCH_OCTAVES\n";
-    defines += UsesVertexOctaveLevel(state) ? "#define HATCH_OCTAVE_VERTEX_LEVEL\n" : "";
   }
   else if (state.Lightmap != 0)
   {
@@ -301,68 +293,10 @@ void vtkHatchingShaderComposer::AddCoordinateOutputs(const State& state, Outputs
         // normalMC is declared by VTK's normal code
         AddVarying(out, "vec3", "", "hatchNormal", "normalMC");
       }
-      if (UsesVertexOctaveLevel(state))
-      {
-        AddVertexOctaveLevel(state, out);
-      }
       break;
     default:
       break; // screen space: gl_FragCoord needs no input
   }
-}
-
-//------------------------------------------------------------------------------
-void vtkHatchingShaderComposer::AddVertexOctaveLevel(const State& state, Outputs& out)
-{
-  // The octave levels L = log2(wanted / seen tiles per pixel) of the three projections of
-  // object space, per vertex instead of per pixel from derivatives and log2: the
-  // position's change per pixel in x and y along the surface (the inverse of the screen
-  // Jacobian of the tangent plane, from MCDCMatrix, the viewport in pixels and the
-  // normal), projected and turned into pattern frequencies as hatchOctaveRateOf does
-  // with the derivatives of the position (dFdx, dFdy) per pixel.
-  out.VertexDeclarations += "uniform vec2 hatchViewportHalf;\n"; // half the viewport, pixels
-  out.VertexImplementation +=
-    // (a zero normal gives no tangents: no footprint, the coarsest octave)
-    "vec3 hatchN = normalMC / max(length(normalMC), 1e-30);\n"
-    "vec3 hatchAxis = abs(hatchN.x) < 0.6 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0);\n"
-    "vec3 hatchT1 = cross(hatchN, hatchAxis);\n"
-    "hatchT1 /= max(length(hatchT1), 1e-30);\n"
-    "vec3 hatchT2 = cross(hatchN, hatchT1);\n"
-    // model lengths are vertexMC's divided by the VBO's scale
-    "vec4 hatchC = MCDCMatrix * vertexMC;\n"
-    "vec4 hatchD1 = MCDCMatrix * vec4(hatchT1 * hatchVertexScale, 0.0);\n"
-    "vec4 hatchD2 = MCDCMatrix * vec4(hatchT2 * hatchVertexScale, 0.0);\n"
-    "float hatchW = abs(hatchC.w) > 1e-30 ? hatchC.w : 1e-30;\n"
-    "vec2 hatchNdc = hatchC.xy / hatchW;\n"
-    // pixels per model unit along the tangents
-    "vec2 hatchQ1 = hatchViewportHalf * (hatchD1.xy - hatchNdc * hatchD1.w) / hatchW;\n"
-    "vec2 hatchQ2 = hatchViewportHalf * (hatchD2.xy - hatchNdc * hatchD2.w) / hatchW;\n"
-    "float hatchDet = hatchQ1.x * hatchQ2.y - hatchQ1.y * hatchQ2.x;\n"
-    "hatchDet = abs(hatchDet) > 1e-30 ? hatchDet : 1e-30;\n"
-    // coordinate units per pixel in x and y (edge-on: huge, the coarsest octave)
-    "vec3 hatchGx = hatchObjectScale * (hatchT1 * hatchQ2.y - hatchT2 * hatchQ1.y) / hatchDet;\n"
-    "vec3 hatchGy = hatchObjectScale * (hatchT2 * hatchQ1.x - hatchT1 * hatchQ2.x) / hatchDet;\n"
-    "vec2 hatchMx = hatchPatternMatrix.xy;\n"
-    "vec2 hatchMy = hatchPatternMatrix.zw;\n"
-    // per projection x (yz), y (zx), z (xy): the pattern's change per pixel in x and y
-    "vec3 hatchSxX = vec3(dot(hatchMx, hatchGx.yz), dot(hatchMx, hatchGx.zx), "
-    "dot(hatchMx, hatchGx.xy));\n"
-    "vec3 hatchSxY = vec3(dot(hatchMx, hatchGy.yz), dot(hatchMx, hatchGy.zx), "
-    "dot(hatchMx, hatchGy.xy));\n"
-    "vec3 hatchSyX = vec3(dot(hatchMy, hatchGx.yz), dot(hatchMy, hatchGx.zx), "
-    "dot(hatchMy, hatchGx.xy));\n"
-    "vec3 hatchSyY = vec3(dot(hatchMy, hatchGy.yz), dot(hatchMy, hatchGy.zx), "
-    "dot(hatchMy, hatchGy.xy));\n"
-    "vec3 hatchRates = sqrt(hatchSyX * hatchSyX + hatchSyY * hatchSyY);\n";
-  if (state.StrokeMap || !state.LineScreen)
-  {
-    // a 2D pattern follows its more compressed axis (the line screen: across its lines)
-    out.VertexImplementation +=
-      "hatchRates = max(hatchRates, sqrt(hatchSxX * hatchSxX + hatchSxY * hatchSxY));\n";
-  }
-  out.VertexImplementation += "vec3 hatchLevels = clamp(log2(hatchOctaveRate / max(hatchRates, "
-                              "vec3(1e-12))), -40.0, 40.0);\n";
-  AddVarying(out, "vec3", "", "hatchOctaveLevels", "hatchLevels");
 }
 
 //------------------------------------------------------------------------------

@@ -85,10 +85,6 @@ public:
   /// correction, a lightmap's octave shift).
   static bool UsesOctaveCode(const State& state);
 
-  /// The octave level comes from the vertex shader (object space with point normals and
-  /// scale coherence, one pattern for the whole surface).
-  static bool UsesVertexOctaveLevel(const State& state);
-
 private:
   // one function per feature: its preprocessor switches
   static std::string ThresholdDefines(const State& state);
@@ -105,7 +101,6 @@ private:
   static void AddToneOutputs(const State& state, Outputs& out);
   static void AddIllustrationOutputs(const State& state, Outputs& out);
   static void AddCoordinateOutputs(const State& state, Outputs& out);
-  static void AddVertexOctaveLevel(const State& state, Outputs& out);
   static void AddConstants(const State& state, Outputs& out);
 };
 

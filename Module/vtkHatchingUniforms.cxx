@@ -213,21 +213,6 @@ void vtkHatchingUniforms::SetObjectSpaceParameters(vtkShaderProgram* program, co
   }
   program->SetUniform3f("hatchVertexShift", shift);
   program->SetUniform3f("hatchVertexScale", scale);
-  if (program->IsUniformUsed("hatchViewportHalf"))
-  {
-    // the octave level per vertex: pixels per unit of normalized device coordinates (the
-    // renderer's viewport; a tile of a magnified picture is the window's size)
-    int width = 1;
-    int height = 1;
-    if (draw.Renderer)
-    {
-      const int* size = draw.Renderer->GetSize();
-      width = std::max(size[0], 1);
-      height = std::max(size[1], 1);
-    }
-    const float half[2] = { 0.5f * static_cast<float>(width), 0.5f * static_cast<float>(height) };
-    program->SetUniform2f("hatchViewportHalf", half);
-  }
   SetObjectUnitParameters(program, draw);
 }
 

@@ -64,10 +64,6 @@ in vec3 hatchNormalVSOutput;
 #endif
 flat in float hatchObjectScaleVSOutput; // model units -> coordinate units (flat: see vtkHatchingToneFS)
 #define hatchObjectScale hatchObjectScaleVSOutput
-#if defined(HATCH_OCTAVE_VERTEX_LEVEL)
-// the octave levels L (hatchOctaveLevelAt) of the projections along x, y and z at the vertex
-in vec3 hatchOctaveLevelsVSOutput;
-#endif
 // width of the blend bands: b is blended in where |n_b| > (1 - band) |n_a|
 #define HATCH_TRIPLANAR_BAND 0.1
 
@@ -93,16 +89,6 @@ float hatchPaperAmount(float I)
                      : (a == 1.0 ? (n.x >= n.z ? 0.0 : 2.0) : (n.x >= n.y ? 0.0 : 1.0));
   float t = 0.5 * smoothstep(1.0 - HATCH_TRIPLANAR_BAND, 1.0, nb / max(na, 1e-30));
 #if defined(HATCH_OCTAVES) && !defined(HATCH_REGIONS) && !defined(HATCH_TONAL_ART_MAP)
-#if defined(HATCH_OCTAVE_VERTEX_LEVEL)
-  // Scale coherence: one octave and one pair of ink coverages for both projections,
-  // their octave levels (computed per vertex from the size of a pixel on the surface:
-  // no derivatives and log2 per pixel) blended like their pictures (a's alone outside
-  // the bands, the mean where a and b trade places).
-  vec3 levels = hatchOctaveLevelsVSOutput;
-  float la = a == 0.0 ? levels.x : (a == 1.0 ? levels.y : levels.z);
-  float lb = b == 0.0 ? levels.x : (b == 1.0 ? levels.y : levels.z);
-  vec4 o = hatchOctaveLevelAt(mix(la, lb, t), vec2(0.0));
-#else
   // Scale coherence: one octave and one pair of ink coverages for both projections,
   // from their screen frequencies blended like their pictures (a's alone outside the
   // bands, the mean where a and b trade places: continuous everywhere but near the
@@ -117,7 +103,6 @@ float hatchPaperAmount(float I)
   float rb = hatchOctaveRateOf(
     hatchPatternVector(hatchProject(dpx, b)), hatchPatternVector(hatchProject(dpy, b)), extra);
   vec4 o = hatchOctaveLevel(mix(ra, rb, t), extra);
-#endif
   vec2 ink = hatchOctaveInk(I, o.y);
   // One projection per pixel, b's share of the pixels in the band being t (an
   // interleaved-gradient dither, fixed to the screen): the pattern switches by

@@ -67,21 +67,6 @@ float hatchOctaveRateOf(vec2 dx, vec2 dy, out vec2 extra)
 #endif
 }
 
-// Octave k (x), blend f (y) and the extra octaves of each axis (zw) at the octave level
-// L, the log2 of the wanted over the seen screen frequency (hatchOctaveLevel, or
-// computed per vertex: HATCH_OCTAVE_VERTEX_LEVEL).
-vec4 hatchOctaveLevelAt(float L, vec2 extra)
-{
-#if defined(HATCH_LIGHTMAP)
-  L += hatchDetailShift; // coarser where the lightmap asks less detail
-#endif
-  // at (about) the wanted size, octave k alone: screen space, exact zooms
-  float n = floor(L + 0.5);
-  L = abs(L - n) < 1e-3 ? n : L;
-  float k = floor(L);
-  return vec4(k, L - k, extra);
-}
-
 // Octave k (x), blend f (y) and the extra octaves of each axis (zw) at screen frequency
 // `rate` (hatchOctaveRateOf).
 vec4 hatchOctaveLevel(float rate, vec2 extra)
@@ -91,7 +76,14 @@ vec4 hatchOctaveLevel(float rate, vec2 extra)
 #else
   float L = 0.0; // a lightmap without scale coherence: the pattern's own size
 #endif
-  return hatchOctaveLevelAt(L, extra);
+#if defined(HATCH_LIGHTMAP)
+  L += hatchDetailShift; // coarser where the lightmap asks less detail
+#endif
+  // at (about) the wanted size, octave k alone: screen space, exact zooms
+  float n = floor(L + 0.5);
+  L = abs(L - n) < 1e-3 ? n : L;
+  float k = floor(L);
+  return vec4(k, L - k, extra);
 }
 
 // the octave of pattern coordinates whose screen derivatives are dx and dy
