@@ -2,7 +2,6 @@
 #include "vtkHatchingStyle.h"
 
 #include "vtkHatchingMath.h"
-#include "vtkHatchingTextureCache.h"
 #include "vtkStrokeMapSource.h"
 #include "vtkTonalArtMapSource.h"
 
@@ -11,7 +10,6 @@
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkTexture.h"
@@ -490,28 +488,6 @@ int vtkHatchingStyle::GetPatternLevels()
 {
   std::vector<vtkImageData*> levels;
   return this->GetPatternMipLevels(levels, false);
-}
-
-//------------------------------------------------------------------------------
-vtkTextureObject* vtkHatchingStyle::GetPatternTexture(
-  vtkOpenGLRenderWindow* context, bool* uploaded)
-{
-  vtkHatchingTextureCache* cache = vtkHatchingTextureCache::For(context);
-  if (!cache)
-  {
-    if (uploaded)
-    {
-      *uploaded = false;
-    }
-    return nullptr;
-  }
-  return cache->GetPatternTexture(this, uploaded);
-}
-
-//------------------------------------------------------------------------------
-void vtkHatchingStyle::ReleaseGraphicsResources(vtkWindow* window)
-{
-  vtkHatchingTextureCache::Release(window, this);
 }
 
 //------------------------------------------------------------------------------

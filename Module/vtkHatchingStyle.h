@@ -48,13 +48,10 @@ class vtkAlgorithm;
 class vtkAlgorithmOutput;
 class vtkImageData;
 class vtkDataArray;
-class vtkOpenGLRenderWindow;
 class vtkPiecewiseFunction;
 class vtkStrokeMapSource;
 class vtkTexture;
-class vtkTextureObject;
 class vtkTonalArtMapSource;
-class vtkWindow;
 
 class VTKHATCHING_EXPORT vtkHatchingStyle : public vtkObject
 {
@@ -380,19 +377,6 @@ public:
    * in each direction: 8 for a halftone screen (one period), the image size for a map.
    */
   void GetPatternTileUnits(double units[2]);
-
-  /**
-   * The pattern as a texture of `context`: the texture that the window's hatching
-   * texture cache keeps for this style, shared by every mapper that draws with it
-   * there, uploaded (and `*uploaded` set) only when the pattern changed since its last
-   * upload to that window. The style itself holds no GPU objects.
-   */
-  vtkTextureObject* GetPatternTexture(vtkOpenGLRenderWindow* context, bool* uploaded = nullptr);
-
-  /**
-   * Release this style's pattern texture in `window` (in every window when null).
-   */
-  void ReleaseGraphicsResources(vtkWindow* window);
 
   /**
    * The threshold that the shader uses.
