@@ -86,13 +86,18 @@ cmake --build "$build" -j "$jobs"
 
 # 3. headless rendering, from the window VTK renders through (CMake wrote it, read from
 #    VTK's vtkRenderingOpenGLConfigure.h): a VTK built for OSMesa (or EGL) needs no display
-#    on any version; VTK >= 9.4 chooses the window at run time and gets OSMesa when Mesa
-#    has it; a VTK built for X alone (Debian's 9.1) gets one Xvfb for the whole run.
+#    on any version; VTK >= 9.4 chooses the window at run time: the one named by
+#    VTK_DEFAULT_OPENGL_WINDOW when set, else OSMesa when Mesa has it; a VTK built for X
+#    alone (Debian's 9.1) gets one Xvfb for the whole run.
 headless=()
 vtk_version="$(cat "$build/vtk-version.txt")"
 vtk_window="$(cat "$build/vtk-window.txt" 2> /dev/null || echo X)"
 if [ "$vtk_window" = OSMesa ] || [ "$vtk_window" = EGL ]; then
-  echo "quickstart: VTK $vtk_version, rendering through $vtk_window with no display"
+  echo "quickstart: VTK $vtk_version, rendering through ${VTK_DEFAULT_OPENGL_WINDOW:-$vtk_window} with no display"
+elif [ "$vtk_window" = runtime ] && [ -n "${VTK_DEFAULT_OPENGL_WINDOW:-}" ] &&
+  [ "$VTK_DEFAULT_OPENGL_WINDOW" != vtkXOpenGLRenderWindow ]; then
+  # the caller chose the window (vtkEGLRenderWindow: surfaceless EGL, no display)
+  echo "quickstart: VTK $vtk_version, rendering through $VTK_DEFAULT_OPENGL_WINDOW with no display"
 elif [ "$vtk_window" = runtime ] && ldconfig -p 2> /dev/null | grep -q libOSMesa; then
   export VTK_DEFAULT_OPENGL_WINDOW=vtkOSOpenGLRenderWindow
   echo "quickstart: VTK $vtk_version, rendering through OSMesa with no display"

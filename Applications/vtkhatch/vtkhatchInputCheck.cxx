@@ -15,6 +15,14 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkVersionMacros.h" // VTK_VERSION_CHECK
+
+// VTK 9.6 moved the cell type names to vtkCellTypeUtilities (vtkCellTypes' own is
+// deprecated there) and lets an unstructured grid keep its cell types in any array
+// (GetCellTypesArray deprecated for GetCellTypes)
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 6, 0)
+#include "vtkCellTypeUtilities.h"
+#endif
 
 #include <algorithm>
 #include <cctype>
@@ -155,8 +163,15 @@ int PointsOfType(int type)
     case VTK_POLYGON:
       return -1;
     default:
+    {
       // other types VTK knows (quadratic, higher order, polyhedra): any count
-      return std::string(vtkCellTypes::GetClassNameFromTypeId(type)) == "UnknownClass" ? 0 : -1;
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 6, 0)
+      const char* name = vtkCellTypeUtilities::GetClassNameFromTypeId(type);
+#else
+      const char* name = vtkCellTypes::GetClassNameFromTypeId(type);
+#endif
+      return std::string(name) == "UnknownClass" ? 0 : -1;
+    }
   }
 }
 }
@@ -459,7 +474,11 @@ std::string CheckCells(vtkDataObject* data)
     {
       return why;
     }
-    vtkUnsignedCharArray* types = grid->GetCellTypesArray();
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 6, 0)
+    vtkDataArray* types = grid->GetCellTypes();
+#else
+    vtkDataArray* types = grid->GetCellTypesArray();
+#endif
     const vtkIdType n = array ? array->GetNumberOfCells() : 0;
     if (n > 0 && (!types || types->GetNumberOfTuples() < n))
     {
@@ -467,7 +486,7 @@ std::string CheckCells(vtkDataObject* data)
     }
     for (vtkIdType i = 0; i < n; ++i)
     {
-      const int type = types->GetValue(i);
+      const int type = static_cast<int>(types->GetComponent(i, 0));
       const int wanted = PointsOfType(type);
       const vtkIdType size = array->GetCellSize(i);
       if (wanted == 0)

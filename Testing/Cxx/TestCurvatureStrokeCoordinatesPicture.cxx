@@ -42,7 +42,7 @@
 #include "vtkRenderer.h"
 #include "vtkSphereSource.h"
 #include "vtkTransform.h"
-#include "vtkTransformPolyDataFilter.h"
+#include "vtkTransformFilter.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 
@@ -380,7 +380,7 @@ int TestCurvatureStrokeCoordinatesPicture(int argc, char* argv[])
   sphere->SetPhiResolution(100);
   vtkNew<vtkTransform> scale;
   scale->Scale(Radii[0], Radii[1], Radii[2]);
-  vtkNew<vtkTransformPolyDataFilter> ellipsoid;
+  vtkNew<vtkTransformFilter> ellipsoid;
   ellipsoid->SetInputConnection(sphere->GetOutputPort());
   ellipsoid->SetTransform(scale);
 

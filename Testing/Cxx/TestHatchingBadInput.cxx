@@ -76,8 +76,11 @@ int TestHatchingBadInput(int, char*[])
   ok &= Check(style->GetInkColor()[0] == 1.0 && style->GetInkColor()[1] == 0.0,
     "ink colour clamped to [0,1]");
 
-  // a missing layer image: the reader fails (its output is 1x1), the stroke-map source
-  // reports it and makes its procedural layers instead
+  // a missing layer image: the reader fails. On VTK 9.1 the stroke-map source still
+  // runs and makes its procedural layers instead (and says so); on 9.7 the reader's
+  // REQUEST_INFORMATION fails, the pipeline stops there, the source's output stays empty,
+  // and the style says so and draws its default map. Either way an error names the
+  // fallback and hatching is drawn.
   {
     vtkNew<vtkTest::ErrorObserver> readerErrors;
     vtkNew<vtkPNGReader> reader;
@@ -93,8 +96,17 @@ int TestHatchingBadInput(int, char*[])
     scene.Mapper->GetStyle()->SetStrokeMapConnection(source->GetOutputPort());
     scene.Mapper->GetStyle()->AddObserver(vtkCommand::ErrorEvent, observer);
     scene.Window->Render();
-    ok &= Says(readerErrors, true, "Using procedural layers",
-      "missing layer file: the reader fails, the stroke-map source says so and falls back");
+    const std::string pipeline = readerErrors->GetErrorMessage();
+    const std::string style = observer->GetErrorMessage();
+    const bool sourceFellBack = pipeline.find("Using procedural layers") != std::string::npos;
+    const bool styleFellBack = style.find("using the default stroke map") != std::string::npos;
+    readerErrors->Clear();
+    observer->Clear();
+    ok &= Check(pipeline.find("/nonexistent/layer0.png") != std::string::npos,
+      "missing layer file: the reader names the file");
+    ok &= Check(sourceFellBack || styleFellBack,
+      std::string("missing layer file: the fallback is reported (") +
+        (sourceFellBack ? "procedural layers" : styleFellBack ? "default map" : "none") + ")");
     ok &= DrawsHatching(scene, "missing layer file");
   }
 

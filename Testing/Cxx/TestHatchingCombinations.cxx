@@ -456,7 +456,8 @@ int TestHatchingCombinations(int argc, char* argv[])
         break;
       case 4:
         style->SetTonalArtMap(tam);
-        VTK_FALLTHROUGH;
+        style->SetModeToStrokeMap();
+        break;
       default:
         style->SetModeToStrokeMap();
         break;

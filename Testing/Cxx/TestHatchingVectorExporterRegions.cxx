@@ -119,7 +119,7 @@ int TestHatchingVectorExporterRegions(int argc, char* argv[])
   title->GetTextProperty()->SetFontSize(28);
   title->GetTextProperty()->SetColor(0.0, 0.0, 0.0);
   title->SetPosition(20, 350);
-  scene.Renderer->AddActor2D(title);
+  scene.Renderer->AddViewProp(title);
   vtkHatchingOutlinePass::Install(scene.Renderer);
   scene.Renderer->ResetCamera();
   scene.Renderer->GetActiveCamera()->Zoom(1.3);

@@ -153,9 +153,16 @@ int TestIllustrationComposite(int argc, char* argv[])
   }
   scene.Actor->VisibilityOn();
 
-  // VTK's own composite mapper shades instead
+  // VTK's own composite mapper shades instead. It gets the polydata leaves only: VTK
+  // 9.7's vtkCompositePolyDataMapper crashes on the image block (a null dereference in
+  // vtkAbstractMapper::GetGhostArray, called from RecursiveHasTranslucentGeometry)
+  vtkNew<vtkMultiBlockDataSet> polyLeaves;
+  polyLeaves->SetNumberOfBlocks(3);
+  polyLeaves->SetBlock(0, blocks->GetBlock(0));
+  polyLeaves->SetBlock(1, blocks->GetBlock(1));
+  polyLeaves->SetBlock(2, nested->GetBlock(0));
   vtkNew<vtkStockCompositeMapper> stock;
-  stock->SetInputDataObject(blocks);
+  stock->SetInputDataObject(polyLeaves);
   stock->AddObserver(vtkCommand::WarningEvent, observer);
   stock->AddObserver(vtkCommand::ErrorEvent, observer);
   scene.Actor->SetMapper(stock);

@@ -24,5 +24,10 @@ vtkhatching_add_tests(illustration
   # coloured ink
   TestIllustrationColorInk.cxx
   )
-# TestIllustrationSSAO reads GL errors itself (vtkHatchingTestGL.h)
-target_link_libraries(vtkHatchingTests-illustration PRIVATE VTK::opengl)
+# TestIllustrationSSAO reads GL errors itself (vtkHatchingTestGL.h) (VTK::opengl before 9.4;
+# 9.4 loads OpenGL at run time through glad and no longer provides VTK::opengl (upstream
+# "support runtime OpenGL window selection"): glGetError then comes from VTK::glad, which
+# VTK::RenderingOpenGL2 links for its users)
+if (TARGET VTK::opengl)
+  target_link_libraries(vtkHatchingTests-illustration PRIVATE VTK::opengl)
+endif ()

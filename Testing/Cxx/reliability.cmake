@@ -14,8 +14,13 @@ vtkhatching_add_tests(reliability
   TestReliabilityStrokeMapLifetime.cxx,NO_VALID
   )
 # the tests read GL errors themselves (glGetError; VTK's own check is compiled out in
-# Debian's release build), so they link the GL library
-target_link_libraries(vtkHatchingTests-reliability PRIVATE VTK::opengl)
+# Debian's release build), so they link the GL library (VTK::opengl before 9.4;
+# 9.4 loads OpenGL at run time through glad and no longer provides VTK::opengl (upstream
+# "support runtime OpenGL window selection"): glGetError then comes from VTK::glad, which
+# VTK::RenderingOpenGL2 links for its users)
+if (TARGET VTK::opengl)
+  target_link_libraries(vtkHatchingTests-reliability PRIVATE VTK::opengl)
+endif ()
 set_tests_properties(vtkHatching::HatchingCxx-TestReliabilitySoak PROPERTIES TIMEOUT 300)
 
 # Negative control of the soak: 256 bytes kept every frame must fail its heap bound

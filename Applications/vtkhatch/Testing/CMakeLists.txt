@@ -191,7 +191,8 @@ vtkhatch_test(error-tone-cell-array EXIT 1 MATCH "'CellValue' in .* is a cell ar
   ARGS --tone-array CellValue "${d}/sphere.vtp" @OUT@)
 vtkhatch_test(error-blank EXIT 3 MATCH "nothing was drawn, the picture is blank paper.*no file written"
   ARGS ${small} "${d}/far.stl" @OUT@)
-vtkhatch_test(error-not-stl EXIT 1 MATCH "cannot read .*text\\.stl as STL .*Expecting 'solid'"
+# the reader's own words follow: VTK 9.1 says "Expecting 'solid'", 9.7 "Premature EOF"
+vtkhatch_test(error-not-stl EXIT 1 MATCH "cannot read .*text\\.stl as STL .*(Expecting 'solid'|Premature EOF)"
   ARGS "${d}/text.stl" @OUT@)
 vtkhatch_test(error-same-colours EXIT 2 MATCH "--ink and --paper are the same colour"
   ARGS --ink white "${d}/sphere.vtp" @OUT@)

@@ -31,7 +31,7 @@
 #include "vtkSphereSource.h"
 #include "vtkThreshold.h"
 #include "vtkTransform.h"
-#include "vtkTransformPolyDataFilter.h"
+#include "vtkTransformFilter.h"
 #include "vtkXMLImageDataWriter.h"
 #include "vtkXMLPolyDataWriter.h"
 #include "vtkXMLUnstructuredGridWriter.h"
@@ -119,7 +119,7 @@ int main(int argc, char* argv[])
   // from -x, for the view tests
   vtkNew<vtkTransform> squash;
   squash->Scale(0.9, 0.3, 0.6);
-  vtkNew<vtkTransformPolyDataFilter> ellipsoid;
+  vtkNew<vtkTransformFilter> ellipsoid;
   ellipsoid->SetInputConnection(sphere->GetOutputPort());
   ellipsoid->SetTransform(squash);
   vtkNew<vtkXMLPolyDataWriter> ellipsoidWriter;

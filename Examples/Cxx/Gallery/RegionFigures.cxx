@@ -241,7 +241,7 @@ void RenderSection(const std::string& folder)
     label->GetTextProperty()->SetFontSize(16);
     label->GetTextProperty()->SetFontFamilyToTimes();
     label->GetTextProperty()->SetVerticalJustificationToCentered();
-    renderer->AddActor2D(label);
+    renderer->AddViewProp(label);
   }
 #endif
 
