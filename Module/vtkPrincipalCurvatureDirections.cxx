@@ -49,6 +49,13 @@ const double AutomaticLengthEdges = 4.0;
 /// regions without any anisotropy still give a definite system.
 const double RegularizationWeight = 1e-6;
 
+/// Share by which each edge weight raises the diagonal above the weights' sum: every row
+/// is then strictly dominant by a margin that rounding cannot eat. Without it a patch cut
+/// off by points without a curvature estimate, with little anisotropy and small areas
+/// (VTK 9.7's vtkWindowedSincPolyDataFilter collapses some triangles of an isosurface to
+/// zero area), is singular to rounding and the factorisation fails.
+const double RelativeShift = 1e-9;
+
 const char* const SingularitiesName = "DirectionFieldSingularities";
 const char* const SymmetryName = "DirectionFieldSymmetry";
 
@@ -337,8 +344,8 @@ bool SolveField(const std::vector<V3>& P, const std::vector<V3>& N, const std::v
       const Complex rotation = std::polar(1.0, order * phi);
       const vtkIdType ia = index[a];
       const vtkIdType ib = index[b];
-      triplets.emplace_back(ia, ia, Complex(w, 0.0));
-      triplets.emplace_back(ib, ib, Complex(w, 0.0));
+      triplets.emplace_back(ia, ia, Complex((1.0 + RelativeShift) * w, 0.0));
+      triplets.emplace_back(ib, ib, Complex((1.0 + RelativeShift) * w, 0.0));
       triplets.emplace_back(ia, ib, -w * rotation);
       triplets.emplace_back(ib, ia, -w * std::conj(rotation));
     }
