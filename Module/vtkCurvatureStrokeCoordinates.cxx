@@ -325,22 +325,42 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
   }
 
   // edges: interior (two triangles), boundary (one) or non-manifold (more)
-  std::vector<Edge> edges;
-  edges.reserve(static_cast<std::size_t>(3 * nTris));
-  for (vtkIdType f = 0; f < nTris; ++f)
+  // grouped by their smaller point (counted, then each small group sorted): the order
+  // of one sort of all of them by (A, B, Face), without sorting them all at once
+  std::vector<Edge> edges(static_cast<std::size_t>(3 * nTris));
   {
-    for (int k = 0; k < 3; ++k)
+    std::vector<vtkIdType> start(static_cast<std::size_t>(nPts) + 1, 0);
+    for (vtkIdType f = 0; f < nTris; ++f)
     {
-      const vtkIdType a = tris[f][k];
-      const vtkIdType b = tris[f][(k + 1) % 3];
-      edges.push_back({ std::min(a, b), std::max(a, b), f, k });
+      for (int k = 0; k < 3; ++k)
+      {
+        ++start[std::min(tris[f][k], tris[f][(k + 1) % 3]) + 1];
+      }
+    }
+    for (vtkIdType i = 0; i < nPts; ++i)
+    {
+      start[i + 1] += start[i];
+    }
+    std::vector<vtkIdType> at(start.begin(), start.end() - 1);
+    for (vtkIdType f = 0; f < nTris; ++f)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType a = tris[f][k];
+        const vtkIdType b = tris[f][(k + 1) % 3];
+        const vtkIdType lo = std::min(a, b);
+        edges[at[lo]++] = { lo, std::max(a, b), f, k };
+      }
+    }
+    for (vtkIdType i = 0; i < nPts; ++i)
+    {
+      std::sort(edges.begin() + start[i], edges.begin() + start[i + 1],
+        [](const Edge& l, const Edge& r) { return l.B < r.B || (l.B == r.B && l.Face < r.Face); });
     }
   }
-  std::sort(edges.begin(), edges.end(),
-    [](const Edge& l, const Edge& r)
-    { return l.A < r.A || (l.A == r.A && (l.B < r.B || (l.B == r.B && l.Face < r.Face))); });
   std::vector<InteriorEdge> interior;
-  std::vector<std::vector<vtkIdType>> faceEdges(static_cast<std::size_t>(nTris));
+  // the interior edges of each triangle, -1 for the others
+  std::vector<vtkIdType> faceEdges(static_cast<std::size_t>(3 * nTris), -1);
   // edges of the cut graph that are never removed: boundary and non-manifold edges
   std::vector<int> degree(static_cast<std::size_t>(nPts), 0);
   vtkIdType nonManifold = 0;
@@ -358,8 +378,8 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
       e.B = edges[k].B;
       e.Face[0] = edges[k].Face;
       e.Face[1] = edges[k + 1].Face;
-      faceEdges[e.Face[0]].push_back(static_cast<vtkIdType>(interior.size()));
-      faceEdges[e.Face[1]].push_back(static_cast<vtkIdType>(interior.size()));
+      faceEdges[3 * e.Face[0] + edges[k].Local] = static_cast<vtkIdType>(interior.size());
+      faceEdges[3 * e.Face[1] + edges[k + 1].Local] = static_cast<vtkIdType>(interior.size());
       interior.push_back(e);
     }
     else
@@ -401,8 +421,13 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
   std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>> queue;
   auto grow = [&](vtkIdType f)
   {
-    for (vtkIdType ei : faceEdges[f])
+    for (int slot = 0; slot < 3; ++slot)
     {
+      const vtkIdType ei = faceEdges[3 * f + slot];
+      if (ei < 0)
+      {
+        continue;
+      }
       const InteriorEdge& e = interior[ei];
       if (!visited[e.Face[0] == f ? e.Face[1] : e.Face[0]])
       {
@@ -445,7 +470,6 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
 
   // combed directions that differ by more than half the angle between the members
   const double agree = std::cos(Pi / symmetry);
-  std::vector<std::vector<vtkIdType>> pointEdges(static_cast<std::size_t>(nPts));
   for (std::size_t k = 0; k < interior.size(); ++k)
   {
     InteriorEdge& e = interior[k];
@@ -459,8 +483,32 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
     e.Forced = Norm(d0) > 0.5 && Norm(d1) > 0.5 && Dot(d0, d1) < agree;
     ++degree[e.A];
     ++degree[e.B];
-    pointEdges[e.A].push_back(static_cast<vtkIdType>(k));
-    pointEdges[e.B].push_back(static_cast<vtkIdType>(k));
+  }
+  // the cut edges of each point (compressed rows, in the order of the edges)
+  std::vector<vtkIdType> pointStart(static_cast<std::size_t>(nPts) + 1, 0);
+  for (const InteriorEdge& e : interior)
+  {
+    if (e.Cut)
+    {
+      ++pointStart[e.A + 1];
+      ++pointStart[e.B + 1];
+    }
+  }
+  for (vtkIdType i = 0; i < nPts; ++i)
+  {
+    pointStart[i + 1] += pointStart[i];
+  }
+  std::vector<vtkIdType> pointEdges(static_cast<std::size_t>(pointStart[nPts]));
+  {
+    std::vector<vtkIdType> at(pointStart.begin(), pointStart.end() - 1);
+    for (std::size_t k = 0; k < interior.size(); ++k)
+    {
+      if (interior[k].Cut)
+      {
+        pointEdges[at[interior[k].A]++] = static_cast<vtkIdType>(k);
+        pointEdges[at[interior[k].B]++] = static_cast<vtkIdType>(k);
+      }
+    }
   }
   std::queue<vtkIdType> tips;
   for (vtkIdType i = 0; i < nPts; ++i)
@@ -478,9 +526,9 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
     {
       continue;
     }
-    for (vtkIdType ei : pointEdges[i])
+    for (vtkIdType slot = pointStart[i]; slot < pointStart[i + 1]; ++slot)
     {
-      InteriorEdge& e = interior[ei];
+      InteriorEdge& e = interior[pointEdges[slot]];
       if (e.Cut && !e.Forced)
       {
         e.Cut = false;
@@ -545,12 +593,80 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
   // with g and a swapped. A large alpha keeps the level lines on the field where it
   // is not a gradient and lets the spacing give instead. Slivers use the edge form
   // of the same fit instead (bounded weights).
-  using Triplet = Eigen::Triplet<double>;
+  // both systems have the pattern of the cut mesh's edges (and the diagonal): built
+  // once, column by column with rows in increasing order, then filled per coordinate
+  std::vector<int> outer(static_cast<std::size_t>(nOut) + 1, 0);
+  std::vector<int> inner;
+  {
+    std::vector<vtkIdType> start(static_cast<std::size_t>(nOut) + 1, 0);
+    for (vtkIdType c = 0; c < 3 * nTris; ++c)
+    {
+      start[cornerPoint[c] + 1] += 2;
+    }
+    for (vtkIdType i = 0; i < nOut; ++i)
+    {
+      start[i + 1] += start[i];
+    }
+    std::vector<vtkIdType> all(static_cast<std::size_t>(start[nOut]));
+    std::vector<vtkIdType> at(start.begin(), start.end() - 1);
+    for (vtkIdType f = 0; f < nTris; ++f)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType I = cornerPoint[3 * f + k];
+        all[at[I]++] = cornerPoint[3 * f + (k + 1) % 3];
+        all[at[I]++] = cornerPoint[3 * f + (k + 2) % 3];
+      }
+    }
+    inner.reserve(all.size() / 2 + static_cast<std::size_t>(nOut));
+    for (vtkIdType i = 0; i < nOut; ++i)
+    {
+      auto first = all.begin() + start[i];
+      auto last = all.begin() + start[i + 1];
+      std::sort(first, last);
+      bool self = false;
+      for (auto k = first; k != last; ++k)
+      {
+        if (k != first && *k == *(k - 1))
+        {
+          continue;
+        }
+        if (!self && *k > i)
+        {
+          inner.push_back(static_cast<int>(i));
+          self = true;
+        }
+        inner.push_back(static_cast<int>(*k));
+      }
+      if (!self)
+      {
+        inner.push_back(static_cast<int>(i));
+      }
+      outer[i + 1] = static_cast<int>(inner.size());
+    }
+  }
+  // the position of the entry in row `row`, column `column`
+  auto slot = [&](vtkIdType row, vtkIdType column)
+  {
+    int k = outer[column];
+    while (inner[k] != row)
+    {
+      ++k;
+    }
+    return k;
+  };
+
+  // least squares per triangle on the coordinate's gradient G: for u,
+  // area (alpha (G . a)^2 + (G . g - 1)^2) with g = d_f (the direction u grows along)
+  // and a = n_f x d_f (along its level lines), alpha = DirectionWeight; for v the same
+  // with g and a swapped. A large alpha keeps the level lines on the field where it
+  // is not a gradient and lets the spacing give instead. Slivers use the edge form
+  // of the same fit instead (bounded weights).
   auto assemble = [&](double alpha, int fam, Eigen::SparseMatrix<double>& A, Eigen::VectorXd& rhs)
   {
     std::vector<double> diag(static_cast<std::size_t>(nOut), 0.0);
-    std::vector<Triplet> entries;
-    entries.reserve(static_cast<std::size_t>(7 * nTris + nOut));
+    double* values = A.valuePtr();
+    std::fill(values, values + A.nonZeros(), 0.0);
     rhs.setZero(nOut);
     for (vtkIdType f = 0; f < nTris; ++f)
     {
@@ -592,7 +708,7 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
             }
             else
             {
-              entries.emplace_back(I, cornerPoint[3 * f + j], k);
+              values[slot(I, cornerPoint[3 * f + j])] += k;
             }
           }
         }
@@ -611,8 +727,8 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
         const double w = 1.0 + (alpha - 1.0) * cosine * cosine;
         diag[I] += w;
         diag[J] += w;
-        entries.emplace_back(I, J, -w);
-        entries.emplace_back(J, I, -w);
+        values[slot(I, J)] -= w;
+        values[slot(J, I)] -= w;
         rhs[I] -= w * target;
         rhs[J] += w * target;
       }
@@ -628,20 +744,21 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
     mean /= static_cast<double>(std::max<vtkIdType>(1, nOut));
     for (vtkIdType i = 0; i < nOut; ++i)
     {
-      entries.emplace_back(i, i, diag[i] > 0.0 ? diag[i] + RegularizationWeight * mean : 1.0);
+      values[slot(i, i)] += diag[i] > 0.0 ? diag[i] + RegularizationWeight * mean : 1.0;
     }
-    A.resize(nOut, nOut);
-    A.setFromTriplets(entries.begin(), entries.end());
   };
-  // one sparse Cholesky factorisation per coordinate, on one shared ordering
+  // one sparse Cholesky factorisation per coordinate, on one shared analysis
   std::vector<double> solution[2];
   vtkHatchingSparse::Cholesky<double> solver;
   vtkHatchingSparse::Quiet(solver);
   bool failed = false;
+  Eigen::SparseMatrix<double> A(nOut, nOut);
+  A.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), A.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), A.innerIndexPtr());
   for (int fam = 0; fam < 2; ++fam)
   {
     solution[fam].assign(static_cast<std::size_t>(nOut), 0.0);
-    Eigen::SparseMatrix<double> A;
     Eigen::VectorXd rhs;
     assemble(this->DirectionWeight, fam, A, rhs);
     if (fam == 0)

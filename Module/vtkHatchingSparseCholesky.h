@@ -30,9 +30,11 @@
 namespace vtkHatchingSparse
 {
 #ifdef VTKHATCHING_HAS_CHOLMOD
-/// Factorisation of a symmetric (Hermitian) positive definite matrix; reads its lower half.
+/// Factorisation of a symmetric (Hermitian) positive definite matrix; reads its upper
+/// half (CHOLMOD permutes an upper half with one transpose, a lower half with two; the
+/// filters store both halves).
 template <typename Scalar>
-using Cholesky = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<Scalar>, Eigen::Lower>;
+using Cholesky = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<Scalar>, Eigen::Upper>;
 /// The name given in messages and printed by the filters.
 inline const char* CholeskyName()
 {

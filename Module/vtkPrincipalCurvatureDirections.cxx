@@ -256,6 +256,92 @@ inline double Reduce(double a, double period)
 }
 
 /**
+ * The edges of a triangle mesh as sorted neighbour lists per point (compressed rows),
+ * with the number of triangles on each edge: built by counting, without sorting the
+ * whole edge list or allocating per point.
+ */
+struct VertexGraph
+{
+  std::vector<vtkIdType> Start;     // neighbours of point i: Start[i] .. Start[i + 1] - 1
+  std::vector<vtkIdType> Neighbour; // sorted by id
+  std::vector<int> Triangles;       // triangles on each edge (both directions)
+
+  VertexGraph(vtkIdType nPts, const std::vector<std::array<vtkIdType, 3>>& tris)
+    : Start(static_cast<std::size_t>(nPts) + 1, 0)
+  {
+    std::vector<vtkIdType> fill(static_cast<std::size_t>(nPts) + 1, 0);
+    for (const auto& t : tris)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        fill[t[j] + 1] += 2; // each triangle gives a point two edges
+      }
+    }
+    for (vtkIdType i = 0; i < nPts; ++i)
+    {
+      fill[i + 1] += fill[i];
+    }
+    std::vector<vtkIdType> all(static_cast<std::size_t>(fill[nPts]));
+    std::vector<vtkIdType> at(fill.begin(), fill.end() - 1);
+    for (const auto& t : tris)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        const vtkIdType a = t[j];
+        all[at[a]++] = t[(j + 1) % 3];
+        all[at[a]++] = t[(j + 2) % 3];
+      }
+    }
+    this->Neighbour.reserve(all.size() / 2 + 16);
+    this->Triangles.reserve(all.size() / 2 + 16);
+    for (vtkIdType i = 0; i < nPts; ++i)
+    {
+      auto first = all.begin() + fill[i];
+      auto last = all.begin() + fill[i + 1];
+      std::sort(first, last);
+      for (auto k = first; k != last;)
+      {
+        auto end = k + 1;
+        while (end != last && *end == *k)
+        {
+          ++end;
+        }
+        this->Neighbour.push_back(*k);
+        this->Triangles.push_back(static_cast<int>(end - k));
+        k = end;
+      }
+      this->Start[i + 1] = static_cast<vtkIdType>(this->Neighbour.size());
+    }
+  }
+
+  /// the position of the edge (a, b) in a's list
+  vtkIdType Find(vtkIdType a, vtkIdType b) const
+  {
+    for (vtkIdType k = this->Start[a]; k < this->Start[a + 1]; ++k)
+    {
+      if (this->Neighbour[k] == b)
+      {
+        return k;
+      }
+    }
+    return -1;
+  }
+};
+
+/// (c + i s)^n / |c + i s|^n: e^{i n phi} for the angle phi of (c, s), without trigonometry
+inline std::complex<double> UnitPower(double c, double s, int n)
+{
+  const double l = std::sqrt(c * c + s * s);
+  if (!(l > 0.0))
+  {
+    return std::complex<double>(1.0, 0.0);
+  }
+  const std::complex<double> z(c / l, s / l);
+  const std::complex<double> z2 = z * z;
+  return n == 4 ? z2 * z2 : z2;
+}
+
+/**
  * The global field of the header, of symmetry n: per defined point a complex
  * z = e^{i n theta} (theta in the point's frame (U, V)) from one Hermitian system;
  * each direction becomes the member of the solved field nearest to the point's
@@ -265,8 +351,8 @@ inline double Reduce(double a, double period)
 bool SolveField(const std::vector<V3>& P, const std::vector<V3>& N, const std::vector<V3>& U,
   const std::vector<V3>& V, const std::vector<double>& area, const std::vector<double>& k1,
   const std::vector<double>& k2, const std::vector<char>& defined,
-  const std::vector<std::array<vtkIdType, 3>>& tris, int symmetry, double length,
-  std::vector<V3>& D, double& residual)
+  const std::vector<std::array<vtkIdType, 3>>& tris, const VertexGraph& graph, int symmetry,
+  double length, std::vector<V3>& D, double& residual)
 {
   using Complex = std::complex<double>;
   const double order = symmetry;
@@ -284,10 +370,9 @@ bool SolveField(const std::vector<V3>& P, const std::vector<V3>& N, const std::v
   {
     return true;
   }
-  std::vector<Eigen::Triplet<Complex>> triplets;
-  triplets.reserve(static_cast<std::size_t>(9 * tris.size() + n));
   Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(n);
   std::vector<double> theta(static_cast<std::size_t>(nPts), 0.0);
+  std::vector<double> diagonal(static_cast<std::size_t>(n), 0.0);
   const double scale = order * order / (length * length);
   for (vtkIdType i = 0; i < nPts; ++i)
   {
@@ -309,9 +394,11 @@ bool SolveField(const std::vector<V3>& P, const std::vector<V3>& N, const std::v
     const double strength = std::fabs(dk) / (1.0 + std::fabs(dk));
     const double a = scale * area[i];
     const vtkIdType r = index[i];
-    triplets.emplace_back(r, r, Complex(a * (strength + RegularizationWeight), 0.0));
+    diagonal[r] = a * (strength + RegularizationWeight);
     rhs[r] = a * strength * std::polar(1.0, order * theta[i]);
   }
+  // cotangent weights per edge (half of each positive cotangent of the triangles on it)
+  std::vector<double> weight(graph.Neighbour.size(), 0.0);
   for (const auto& f : tris)
   {
     if (!defined[f[0]] || !defined[f[1]] || !defined[f[2]])
@@ -331,22 +418,63 @@ bool SolveField(const std::vector<V3>& P, const std::vector<V3>& N, const std::v
       {
         continue;
       }
-      // b's frame turned into a's tangent plane: its angle there
-      const V3 t = TurnToPlane(U[b], N[b], N[a]);
-      const double phi = std::atan2(Dot(t, V[a]), Dot(t, U[a]));
-      const Complex rotation = std::polar(1.0, order * phi);
-      const vtkIdType ia = index[a];
-      const vtkIdType ib = index[b];
-      triplets.emplace_back(ia, ia, Complex(w, 0.0));
-      triplets.emplace_back(ib, ib, Complex(w, 0.0));
-      triplets.emplace_back(ia, ib, -w * rotation);
-      triplets.emplace_back(ib, ia, -w * std::conj(rotation));
+      weight[graph.Find(a, b)] += w;
+      weight[graph.Find(b, a)] += w;
     }
   }
+  // the matrix column by column (rows in increasing order: the index follows the point
+  // ids): -w e^{i n phi} in row a, column b, phi the angle of b's frame turned into a's
+  // tangent plane, measured in a's frame (its conjugate in row b, column a, is the same
+  // rotation seen from b); each edge's weight on the diagonals of both ends
+  std::vector<int> outer(static_cast<std::size_t>(n) + 1, 0);
+  std::vector<int> inner;
+  std::vector<Complex> values;
+  inner.reserve(graph.Neighbour.size() + static_cast<std::size_t>(n));
+  values.reserve(inner.capacity());
+  for (vtkIdType b = 0; b < nPts; ++b)
+  {
+    if (!defined[b])
+    {
+      continue;
+    }
+    const vtkIdType column = index[b];
+    std::size_t diagonalAt = 0;
+    bool diagonalDone = false;
+    double sum = diagonal[column];
+    for (vtkIdType k = graph.Start[b]; k < graph.Start[b + 1]; ++k)
+    {
+      const vtkIdType a = graph.Neighbour[k];
+      if (!diagonalDone && a > b)
+      {
+        diagonalAt = inner.size();
+        inner.push_back(static_cast<int>(column));
+        values.emplace_back(0.0, 0.0);
+        diagonalDone = true;
+      }
+      const double w = weight[k];
+      if (!defined[a] || !(w > 0.0))
+      {
+        continue;
+      }
+      sum += w;
+      const V3 t = TurnToPlane(U[b], N[b], N[a]);
+      inner.push_back(static_cast<int>(index[a]));
+      values.push_back(-w * UnitPower(Dot(t, U[a]), Dot(t, V[a]), symmetry));
+    }
+    if (!diagonalDone)
+    {
+      diagonalAt = inner.size();
+      inner.push_back(static_cast<int>(column));
+      values.emplace_back(0.0, 0.0);
+    }
+    values[diagonalAt] = Complex(sum, 0.0);
+    outer[column + 1] = static_cast<int>(inner.size());
+  }
   Eigen::SparseMatrix<Complex> A(n, n);
-  A.setFromTriplets(triplets.begin(), triplets.end());
-  triplets.clear();
-  triplets.shrink_to_fit();
+  A.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), A.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), A.innerIndexPtr());
+  std::copy(values.begin(), values.end(), A.valuePtr());
   vtkHatchingSparse::Cholesky<Complex> solver;
   vtkHatchingSparse::Quiet(solver);
   solver.compute(A);
@@ -585,39 +713,25 @@ int vtkPrincipalCurvatureDirections::RequestData(vtkInformation* vtkNotUsed(requ
   }
 
   // edges: manifoldness, neighbours, mean length
-  std::vector<std::pair<vtkIdType, vtkIdType>> edges;
-  edges.reserve(3 * tris.size());
-  for (const auto& t : tris)
-  {
-    for (int j = 0; j < 3; ++j)
-    {
-      const vtkIdType a = t[j];
-      const vtkIdType b = t[(j + 1) % 3];
-      edges.push_back(std::make_pair(std::min(a, b), std::max(a, b)));
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  std::vector<std::vector<vtkIdType>> neighbours(static_cast<std::size_t>(nPts));
+  const VertexGraph graph(nPts, tris);
   double edgeLengthSum = 0.0;
   vtkIdType edgeCount = 0;
-  for (std::size_t k = 0; k < edges.size();)
+  for (vtkIdType a = 0; a < nPts; ++a)
   {
-    std::size_t end = k + 1;
-    while (end < edges.size() && edges[end] == edges[k])
+    for (vtkIdType k = graph.Start[a]; k < graph.Start[a + 1]; ++k)
     {
-      ++end;
+      const vtkIdType b = graph.Neighbour[k];
+      if (b < a)
+      {
+        continue; // each edge once
+      }
+      if (graph.Triangles[k] > 2)
+      {
+        ++this->NumberOfNonManifoldEdges;
+      }
+      edgeLengthSum += Norm(P[b] - P[a]);
+      ++edgeCount;
     }
-    if (end - k > 2)
-    {
-      ++this->NumberOfNonManifoldEdges;
-    }
-    const vtkIdType a = edges[k].first;
-    const vtkIdType b = edges[k].second;
-    neighbours[a].push_back(b);
-    neighbours[b].push_back(a);
-    edgeLengthSum += Norm(P[b] - P[a]);
-    ++edgeCount;
-    k = end;
   }
   if (this->NumberOfNonManifoldEdges > 0)
   {
@@ -842,8 +956,9 @@ int vtkPrincipalCurvatureDirections::RequestData(vtkInformation* vtkNotUsed(requ
           syy += w * b * b;
         };
         add(i);
-        for (vtkIdType j : neighbours[i])
+        for (vtkIdType k = graph.Start[i]; k < graph.Start[i + 1]; ++k)
         {
+          const vtkIdType j = graph.Neighbour[k];
           if (defined[j])
           {
             add(j);
@@ -872,7 +987,8 @@ int vtkPrincipalCurvatureDirections::RequestData(vtkInformation* vtkNotUsed(requ
       this->SmoothingLength > 0.0 ? this->SmoothingLength : AutomaticLengthEdges * meanEdge;
     this->UsedSmoothingLength = length;
     double residual = 0.0;
-    if (!SolveField(P, N, U, V, W, k1, k2, defined, tris, this->FieldSymmetry, length, D, residual))
+    if (!SolveField(
+          P, N, U, V, W, k1, k2, defined, tris, graph, this->FieldSymmetry, length, D, residual))
     {
       vtkWarningMacro("The cross field could not be solved (the system is not positive "
                       "definite); the unsmoothed principal directions are kept.");
