@@ -42,6 +42,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <vector>
 
@@ -50,6 +51,9 @@ vtkInformationKeyMacro(vtkHatchingVectorExporter, COVERAGE, Integer);
 
 namespace
 {
+/// Outline points are written on a grid of 2 Snap = 1/8 pixel (at most Snap away).
+constexpr double Snap = 1.0 / 16.0;
+
 /// A picture read back from the window: RGB bytes, rows bottom to top.
 struct Picture
 {
@@ -388,15 +392,15 @@ void Simplify(const std::vector<double>& xy, double tolerance, std::vector<doubl
 }
 
 /**
- * The 0.5 level lines of channel `channel` of `picture` (rendered at `scale` times the
- * window), closed (the picture is padded with 0), joined into polylines and simplified
- * within `tolerance` window pixels.
+ * Channel `channel` of `picture` (rendered at `scale` times the window) as a field to
+ * contour at 127.5: one value per pixel, at the pixel's centre, padded with a row and a
+ * column of 0 on every side so that every level line closes.
  */
-std::vector<Loop> LevelLines(const Picture& picture, int channel, int scale, double tolerance)
+vtkSmartPointer<vtkImageData> PixelField(const Picture& picture, int channel, int scale)
 {
   const int w = picture.Width;
   const int h = picture.Height;
-  vtkNew<vtkImageData> field;
+  auto field = vtkSmartPointer<vtkImageData>::New();
   // pixel (i, j) covers [i, i+1] / scale: its centre is at (i + 0.5) / scale; the
   // padding column and row are at index 0
   field->SetDimensions(w + 2, h + 2, 1);
@@ -414,41 +418,248 @@ std::vector<Loop> LevelLines(const Picture& picture, int channel, int scale, dou
       row[x] = picture.At(x, y)[channel];
     }
   }
+  return field;
+}
+
+/**
+ * Channel `channel` of `picture` (a coverage in 0..255, rendered at `scale` times the
+ * window) as a field on `sub` x `sub` subpixels of every pixel (padded as PixelField's)
+ * whose 127.5 level line encloses, in each pixel, the area the pixel's coverage says:
+ * the file rasterized at the window's size has the screen's coverage in every pixel.
+ *
+ * The 1/2 level line of the coverage interpolated between pixel centres does not: the
+ * screen draws a stroke thinner than a pixel as a peak of coverage a little above 1/2
+ * (the shader's ramp is a pixel wide), whose level line encloses a small part of the
+ * pixel, and a thin diagonal stroke as a chain of such peaks that the interpolation
+ * cuts apart at every pixel corner; thin strokes came out thinner, broken and fainter
+ * than on screen. Here the coverage interpolated bilinearly between the pixel centres
+ * only says where in a pixel the ink lies (towards the inked neighbours), and a level
+ * per pixel, chosen from its subpixels' values, how much of the pixel is ink. Where the
+ * coverage is a ramp (the edge of a wide stroke) the level is about 1/2 and the outline
+ * the interpolated one. Pixels below `faint` (specks of a few percent of a pixel, that
+ * a reader does not see and that would be most of the file's paths) hold no ink.
+ */
+vtkSmartPointer<vtkImageData> AreaField(
+  const Picture& picture, int channel, int scale, int sub, int faint)
+{
+  const int w = picture.Width;
+  const int h = picture.Height;
+  const int fw = w * sub + 2;
+  const int fh = h * sub + 2;
+  auto field = vtkSmartPointer<vtkImageData>::New();
+  const double spacing = 1.0 / (scale * sub);
+  field->SetDimensions(fw, fh, 1);
+  field->SetSpacing(spacing, spacing, 1.0);
+  field->SetOrigin(-0.5 * spacing, -0.5 * spacing, 0.0);
+  field->AllocateScalars(VTK_FLOAT, 1);
+  auto* values = static_cast<float*>(field->GetScalarPointer());
+  std::fill(values, values + static_cast<size_t>(fw) * fh, 0.0f);
+  // the coverage at pixel centres, paper outside
+  auto at = [&](int x, int y) -> float {
+    return x < 0 || y < 0 || x >= w || y >= h ? 0.0f : picture.At(x, y)[channel] * (1.0f / 255.0f);
+  };
+  const int count = sub * sub;
+  std::vector<float> f(count), sorted(count);
+  // subpixel centres from the pixel's centre, and a tie-break towards it (where the
+  // coverage is flat the ink is a dot at the centre)
+  std::vector<float> ux(sub);
+  for (int a = 0; a < sub; ++a)
+  {
+    ux[a] = (a + 0.5f) / sub - 0.5f;
+  }
+  std::vector<float> bump(count);
+  for (int b = 0; b < sub; ++b)
+  {
+    for (int a = 0; a < sub; ++a)
+    {
+      bump[b * sub + a] = -1e-4f * (ux[a] * ux[a] + ux[b] * ux[b]);
+    }
+  }
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = 0; x < w; ++x)
+    {
+      const unsigned char coverage = picture.At(x, y)[channel];
+      const unsigned char v = coverage < faint ? 0 : coverage;
+      float n[3][3];
+      bool flat = true;
+      for (int dy = -1; dy <= 1; ++dy)
+      {
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+          n[dy + 1][dx + 1] = at(x + dx, y + dy);
+          flat &= n[dy + 1][dx + 1] == v * (1.0f / 255.0f);
+        }
+      }
+      float* base = values + static_cast<size_t>(y * sub + 1) * fw + x * sub + 1;
+      if (v == 0 || (flat && v == 255))
+      {
+        const float g = v ? 255.0f : 0.0f;
+        for (int b = 0; b < sub; ++b)
+        {
+          std::fill(
+            base + static_cast<size_t>(b) * fw, base + static_cast<size_t>(b) * fw + sub, g);
+        }
+        continue;
+      }
+      for (int b = 0; b < sub; ++b)
+      {
+        const float v0 = ux[b];
+        const int sy = v0 < 0 ? 0 : 2;
+        const float ty = std::fabs(v0);
+        for (int a = 0; a < sub; ++a)
+        {
+          const float u0 = ux[a];
+          const int sx = u0 < 0 ? 0 : 2;
+          const float tx = std::fabs(u0);
+          const float c0 = n[1][1] + tx * (n[1][sx] - n[1][1]);
+          const float c1 = n[sy][1] + tx * (n[sy][sx] - n[sy][1]);
+          f[b * sub + a] = c0 + ty * (c1 - c0) + bump[b * sub + a];
+        }
+      }
+      // the level with the pixel's coverage times `count` subpixels above it: halfway
+      // between two sorted values, moving to the next pair with the fraction of a
+      // subpixel
+      sorted = f;
+      std::sort(sorted.begin(), sorted.end(), std::greater<float>());
+      const float m = v * (1.0f / 255.0f) * count;
+      auto between = [&](int i) -> float
+      {
+        const float above = i <= 0 ? sorted[0] + 1.0f : sorted[i - 1];
+        const float below = i >= count ? sorted[count - 1] - 1.0f : sorted[i];
+        return 0.5f * (above + below);
+      };
+      const int whole = std::min(static_cast<int>(m), count);
+      const float part = m - whole;
+      const float level =
+        between(whole) + part * (between(std::min(whole + 1, count)) - between(whole));
+      for (int b = 0; b < sub; ++b)
+      {
+        float* row = base + static_cast<size_t>(b) * fw;
+        for (int a = 0; a < sub; ++a)
+        {
+          row[a] = 255.0f * std::min(1.0f, std::max(0.0f, 0.5f + f[b * sub + a] - level));
+        }
+      }
+    }
+  }
+  return field;
+}
+
+/**
+ * The 127.5 level lines of `field` (closed: it is padded with 0), joined into loops and
+ * simplified within `tolerance` window pixels.
+ */
+std::vector<Loop> LevelLines(vtkImageData* field, double tolerance)
+{
   vtkNew<vtkFlyingEdges2D> contour;
   contour->SetInputData(field);
   contour->SetValue(0, 127.5);
-  vtkNew<vtkStripper> stripper;
-  stripper->SetInputConnection(contour->GetOutputPort());
-  stripper->JoinContiguousSegmentsOn();
-  stripper->SetMaximumLength(VTK_INT_MAX);
-  stripper->Update();
-  vtkPolyData* lines = stripper->GetOutput();
+  contour->Update();
   std::vector<Loop> loops;
-  vtkCellArray* cells = lines->GetLines();
-  vtkPoints* points = lines->GetPoints();
-  if (!cells || !points)
+  vtkPolyData* segments = contour->GetOutput();
+  vtkCellArray* cells = segments->GetLines();
+  vtkPoints* points = segments->GetPoints();
+  if (!cells || !points || cells->GetNumberOfCells() == 0)
   {
     return loops;
   }
-  loops.reserve(cells->GetNumberOfCells());
-  vtkNew<vtkIdList> ids;
-  std::vector<double> xy;
-  for (cells->InitTraversal(); cells->GetNextCell(ids);)
+  // Every point of the level lines of a padded field is on one edge of the pixel grid
+  // and ends two segments (the two cells beside its edge): the lines are loops, walked
+  // from each point to its other neighbour. (vtkStripper joins general polylines, at
+  // several times the cost on the millions of segments of a large view.)
+  const vtkIdType count = points->GetNumberOfPoints();
+  std::vector<vtkIdType> next(2 * static_cast<size_t>(count), -1);
+  bool degreeTwo = true;
   {
-    vtkIdType n = ids->GetNumberOfIds();
-    if (n > 1 && ids->GetId(0) == ids->GetId(n - 1))
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    for (cells->InitTraversal(); degreeTwo && cells->GetNextCell(n, ids);)
     {
-      --n; // closed: the first point is repeated at the end
+      if (n != 2)
+      {
+        degreeTwo = false;
+        break;
+      }
+      for (int end = 0; end < 2; ++end)
+      {
+        const vtkIdType p = ids[end];
+        const vtkIdType q = ids[1 - end];
+        vtkIdType* slots = &next[2 * static_cast<size_t>(p)];
+        if (slots[0] < 0)
+        {
+          slots[0] = q;
+        }
+        else if (slots[1] < 0)
+        {
+          slots[1] = q;
+        }
+        else
+        {
+          degreeTwo = false;
+        }
+      }
     }
+  }
+  std::vector<std::vector<vtkIdType>> chains;
+  if (degreeTwo)
+  {
+    std::vector<char> seen(static_cast<size_t>(count), 0);
+    for (vtkIdType start = 0; start < count; ++start)
+    {
+      if (seen[start] || next[2 * start] < 0)
+      {
+        continue;
+      }
+      std::vector<vtkIdType> chain;
+      vtkIdType previous = -1;
+      vtkIdType current = start;
+      while (current >= 0 && !seen[current])
+      {
+        seen[current] = 1;
+        chain.push_back(current);
+        const vtkIdType* slots = &next[2 * static_cast<size_t>(current)];
+        const vtkIdType following = slots[0] != previous ? slots[0] : slots[1];
+        previous = current;
+        current = following;
+      }
+      chains.push_back(std::move(chain));
+    }
+  }
+  else
+  {
+    vtkNew<vtkStripper> stripper;
+    stripper->SetInputData(segments);
+    stripper->JoinContiguousSegmentsOn();
+    stripper->SetMaximumLength(VTK_INT_MAX);
+    stripper->Update();
+    vtkCellArray* lines = stripper->GetOutput()->GetLines();
+    points = stripper->GetOutput()->GetPoints();
+    vtkNew<vtkIdList> ids;
+    for (lines->InitTraversal(); lines->GetNextCell(ids);)
+    {
+      vtkIdType n = ids->GetNumberOfIds();
+      if (n > 1 && ids->GetId(0) == ids->GetId(n - 1))
+      {
+        --n; // closed: the first point is repeated at the end
+      }
+      chains.emplace_back(ids->GetPointer(0), ids->GetPointer(0) + n);
+    }
+  }
+  loops.reserve(chains.size());
+  std::vector<double> xy;
+  for (const std::vector<vtkIdType>& chain : chains)
+  {
+    const size_t n = chain.size();
     if (n < 3)
     {
       continue;
     }
     xy.resize(2 * n);
-    for (vtkIdType i = 0; i < n; ++i)
+    for (size_t i = 0; i < n; ++i)
     {
       double p[3];
-      points->GetPoint(ids->GetId(i), p);
+      points->GetPoint(chain[i], p);
       xy[2 * i] = p[0];
       xy[2 * i + 1] = p[1];
     }
@@ -574,8 +785,12 @@ void InkColors(std::vector<Loop>& loops, const Picture& coverage, const Picture&
   }
 }
 
-/// Fill `loops` (grouped by colour, quantized to 1/32) with the even-odd rule.
-void FillLoops(cairo_t* cr, const std::vector<Loop>& loops, double height)
+/**
+ * Fill `loops` (grouped by colour, quantized to 1/32) with the even-odd rule, their
+ * points on a grid of 2 Snap pixels (short numbers in the file) when `snap` is Snap,
+ * as they are when it is 0.
+ */
+void FillLoops(cairo_t* cr, const std::vector<Loop>& loops, double height, double snap)
 {
   std::map<int, std::vector<const Loop*>> groups;
   for (const Loop& loop : loops)
@@ -597,10 +812,19 @@ void FillLoops(cairo_t* cr, const std::vector<Loop>& loops, double height)
     for (const Loop* loop : group.second)
     {
       const std::vector<double>& xy = loop->XY;
-      cairo_move_to(cr, xy[0], height - xy[1]);
+      auto grid = [snap](double v)
+      { return snap > 0.0 ? std::round(v * 0.5 / snap) * 2.0 * snap : v; };
+      double px = grid(xy[0]), py = grid(height - xy[1]);
+      cairo_move_to(cr, px, py);
       for (size_t i = 2; i < xy.size(); i += 2)
       {
-        cairo_line_to(cr, xy[i], height - xy[i + 1]);
+        const double x = grid(xy[i]), y = grid(height - xy[i + 1]);
+        if (x != px || y != py)
+        {
+          cairo_line_to(cr, x, y);
+          px = x;
+          py = y;
+        }
       }
       cairo_close_path(cr);
     }
@@ -828,7 +1052,13 @@ void vtkHatchingVectorExporter::WriteData()
   }
 
   // the strokes' outlines
-  std::vector<Loop> ink = LevelLines(coverage, 0, scale, this->SimplificationTolerance);
+  // outlines that hold each pixel's coverage, on 4 x 4 subpixels of the window's
+  // pixels (fewer when the coverage is magnified: its pixels are already smaller);
+  // pixels under 1/4 hold no ink
+  const int subpixels = std::max(1, 4 / scale);
+  const double snap = this->SimplificationTolerance >= Snap ? Snap : 0.0;
+  std::vector<Loop> ink =
+    LevelLines(AreaField(coverage, 0, scale, subpixels, 64), this->SimplificationTolerance - snap);
   vtkIdType points = 0;
   for (const Loop& loop : ink)
   {
@@ -924,7 +1154,7 @@ void vtkHatchingVectorExporter::WriteData()
   std::vector<Loop> paperLoops;
   if (surfacePaper && !this->StrokesAsRaster)
   {
-    paperLoops = LevelLines(coverage, 1, scale, this->SimplificationTolerance);
+    paperLoops = LevelLines(PixelField(coverage, 1, scale), this->SimplificationTolerance - snap);
     for (Loop& loop : paperLoops)
     {
       std::copy(paper, paper + 3, loop.Color);
@@ -974,12 +1204,12 @@ void vtkHatchingVectorExporter::WriteData()
       (viewport[2] - viewport[0]) * width, (viewport[3] - viewport[1]) * height);
     cairo_fill(cr);
   }
-  FillLoops(cr, paperLoops, height);
+  FillLoops(cr, paperLoops, height, snap);
   if (belowUsed)
   {
     PaintRaster(cr, color, below, scale, height);
   }
-  FillLoops(cr, ink, height);
+  FillLoops(cr, ink, height, snap);
   if (!above.empty())
   {
     PaintRaster(cr, color, above, scale, height);

@@ -14,14 +14,16 @@
  * the pixel's footprint). The exporter renders the window offscreen once more with the
  * hatching mappers writing only that coverage (a shader switch, vtkHatchingShaderComposer's
  * Coverage, set through the renderers' information, COVERAGE()), at the window's size
- * times Magnification. The coverage is a smooth field whose 0.5 level line is the stroke
- * outline to a fraction of a pixel; occlusion is already right (the depth test ran).
- * The level lines (vtkFlyingEdges2D on the field, padded so that every line closes) are
- * joined into polylines (vtkStripper), simplified within SimplificationTolerance pixels
- * (vtkDecimatePolylineFilter) and written as filled paths with the even-odd rule, which
- * turns nested level lines into strokes with holes. Outlines of vtkHatchingOutlinePass
- * are drawn into the same field (their colour is switched to full coverage for the
- * render), so they become paths too. The colour of each path is read from an ordinary
+ * times Magnification. The coverage is a smooth field; occlusion is already right (the
+ * depth test ran). The outlines hold each pixel's coverage: on subpixels of every pixel
+ * the coverage interpolated between pixel centres says where the pixel's ink lies and a
+ * level per pixel how much of it is ink (the 1/2 level line of the coverage alone makes
+ * strokes about a pixel wide thinner and broken). The level lines (vtkFlyingEdges2D,
+ * padded so that every line closes) are walked into loops, simplified (Douglas-Peucker)
+ * and written on a grid of 1/8 pixel within SimplificationTolerance pixels, as filled
+ * paths with the even-odd rule, which turns nested level lines into strokes with holes. Outlines of
+ * vtkHatchingOutlinePass are drawn into the same field (their colour is switched to full coverage
+ * for the render), so they become paths too. The colour of each path is read from an ordinary
  * render of the window at its ink pixels, so uniform ink, ink from colour and outline
  * colours are kept (paths are grouped by colour, quantized to 1/32).
  *
@@ -138,11 +140,10 @@ public:
   /**
    * The coverage is rendered at the window's size times this (in tiles, as
    * vtkHatchingWindowToImageFilter does, strokes as wide as on screen). 1 (default):
-   * the outlines of the strokes the screen shows, antialiased as the screen
-   * antialiases them (a stroke thinner than a pixel is as faint as on screen). More,
-   * for print: the outlines of finer detail than the window's pixels (thin strokes keep
-   * their true width), at the cost of Magnification^2 more pixels to render and
-   * contour. Clamped to [1, 8].
+   * the outlines hold the coverage of each of the window's pixels (on 4 x 4 subpixels).
+   * More, for print: finer detail than the window's pixels (2: 2 x 2 subpixels of the
+   * magnified pixels; 4 and more: their coverage's level line), at the cost of
+   * Magnification^2 more pixels to render. Clamped to [1, 8].
    */
   vtkSetClampMacro(Magnification, int, 1, 8);
   vtkGetMacro(Magnification, int);
@@ -150,8 +151,10 @@ public:
 
   ///@{
   /**
-   * Largest distance, in window pixels, a simplified outline may move from the level
-   * line. Default 0.25, clamped to [0, 4] (0: no simplification).
+   * Largest distance, in window pixels, a written outline may move from the level
+   * line: its simplification (Douglas-Peucker) and the grid of 1/8 pixel its points are
+   * written on (from 1/16). Default 0.2, clamped to [0, 4] (0: the level line's points
+   * as they are).
    */
   vtkSetClampMacro(SimplificationTolerance, double, 0.0, 4.0);
   vtkGetMacro(SimplificationTolerance, double);
@@ -213,7 +216,7 @@ protected:
   char* FileName = nullptr;
   int Format = FromExtension;
   int Magnification = 1;
-  double SimplificationTolerance = 0.25;
+  double SimplificationTolerance = 0.2;
   double DPI = 72.0;
   vtkIdType MaximumNumberOfPaths = 500000;
   vtkIdType MaximumNumberOfPoints = 5000000;

@@ -6,7 +6,9 @@
 // (1 - luminance > 0.5) intersection over union is at least 0.9 and the mean ink
 // differs by at most 0.02. Views: a lit sphere (texture coordinates) in each mode,
 // halftone (line screen) and stroke map, at 400 x 400; the Stanford bunny (glmark2-data,
-// triplanar strokes) at 800 x 800, whose SVG is at most 2 MB and written in at most
+// triplanar strokes, the style's defaults: strokes about a pixel wide, the case where
+// the outlines must hold each pixel's coverage) at 800 x 800, whose SVG is at most
+// 2,000,000 bytes and written in at most
 // 1 s (the quickest of three writes; another bound in VTKHATCHING_VECTOR_SECONDS, for
 // a sanitizer build). The
 // bunny is skipped with a message when glmark2-data is missing; the test reports
@@ -60,7 +62,6 @@ int TestHatchingVectorExporter(int argc, char* argv[])
       style->SetModeToHalftone();
       style->SetScreenToLine();
     }
-    style->SetStrokeScale(1.5);
     const std::string name = strokeMap ? "vector-sphere-strokemap" : "vector-sphere-halftone";
     ok &= vtkHatchingVectorTest::Faithful(exporter, scene.Window, name + ".svg", argc, argv);
     ok &= vtkHatchingVectorTest::Faithful(exporter, scene.Window, name + ".pdf", argc, argv);
@@ -81,10 +82,8 @@ int TestHatchingVectorExporter(int argc, char* argv[])
   normals->SplittingOff();
   vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(normals->GetOutputPort(), 800, 800);
   scene.Mapper->GetStyle()->SetCoordinateModeToObjectSpace();
-  // strokes about 1.5 pixels wide; at the default scale (about 1 pixel) the outlines of
-  // the screen's antialiased strokes rasterize to IoU 0.85 - 0.9 (see vector.md)
-  scene.Mapper->GetStyle()->SetStrokeScale(1.5);
-  scene.Renderer->GetActiveCamera()->Zoom(1.0 / 1.5 * 1.3);
+  // the whole bunny (MakeScene zooms 1.5)
+  scene.Renderer->GetActiveCamera()->Zoom(1.3 / 1.5);
   vtkHatchingVectorTest::Result svg, again;
   ok &=
     vtkHatchingVectorTest::Faithful(exporter, scene.Window, "vector-bunny.svg", argc, argv, &svg);
@@ -97,8 +96,7 @@ int TestHatchingVectorExporter(int argc, char* argv[])
   }
   const char* limit = std::getenv("VTKHATCHING_VECTOR_SECONDS");
   const double seconds = limit ? std::atof(limit) : 1.0;
-  ok &= Check(
-    svg.Bytes <= 2 * 1024 * 1024, "the bunny's SVG has " + Num(svg.Bytes) + " bytes, <= 2 MB");
+  ok &= Check(svg.Bytes <= 2000000, "the bunny's SVG has " + Num(svg.Bytes) + " bytes, <= 2 MB");
   ok &= Check(svg.Seconds <= seconds,
     "the bunny's SVG is written in " + Num(svg.Seconds) + " s, <= " + Num(seconds) + " s");
   ok &= vtkHatchingVectorTest::Faithful(exporter, scene.Window, "vector-bunny.pdf", argc, argv);
