@@ -1015,6 +1015,17 @@ void vtkHatchingVectorExporter::WriteData()
                   "picture with vtkWindowToImageFilter instead.");
     return;
   }
+  // translucency is not written: the coverage render draws every hatched prop opaque
+  vtkIdType translucent = 0;
+  for (vtkActor* actor : scene.Hatched)
+  {
+    translucent += actor->GetProperty()->GetOpacity() < 1.0 ? 1 : 0;
+  }
+  if (translucent > 0)
+  {
+    vtkWarningMacro(<< translucent << " hatched prop(s) with an opacity under 1 are written opaque "
+                    << "in '" << fileName << "': their strokes hide what is behind them.");
+  }
   // the file is written beside its place and renamed when complete
   const std::string partial = fileName + ".part";
   {

@@ -51,11 +51,10 @@
  * file next to FileName and renamed when complete: an error (no window, no hatched
  * prop, an unwritable path, a format that cannot be told) writes nothing.
  *
- * Limits: translucent hatched surfaces are written opaque; a stroke's colour is one
- * colour per path (ink that changes colour along one stroke takes its mean); nested
- * level lines of different colours that cross quantization steps may fill a hole;
- * 3D props that are neither hatched nor vtkActor (volumes) are written in the raster
- * above the strokes.
+ * Limits: translucent hatched surfaces are written opaque (with a warning); a stroke's colour is
+ * one colour per path (ink that changes colour along one stroke takes its mean); nested level lines
+ * of different colours that cross quantization steps may fill a hole; 3D props that are neither
+ * hatched nor vtkActor (volumes) are written in the raster above the strokes.
  *
  * Shape: the interface of VTK's vtkExporter (SetRenderWindow, SetFileName, Write,
  * Update), but a vtkObject: vtkExporter lives in VTK::IOExport, a module that brings

@@ -5,7 +5,9 @@
 // hatched prop; a folder that does not exist. A view with more stroke outlines than
 // MaximumNumberOfPaths (set to 50 here, as a view with millions of strokes meets the
 // default) is written with a warning, its strokes embedded as a raster: the file holds
-// an image, its size stays bounded, and it still matches the window's picture.
+// an image, its size stays bounded, and it still matches the window's picture. A
+// translucent hatched prop (opacity 0.5) is written, with a warning that says it is
+// written opaque.
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTestUtilities.h"
@@ -15,6 +17,7 @@
 #include "vtkActor.h"
 #include "vtkNew.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSphereSource.h"
@@ -123,6 +126,16 @@ int TestHatchingVectorExporterBadInput(int argc, char* argv[])
     ok &= Check(result.Bytes < 1024 * 1024, "over the cap: " + Num(result.Bytes) + " bytes");
     exporter->SetMaximumNumberOfPaths(500000);
   }
+  // translucent: written opaque, with a warning
+  actor->GetProperty()->SetOpacity(0.5);
+  window->Render();
+  messages->Clear();
+  exporter->SetFileName(path.c_str());
+  exporter->Write();
+  ok &= Check(exporter->GetWritten(), "a translucent hatched prop: written");
+  ok &= Says(messages, false, "written opaque", "a translucent hatched prop: a warning");
+  actor->GetProperty()->SetOpacity(1.0);
+
   ok &= Check(!messages->GetError(), "no other error: " + messages->GetErrorMessage());
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
