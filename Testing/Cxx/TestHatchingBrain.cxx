@@ -6,7 +6,9 @@
 // steps would otherwise be its curvature) and given normals.
 //
 // Checks: every stage's time is printed and the whole pipeline stays under 120 s
-// (about 5 s on an idle machine);
+// (about 5 s on an idle machine); the curvature filter solves its global field (no
+// "could not be solved" or "inaccurate" warning; others, about the data, are allowed);
+// the mapper gives no warning;
 // the integrated stroke coordinates follow the filter's direction field (mean angle
 // between the gradient of v and the minimum direction, over triangles where the
 // field is well defined, anisotropy > 0.3, is below 10 degrees); the picture has
@@ -200,8 +202,16 @@ int TestHatchingBrain(int argc, char* argv[])
   vtkNew<vtkPrincipalCurvatureDirections> curvature;
   curvature->SetInputConnection(normals->GetOutputPort());
   curvature->SetSmoothingLength(10.0); // mm, as the gallery
+  vtkNew<vtkTest::ErrorObserver> fieldWarnings;
+  curvature->AddObserver(vtkCommand::WarningEvent, fieldWarnings);
   curvature->Update();
   std::cout << "curvature directions: " << Seconds(clock) << " s" << std::endl;
+  // the data may warn (VTK 9.7's smoothing leaves zero-area triangles, which are
+  // skipped), but the global field must be solved, and accurately
+  const std::string field = fieldWarnings->GetWarningMessage();
+  ok &= Check(field.find("could not be solved") == std::string::npos &&
+      field.find("inaccurate") == std::string::npos,
+    "the direction field is solved (" + field + ")");
 
   vtkNew<vtkCurvatureStrokeCoordinates> strokes;
   strokes->SetInputConnection(curvature->GetOutputPort());
