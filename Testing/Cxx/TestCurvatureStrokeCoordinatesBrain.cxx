@@ -23,24 +23,19 @@
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
-#include "vtkFlyingEdges3D.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
-#include "vtkImageShrink3D.h"
 #include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataNormals.h"
 #include "vtkSmartPointer.h"
 #include "vtkTestErrorObserver.h"
-#include "vtkWindowedSincPolyDataFilter.h"
 
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -55,14 +50,6 @@ const double Pi = 3.14159265358979323846;
 
 /// The global field's smoothing length on the brain, in mm (the gallery's).
 const double SmoothingLength = 10.0;
-
-std::string FindBrain()
-{
-  const char* env = std::getenv("VTKHATCHING_MRICRON_DIR");
-  const std::string dir = env ? env : "/usr/share/mricron/templates";
-  const std::string path = dir + "/ch2bet.nii.gz";
-  return std::ifstream(path).good() ? path : std::string();
-}
 
 double Since(std::chrono::steady_clock::time_point start)
 {
@@ -155,40 +142,6 @@ vtkIdType Singular(vtkPolyData* mesh, const char* name, int n, double& area)
   return count;
 }
 
-struct Brain
-{
-  vtkSmartPointer<vtkPolyData> Surface;
-};
-
-vtkSmartPointer<vtkPolyData> Surface(vtkImageData* volume, int factor)
-{
-  double range[2];
-  volume->GetScalarRange(range);
-  vtkNew<vtkImageShrink3D> shrink;
-  shrink->SetInputData(volume);
-  shrink->SetShrinkFactors(factor, factor, factor);
-  shrink->AveragingOn();
-  vtkNew<vtkFlyingEdges3D> iso;
-  iso->SetInputConnection(shrink->GetOutputPort());
-  iso->SetValue(0, range[0] + 0.25 * (range[1] - range[0]));
-  iso->ComputeNormalsOff();
-  iso->ComputeGradientsOff();
-  iso->ComputeScalarsOff();
-  vtkNew<vtkWindowedSincPolyDataFilter> smooth;
-  smooth->SetInputConnection(iso->GetOutputPort());
-  smooth->SetNumberOfIterations(30);
-  smooth->SetPassBand(0.02);
-  smooth->NormalizeCoordinatesOn();
-  smooth->NonManifoldSmoothingOn();
-  vtkNew<vtkPolyDataNormals> normals;
-  normals->SetInputConnection(smooth->GetOutputPort());
-  normals->SplittingOff();
-  normals->Update();
-  auto surface = vtkSmartPointer<vtkPolyData>::New();
-  surface->ShallowCopy(normals->GetOutput());
-  return surface;
-}
-
 struct Measure
 {
   double CurvatureSeconds = 0.0;
@@ -277,7 +230,7 @@ Measure Run(vtkPolyData* surface, bool local, const std::string& what)
 
 int TestCurvatureStrokeCoordinatesBrain(int, char*[])
 {
-  const std::string path = FindBrain();
+  const std::string path = vtkHatchingTest::FindBrain();
   if (path.empty())
   {
     std::cout << "skipped: ch2bet.nii.gz not found (apt-get install mricron-data, or set "
@@ -294,7 +247,7 @@ int TestCurvatureStrokeCoordinatesBrain(int, char*[])
   for (int r = 0; r < 2; ++r)
   {
     const std::string what = factors[r] == 2 ? "2 mm" : "1 mm";
-    auto surface = Surface(reader->GetOutput(), factors[r]);
+    auto surface = vtkHatchingTest::MakeBrainSurface(reader->GetOutput(), factors[r]);
     const Measure local = Run(surface, true, what + ", 8 local passes");
     const Measure m = Run(surface, false, what + ", global field");
     ok &= Check(!m.Warned && m.Residual < 1e-6,

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Real data: the brain of Debian's mricron-data (ch2bet.nii.gz, the Colin 27 brain,
 // skull stripped), hatched along its principal curvature directions. The volume is
-// shrunk by 3 (1 mm voxels to 3 mm) to keep the test a few seconds long, isosurfaced
-// with vtkFlyingEdges3D, smoothed (vtkWindowedSincPolyDataFilter: a voxel isosurface's
-// steps would otherwise be its curvature) and given normals.
+// shrunk by 3 (1 mm voxels to 3 mm) to keep the test a few seconds long and made into
+// the gallery's surface (vtkHatchingTest::MakeBrainSurface: isosurface, smoothing,
+// normals).
 //
 // Checks: every stage's time is printed and the whole pipeline stays under 120 s
 // (about 5 s on an idle machine); the curvature filter solves its global field (no
@@ -24,25 +24,20 @@
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
-#include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
-#include "vtkImageShrink3D.h"
 #include "vtkLight.h"
 #include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataNormals.h"
 #include "vtkProperty.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkTestErrorObserver.h"
-#include "vtkWindowedSincPolyDataFilter.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -52,15 +47,6 @@ using vtkHatchingTest::Num;
 
 namespace
 {
-std::string FindBrain()
-{
-  // the variable, when set, is the only place looked at (so the skip can be tried)
-  const char* env = std::getenv("VTKHATCHING_MRICRON_DIR");
-  const std::string dir = env ? env : "/usr/share/mricron/templates";
-  const std::string path = dir + "/ch2bet.nii.gz";
-  return std::ifstream(path).good() ? path : std::string();
-}
-
 double Seconds(std::chrono::steady_clock::time_point& since)
 {
   const auto now = std::chrono::steady_clock::now();
@@ -146,7 +132,7 @@ double FieldAngle(vtkPolyData* mesh, int component, const char* direction, vtkId
 
 int TestHatchingBrain(int argc, char* argv[])
 {
-  const std::string path = FindBrain();
+  const std::string path = vtkHatchingTest::FindBrain();
   if (path.empty())
   {
     std::cout << "skipped: ch2bet.nii.gz not found (apt-get install mricron-data, or set "
@@ -168,39 +154,15 @@ int TestHatchingBrain(int argc, char* argv[])
   std::cout << "read " << path << ": " << dims[0] << "x" << dims[1] << "x" << dims[2] << ", values "
             << range[0] << ".." << range[1] << ", " << Seconds(clock) << " s" << std::endl;
 
-  vtkNew<vtkImageShrink3D> shrink;
-  shrink->SetInputConnection(reader->GetOutputPort());
   // VTKHATCHING_BRAIN_SHRINK (1-4) times other resolutions (the baseline is at 3)
   const char* factor = std::getenv("VTKHATCHING_BRAIN_SHRINK");
   const int f = factor ? std::max(1, std::min(4, std::atoi(factor))) : 3;
-  shrink->SetShrinkFactors(f, f, f);
-  shrink->AveragingOn();
-  vtkNew<vtkFlyingEdges3D> iso;
-  iso->SetInputConnection(shrink->GetOutputPort());
-  iso->SetValue(0, range[0] + 0.25 * (range[1] - range[0]));
-  iso->ComputeNormalsOff();
-  iso->ComputeGradientsOff();
-  iso->ComputeScalarsOff();
-  iso->Update();
-  std::cout << "isosurface: " << iso->GetOutput()->GetNumberOfPolys() << " triangles, "
-            << Seconds(clock) << " s" << std::endl;
-
-  vtkNew<vtkWindowedSincPolyDataFilter> smooth;
-  smooth->SetInputConnection(iso->GetOutputPort());
-  smooth->SetNumberOfIterations(30);
-  smooth->SetPassBand(0.02);
-  smooth->NormalizeCoordinatesOn();
-  smooth->BoundarySmoothingOff();
-  smooth->NonManifoldSmoothingOn();
-  vtkNew<vtkPolyDataNormals> normals;
-  normals->SetInputConnection(smooth->GetOutputPort());
-  normals->SplittingOff();
-  normals->ConsistencyOn();
-  normals->Update();
-  std::cout << "smoothing and normals: " << Seconds(clock) << " s" << std::endl;
+  auto surface = vtkHatchingTest::MakeBrainSurface(reader->GetOutput(), f);
+  std::cout << "isosurface, smoothing and normals: " << surface->GetNumberOfPolys()
+            << " triangles, " << Seconds(clock) << " s" << std::endl;
 
   vtkNew<vtkPrincipalCurvatureDirections> curvature;
-  curvature->SetInputConnection(normals->GetOutputPort());
+  curvature->SetInputData(surface);
   curvature->SetSmoothingLength(10.0); // mm, as the gallery
   vtkNew<vtkTest::ErrorObserver> fieldWarnings;
   curvature->AddObserver(vtkCommand::WarningEvent, fieldWarnings);

@@ -16,21 +16,16 @@
 #include "vtkPrincipalCurvatureDirections.h"
 
 #include "vtkCamera.h"
-#include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
-#include "vtkImageShrink3D.h"
 #include "vtkLight.h"
 #include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataNormals.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkWindowedSincPolyDataFilter.h"
 
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 
 using vtkHatchingTest::Check;
@@ -38,12 +33,10 @@ using vtkHatchingTest::Num;
 
 int TestHatchingVectorExporterBrain(int argc, char* argv[])
 {
-  const char* env = std::getenv("VTKHATCHING_MRICRON_DIR");
-  const std::string path =
-    std::string(env ? env : "/usr/share/mricron/templates") + "/ch2bet.nii.gz";
-  if (!std::ifstream(path).good() || !vtkHatchingVectorTest::HaveRasterizers())
+  const std::string path = vtkHatchingTest::FindBrain();
+  if (path.empty() || !vtkHatchingVectorTest::HaveRasterizers())
   {
-    std::cout << "skipped: needs " << path
+    std::cout << "skipped: needs ch2bet.nii.gz"
               << " (mricron-data), rsvg-convert (librsvg2-bin) and pdftoppm (poppler-utils)"
               << std::endl;
     return 125;
@@ -51,31 +44,8 @@ int TestHatchingVectorExporterBrain(int argc, char* argv[])
   vtkNew<vtkNIFTIImageReader> reader;
   reader->SetFileName(path.c_str());
   reader->Update();
-  double range[2];
-  reader->GetOutput()->GetScalarRange(range);
-  vtkNew<vtkImageShrink3D> shrink;
-  shrink->SetInputConnection(reader->GetOutputPort());
-  shrink->SetShrinkFactors(3, 3, 3);
-  shrink->AveragingOn();
-  vtkNew<vtkFlyingEdges3D> iso;
-  iso->SetInputConnection(shrink->GetOutputPort());
-  iso->SetValue(0, range[0] + 0.25 * (range[1] - range[0]));
-  iso->ComputeNormalsOff();
-  iso->ComputeGradientsOff();
-  iso->ComputeScalarsOff();
-  vtkNew<vtkWindowedSincPolyDataFilter> smooth;
-  smooth->SetInputConnection(iso->GetOutputPort());
-  smooth->SetNumberOfIterations(30);
-  smooth->SetPassBand(0.02);
-  smooth->NormalizeCoordinatesOn();
-  smooth->BoundarySmoothingOff();
-  smooth->NonManifoldSmoothingOn();
-  vtkNew<vtkPolyDataNormals> normals;
-  normals->SetInputConnection(smooth->GetOutputPort());
-  normals->SplittingOff();
-  normals->ConsistencyOn();
   vtkNew<vtkPrincipalCurvatureDirections> curvature;
-  curvature->SetInputConnection(normals->GetOutputPort());
+  curvature->SetInputData(vtkHatchingTest::MakeBrainSurface(reader->GetOutput(), 3));
   curvature->SetSmoothingLength(10.0);
   vtkNew<vtkCurvatureStrokeCoordinates> strokes;
   strokes->SetInputConnection(curvature->GetOutputPort());
@@ -85,7 +55,6 @@ int TestHatchingVectorExporterBrain(int argc, char* argv[])
   vtkHatchingStyle* style = scene.Mapper->GetStyle();
   style->SetCoordinateModeToCurvatureAligned();
   style->SetAngle(45.0);
-  style->SetStrokeScale(1.5);
   scene.Mapper->SetInputConnection(strokes->GetOutputPort());
   scene.Actor->GetProperty()->SetAmbient(0.3);
   scene.Actor->GetProperty()->SetDiffuse(0.8);

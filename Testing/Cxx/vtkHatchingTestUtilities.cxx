@@ -5,12 +5,15 @@
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkCamera.h"
+#include "vtkFlyingEdges3D.h"
+#include "vtkImageShrink3D.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
 #include "vtkParametricFunctionSource.h"
 #include "vtkParametricTorus.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkTestUtilities.h"
 #include "vtkTexturedSphereSource.h"
@@ -18,9 +21,12 @@
 #include "vtkTransformFilter.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
+#include "vtkWindowedSincPolyDataFilter.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -94,6 +100,47 @@ vtkSmartPointer<vtkAlgorithm> MakeTorus()
   source->SetScalarModeToNone();
   source->GenerateTextureCoordinatesOn();
   return source;
+}
+
+//------------------------------------------------------------------------------
+std::string FindBrain()
+{
+  const char* env = std::getenv("VTKHATCHING_MRICRON_DIR");
+  const std::string dir = env ? env : "/usr/share/mricron/templates";
+  const std::string path = dir + "/ch2bet.nii.gz";
+  return std::ifstream(path).good() ? path : std::string();
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> MakeBrainSurface(vtkImageData* volume, int shrink)
+{
+  double range[2];
+  volume->GetScalarRange(range);
+  vtkNew<vtkImageShrink3D> smaller;
+  smaller->SetInputData(volume);
+  smaller->SetShrinkFactors(shrink, shrink, shrink);
+  smaller->AveragingOn();
+  vtkNew<vtkFlyingEdges3D> iso;
+  iso->SetInputConnection(smaller->GetOutputPort());
+  iso->SetValue(0, range[0] + 0.25 * (range[1] - range[0]));
+  iso->ComputeNormalsOff();
+  iso->ComputeGradientsOff();
+  iso->ComputeScalarsOff();
+  vtkNew<vtkWindowedSincPolyDataFilter> smooth;
+  smooth->SetInputConnection(iso->GetOutputPort());
+  smooth->SetNumberOfIterations(30);
+  smooth->SetPassBand(0.02);
+  smooth->NormalizeCoordinatesOn();
+  smooth->BoundarySmoothingOff();
+  smooth->NonManifoldSmoothingOn();
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputConnection(smooth->GetOutputPort());
+  normals->SplittingOff();
+  normals->ConsistencyOn();
+  normals->Update();
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->ShallowCopy(normals->GetOutput());
+  return surface;
 }
 
 //------------------------------------------------------------------------------

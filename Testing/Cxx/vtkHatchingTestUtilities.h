@@ -22,6 +22,7 @@
 class vtkAlgorithm;
 class vtkAlgorithmOutput;
 class vtkHatchingPolyDataMapper;
+class vtkPolyData;
 
 namespace vtkHatchingTest
 {
@@ -46,6 +47,21 @@ vtkSmartPointer<vtkAlgorithm> MakeSphere(int resolution = 96);
 
 /// A torus (parametric) with normals and its own texture coordinates.
 vtkSmartPointer<vtkAlgorithm> MakeTorus();
+
+/// The brain of Debian's mricron-data: ch2bet.nii.gz (the Colin 27 brain, skull
+/// stripped, 1 mm voxels) in the folder VTKHATCHING_MRICRON_DIR names, else in
+/// /usr/share/mricron/templates; empty when it is not there (the variable, when set,
+/// is the only place looked at, so that a skip can be tried).
+std::string FindBrain();
+
+/**
+ * The brain's surface as the gallery draws it: `volume` shrunk `shrink` times
+ * (averaging), vtkFlyingEdges3D at a quarter of its value range, 30 windowed-sinc
+ * passes (pass band 0.02, normalized coordinates, boundary kept, non-manifold points
+ * smoothed: a voxel isosurface's steps would otherwise be its curvature) and point
+ * normals (no splitting, consistent).
+ */
+vtkSmartPointer<vtkPolyData> MakeBrainSurface(vtkImageData* volume, int shrink);
 
 /**
  * A sphere (left) and a torus (right) under the headlight in a 300x150 window, both
