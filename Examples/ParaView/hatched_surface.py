@@ -4,6 +4,7 @@
     pvbatch hatched_surface.py --plugin <build>/lib/paraview-5.11/plugins/HatchedSurface/HatchedSurface.so \
         --output hatched.png
     mpiexec -n 2 pvbatch hatched_surface.py ...   # the same picture, the data split over 2 ranks
+    pvpython hatched_surface.py ... --export hatched.svg --export hatched.pdf   # and as vectors
 
 The scene is an isosurface of ParaView's Wavelet source (vtkRTAnalyticSource): under
 MPI every rank generates and contours its own part of the volume, so each rank
@@ -11,6 +12,7 @@ hatches one piece and IceT composites them. Options choose the hatching (see --h
 pvpython works too (one process).
 """
 import argparse
+import os
 import sys
 
 from paraview import servermanager, simple
@@ -43,6 +45,9 @@ def parse(argv):
     parser.add_argument("--paper", type=float, default=[1.0, 1.0, 1.0], nargs=3)
     parser.add_argument("--per-piece", action="store_true",
                         help="scale strokes and tones by each rank's piece, not the whole data")
+    parser.add_argument("--export", action="append", default=[],
+                        help="also write the view's strokes as vector paths to this .svg or "
+                             ".pdf (the plugin's HatchedVectorExporter); may repeat")
     parser.add_argument("--representation", default="Hatched Surface",
                         help="'Surface' draws the same scene without hatching")
     return parser.parse_args(argv)
@@ -105,6 +110,25 @@ def main(argv):
     simple.Render(view)
     simple.SaveScreenshot(args.output, view, ImageResolution=[args.size, args.size])
     print("hatched_surface: wrote %s" % args.output)
+    for path in args.export:
+        export_vectors(view, path)
+
+
+def export_vectors(view, path):
+    """Write the view's hatched strokes as SVG or PDF paths (by the name's extension)."""
+    proxy = servermanager.ProxyManager().NewProxy("exporters", "HatchedVectorExporter")
+    if proxy is None:
+        raise RuntimeError("the plugin has no HatchedVectorExporter (an older build?)")
+    exporter = servermanager._getPyProxy(proxy)
+    exporter.FileName = path
+    exporter.SMProxy.SetView(view.SMProxy)
+    if os.path.exists(path):
+        os.remove(path)
+    exporter.Write()
+    # an error writes nothing (and says why above)
+    if not os.path.exists(path):
+        raise RuntimeError("%s was not written (see the message above)" % path)
+    print("hatched_surface: wrote %s" % path)
 
 
 if __name__ == "__main__":

@@ -53,7 +53,7 @@ elseif (NOT EXISTS "${pv_dir}/../../../python3/dist-packages/paraview/simple.py"
   set(pv_skip "ParaView's Python modules (python3-paraview) not found; set VTKHATCHING_PARAVIEW_PYTHON")
 endif ()
 
-set(pv_tests paraview-PluginBuild paraview-HatchedSurface paraview-Distributed
+set(pv_tests paraview-PluginBuild paraview-HatchedSurface paraview-VectorExport paraview-Distributed
   paraview-DistributedPerPiece paraview-DistributedTone paraview-ColorByArray
   paraview-ColorByArrayLitColor paraview-GUI)
 if (pv_skip)
@@ -114,6 +114,24 @@ vtkhatching_paraview_test(paraview-HatchedSurface ParaViewHatchedSurface.png
   COMPARE=same "REFERENCE=${pv_source}/Testing/Data/Baseline/ParaViewHatchedSurface.png"
   LIMIT=0.02 "CHECK_ARGS=--min-ink,0.05,--max-ink,0.6,--max-grey,0.25")
 set_tests_properties(paraview-HatchedSurface PROPERTIES FIXTURES_SETUP paraview-one-rank)
+
+# ParaView's Python (the script's API is pvpython's; it runs under pvbatch as the other
+# tests do: pvpython with python3-paraview unpacked beside python3-vtk9 finds the
+# system's vtkmodules first): the view's hatched strokes written as SVG and PDF by the
+# plugin's exporter proxy (HatchedVectorExporter), each rasterized (rsvg-convert,
+# pdftoppm) and compared with the view's screenshot: ink IoU >= 0.9, mean ink within 0.02
+find_program(VTKHATCHING_RSVG_CONVERT rsvg-convert)
+find_program(VTKHATCHING_PDFTOPPM pdftoppm)
+if (VTKHATCHING_RSVG_CONVERT AND VTKHATCHING_PDFTOPPM)
+  vtkhatching_paraview_test(paraview-VectorExport ParaViewVectorExport.png
+    "SCRIPT_ARGS=--size,300,--export,${pv_work}/ParaViewVectorExport.svg,--export,${pv_work}/ParaViewVectorExport.pdf"
+    COMPARE=vector
+    "CHECK_ARGS=--vector,${pv_work}/ParaViewVectorExport.svg,--vector,${pv_work}/ParaViewVectorExport.pdf")
+else ()
+  add_test(NAME paraview-VectorExport
+    COMMAND sh -c "echo \"skipped: $1\"; exit 125" sh "rsvg-convert or pdftoppm not found")
+  set_tests_properties(paraview-VectorExport PROPERTIES LABELS paraview SKIP_RETURN_CODE 125)
+endif ()
 
 # ParaView's default when a data set has an array: coloured by it through the default
 # colormap. The light alone sets the tone by default, so the picture is the white

@@ -3,6 +3,7 @@
 #
 #   cmake -DSOURCE_DIR= -DPLUGIN_GLOB= -DPVBATCH= -DPYTHON= -DOUTPUT= [-DRANKS=2 -DMPIEXEC=]
 #         [-DSCRIPT_ARGS=a,b] [-DCOMPARE=same|differ -DREFERENCE=png -DLIMIT=0.01]
+#         [-DCOMPARE=vector -DCHECK_ARGS=--vector,file.svg]
 #         [-DCHECK_ARGS=--min-ink,0.05] [-DEXPECT_PIECES=0..1] -P RunHatchedSurface.cmake
 # (SCRIPT_ARGS and CHECK_ARGS: comma-separated, so that they pass through add_test)
 foreach (var SOURCE_DIR PLUGIN_GLOB PVBATCH PYTHON OUTPUT)
@@ -53,7 +54,10 @@ if (EXPECT_PIECES)
 endif ()
 
 set(check measure "${OUTPUT}")
-if (COMPARE)
+if (COMPARE STREQUAL "vector")
+  # the picture against the vector files named in CHECK_ARGS (--vector,<file>)
+  set(check vector "${OUTPUT}")
+elseif (COMPARE)
   set(check "${COMPARE}" "${OUTPUT}" "${REFERENCE}")
   if (COMPARE STREQUAL "same")
     list(APPEND check --max-differing "${LIMIT}")

@@ -12,6 +12,7 @@
 """
 import argparse
 import struct
+import subprocess
 import sys
 import zlib
 
@@ -81,9 +82,42 @@ def differing(a, b):
     return sum(1 for p, q in zip(a[2], b[2]) if abs(p - q) > 64) / float(len(a[2]))
 
 
+def rasterize(path, width, height):
+    """An SVG (rsvg-convert) or PDF (pdftoppm) rasterized at width x height, as grey."""
+    png = path + ".png"
+    if path.lower().endswith(".pdf"):
+        # pdftoppm appends .png to the prefix it is given
+        command = ["pdftoppm", "-png", "-singlefile", "-scale-to-x", str(width),
+                   "-scale-to-y", str(height), path, path]
+    else:
+        command = ["rsvg-convert", "-w", str(width), "-h", str(height), "-o", png, path]
+    subprocess.run(command, check=True)
+    return read_png(png)
+
+
+def vector_faithful(picture, paths):
+    """Each vector file rasterized at the picture's size against the picture: ink
+    (grey < 128) intersection over union >= 0.9, mean ink within 0.02."""
+    failures = []
+    width, height, grey = picture
+    mean = 1.0 - sum(grey) / (255.0 * len(grey))
+    for path in paths:
+        file = rasterize(path, width, height)
+        both = sum(1 for p, q in zip(grey, file[2]) if p < 128 and q < 128)
+        either = sum(1 for p, q in zip(grey, file[2]) if p < 128 or q < 128)
+        iou = both / float(either) if either else 1.0
+        difference = abs(1.0 - sum(file[2]) / (255.0 * len(file[2])) - mean)
+        print("compare_images: %s: ink IoU %.4f, mean ink difference %.4f" % (path, iou, difference))
+        if iou < 0.9:
+            failures.append("%s: ink IoU %.4f < 0.9" % (path, iou))
+        if difference > 0.02:
+            failures.append("%s: mean ink difference %.4f > 0.02" % (path, difference))
+    return failures
+
+
 def main(argv):
     parser = argparse.ArgumentParser()
-    parser.add_argument("action", choices=["measure", "same", "differ"])
+    parser.add_argument("action", choices=["measure", "same", "differ", "vector"])
     parser.add_argument("picture")
     parser.add_argument("reference", nargs="?")
     parser.add_argument("--max-differing", type=float, default=0.01)
@@ -91,6 +125,8 @@ def main(argv):
     parser.add_argument("--min-ink", type=float)
     parser.add_argument("--max-ink", type=float)
     parser.add_argument("--max-grey", type=float)
+    parser.add_argument("--vector", action="append", default=[],
+                        help="vector: an SVG or PDF to rasterize and compare with the picture")
     args = parser.parse_args(argv)
 
     picture = read_png(args.picture)
@@ -104,7 +140,11 @@ def main(argv):
         failures.append("ink %.4f > %.4f" % (ink, args.max_ink))
     if args.max_grey is not None and mid > args.max_grey:
         failures.append("grey %.4f > %.4f (shaded, not hatched?)" % (mid, args.max_grey))
-    if args.action != "measure":
+    if args.action == "vector":
+        if not args.vector:
+            parser.error("vector needs --vector files")
+        failures += vector_faithful(picture, args.vector)
+    elif args.action != "measure":
         if not args.reference:
             parser.error("%s needs a reference picture" % args.action)
         reference = read_png(args.reference)

@@ -1,3 +1,3 @@
 vtk_module_add_module(vtkHatching::ParaViewRepresentation
-  CLASSES vtkHatchedSurfaceRepresentation)
+  CLASSES vtkHatchedSurfaceRepresentation vtkHatchedSurfaceVectorExporter)
 paraview_add_server_manager_xmls(XMLS HatchedSurface.xml)

@@ -274,4 +274,28 @@
       </SubProxy>
     </Extension>
   </ProxyGroup>
+  <ProxyGroup name="exporters">
+    <!-- The view's hatched strokes as SVG or PDF paths (vtkHatchingVectorExporter). -->
+    <RenderViewExporterProxy name="HatchedVectorExporter"
+      class="vtkHatchedSurfaceVectorExporter"
+      label="Hatched strokes as vectors">
+      <Documentation>
+        Writes the render view's hatched surfaces as SVG or PDF, every stroke a filled
+        path, from the view as it is shown; what is not hatched as a raster.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName"
+        number_of_elements="1">
+        <Documentation>The file to write: .svg or .pdf.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="DPI" command="SetDPI" number_of_elements="1"
+        default_values="72">
+        <DoubleRangeDomain name="range" min="10" max="10000" />
+        <Documentation>Resolution of the PDF page: the view's pixels at this many dots
+          per inch.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ExporterFactory extensions="svg pdf" />
+      </Hints>
+    </RenderViewExporterProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>
