@@ -4,7 +4,7 @@
     pvbatch hatched_surface.py --plugin <build>/lib/paraview-5.11/plugins/HatchedSurface/HatchedSurface.so \
         --output hatched.png
     mpiexec -n 2 pvbatch hatched_surface.py ...   # the same picture, the data split over 2 ranks
-    pvpython hatched_surface.py ... --export hatched.svg --export hatched.pdf   # and as vectors
+    pvbatch hatched_surface.py ... --export hatched.svg --export hatched.pdf   # and as vectors
 
 The scene is an isosurface of ParaView's Wavelet source (vtkRTAnalyticSource): under
 MPI every rank generates and contours its own part of the volume, so each rank
@@ -48,6 +48,8 @@ def parse(argv):
     parser.add_argument("--export", action="append", default=[],
                         help="also write the view's strokes as vector paths to this .svg or "
                              ".pdf (the plugin's HatchedVectorExporter); may repeat")
+    parser.add_argument("--output-after", default="",
+                        help="a second screenshot after the exports (the view as it was)")
     parser.add_argument("--representation", default="Hatched Surface",
                         help="'Surface' draws the same scene without hatching")
     return parser.parse_args(argv)
@@ -112,6 +114,10 @@ def main(argv):
     print("hatched_surface: wrote %s" % args.output)
     for path in args.export:
         export_vectors(view, path)
+    if args.output_after:
+        simple.Render(view)
+        simple.SaveScreenshot(args.output_after, view, ImageResolution=[args.size, args.size])
+        print("hatched_surface: wrote %s" % args.output_after)
 
 
 def export_vectors(view, path):

@@ -53,7 +53,7 @@ elseif (NOT EXISTS "${pv_dir}/../../../python3/dist-packages/paraview/simple.py"
   set(pv_skip "ParaView's Python modules (python3-paraview) not found; set VTKHATCHING_PARAVIEW_PYTHON")
 endif ()
 
-set(pv_tests paraview-PluginBuild paraview-HatchedSurface paraview-VectorExport paraview-Distributed
+set(pv_tests paraview-PluginBuild paraview-HatchedSurface paraview-VectorExport paraview-VectorExportPvpython paraview-Distributed
   paraview-DistributedPerPiece paraview-DistributedTone paraview-ColorByArray
   paraview-ColorByArrayLitColor paraview-GUI)
 if (pv_skip)
@@ -115,23 +115,62 @@ vtkhatching_paraview_test(paraview-HatchedSurface ParaViewHatchedSurface.png
   LIMIT=0.02 "CHECK_ARGS=--min-ink,0.05,--max-ink,0.6,--max-grey,0.25")
 set_tests_properties(paraview-HatchedSurface PROPERTIES FIXTURES_SETUP paraview-one-rank)
 
-# ParaView's Python (the script's API is pvpython's; it runs under pvbatch as the other
-# tests do: pvpython with python3-paraview unpacked beside python3-vtk9 finds the
-# system's vtkmodules first): the view's hatched strokes written as SVG and PDF by the
-# plugin's exporter proxy (HatchedVectorExporter), each rasterized (rsvg-convert,
-# pdftoppm) and compared with the view's screenshot: ink IoU >= 0.9, mean ink within 0.02
+# The plugin's exporter proxy (HatchedVectorExporter) from ParaView's Python: the script
+# shows the hatched isosurface, saves the view's screenshot, writes the view's strokes as
+# SVG and PDF, and saves a second screenshot. compare_images.py rasterizes both files at
+# the view's size (rsvg-convert, pdftoppm) and fails unless each file's ink has an
+# intersection over union of at least 0.9 with the screenshot's and a mean ink within
+# 0.02 of it, or unless the second screenshot is the first (at most 0.1% of the pixels
+# differ: the export leaves the view as it was). Strokes at scale 2 (about two pixels
+# wide): at scale 1 the strokes are about a pixel wide and the exporter's outline
+# (vector.md) rasterizes to IoU 0.91 / 0.89 (SVG / PDF) in this view.
+# Once under pvbatch, once under pvpython. The unpacked pvpython (python3-paraview, see
+# quickstart.sh) has no ../lib beside it, so the loader finds ParaView's libraries under
+# /lib (the merged-/usr alias of /usr/lib); vtkPythonInterpreter then looks for
+# vtkmodules from there, finds python3-vtk9's (VTK 9.1) as //lib/python3/dist-packages,
+# a path not yet in sys.path, and puts it before PYTHONPATH: ParaView's Python imports
+# VTK 9.1's modules and crashes. With LD_LIBRARY_PATH naming ParaView's library folder
+# the libraries are found there, as pvbatch's RUNPATH finds them, and the path found is
+# /usr/lib/python3/dist-packages, already in sys.path after PYTHONPATH.
 find_program(VTKHATCHING_RSVG_CONVERT rsvg-convert)
 find_program(VTKHATCHING_PDFTOPPM pdftoppm)
-if (VTKHATCHING_RSVG_CONVERT AND VTKHATCHING_PDFTOPPM)
-  vtkhatching_paraview_test(paraview-VectorExport ParaViewVectorExport.png
-    "SCRIPT_ARGS=--size,300,--export,${pv_work}/ParaViewVectorExport.svg,--export,${pv_work}/ParaViewVectorExport.pdf"
-    COMPARE=vector
-    "CHECK_ARGS=--vector,${pv_work}/ParaViewVectorExport.svg,--vector,${pv_work}/ParaViewVectorExport.pdf")
-else ()
-  add_test(NAME paraview-VectorExport
-    COMMAND sh -c "echo \"skipped: $1\"; exit 125" sh "rsvg-convert or pdftoppm not found")
-  set_tests_properties(paraview-VectorExport PROPERTIES LABELS paraview SKIP_RETURN_CODE 125)
+set(pv_pvpython_hints)
+if (pv_unpacked)
+  list(APPEND pv_pvpython_hints "${pv_unpacked}/usr/bin")
 endif ()
+find_program(VTKHATCHING_PVPYTHON pvpython HINTS ${pv_pvpython_hints})
+get_filename_component(pv_libdir "${pv_dir}/../.." ABSOLUTE)
+foreach (python IN ITEMS pvbatch pvpython)
+  if (python STREQUAL "pvbatch")
+    set(name paraview-VectorExport)
+    set(executable "${VTKHATCHING_PVBATCH}")
+  else ()
+    set(name paraview-VectorExportPvpython)
+    set(executable "${VTKHATCHING_PVPYTHON}")
+  endif ()
+  set(skip "")
+  if (NOT VTKHATCHING_RSVG_CONVERT OR NOT VTKHATCHING_PDFTOPPM)
+    set(skip "rsvg-convert (librsvg2-bin) or pdftoppm (poppler-utils) not found")
+  elseif (NOT executable)
+    set(skip "${python} not found (python3-paraview; set VTKHATCHING_PVPYTHON)")
+  endif ()
+  if (skip)
+    add_test(NAME ${name} COMMAND sh -c "echo \"skipped: $1\"; exit 125" sh "${skip}")
+    set_tests_properties(${name} PROPERTIES LABELS "paraview;vector" SKIP_RETURN_CODE 125)
+    continue ()
+  endif ()
+  set(files "${pv_work}/${name}")
+  vtkhatching_paraview_test(${name} ${name}.png
+    "PVBATCH=${executable}"
+    "SCRIPT_ARGS=--size,300,--stroke-scale,2,--export,${files}.svg,--export,${files}.pdf,--output-after,${files}-after.png"
+    COMPARE=vector
+    "CHECK_ARGS=--vector,${files}.svg,--vector,${files}.pdf,--unchanged,${files}-after.png,--max-differing,0.001")
+  set(environment ${pv_environment})
+  if (python STREQUAL "pvpython")
+    list(APPEND environment "LD_LIBRARY_PATH=${pv_libdir}")
+  endif ()
+  set_tests_properties(${name} PROPERTIES LABELS "paraview;vector" ENVIRONMENT "${environment}")
+endforeach ()
 
 # ParaView's default when a data set has an array: coloured by it through the default
 # colormap. The light alone sets the tone by default, so the picture is the white

@@ -2,6 +2,7 @@
 # and checks the picture with compare_images.py. Run by ctest (label `paraview`).
 #
 #   cmake -DSOURCE_DIR= -DPLUGIN_GLOB= -DPVBATCH= -DPYTHON= -DOUTPUT= [-DRANKS=2 -DMPIEXEC=]
+#         (PVBATCH: pvbatch, or pvpython, which runs the script the same way)
 #         [-DSCRIPT_ARGS=a,b] [-DCOMPARE=same|differ -DREFERENCE=png -DLIMIT=0.01]
 #         [-DCOMPARE=vector -DCHECK_ARGS=--vector,file.svg]
 #         [-DCHECK_ARGS=--min-ink,0.05] [-DEXPECT_PIECES=0..1] -P RunHatchedSurface.cmake

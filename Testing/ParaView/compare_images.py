@@ -8,6 +8,11 @@
         fails unless at most a share F of the pixels differ by more than 25% grey
     compare_images.py differ PICTURE REFERENCE --min-differing F
         fails unless at least a share F of the pixels differ (the comparison can fail)
+    compare_images.py vector PICTURE --vector FILE.svg --vector FILE.pdf [--unchanged PNG]
+        rasterizes each file at the picture's size (rsvg-convert, pdftoppm) and fails
+        unless its ink (grey < 128) has an intersection over union of at least 0.9 with
+        the picture's and its mean ink is within 0.02 of the picture's; with --unchanged,
+        fails unless at most --max-differing of the pixels of PNG differ from PICTURE
     --min-ink/--max-ink/--max-grey check the measures of PICTURE.
 """
 import argparse
@@ -127,6 +132,8 @@ def main(argv):
     parser.add_argument("--max-grey", type=float)
     parser.add_argument("--vector", action="append", default=[],
                         help="vector: an SVG or PDF to rasterize and compare with the picture")
+    parser.add_argument("--unchanged",
+                        help="vector: a screenshot after the export, which must be the picture")
     args = parser.parse_args(argv)
 
     picture = read_png(args.picture)
@@ -144,6 +151,13 @@ def main(argv):
         if not args.vector:
             parser.error("vector needs --vector files")
         failures += vector_faithful(picture, args.vector)
+        if args.unchanged:
+            share = differing(picture, read_png(args.unchanged))
+            print("compare_images: %s: %.4f of the pixels differ after the export"
+                  % (args.unchanged, share))
+            if share > args.max_differing:
+                failures.append("the view changed after the export: %.4f of the pixels differ"
+                                % share)
     elif args.action != "measure":
         if not args.reference:
             parser.error("%s needs a reference picture" % args.action)

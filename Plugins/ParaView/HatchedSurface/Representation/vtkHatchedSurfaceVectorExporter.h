@@ -9,7 +9,13 @@
  * a vtkObject with vtkExporter's interface (VTK::IOExport is not in every VTK build the
  * module is built against), so this class, in the plugin where ParaView's VTK always has
  * VTK::IOExport, forwards to it. The proxy is "HatchedVectorExporter" of the group
- * "exporters" (HatchedSurface.xml); from pvpython:
+ * "exporters" (HatchedSurface.xml).
+ *
+ * The exporter renders the view's window itself, with the interactor taken off it
+ * while it does: a ParaView window's interactor sends renders to the view proxy, whose
+ * render sets the view's backgrounds again over the exporter's coverage render. It
+ * needs one process (pvpython, pvbatch on one rank); on several
+ * ranks it writes nothing and says why. From pvpython or pvbatch:
  *
  * @code{.py}
  * exporter = servermanager._getPyProxy(
