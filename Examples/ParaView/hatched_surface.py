@@ -48,6 +48,11 @@ def parse(argv):
     parser.add_argument("--export", action="append", default=[],
                         help="also write the view's strokes as vector paths to this .svg or "
                              ".pdf (the plugin's HatchedVectorExporter); may repeat")
+    parser.add_argument("--connect", default="",
+                        help="run the pipeline on this server (cs://host:port, a pvserver): "
+                             "client-server mode")
+    parser.add_argument("--remote-render", action="store_true",
+                        help="connected: the view renders on the server (RemoteRenderThreshold 0)")
     parser.add_argument("--output-after", default="",
                         help="a second screenshot after the exports (the view as it was)")
     parser.add_argument("--representation", default="Hatched Surface",
@@ -57,6 +62,9 @@ def parse(argv):
 
 def main(argv):
     args = parse(argv)
+    if args.connect:
+        host, _, port = args.connect.replace("cs://", "").rpartition(":")
+        simple.Connect(host, int(port))
     # the client's proxy definitions, and the server's classes when there is a server
     simple.LoadPlugin(args.plugin, remote=False, ns=globals())
     if servermanager.ActiveConnection.IsRemote():
@@ -87,6 +95,10 @@ def main(argv):
     view.CameraFocalPoint = [0.0, 0.0, 0.0]
     view.CameraViewUp = [0.0, 1.0, 0.0]
     view.CameraViewAngle = 30.0
+    if args.remote_render:
+        view.RemoteRenderThreshold = 0.0
+        if servermanager.ActiveConnection.IsRemote():
+            print("hatched_surface: connected to a server, the view rendering there")
 
     rep = simple.Show(elevation, view)
     rep.SetRepresentationType(args.representation)
@@ -130,7 +142,14 @@ def export_vectors(view, path):
     exporter.SMProxy.SetView(view.SMProxy)
     if os.path.exists(path):
         os.remove(path)
+    # the exporter reads this process's window: connected to a server, the view must
+    # render here (the exporter proxy's own switch to local rendering does not reach
+    # the view in ParaView 5.11)
+    threshold = view.RemoteRenderThreshold
+    view.RemoteRenderThreshold = 1.0e9
+    simple.Render(view)
     exporter.Write()
+    view.RemoteRenderThreshold = threshold
     # an error writes nothing (and says why above)
     if not os.path.exists(path):
         raise RuntimeError("%s was not written (see the message above)" % path)

@@ -53,7 +53,8 @@ elseif (NOT EXISTS "${pv_dir}/../../../python3/dist-packages/paraview/simple.py"
   set(pv_skip "ParaView's Python modules (python3-paraview) not found; set VTKHATCHING_PARAVIEW_PYTHON")
 endif ()
 
-set(pv_tests paraview-PluginBuild paraview-HatchedSurface paraview-VectorExport paraview-VectorExportPvpython paraview-Distributed
+set(pv_tests paraview-PluginBuild paraview-HatchedSurface paraview-VectorExport paraview-VectorExportPvpython
+  paraview-VectorExportClientServer paraview-Distributed
   paraview-DistributedPerPiece paraview-DistributedTone paraview-ColorByArray
   paraview-ColorByArrayLitColor paraview-GUI)
 if (pv_skip)
@@ -124,14 +125,16 @@ set_tests_properties(paraview-HatchedSurface PROPERTIES FIXTURES_SETUP paraview-
 # differ: the export leaves the view as it was). Strokes at scale 2 (about two pixels
 # wide): at scale 1 the strokes are about a pixel wide and the exporter's outline
 # (vector.md) rasterizes to IoU 0.91 / 0.89 (SVG / PDF) in this view.
-# Once under pvbatch, once under pvpython. The unpacked pvpython (python3-paraview, see
-# quickstart.sh) has no ../lib beside it, so the loader finds ParaView's libraries under
-# /lib (the merged-/usr alias of /usr/lib); vtkPythonInterpreter then looks for
-# vtkmodules from there, finds python3-vtk9's (VTK 9.1) as //lib/python3/dist-packages,
-# a path not yet in sys.path, and puts it before PYTHONPATH: ParaView's Python imports
-# VTK 9.1's modules and crashes. With LD_LIBRARY_PATH naming ParaView's library folder
-# the libraries are found there, as pvbatch's RUNPATH finds them, and the path found is
-# /usr/lib/python3/dist-packages, already in sys.path after PYTHONPATH.
+# Under pvbatch, under pvpython, and under pvpython connected to a pvserver with the
+# view rendering on the server (Testing/ParaView/with-pvserver.sh). The unpacked
+# pvpython (python3-paraview, see quickstart.sh) has no ../lib beside it, so the loader
+# finds ParaView's libraries under /lib (the merged-/usr alias of /usr/lib);
+# vtkPythonInterpreter then looks for vtkmodules from there, finds python3-vtk9's
+# (VTK 9.1) as //lib/python3/dist-packages, a path not yet in sys.path, and puts it
+# before PYTHONPATH: ParaView's Python imports VTK 9.1's modules and crashes. With
+# LD_LIBRARY_PATH naming ParaView's library folder the libraries are found there, as
+# pvbatch's RUNPATH finds them, and the path found is /usr/lib/python3/dist-packages,
+# already in sys.path after PYTHONPATH.
 find_program(VTKHATCHING_RSVG_CONVERT rsvg-convert)
 find_program(VTKHATCHING_PDFTOPPM pdftoppm)
 set(pv_pvpython_hints)
@@ -139,14 +142,31 @@ if (pv_unpacked)
   list(APPEND pv_pvpython_hints "${pv_unpacked}/usr/bin")
 endif ()
 find_program(VTKHATCHING_PVPYTHON pvpython HINTS ${pv_pvpython_hints})
+find_program(VTKHATCHING_PVSERVER pvserver)
 get_filename_component(pv_libdir "${pv_dir}/../.." ABSOLUTE)
-foreach (python IN ITEMS pvbatch pvpython)
+foreach (python IN ITEMS pvbatch pvpython pvserver)
+  set(script_args "")
+  set(expect "")
+  set(environment ${pv_environment})
   if (python STREQUAL "pvbatch")
     set(name paraview-VectorExport)
     set(executable "${VTKHATCHING_PVBATCH}")
-  else ()
+  elseif (python STREQUAL "pvpython")
     set(name paraview-VectorExportPvpython)
     set(executable "${VTKHATCHING_PVPYTHON}")
+    list(APPEND environment "LD_LIBRARY_PATH=${pv_libdir}")
+  else ()
+    # client-server: pvpython connected to a pvserver of its own, the view rendering on
+    # the server (the export must make it render on the client)
+    set(name paraview-VectorExportClientServer)
+    set(executable "${pv_source}/Testing/ParaView/with-pvserver.sh")
+    if (NOT VTKHATCHING_PVSERVER OR NOT VTKHATCHING_PVPYTHON)
+      set(executable "")
+    endif ()
+    set(script_args ",--remote-render")
+    set(expect "EXPECT_OUTPUT=connected to a server, the view rendering there")
+    list(APPEND environment "LD_LIBRARY_PATH=${pv_libdir}"
+      "PVPYTHON=${VTKHATCHING_PVPYTHON}" "PVSERVER=${VTKHATCHING_PVSERVER}")
   endif ()
   set(skip "")
   if (NOT VTKHATCHING_RSVG_CONVERT OR NOT VTKHATCHING_PDFTOPPM)
@@ -162,13 +182,9 @@ foreach (python IN ITEMS pvbatch pvpython)
   set(files "${pv_work}/${name}")
   vtkhatching_paraview_test(${name} ${name}.png
     "PVBATCH=${executable}"
-    "SCRIPT_ARGS=--size,300,--stroke-scale,2,--export,${files}.svg,--export,${files}.pdf,--output-after,${files}-after.png"
-    COMPARE=vector
+    "SCRIPT_ARGS=--size,300,--stroke-scale,2,--export,${files}.svg,--export,${files}.pdf,--output-after,${files}-after.png${script_args}"
+    COMPARE=vector ${expect}
     "CHECK_ARGS=--vector,${files}.svg,--vector,${files}.pdf,--unchanged,${files}-after.png,--max-differing,0.001")
-  set(environment ${pv_environment})
-  if (python STREQUAL "pvpython")
-    list(APPEND environment "LD_LIBRARY_PATH=${pv_libdir}")
-  endif ()
   set_tests_properties(${name} PROPERTIES LABELS "paraview;vector" ENVIRONMENT "${environment}")
 endforeach ()
 

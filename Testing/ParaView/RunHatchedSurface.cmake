@@ -5,7 +5,8 @@
 #         (PVBATCH: pvbatch, or pvpython, which runs the script the same way)
 #         [-DSCRIPT_ARGS=a,b] [-DCOMPARE=same|differ -DREFERENCE=png -DLIMIT=0.01]
 #         [-DCOMPARE=vector -DCHECK_ARGS=--vector,file.svg]
-#         [-DCHECK_ARGS=--min-ink,0.05] [-DEXPECT_PIECES=0..1] -P RunHatchedSurface.cmake
+#         [-DCHECK_ARGS=--min-ink,0.05] [-DEXPECT_PIECES=0..1] [-DEXPECT_OUTPUT=regex]
+#         -P RunHatchedSurface.cmake
 # (SCRIPT_ARGS and CHECK_ARGS: comma-separated, so that they pass through add_test)
 foreach (var SOURCE_DIR PLUGIN_GLOB PVBATCH PYTHON OUTPUT)
   if (NOT DEFINED ${var})
@@ -52,6 +53,10 @@ if (EXPECT_PIECES)
   if (NOT out MATCHES "piece ids ${EXPECT_PIECES}")
     message(FATAL_ERROR "RunHatchedSurface: expected pieces ${EXPECT_PIECES}, the data was not split")
   endif ()
+endif ()
+
+if (EXPECT_OUTPUT AND NOT out MATCHES "${EXPECT_OUTPUT}")
+  message(FATAL_ERROR "RunHatchedSurface: the script did not say '${EXPECT_OUTPUT}'")
 endif ()
 
 set(check measure "${OUTPUT}")

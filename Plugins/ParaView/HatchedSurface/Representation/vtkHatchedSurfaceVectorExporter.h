@@ -15,7 +15,10 @@
  * while it does: a ParaView window's interactor sends renders to the view proxy, whose
  * render sets the view's backgrounds again over the exporter's coverage render. It
  * needs one process (pvpython, pvbatch on one rank); on several
- * ranks it writes nothing and says why. From pvpython or pvbatch:
+ * ranks it writes nothing and says why. Connected to a pvserver, the view must render
+ * on the client (RemoteRenderThreshold above the data's size) for the client's window
+ * to hold the geometry; otherwise it writes nothing and says so. From pvpython or
+ * pvbatch:
  *
  * @code{.py}
  * exporter = servermanager._getPyProxy(
