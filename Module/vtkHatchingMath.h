@@ -513,9 +513,19 @@ struct Octave
   float F = 0.0f;
 };
 
+/// log2 of q > 0 exact at powers of two and linear in between, the float's exponent
+/// plus its mantissa (GLSL hatchOctaveLog2).
+inline float OctaveLog2(float q)
+{
+  int e = 0;
+  const float m = std::frexp(q, &e); // q = m 2^e, m in [1/2, 1)
+  return static_cast<float>(e - 1) + (2.0f * m - 1.0f);
+}
+
 inline Octave OctaveOf(float rate, float target)
 {
-  float L = glm::clamp(std::log2(target / std::max(rate, 1e-12f)), -40.0f, 40.0f);
+  float L = OctaveLog2(
+    glm::clamp(target / std::max(rate, 1e-12f), std::ldexp(1.0f, -40), std::ldexp(1.0f, 40)));
   // at (about) the wanted size, octave k alone: screen space, exact zooms
   const float n = std::floor(L + 0.5f);
   L = std::abs(L - n) < 1e-3f ? n : L;

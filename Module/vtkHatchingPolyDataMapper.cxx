@@ -531,6 +531,9 @@ void vtkHatchingPolyDataMapper::ReplaceShaderLight(
     // material statements before VTK's lighting code (which replaces the first tag and
     // re-appends it), after its colour code.
     std::string fs = shaders[vtkShader::Fragment]->GetSource();
+    vtkShaderProgram::Substitute(fs, "//VTK::System::Dec",
+      "//VTK::System::Dec\n" + vtkHatchingShaderComposer::FragmentExtensions(*this->ShaderState),
+      false);
     vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec",
       vtkHatchingShaderComposer::FragmentDeclarations(*this->ShaderState) + "//VTK::Light::Dec");
     vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl",

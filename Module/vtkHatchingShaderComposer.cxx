@@ -2,6 +2,7 @@
 #include "vtkHatchingShaderComposer.h"
 
 #include "vtkHatchingStyle.h"
+#include "vtkOpenGLError.h" // the GL headers: GL_ES_VERSION_3_0 where VTK is built for ES
 
 // shader snippets, embedded at build time from glsl/*.glsl
 #include "vtkHatchingCoordinatesFS.h"
@@ -159,6 +160,21 @@ std::string vtkHatchingShaderComposer::EdgeDefines(const State& state)
   // hatching keeps the edges over the ink the same way
   return state.EdgeOpacity ? "#define HATCH_EDGE_MIX (emix * edgeOpacity)\n"
                            : "#define HATCH_EDGE_MIX emix\n";
+}
+
+//------------------------------------------------------------------------------
+std::string vtkHatchingShaderComposer::FragmentExtensions(const State& state)
+{
+  // The octave level takes log2 and 2^k from a float's bits (hatchOctaveLog2): core in
+  // GLSL 3.30, an extension of the GLSL 1.50 VTK asks for on desktop GL; a driver
+  // without it defines no GL_ARB_shader_bit_encoding and the shader falls back to
+  // log2/exp2 ("enable" only warns about an unknown extension)
+#ifdef GL_ES_VERSION_3_0
+  (void)state; // GLSL ES wants extensions before VTK's precision statements; log2 there
+  return "";
+#else
+  return UsesOctaveCode(state) ? "#extension GL_ARB_shader_bit_encoding : enable\n" : "";
+#endif
 }
 
 //------------------------------------------------------------------------------

@@ -68,6 +68,11 @@ public:
    * shader's and (when VTK uses one) the geometry shader's texture-coordinate tags.
    */
   static std::string FragmentDeclarations(const State& state);
+  /**
+   * Extension directives, which GLSL wants before any declaration: they go right after
+   * VTK's version line (the //VTK::System::Dec tag, kept).
+   */
+  static std::string FragmentExtensions(const State& state);
   static std::string FragmentImplementation(const State& state);
   /// Statements that go before VTK's lighting code (they set its material).
   static std::string MaterialImplementation(const State& state);

@@ -89,21 +89,6 @@ float hatchPaperAmount(float I)
                      : (a == 1.0 ? (n.x >= n.z ? 0.0 : 2.0) : (n.x >= n.y ? 0.0 : 1.0));
   float t = 0.5 * smoothstep(1.0 - HATCH_TRIPLANAR_BAND, 1.0, nb / max(na, 1e-30));
 #if defined(HATCH_OCTAVES) && !defined(HATCH_REGIONS) && !defined(HATCH_TONAL_ART_MAP)
-  // Scale coherence: one octave and one pair of ink coverages for both projections,
-  // from their screen frequencies blended like their pictures (a's alone outside the
-  // bands, the mean where a and b trade places: continuous everywhere but near the
-  // corners where three axes face the normal alike). The derivatives come from the
-  // position's, projected per pixel: a projected coordinate jumps where the projection
-  // changes within a pixel quad, its derivative does not.
-  vec3 dpx = dFdx(p);
-  vec3 dpy = dFdy(p);
-  vec2 extra;
-  float ra = hatchOctaveRateOf(
-    hatchPatternVector(hatchProject(dpx, a)), hatchPatternVector(hatchProject(dpy, a)), extra);
-  float rb = hatchOctaveRateOf(
-    hatchPatternVector(hatchProject(dpx, b)), hatchPatternVector(hatchProject(dpy, b)), extra);
-  vec4 o = hatchOctaveLevel(mix(ra, rb, t), extra);
-  vec2 ink = hatchOctaveInk(I, o.y);
   // One projection per pixel, b's share of the pixels in the band being t (an
   // interleaved-gradient dither, fixed to the screen): the pattern switches by
   // coverage, each pixel keeps a whole black or white stroke of one projection, and a
@@ -112,6 +97,16 @@ float hatchPaperAmount(float I)
   vec2 q = gl_FragCoord.xy;
   float dither = fract(52.9829189 * fract(dot(q, vec2(0.06711056, 0.00583715))));
   float axis = t > dither ? b : a;
+  // Scale coherence: the octave of the projection drawn, from the position's screen
+  // derivatives projected along its axis (a projected coordinate jumps where the
+  // projection changes within a pixel quad, the position's derivative does not)
+  vec3 dpx = dFdx(p);
+  vec3 dpy = dFdy(p);
+  vec2 extra;
+  float rate = hatchOctaveRateOf(hatchPatternVector(hatchProject(dpx, axis)),
+    hatchPatternVector(hatchProject(dpy, axis)), extra);
+  vec4 o = hatchOctaveLevel(rate, extra);
+  vec2 ink = hatchOctaveInk(I, o.y);
   // a neighbour in the pixel quad that draws another projection or octave gives no slope
   // (hatchOctaveSlope)
   float code = axis + 4.0 * o.x;

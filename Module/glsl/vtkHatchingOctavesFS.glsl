@@ -67,12 +67,38 @@ float hatchOctaveRateOf(vec2 dx, vec2 dy, out vec2 extra)
 #endif
 }
 
+// log2 of q > 0 exact at powers of two and linear in between: the float's exponent plus
+// its mantissa. The octave blend is its fraction, continuous and monotonic as the exact
+// logarithm's but without the polynomials llvmpipe evaluates log2 with (the float bits
+// are core in GLSL 3.30, ARB_shader_bit_encoding before it; the composer enables the
+// extension). Twin: vtkHatching::OctaveLog2.
+float hatchOctaveLog2(float q)
+{
+#if __VERSION__ >= 330 || defined(GL_ARB_shader_bit_encoding)
+  int bits = floatBitsToInt(q);
+  return float((bits >> 23) - 127) + (intBitsToFloat((bits & 0x007fffff) | 0x3f800000) - 1.0);
+#else
+  float e = floor(log2(q));
+  return e + (q * exp2(-e) - 1.0);
+#endif
+}
+
+// 2^k of an integer k in [-126, 127], exactly (a polynomial on llvmpipe as exp2)
+float hatchOctavePow2(float k)
+{
+#if __VERSION__ >= 330 || defined(GL_ARB_shader_bit_encoding)
+  return intBitsToFloat((int(k) + 127) << 23);
+#else
+  return exp2(k);
+#endif
+}
+
 // Octave k (x), blend f (y) and the extra octaves of each axis (zw) at screen frequency
 // `rate` (hatchOctaveRateOf).
 vec4 hatchOctaveLevel(float rate, vec2 extra)
 {
 #if !defined(HATCH_OCTAVE_FIXED)
-  float L = clamp(log2(hatchOctaveRate / max(rate, 1e-12)), -40.0, 40.0);
+  float L = hatchOctaveLog2(clamp(hatchOctaveRate / max(rate, 1e-12), 9.094947e-13, 1.0995116e12));
 #else
   float L = 0.0; // a lightmap without scale coherence: the pattern's own size
 #endif
@@ -153,9 +179,9 @@ float hatchOctaveThreshold(float T, float a)
 vec2 hatchOctaveScale(vec4 o)
 {
 #if defined(HATCH_OCTAVE_AXES)
-  return exp2(o.x) * vec2(ivec2(1) << ivec2(o.zw));
+  return hatchOctavePow2(o.x) * vec2(ivec2(1) << ivec2(o.zw));
 #else
-  return vec2(exp2(o.x)); // (no extra octaves)
+  return vec2(hatchOctavePow2(o.x)); // (no extra octaves)
 #endif
 }
 
@@ -175,7 +201,7 @@ vec2 hatchOctaveInk(float I, float f)
 float hatchOctavePaperAtValid(vec2 st, vec4 o, vec2 ink, vec2 valid)
 {
 #if defined(HATCH_LINE_SCREEN)
-  float s = exp2(o.x);
+  float s = hatchOctavePow2(o.x);
   // every octave has a line at st.y = 0, so octave k + 1 holds octave k's lines; its
   // triangle wave at twice the frequency is a function of octave k's,
   // |2 fract(2 x + 1/2) - 1| = 1 - |1 - 2 |2 fract(x + 1/2) - 1||
