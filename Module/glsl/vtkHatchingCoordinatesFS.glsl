@@ -81,22 +81,25 @@ float hatchPaperAmount(float I)
 #else
   vec3 n = abs(cross(dFdx(hatchPositionVSOutput), dFdy(hatchPositionVSOutput)));
 #endif
-  // a: the largest component, b: the middle one
+  // na: the largest component, nb: the middle one
   float na = max(n.x, max(n.y, n.z));
   float nb = n.x + n.y + n.z - na - min(n.x, min(n.y, n.z));
-  float a = n.x >= na ? 0.0 : (n.y >= na ? 1.0 : 2.0);
-  float b = a == 0.0 ? (n.y >= n.z ? 1.0 : 2.0)
-                     : (a == 1.0 ? (n.x >= n.z ? 0.0 : 2.0) : (n.x >= n.y ? 0.0 : 1.0));
-  float t = 0.5 * smoothstep(1.0 - HATCH_TRIPLANAR_BAND, 1.0, nb / max(na, 1e-30));
 #if defined(HATCH_OCTAVES) && !defined(HATCH_REGIONS) && !defined(HATCH_TONAL_ART_MAP)
-  // One projection per pixel, b's share of the pixels in the band being t (an
-  // interleaved-gradient dither, fixed to the screen): the pattern switches by
-  // coverage, each pixel keeps a whole black or white stroke of one projection, and a
-  // pixel costs one projection's fetches and thresholds (llvmpipe runs both sides of a
-  // branch, so a second projection evaluated only in the bands would cost everywhere).
+  // One projection per pixel: the axis the normal faces most (a) and, in a band where
+  // the next one (b) faces it almost as much, b on a share of the pixels rising from 0
+  // where nb = (1 - band) na to one half where nb = na (so the picture is continuous
+  // where a and b trade places): b where nb > na (1 - band + 2 band d), d an
+  // interleaved-gradient dither fixed to the screen. The pattern switches by coverage,
+  // each pixel keeps a whole black or white stroke of one projection, and a pixel costs
+  // one projection's fetches and thresholds (llvmpipe runs both sides of a branch, so a
+  // second projection evaluated only in the bands would cost everywhere); the choice is
+  // the component the pixel takes, found again by value (no index arithmetic).
   vec2 q = gl_FragCoord.xy;
   float dither = fract(52.9829189 * fract(dot(q, vec2(0.06711056, 0.00583715))));
-  float axis = t > dither ? b : a;
+  float drawn = nb > na * (1.0 - HATCH_TRIPLANAR_BAND + 2.0 * HATCH_TRIPLANAR_BAND * dither)
+    ? nb
+    : na;
+  float axis = n.x == drawn ? 0.0 : (n.y == drawn ? 1.0 : 2.0);
   // Scale coherence: the octave of the projection drawn, from the position's screen
   // derivatives projected along its axis (a projected coordinate jumps where the
   // projection changes within a pixel quad, the position's derivative does not)
@@ -115,7 +118,12 @@ float hatchPaperAmount(float I)
     hatchPatternVector(hatchProject(p, axis)) + hatchPatternOffset, o, ink, valid);
 #else
   // each projection on its own (its own fwidth), all three in uniform control flow so
-  // that their derivatives are continuous; the weights are those of a and b
+  // that their derivatives are continuous, weighted 1 - t and t for a and b (b's weight
+  // rising from 0 at nb = (1 - band) na to one half at nb = na)
+  float a = n.x >= na ? 0.0 : (n.y >= na ? 1.0 : 2.0);
+  float b = a == 0.0 ? (n.y >= n.z ? 1.0 : 2.0)
+                     : (a == 1.0 ? (n.x >= n.z ? 0.0 : 2.0) : (n.x >= n.y ? 0.0 : 1.0));
+  float t = 0.5 * smoothstep(1.0 - HATCH_TRIPLANAR_BAND, 1.0, nb / max(na, 1e-30));
   vec3 w = vec3(a == 0.0 ? 1.0 - t : (b == 0.0 ? t : 0.0),
     a == 1.0 ? 1.0 - t : (b == 1.0 ? t : 0.0), a == 2.0 ? 1.0 - t : (b == 2.0 ? t : 0.0));
   float x = hatchPaperAt(p.yz, I);
