@@ -99,6 +99,182 @@ struct Corners
   }
 };
 
+/// A linear combination of the seam curves' unknown jumps: (jump, coefficient), sorted.
+using Combination = std::vector<std::pair<vtkIdType, double>>;
+
+/// a + s b
+Combination Add(const Combination& a, double s, const Combination& b)
+{
+  Combination sum;
+  sum.reserve(a.size() + b.size());
+  auto i = a.begin();
+  auto k = b.begin();
+  while (i != a.end() || k != b.end())
+  {
+    if (k == b.end() || (i != a.end() && i->first < k->first))
+    {
+      sum.push_back(*i++);
+    }
+    else if (i == a.end() || k->first < i->first)
+    {
+      sum.emplace_back(k->first, s * k->second);
+      ++k;
+    }
+    else
+    {
+      const double c = i->second + s * k->second;
+      if (c != 0.0)
+      {
+        sum.emplace_back(i->first, c);
+      }
+      ++i;
+      ++k;
+    }
+  }
+  return sum;
+}
+
+/// s a
+Combination Scale(double s, Combination a)
+{
+  for (auto& term : a)
+  {
+    term.second *= s;
+  }
+  return a;
+}
+
+/// whether every coefficient is (numerically) zero
+bool IsZero(const Combination& a)
+{
+  return std::all_of(a.begin(), a.end(),
+    [](const std::pair<vtkIdType, double>& term) { return std::fabs(term.second) < 1e-9; });
+}
+
+/**
+ * Union-find over the output points with an affine map to each group's root: a
+ * coordinate of point c is Sign[c] * x + Shift[c], x that of its root (Sign +-1: a line
+ * field's seam reflects both coordinates, u -> -u + j, or translates them) and Shift[c]
+ * a combination of the seam curves' jumps j (the same for u and v). A root whose group
+ * a reflection maps onto itself (a point at a singularity, where the two sides of its
+ * seam meet) is fixed (Pinned) to a combination of the jumps (Value). Relations that
+ * would constrain the jumps themselves are refused and counted (Conflicts).
+ */
+struct AffineGroups
+{
+  std::vector<vtkIdType> Parent;
+  std::vector<signed char> Sign;
+  std::vector<Combination> Shift;
+  std::vector<char> Pinned;
+  std::vector<Combination> Value;
+  vtkIdType Conflicts = 0;
+  std::vector<vtkIdType> Path;
+
+  explicit AffineGroups(vtkIdType n)
+    : Parent(static_cast<std::size_t>(n))
+    , Sign(static_cast<std::size_t>(n), 1)
+    , Shift(static_cast<std::size_t>(n))
+    , Pinned(static_cast<std::size_t>(n), 0)
+    , Value(static_cast<std::size_t>(n))
+  {
+    std::iota(this->Parent.begin(), this->Parent.end(), 0);
+  }
+
+  /// The root of c; Sign[c] and Shift[c] are then relative to it.
+  vtkIdType Find(vtkIdType c)
+  {
+    this->Path.clear();
+    vtkIdType r = c;
+    while (this->Parent[r] != r)
+    {
+      this->Path.push_back(r);
+      r = this->Parent[r];
+    }
+    // from the root down: x's parent y is already relative to r
+    for (auto it = this->Path.rbegin(); it != this->Path.rend(); ++it)
+    {
+      const vtkIdType x = *it;
+      const vtkIdType y = this->Parent[x];
+      if (y != r)
+      {
+        this->Shift[x] = Add(this->Shift[x], this->Sign[x], this->Shift[y]);
+        this->Sign[x] = static_cast<signed char>(this->Sign[x] * this->Sign[y]);
+        this->Parent[x] = r;
+      }
+    }
+    return r;
+  }
+
+  /// The coordinate of c when its group is pinned.
+  Combination At(vtkIdType c)
+  {
+    const vtkIdType r = this->Find(c);
+    return Add(this->Shift[c], this->Sign[c], this->Value[r]);
+  }
+
+  void Pin(vtkIdType r, const Combination& value)
+  {
+    if (this->Pinned[r])
+    {
+      this->Conflicts += IsZero(Add(this->Value[r], -1.0, value)) ? 0 : 1;
+      return;
+    }
+    this->Pinned[r] = 1;
+    this->Value[r] = value;
+  }
+
+  /// Makes coordinate(b) = sigma coordinate(a) + j.
+  void Relate(vtkIdType a, vtkIdType b, int sigma, const Combination& j)
+  {
+    const vtkIdType ra = this->Find(a);
+    const vtkIdType rb = this->Find(b);
+    const int sa = this->Sign[a];
+    const int sb = this->Sign[b];
+    // sb x_rb + tb = sigma (sa x_ra + ta) + j; rest = sigma ta + j - tb
+    const Combination rest = Add(Add(j, sigma, this->Shift[a]), -1.0, this->Shift[b]);
+    if (ra != rb)
+    {
+      // x_rb = sb sigma sa x_ra + sb rest
+      this->Parent[rb] = ra;
+      this->Sign[rb] = static_cast<signed char>(sb * sigma * sa);
+      this->Shift[rb] = Scale(sb, rest);
+      if (this->Pinned[rb])
+      {
+        // x_ra = Sign[rb] (Value[rb] - Shift[rb])
+        this->Pin(ra, Scale(this->Sign[rb], Add(this->Value[rb], -1.0, this->Shift[rb])));
+      }
+      return;
+    }
+    if (sb == sigma * sa)
+    {
+      // a translation around a loop: it must close
+      this->Conflicts += IsZero(rest) ? 0 : 1;
+      return;
+    }
+    // a reflection that maps the group onto itself: 2 sb x = rest
+    this->Pin(ra, Scale(0.5 * sb, rest));
+  }
+
+  /// The j of coordinate(b) = sigma coordinate(a) + j that the relations made so far
+  /// imply, if they do.
+  bool Implied(vtkIdType a, vtkIdType b, int sigma, Combination& j)
+  {
+    const vtkIdType ra = this->Find(a);
+    const vtkIdType rb = this->Find(b);
+    if (this->Pinned[ra] && this->Pinned[rb])
+    {
+      j = Add(this->At(b), -sigma, this->At(a));
+      return true;
+    }
+    if (ra != rb || this->Sign[b] != sigma * this->Sign[a])
+    {
+      return false;
+    }
+    j = Add(this->Shift[b], -sigma, this->Shift[a]);
+    return true;
+  }
+};
+
 const double Pi = 3.14159265358979323846;
 
 /**
@@ -141,6 +317,370 @@ struct InteriorEdge
   bool Forced = false; // the field's sign disagrees across it
   bool Cut = true;     // the mesh is cut here
 };
+
+/// What SolveWithIntegerJumps did.
+struct JumpResult
+{
+  bool Solved = false;
+  double Residual = 0.0;
+  vtkIdType Curves = 0;
+  vtkIdType Jumps = 0; // unknown jumps (the curves' that no node fixes)
+  vtkIdType Conflicts = 0;
+};
+
+/**
+ * The coordinates with every seam curve's jump a multiple of `period` (see
+ * RequestData), into `solution`; left as they are when a factorisation fails.
+ */
+JumpResult SolveWithIntegerJumps(double period, vtkIdType nPts, vtkIdType nOut,
+  const std::vector<InteriorEdge>& interior, const std::vector<std::array<vtkIdType, 3>>& tris,
+  const std::vector<V3>& reference, const std::vector<int>& degree,
+  const std::vector<vtkIdType>& cornerPoint, const Eigen::SparseMatrix<double> A[2],
+  const Eigen::VectorXd rhs[2], std::vector<double> solution[2])
+{
+  JumpResult result;
+  // the seam's edges: per end, the point on the side of Face[0] and on that of Face[1]
+  struct SeamEdge
+  {
+    vtkIdType End[2];     // input points
+    vtkIdType Copy[2][2]; // [end][side]
+    int Sigma;            // -1 where the combed field flips
+    int Orient = 1;       // of the curve's jump: x1 = sigma x0 + Orient j
+    vtkIdType Curve = -1;
+  };
+  std::vector<SeamEdge> seam;
+  auto copyOf = [&](vtkIdType f, vtkIdType point)
+  {
+    const auto& t = tris[f];
+    return cornerPoint[3 * f + (t[0] == point ? 0 : (t[1] == point ? 1 : 2))];
+  };
+  for (const InteriorEdge& e : interior)
+  {
+    if (!e.Cut)
+    {
+      continue;
+    }
+    SeamEdge s;
+    s.End[0] = e.A;
+    s.End[1] = e.B;
+    for (int end = 0; end < 2; ++end)
+    {
+      for (int side = 0; side < 2; ++side)
+      {
+        s.Copy[end][side] = copyOf(e.Face[side], s.End[end]);
+      }
+    }
+    s.Sigma = Dot(reference[e.Face[0]], reference[e.Face[1]]) < 0.0 ? -1 : 1;
+    seam.push_back(s);
+  }
+  const vtkIdType nSeam = static_cast<vtkIdType>(seam.size());
+  // the seam edges of each point
+  std::vector<vtkIdType> start(static_cast<std::size_t>(nPts) + 1, 0);
+  for (const SeamEdge& s : seam)
+  {
+    ++start[s.End[0] + 1];
+    ++start[s.End[1] + 1];
+  }
+  for (vtkIdType i = 0; i < nPts; ++i)
+  {
+    start[i + 1] += start[i];
+  }
+  std::vector<vtkIdType> incident(static_cast<std::size_t>(start[nPts]));
+  {
+    std::vector<vtkIdType> at(start.begin(), start.end() - 1);
+    for (vtkIdType k = 0; k < nSeam; ++k)
+    {
+      incident[at[seam[k].End[0]]++] = k;
+      incident[at[seam[k].End[1]]++] = k;
+    }
+  }
+  // a curve runs through the points with two seam edges of the same sigma and no
+  // boundary; the others (branch points, singularities, ends on a boundary) are nodes
+  auto through = [&](vtkIdType i)
+  {
+    return start[i + 1] - start[i] == 2 && degree[i] == 2 &&
+      seam[incident[start[i]]].Sigma == seam[incident[start[i] + 1]].Sigma;
+  };
+  auto sideAt = [&](const SeamEdge& s, vtkIdType point, int side)
+  { return s.Copy[s.End[0] == point ? 0 : 1][side]; };
+  std::vector<vtkIdType> stack;
+  for (vtkIdType k0 = 0; k0 < nSeam; ++k0)
+  {
+    if (seam[k0].Curve >= 0)
+    {
+      continue;
+    }
+    const vtkIdType curve = result.Curves++;
+    seam[k0].Curve = curve;
+    stack.assign(1, k0);
+    while (!stack.empty())
+    {
+      const SeamEdge& s = seam[stack.back()];
+      stack.pop_back();
+      for (vtkIdType i : s.End)
+      {
+        if (!through(i))
+        {
+          continue;
+        }
+        const vtkIdType k1 =
+          incident[start[i]] == &s - seam.data() ? incident[start[i] + 1] : incident[start[i]];
+        SeamEdge& t = seam[k1];
+        if (t.Curve >= 0)
+        {
+          continue;
+        }
+        t.Curve = curve;
+        // the same side at i keeps the orientation of the jump
+        t.Orient = s.Sigma < 0 || sideAt(s, i, 0) == sideAt(t, i, 0) ? s.Orient : -s.Orient;
+        stack.push_back(k1);
+      }
+    }
+  }
+  // nodes and the curves that end at them; a regular node (no boundary, the field
+  // combed consistently around it) fixes one of its curves' jumps from the others
+  std::vector<vtkIdType> nodeOf(static_cast<std::size_t>(nPts), -1);
+  std::vector<vtkIdType> nodePoint;
+  for (vtkIdType i = 0; i < nPts; ++i)
+  {
+    if (start[i + 1] > start[i] && !through(i))
+    {
+      nodeOf[i] = static_cast<vtkIdType>(nodePoint.size());
+      nodePoint.push_back(i);
+    }
+  }
+  const vtkIdType nNodes = static_cast<vtkIdType>(nodePoint.size());
+  std::vector<std::vector<std::pair<vtkIdType, vtkIdType>>> curveEnds(
+    static_cast<std::size_t>(result.Curves)); // (node, seam edge)
+  std::vector<char> regular(static_cast<std::size_t>(nNodes), 0);
+  for (vtkIdType n = 0; n < nNodes; ++n)
+  {
+    const vtkIdType i = nodePoint[n];
+    int holonomy = 1;
+    for (vtkIdType slot = start[i]; slot < start[i + 1]; ++slot)
+    {
+      const SeamEdge& s = seam[incident[slot]];
+      holonomy *= s.Sigma;
+      curveEnds[s.Curve].push_back({ n, incident[slot] });
+    }
+    regular[n] = holonomy > 0 && degree[i] == start[i + 1] - start[i];
+  }
+  // a forest over the nodes along the curves, grown from every node that fixes nothing
+  // (singularities, boundaries); a curve of the forest takes its jump from the node it
+  // leads to, the others are rounded
+  std::vector<vtkIdType> parentCurve(static_cast<std::size_t>(nNodes), -1);
+  std::vector<char> reached(static_cast<std::size_t>(nNodes), 0);
+  std::vector<char> inForest(static_cast<std::size_t>(result.Curves), 0);
+  std::vector<vtkIdType> order;
+  order.reserve(static_cast<std::size_t>(nNodes));
+  std::queue<vtkIdType> front;
+  auto growFrom = [&]()
+  {
+    while (!front.empty())
+    {
+      const vtkIdType n = front.front();
+      front.pop();
+      order.push_back(n);
+      const vtkIdType i = nodePoint[n];
+      for (vtkIdType slot = start[i]; slot < start[i + 1]; ++slot)
+      {
+        const vtkIdType c = seam[incident[slot]].Curve;
+        const auto& ends = curveEnds[c];
+        if (ends.size() != 2 || inForest[c])
+        {
+          continue;
+        }
+        const vtkIdType other = ends[0].first == n ? ends[1].first : ends[0].first;
+        if (!reached[other])
+        {
+          reached[other] = 1;
+          parentCurve[other] = c;
+          inForest[c] = 1;
+          front.push(other);
+        }
+      }
+    }
+  };
+  for (vtkIdType n = 0; n < nNodes; ++n)
+  {
+    if (!regular[n])
+    {
+      reached[n] = 1;
+      front.push(n);
+    }
+  }
+  growFrom();
+  for (vtkIdType n = 0; n < nNodes; ++n)
+  {
+    if (!reached[n])
+    {
+      reached[n] = 1;
+      front.push(n);
+      growFrom();
+    }
+  }
+  // each curve whose jump is not fixed by a node gets an unknown of its own; the others
+  // take the combination their node implies
+  std::vector<Combination> jump(static_cast<std::size_t>(result.Curves));
+  vtkIdType nJumps = 0;
+  AffineGroups groups(nOut);
+  std::vector<std::vector<vtkIdType>> curveEdges(static_cast<std::size_t>(result.Curves));
+  for (vtkIdType k = 0; k < nSeam; ++k)
+  {
+    curveEdges[seam[k].Curve].push_back(k);
+  }
+  auto tie = [&](vtkIdType c)
+  {
+    for (vtkIdType k : curveEdges[c])
+    {
+      const SeamEdge& s = seam[k];
+      const Combination j = Scale(s.Orient, jump[c]);
+      for (int end = 0; end < 2; ++end)
+      {
+        groups.Relate(s.Copy[end][0], s.Copy[end][1], s.Sigma, j);
+      }
+    }
+  };
+  for (vtkIdType c = 0; c < result.Curves; ++c)
+  {
+    if (!inForest[c])
+    {
+      jump[c].assign(1, { nJumps++, 1.0 });
+      tie(c);
+    }
+  }
+  for (auto it = order.rbegin(); it != order.rend(); ++it)
+  {
+    const vtkIdType n = *it;
+    const vtkIdType c = parentCurve[n];
+    if (c < 0)
+    {
+      continue;
+    }
+    const auto& ends = curveEnds[c];
+    const SeamEdge& s = seam[ends[0].first == n ? ends[0].second : ends[1].second];
+    const vtkIdType i = nodePoint[n];
+    Combination j;
+    if (groups.Implied(sideAt(s, i, 0), sideAt(s, i, 1), s.Sigma, j))
+    {
+      jump[c] = Scale(s.Orient, j);
+    }
+    else
+    {
+      jump[c].assign(1, { nJumps++, 1.0 }); // (not reached: a regular node closes)
+    }
+    tie(c);
+  }
+  result.Conflicts = groups.Conflicts;
+  result.Jumps = nJumps;
+
+  // unknowns: one per group that is not pinned (x), then the jumps (j); every output
+  // coordinate is Q (x, j), Q^T built column by column
+  std::vector<vtkIdType> unknown(static_cast<std::size_t>(nOut), -1);
+  vtkIdType nFree = 0;
+  for (vtkIdType c = 0; c < nOut; ++c)
+  {
+    if (groups.Find(c) == c && !groups.Pinned[c])
+    {
+      unknown[c] = nFree++;
+    }
+  }
+  const vtkIdType nAll = nFree + nJumps;
+  Eigen::SparseMatrix<double> Qt(nAll, nOut);
+  {
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(static_cast<std::size_t>(nOut) + 4 * static_cast<std::size_t>(nSeam));
+    for (vtkIdType c = 0; c < nOut; ++c)
+    {
+      const vtkIdType r = groups.Find(c);
+      Combination shift;
+      if (groups.Pinned[r])
+      {
+        shift = groups.At(c);
+      }
+      else
+      {
+        entries.emplace_back(static_cast<int>(unknown[r]), static_cast<int>(c), groups.Sign[c]);
+        shift = groups.Shift[c];
+      }
+      for (const auto& term : shift)
+      {
+        if (term.second != 0.0)
+        {
+          entries.emplace_back(
+            static_cast<int>(nFree + term.first), static_cast<int>(c), term.second);
+        }
+      }
+    }
+    Qt.setFromTriplets(entries.begin(), entries.end());
+  }
+  // per coordinate: the least squares in (x, j) with the jumps free, then the jumps
+  // rounded to whole periods, then the least squares in x alone with them held (the
+  // uncut mesh: a pattern without the jumps' dense rows, analysed once more)
+  Eigen::VectorXd held[2];
+  {
+    vtkHatchingSparse::Cholesky<double> solver;
+    vtkHatchingSparse::Quiet(solver);
+    for (int fam = 0; fam < 2; ++fam)
+    {
+      const Eigen::SparseMatrix<double> M = Qt * A[fam] * Qt.transpose();
+      const Eigen::VectorXd b = Qt * rhs[fam];
+      if (fam == 0)
+      {
+        solver.analyzePattern(M);
+      }
+      solver.factorize(M);
+      if (solver.info() != Eigen::Success)
+      {
+        return result;
+      }
+      const Eigen::VectorXd y = solver.solve(b);
+      if (solver.info() != Eigen::Success || !y.allFinite())
+      {
+        return result;
+      }
+      held[fam].resize(nJumps);
+      for (vtkIdType k = 0; k < nJumps; ++k)
+      {
+        held[fam][k] = period * std::floor(y[nFree + k] / period + 0.5);
+      }
+    }
+  }
+  const Eigen::SparseMatrix<double> St = Qt.topRows(nFree);
+  const Eigen::SparseMatrix<double> Jt = Qt.bottomRows(nJumps);
+  vtkHatchingSparse::Cholesky<double> solver;
+  vtkHatchingSparse::Quiet(solver);
+  std::vector<double> tied[2];
+  for (int fam = 0; fam < 2; ++fam)
+  {
+    const Eigen::VectorXd T = Jt.transpose() * held[fam];
+    const Eigen::SparseMatrix<double> M = St * A[fam] * St.transpose();
+    const Eigen::VectorXd b = St * (rhs[fam] - A[fam] * T);
+    if (fam == 0)
+    {
+      solver.analyzePattern(M);
+    }
+    solver.factorize(M);
+    if (solver.info() != Eigen::Success)
+    {
+      return result;
+    }
+    const Eigen::VectorXd x = solver.solve(b);
+    const double bnorm = b.norm();
+    const double residual = bnorm > 0.0 ? (M * x - b).norm() / bnorm : 0.0;
+    if (solver.info() != Eigen::Success || !std::isfinite(residual))
+    {
+      return result;
+    }
+    result.Residual = std::max(result.Residual, residual);
+    const Eigen::VectorXd all = St.transpose() * x + T;
+    tied[fam].assign(all.data(), all.data() + nOut);
+  }
+  solution[0].swap(tied[0]);
+  solution[1].swap(tied[1]);
+  result.Solved = true;
+  return result;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -172,6 +712,9 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
   this->NumberOfSeamEdges = 0;
   this->NumberOfSeamPoints = 0;
   this->Residual = 0.0;
+  this->UsedPeriod = 0.0;
+  this->NumberOfSeamCurves = 0;
+  this->NumberOfSeamConflicts = 0;
 
   int symmetry = this->FieldSymmetry;
   if (symmetry == SymmetryFromInput)
@@ -747,40 +1290,98 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
       values[slot(i, i)] += diag[i] > 0.0 ? diag[i] + RegularizationWeight * mean : 1.0;
     }
   };
-  // one sparse Cholesky factorisation per coordinate, on one shared analysis
+  // the two least-squares systems, on the pattern of the cut mesh
+  Eigen::SparseMatrix<double> A[2];
+  Eigen::VectorXd rhs[2];
   std::vector<double> solution[2];
-  vtkHatchingSparse::Cholesky<double> solver;
-  vtkHatchingSparse::Quiet(solver);
-  bool failed = false;
-  Eigen::SparseMatrix<double> A(nOut, nOut);
-  A.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
-  std::copy(outer.begin(), outer.end(), A.outerIndexPtr());
-  std::copy(inner.begin(), inner.end(), A.innerIndexPtr());
   for (int fam = 0; fam < 2; ++fam)
   {
+    A[fam].resize(nOut, nOut);
+    A[fam].resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+    std::copy(outer.begin(), outer.end(), A[fam].outerIndexPtr());
+    std::copy(inner.begin(), inner.end(), A[fam].innerIndexPtr());
+    assemble(this->DirectionWeight, fam, A[fam], rhs[fam]);
     solution[fam].assign(static_cast<std::size_t>(nOut), 0.0);
-    Eigen::VectorXd rhs;
-    assemble(this->DirectionWeight, fam, A, rhs);
-    if (fam == 0)
+  }
+
+  // Whole periods across the seams (as in mixed-integer quadrangulation, Bommes et al.
+  // 2009): across a seam the two sides' coordinates satisfy x1 = sigma x0 + j (sigma -1
+  // where the combed line field flips, +1 elsewhere), one j per seam curve. An even
+  // periodic pattern (the line and dot screens) is continuous across the seam where j is
+  // a multiple of its period. The seam's points are tied to their other side by unknown
+  // jumps (those the curves meeting at a regular point imply taken as combinations of
+  // the others), the least squares solved with the jumps free, the jumps rounded to
+  // whole periods and the least squares solved again with them held
+  // (SolveWithIntegerJumps).
+  bool solved = false;
+  bool failed = false;
+  if (this->IntegerJumps && symmetry == LineField && this->NumberOfSeamEdges > 0)
+  {
+    double period = this->Period;
+    if (!(period > 0.0))
     {
-      solver.analyzePattern(A);
+      double bounds[6];
+      input->GetBounds(bounds);
+      const double dx = bounds[1] - bounds[0];
+      const double dy = bounds[3] - bounds[2];
+      const double dz = bounds[5] - bounds[4];
+      period = std::sqrt(dx * dx + dy * dy + dz * dz) / 64.0;
     }
-    solver.factorize(A);
-    if (solver.info() != Eigen::Success)
+    if (std::isfinite(period) && period > 0.0)
     {
-      failed = true;
-      continue;
+      const JumpResult jumps = SolveWithIntegerJumps(
+        period, nPts, nOut, interior, tris, reference, degree, cornerPoint, A, rhs, solution);
+      this->NumberOfSeamCurves = jumps.Curves;
+      this->NumberOfSeamConflicts = jumps.Conflicts;
+      if (!jumps.Solved)
+      {
+        vtkWarningMacro("The stroke coordinates with whole periods across the seams could "
+                        "not be solved; their jumps there are left free.");
+      }
+      else
+      {
+        solved = true;
+        this->UsedPeriod = period;
+        this->Residual = jumps.Residual;
+        if (jumps.Conflicts > 0)
+        {
+          vtkWarningMacro(<< jumps.Conflicts
+                          << " seam points could not be given jumps of whole periods that "
+                             "agree with those of the seam curves around them: the pattern "
+                             "may break there.");
+        }
+      }
     }
-    const Eigen::VectorXd x = solver.solve(rhs);
-    const double bnorm = rhs.norm();
-    const double residual = bnorm > 0.0 ? (A * x - rhs).norm() / bnorm : 0.0;
-    if (solver.info() != Eigen::Success || !std::isfinite(residual))
+  }
+  if (!solved)
+  {
+    // free jumps: one sparse Cholesky factorisation per coordinate, on one shared
+    // analysis
+    vtkHatchingSparse::Cholesky<double> solver;
+    vtkHatchingSparse::Quiet(solver);
+    for (int fam = 0; fam < 2; ++fam)
     {
-      failed = true;
-      continue;
+      if (fam == 0)
+      {
+        solver.analyzePattern(A[fam]);
+      }
+      solver.factorize(A[fam]);
+      if (solver.info() != Eigen::Success)
+      {
+        failed = true;
+        continue;
+      }
+      const Eigen::VectorXd x = solver.solve(rhs[fam]);
+      const double bnorm = rhs[fam].norm();
+      const double residual = bnorm > 0.0 ? (A[fam] * x - rhs[fam]).norm() / bnorm : 0.0;
+      if (solver.info() != Eigen::Success || !std::isfinite(residual))
+      {
+        failed = true;
+        continue;
+      }
+      this->Residual = std::max(this->Residual, residual);
+      std::copy(x.data(), x.data() + nOut, solution[fam].begin());
     }
-    this->Residual = std::max(this->Residual, residual);
-    std::copy(x.data(), x.data() + nOut, solution[fam].begin());
   }
   const std::vector<double>& u = solution[0];
   const std::vector<double>& v = solution[1];
@@ -876,4 +1477,9 @@ void vtkCurvatureStrokeCoordinates::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfSeamEdges: " << this->NumberOfSeamEdges << "\n";
   os << indent << "NumberOfSeamPoints: " << this->NumberOfSeamPoints << "\n";
   os << indent << "Residual: " << this->Residual << "\n";
+  os << indent << "IntegerJumps: " << (this->IntegerJumps ? "On" : "Off") << "\n";
+  os << indent << "Period: " << this->Period << "\n";
+  os << indent << "UsedPeriod: " << this->UsedPeriod << "\n";
+  os << indent << "NumberOfSeamCurves: " << this->NumberOfSeamCurves << "\n";
+  os << indent << "NumberOfSeamConflicts: " << this->NumberOfSeamConflicts << "\n";
 }

@@ -143,6 +143,39 @@ public:
 
   ///@{
   /**
+   * Whole periods across the seams (default on): the jump of u and of v across every
+   * seam curve is made a multiple of Period, so that an even periodic pattern drawn on
+   * the coordinates (the line and dot screens) continues across the seam without a
+   * break. After the free solve each curve's jump is rounded to a multiple (those the
+   * curves meeting at a branch point imply are taken as they come) and the coordinates
+   * are solved again with the seam's two sides tied by those jumps, which costs a second
+   * solve. Line fields only: across a cross field's seam u and v trade places, and the
+   * seams stay free there.
+   */
+  vtkSetMacro(IntegerJumps, bool);
+  vtkGetMacro(IntegerJumps, bool);
+  vtkBooleanMacro(IntegerJumps, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The period, in model units, that every jump across a seam is a multiple of (with
+   * IntegerJumps). For vtkHatchingPolyDataMapper's CurvatureAligned mode it is the
+   * period of the coarsest octave drawn along each coordinate: at the pattern Angle 0
+   * (or a multiple of 90 degrees) one tile, ObjectUnit * StrokeScale * tile units (8
+   * for the halftone screens, vtkHatchingStyle::GetPatternTileUnits), and sqrt(2)
+   * times that at 45 degrees (the rotated tile's lattice then holds whole multiples of
+   * it along u and v); the finer octaves, each half the period of the one before,
+   * follow. The octaves coarser than one tile (a surface seen small) still break.
+   * 0 (default): 1/64 of the input's bounds' diagonal, the halftone screen's tile at
+   * the mapper's default ObjectUnit (1/512 of the diagonal) and StrokeScale 1.
+   */
+  vtkSetClampMacro(Period, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Period, double);
+  ///@}
+
+  ///@{
+  /**
    * What the last update did: triangles used, seam edges (mesh cut there), points
    * added on seams, and the relative residual (the larger of the two coordinates).
    */
@@ -150,6 +183,19 @@ public:
   vtkGetMacro(NumberOfSeamEdges, vtkIdType);
   vtkGetMacro(NumberOfSeamPoints, vtkIdType);
   vtkGetMacro(Residual, double);
+  ///@}
+
+  ///@{
+  /**
+   * With IntegerJumps, what the last update did: the period used (0 when the jumps were
+   * left free: IntegerJumps off, a cross field, no seam or a failed solve), the seam
+   * curves (paths of seam edges between branch points, singularities and boundaries,
+   * each with one jump), and the seam points whose jump could not be made to agree with
+   * the curves around them (0 when every seam point is tied).
+   */
+  vtkGetMacro(UsedPeriod, double);
+  vtkGetMacro(NumberOfSeamCurves, vtkIdType);
+  vtkGetMacro(NumberOfSeamConflicts, vtkIdType);
   ///@}
 
   /**
@@ -169,12 +215,17 @@ protected:
   double DirectionWeight = 100.0;
   int FieldSymmetry = SymmetryFromInput;
   double Tolerance = 1e-6;
+  bool IntegerJumps = true;
+  double Period = 0.0;
 
   vtkIdType NumberOfTriangles = 0;
   vtkIdType NumberOfSeamEdges = 0;
   vtkIdType NumberOfSeamPoints = 0;
   double Residual = 0.0;
   int UsedFieldSymmetry = 2;
+  double UsedPeriod = 0.0;
+  vtkIdType NumberOfSeamCurves = 0;
+  vtkIdType NumberOfSeamConflicts = 0;
 
 private:
   vtkCurvatureStrokeCoordinates(const vtkCurvatureStrokeCoordinates&) = delete;

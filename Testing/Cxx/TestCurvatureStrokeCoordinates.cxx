@@ -5,7 +5,9 @@
 // - a cylinder of irregular triangles (jittered points, random diagonals): u around,
 //   v along the axis; the cut that opens the loop around leaves v continuous;
 // - a torus: u along the meridians (around the tube), v along the parallels, whose
-//   field is not a gradient (the spacing of its strokes must vary, the direction not).
+//   field is not a gradient (the spacing of its strokes must vary, the direction not);
+//   with free jumps across the seams (IntegerJumps off), the default DirectionWeight
+//   keeps v's strokes on the parallels at least twice as well as weight 1.
 // Angles are between lines (no sign), away from seam triangles (whose corners were
 // duplicated). Also: the spacing of the cylinder's v (|grad v| = 1: model units), the
 // cylinder has a short seam whose points are added to the output (the output has the
@@ -433,14 +435,20 @@ int TestCurvatureStrokeCoordinates(int, char*[])
     ok &= Check(s.Used > 0.9 * mesh->GetNumberOfCells(), "torus: most triangles measured");
     ok &= Check(s.MeanU < 2.0 && s.P95U < 5.0, "torus u (meridians): mean < 2, 95% < 5 deg");
     ok &= Check(s.MeanV < 2.0 && s.P95V < 5.0, "torus v (parallels): mean < 2, 95% < 5 deg");
-    // the plain Poisson fit (DirectionWeight 1) tilts the parallels' strokes
+    // with free jumps (the loops' jumps held to whole periods keep v on the parallels
+    // at any weight), the plain Poisson fit (DirectionWeight 1) tilts the parallels'
+    // strokes
+    run.Filter->IntegerJumpsOff();
+    run.Filter->Update();
+    Stats weighted = Measure(run.Filter->GetOutput(), mesh->GetNumberOfPoints(), truth);
+    std::cout << "torus, free jumps: " << Describe(weighted) << std::endl;
     run.Filter->SetDirectionWeight(1.0);
     run.Filter->Update();
     Stats plain = Measure(run.Filter->GetOutput(), mesh->GetNumberOfPoints(), truth);
-    std::cout << "torus, DirectionWeight 1: " << Describe(plain) << std::endl;
-    ok &= Check(plain.MeanV > 2.0 * s.MeanV,
-      "torus: the direction weight keeps the parallels (mean " + Num(s.MeanV) + " deg against " +
-        Num(plain.MeanV) + " deg at weight 1)");
+    std::cout << "torus, free jumps, DirectionWeight 1: " << Describe(plain) << std::endl;
+    ok &= Check(plain.MeanV > 2.0 * weighted.MeanV,
+      "torus, free jumps: the direction weight keeps the parallels (mean " + Num(weighted.MeanV) +
+        " deg against " + Num(plain.MeanV) + " deg at weight 1)");
   }
 
   ok &= BadInput();

@@ -7,11 +7,15 @@
 // Printed per resolution: the time of vtkPrincipalCurvatureDirections and of
 // vtkCurvatureStrokeCoordinates, the singular triangles of the direction field (where
 // it turns by a half-turn, as a line field, and by a quarter-turn, as a cross field,
-// per 1000 triangles and per 1000 mm^2), the seam edges.
+// per 1000 triangles and per 1000 mm^2), the seam edges and their jumps.
 //
 // Checks, for the default global line field at a smoothing length of 10 mm: no solver
 // error or warning from either filter and a relative residual below 1e-6 (the mesh's
-// own warnings, a few degenerate triangles at 1 mm, are allowed); the processor time of
+// own warnings, a few degenerate triangles at 1 mm, are allowed); across every seam
+// edge (at least 99% of the filter's cut edges are seams of the output), at both ends,
+// the jumps of u and v are within 1e-3 periods of a whole multiple of the filter's
+// (default) period, with no seam conflict (vtkHatchingTest::SeamJumps);
+// the processor time of
 // the two filters below 3 s at 2 mm and 30 s at 1 mm (bounds for gross regressions on a
 // shared machine; the figures are printed); the field has fewer singular triangles per
 // unit area than the earlier field (LocalSmoothing of 8 passes, what the gallery used)
@@ -155,6 +159,9 @@ struct Measure
   vtkIdType SeamEdges = 0;
   bool Warned = false;
   double Residual = 0.0;
+  vtkHatchingTest::SeamMeasure Seams;
+  double Period = 0.0;
+  vtkIdType Conflicts = 0;
   int Symmetry = 2;
   std::string Warning;
 };
@@ -207,6 +214,10 @@ Measure Run(vtkPolyData* surface, bool local, const std::string& what)
   m.Warned = observer->GetError() || m.Warning.find("residual") != std::string::npos ||
     m.Warning.find("could not be solved") != std::string::npos;
   m.Residual = strokes->GetResidual();
+  m.Period = strokes->GetUsedPeriod();
+  m.Conflicts = strokes->GetNumberOfSeamConflicts();
+  m.Seams = vtkHatchingTest::SeamJumps(strokes->GetOutput(),
+    curvature->GetOutput()->GetNumberOfPoints(), "CurvatureStrokeCoordinates", m.Period, 1e-3);
   m.Symmetry = curvature->GetFieldSmoothing() == vtkPrincipalCurvatureDirections::LocalSmoothing
     ? 2
     : curvature->GetFieldSymmetry();
@@ -223,7 +234,10 @@ Measure Run(vtkPolyData* surface, bool local, const std::string& what)
             << 1000.0 * m.LineSingular / m.Area << " per 1000 mm^2), cross field "
             << m.CrossSingular << " (" << 1000.0 * m.CrossSingular / m.Triangles << " per 1000, "
             << 1000.0 * m.CrossSingular / m.Area << " per 1000 mm^2); " << m.SeamEdges
-            << " seam edges" << (m.Warned ? "; warned: " + m.Warning : "") << std::endl;
+            << " seam edges (" << m.Seams.Flips << " reflections, " << m.Seams.Ambiguous
+            << " of them told by the coordinates, " << m.Seams.Off << " off a whole period of "
+            << m.Period << " mm, worst " << m.Seams.WorstOff << " periods)"
+            << (m.Warned ? "; warned: " + m.Warning : "") << std::endl;
   return m;
 }
 }
@@ -252,6 +266,12 @@ int TestCurvatureStrokeCoordinatesBrain(int, char*[])
     const Measure m = Run(surface, false, what + ", global field");
     ok &= Check(!m.Warned && m.Residual < 1e-6,
       what + ": no solver error or warning, residual " + Num(m.Residual) + " (" + m.Warning + ")");
+    // (a cut edge between two singular tips separates nothing: no seam of the output)
+    ok &= Check(m.Period > 0.0 && m.Conflicts == 0 && m.Seams.Edges <= m.SeamEdges &&
+        m.Seams.Edges >= 0.99 * m.SeamEdges && m.Seams.Off == 0,
+      what + ": across all " + Num(m.Seams.Edges) + " seam edges the jumps are whole periods of " +
+        Num(m.Period) + " mm within 1e-3 (" + Num(m.Seams.Off) + " off, worst " +
+        Num(m.Seams.WorstOff) + ", " + Num(m.Conflicts) + " conflicts)");
     const double seconds = m.CurvatureCPU + m.StrokeCPU;
     ok &= Check(seconds < limits[r],
       what + ": both filters in " + Num(seconds) + " s of processor time (< " + Num(limits[r]) +

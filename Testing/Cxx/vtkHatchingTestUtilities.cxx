@@ -5,7 +5,10 @@
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
 #include "vtkFlyingEdges3D.h"
+#include "vtkIdList.h"
 #include "vtkImageShrink3D.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
@@ -24,10 +27,12 @@
 #include "vtkWindowedSincPolyDataFilter.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 namespace vtkHatchingTest
@@ -141,6 +146,152 @@ vtkSmartPointer<vtkPolyData> MakeBrainSurface(vtkImageData* volume, int shrink)
   auto surface = vtkSmartPointer<vtkPolyData>::New();
   surface->ShallowCopy(normals->GetOutput());
   return surface;
+}
+
+//------------------------------------------------------------------------------
+SeamMeasure SeamJumps(
+  vtkPolyData* output, vtkIdType inputPoints, const char* name, double period, double tolerance)
+{
+  SeamMeasure m;
+  vtkDataArray* uv = output->GetPointData()->GetArray(name);
+  vtkCellArray* polys = output->GetPolys();
+  if (!uv || uv->GetNumberOfComponents() != 2 || !polys || !(period > 0.0))
+  {
+    m.Off = -1;
+    return m;
+  }
+  // each point's input point, by position
+  const vtkIdType n = output->GetNumberOfPoints();
+  std::map<std::array<double, 3>, vtkIdType> byPosition;
+  std::vector<vtkIdType> canonical(static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    std::array<double, 3> p;
+    output->GetPoint(i, p.data());
+    if (i < inputPoints)
+    {
+      byPosition.emplace(p, i);
+      canonical[i] = i;
+    }
+    else
+    {
+      auto it = byPosition.find(p);
+      canonical[i] = it != byPosition.end() ? it->second : i;
+    }
+  }
+  // the triangles around each edge of the input mesh: (triangle, point ids of the edge)
+  struct Side
+  {
+    vtkIdType Triangle;
+    vtkIdType Lo, Hi; // output ids at the ends with the smaller and larger input id
+  };
+  std::map<std::pair<vtkIdType, vtkIdType>, std::vector<Side>> edges;
+  std::vector<std::array<vtkIdType, 3>> triangles;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
+  {
+    polys->GetCellAtId(c, ids);
+    if (ids->GetNumberOfIds() != 3)
+    {
+      continue;
+    }
+    const vtkIdType t = static_cast<vtkIdType>(triangles.size());
+    triangles.push_back({ { ids->GetId(0), ids->GetId(1), ids->GetId(2) } });
+    for (int k = 0; k < 3; ++k)
+    {
+      vtkIdType a = ids->GetId(k);
+      vtkIdType b = ids->GetId((k + 1) % 3);
+      if (canonical[a] > canonical[b])
+      {
+        std::swap(a, b);
+      }
+      edges[{ canonical[a], canonical[b] }].push_back({ t, a, b });
+    }
+  }
+  // the gradients of u and v on a triangle
+  auto gradients = [&](vtkIdType t, double gu[3], double gv[3])
+  {
+    double p[3][3], c[3][2];
+    for (int k = 0; k < 3; ++k)
+    {
+      output->GetPoint(triangles[t][k], p[k]);
+      uv->GetTuple(triangles[t][k], c[k]);
+    }
+    double e1[3], e2[3];
+    for (int j = 0; j < 3; ++j)
+    {
+      e1[j] = p[1][j] - p[0][j];
+      e2[j] = p[2][j] - p[0][j];
+    }
+    // G = a e1 + b e2 with G . e1 = du1, G . e2 = du2
+    const double g11 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2];
+    const double g12 = e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2];
+    const double g22 = e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2];
+    const double det = g11 * g22 - g12 * g12;
+    for (int f = 0; f < 2; ++f)
+    {
+      const double d1 = c[1][f] - c[0][f];
+      const double d2 = c[2][f] - c[0][f];
+      const double a = det > 0.0 ? (g22 * d1 - g12 * d2) / det : 0.0;
+      const double b = det > 0.0 ? (g11 * d2 - g12 * d1) / det : 0.0;
+      double* g = f == 0 ? gu : gv;
+      for (int j = 0; j < 3; ++j)
+      {
+        g[j] = a * e1[j] + b * e2[j];
+      }
+    }
+  };
+  auto offPeriod = [&](double c)
+  {
+    const double x = c / period;
+    return std::fabs(x - std::floor(x + 0.5));
+  };
+  for (const auto& entry : edges)
+  {
+    const std::vector<Side>& sides = entry.second;
+    if (sides.size() != 2 || (sides[0].Lo == sides[1].Lo && sides[0].Hi == sides[1].Hi))
+    {
+      continue; // a boundary, or an edge that is not cut
+    }
+    ++m.Edges;
+    double gu[2][3], gv[2][3];
+    gradients(sides[0].Triangle, gu[0], gv[0]);
+    gradients(sides[1].Triangle, gu[1], gv[1]);
+    double agree = 0.0;
+    for (int j = 0; j < 3; ++j)
+    {
+      agree += gu[0][j] * gu[1][j] + gv[0][j] * gv[1][j];
+    }
+    // the relation the gradients show; where they are too weak or bent to tell (near a
+    // singularity), the one of the two that the coordinates meet
+    auto worstFor = [&](double sigma)
+    {
+      double worst = 0.0;
+      for (int f = 0; f < 2; ++f)
+      {
+        const double lo =
+          uv->GetComponent(sides[1].Lo, f) - sigma * uv->GetComponent(sides[0].Lo, f);
+        const double hi =
+          uv->GetComponent(sides[1].Hi, f) - sigma * uv->GetComponent(sides[0].Hi, f);
+        worst = std::max(
+          worst, std::max(std::max(offPeriod(lo), offPeriod(hi)), std::fabs(lo - hi) / period));
+      }
+      return worst;
+    };
+    double sigma = agree < 0.0 ? -1.0 : 1.0;
+    double worst = worstFor(sigma);
+    if (worst > tolerance && worstFor(-sigma) <= tolerance)
+    {
+      sigma = -sigma;
+      worst = worstFor(sigma);
+      ++m.Ambiguous;
+    }
+    m.Flips += sigma < 0.0 ? 1 : 0;
+    m.WorstOff = std::max(m.WorstOff, worst);
+    const bool off = worst > tolerance;
+    m.Off += off ? 1 : 0;
+  }
+  return m;
 }
 
 //------------------------------------------------------------------------------

@@ -63,6 +63,33 @@ std::string FindBrain();
  */
 vtkSmartPointer<vtkPolyData> MakeBrainSurface(vtkImageData* volume, int shrink);
 
+/// What SeamJumps measured.
+struct SeamMeasure
+{
+  vtkIdType Edges = 0;     // seam edges (the output's cut edges that have a second side)
+  vtkIdType Flips = 0;     // of which the coordinates reflect (u2 = -u1 + c)
+  vtkIdType Off = 0;       // seam edges with an end whose jump is off a whole period
+  vtkIdType Ambiguous = 0; // seam edges whose gradients tell the other relation
+  double WorstOff = 0.0;   // the largest distance of a jump from a whole period, in periods
+};
+
+/**
+ * The jumps of vtkCurvatureStrokeCoordinates' coordinates (array `name`) across its
+ * seams, in `output`, whose first `inputPoints` points are the input's and the rest
+ * copies of them (at the same positions). A seam edge is an edge of one triangle whose
+ * end points, by position, are those of an edge of another triangle with other point
+ * ids; its two sides are related by a translation (u2 = u1 + c, where the gradients of
+ * the coordinates on the two triangles agree) or a reflection (u2 = -u1 + c, where they
+ * are opposite; where they tell the one relation and the coordinates meet the other, as
+ * near a singularity where the gradients are weak, the other is taken and the edge
+ * counted as Ambiguous), and at each of its two ends the c of u and of v are compared
+ * with the nearest multiple of `period`: an edge is Off when one of those four is
+ * farther than `tolerance` periods from it, or when its two ends' c differ by more than
+ * that.
+ */
+SeamMeasure SeamJumps(
+  vtkPolyData* output, vtkIdType inputPoints, const char* name, double period, double tolerance);
+
 /**
  * A sphere (left) and a torus (right) under the headlight in a 300x150 window, both
  * with `mapperA` / `mapperB` (hatching mappers sharing one style), camera reset.
