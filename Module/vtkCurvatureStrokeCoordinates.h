@@ -36,12 +36,14 @@
  * the mesh along a seam: the edges where neighbouring triangles disagree after that
  * (by more than half the angle between the field's directions), and a cut graph (the
  * edges not crossed by the tree, pruned of dangling branches) that opens every handle
- * and every path between boundaries. Points on the seam are duplicated, so each side
- * keeps its own coordinate; strokes are continuous everywhere else. A stroke family
- * that crosses a seam may show a break there (the second family on a cylinder, whose
- * coordinate jumps by the circumference; both families across a seam of a cross field,
- * where u and v trade places); the fewer singularities the field has
- * (vtkPrincipalCurvatureDirections' cross field), the shorter the seams.
+ * and every path between boundaries. Points on the seam are duplicated. Across the seam
+ * of a line field the two sides' coordinates are related by u2 = +-u1 + c (a reflection
+ * where the combed field flips, a translation elsewhere, the same for v); with
+ * IntegerJumps (default) every c is a whole multiple of Period, so that the line and
+ * dot screens drawn at that period continue across the seam. A stroke map, which has no
+ * such symmetry and a much larger tile, still shows the seams (as do a cross field's,
+ * where u and v trade places); the fewer singularities the field has, the shorter the
+ * seams.
  *
  * Input: a surface with a 3-component point array of tangent directions
  * (DirectionArrayName, default "MaxCurvatureDirection"). Polygons are split into fans
@@ -146,11 +148,16 @@ public:
    * Whole periods across the seams (default on): the jump of u and of v across every
    * seam curve is made a multiple of Period, so that an even periodic pattern drawn on
    * the coordinates (the line and dot screens) continues across the seam without a
-   * break. After the free solve each curve's jump is rounded to a multiple (those the
-   * curves meeting at a branch point imply are taken as they come) and the coordinates
-   * are solved again with the seam's two sides tied by those jumps, which costs a second
-   * solve. Line fields only: across a cross field's seam u and v trade places, and the
-   * seams stay free there.
+   * break. The least squares is solved with the two sides of every seam curve tied by
+   * one unknown jump (a singular point then lies where its seam's reflection puts it,
+   * and the curves that meet at a branch point close the loop around it), the jumps are
+   * rounded to multiples of Period, and the least squares is solved again with them
+   * held: the seams cost the spacing some evenness instead (the field is not a
+   * gradient), most near singularities closer together than a period. This takes
+   * about twice the time of the free solve (two factorisations of the tied system per
+   * coordinate instead of one of the cut one). Line fields only: across a cross field's
+   * seam u and v trade places, and the seams stay free there. Off: each side of a seam
+   * has its own coordinates (the seams show in every pattern).
    */
   vtkSetMacro(IntegerJumps, bool);
   vtkGetMacro(IntegerJumps, bool);
