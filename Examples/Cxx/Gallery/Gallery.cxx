@@ -19,6 +19,7 @@
 #include "vtkActor.h"
 #include "vtkArrayCalculator.h"
 #include "vtkCamera.h"
+#include "vtkDataSet.h"
 #include "vtkDirectory.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkImageResample.h"
@@ -43,6 +44,7 @@
 #include "vtkWindowToImageFilter.h"
 #include "vtkWindowedSincPolyDataFilter.h"
 
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -78,6 +80,24 @@ struct Subject
   double ViewFrom[3] = { 0.0, 0.0, 0.0 };
   double ViewUp[3] = { 0.0, 1.0, 0.0 };
 };
+
+/**
+ * The period vtkCurvatureStrokeCoordinates makes its seams' jumps whole multiples of,
+ * for the line screen drawn at the pattern Angle 45 (as the curvature-aligned subjects
+ * are): the screen's tile (8 units of the mapper's default ObjectUnit, 1/512 of the
+ * bounds' diagonal, at StrokeScale 1) times sqrt(2), whose multiples along u and v are
+ * whole tiles of the rotated screen.
+ */
+double SeamPeriod(vtkAlgorithm* surface)
+{
+  surface->Update();
+  double bounds[6];
+  vtkDataSet::SafeDownCast(surface->GetOutputDataObject(0))->GetBounds(bounds);
+  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  return std::sqrt(2.0) * 8.0 * diagonal / 512.0;
+}
 
 void Render(const Subject& subject, bool strokeMap, const std::string& folder)
 {
@@ -260,6 +280,7 @@ int main(int argc, char* argv[])
     curvature->SetSmoothingLength(10.0); // mm: about a gyrus; smaller bumps are smoothed over
     vtkNew<vtkCurvatureStrokeCoordinates> strokes;
     strokes->SetInputConnection(curvature->GetOutputPort());
+    strokes->SetPeriod(SeamPeriod(normals));
     strokes->Update();
     Subject brain("brain", strokes, vtkHatchingStyle::CurvatureAligned, 0.0, 0.0, 1.45);
     brain.Angle = 45.0;
@@ -308,6 +329,7 @@ int main(int argc, char* argv[])
     curvature->SetInputConnection(isoNormals->GetOutputPort());
     vtkNew<vtkCurvatureStrokeCoordinates> strokes;
     strokes->SetInputConnection(curvature->GetOutputPort());
+    strokes->SetPeriod(SeamPeriod(isoNormals));
     subjects.push_back(
       Subject("iso-screen", isoNormals, vtkHatchingStyle::ScreenSpace, 30.0, 20.0, 1.2));
     subjects.push_back(
