@@ -2,8 +2,11 @@
 # and checks the picture with compare_images.py. Run by ctest (label `paraview`).
 #
 #   cmake -DSOURCE_DIR= -DPLUGIN_GLOB= -DPVBATCH= -DPYTHON= -DOUTPUT= [-DRANKS=2 -DMPIEXEC=]
+#         (PVBATCH: pvbatch, or pvpython, which runs the script the same way)
 #         [-DSCRIPT_ARGS=a,b] [-DCOMPARE=same|differ -DREFERENCE=png -DLIMIT=0.01]
-#         [-DCHECK_ARGS=--min-ink,0.05] [-DEXPECT_PIECES=0..1] -P RunHatchedSurface.cmake
+#         [-DCOMPARE=vector -DCHECK_ARGS=--vector,file.svg]
+#         [-DCHECK_ARGS=--min-ink,0.05] [-DEXPECT_PIECES=0..1] [-DEXPECT_OUTPUT=regex]
+#         -P RunHatchedSurface.cmake
 # (SCRIPT_ARGS and CHECK_ARGS: comma-separated, so that they pass through add_test)
 foreach (var SOURCE_DIR PLUGIN_GLOB PVBATCH PYTHON OUTPUT)
   if (NOT DEFINED ${var})
@@ -52,8 +55,15 @@ if (EXPECT_PIECES)
   endif ()
 endif ()
 
+if (EXPECT_OUTPUT AND NOT out MATCHES "${EXPECT_OUTPUT}")
+  message(FATAL_ERROR "RunHatchedSurface: the script did not say '${EXPECT_OUTPUT}'")
+endif ()
+
 set(check measure "${OUTPUT}")
-if (COMPARE)
+if (COMPARE STREQUAL "vector")
+  # the picture against the vector files named in CHECK_ARGS (--vector,<file>)
+  set(check vector "${OUTPUT}")
+elseif (COMPARE)
   set(check "${COMPARE}" "${OUTPUT}" "${REFERENCE}")
   if (COMPARE STREQUAL "same")
     list(APPEND check --max-differing "${LIMIT}")
