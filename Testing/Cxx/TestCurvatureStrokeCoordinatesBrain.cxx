@@ -13,7 +13,7 @@
 // error or warning from either filter and a relative residual below 1e-6 (the mesh's
 // own warnings, a few degenerate triangles at 1 mm, are allowed); across every seam
 // edge (at least 99% of the filter's cut edges are seams of the output), at both ends,
-// the jumps of u and v are within 2e-3 periods of a whole multiple of the filter's
+// the jumps of u and v are within 1e-3 periods of a whole multiple of the filter's
 // (default) period, with no seam conflict (vtkHatchingTest::SeamJumps);
 // the processor time of
 // the two filters below 3 s at 2 mm and 30 s at 1 mm (bounds for gross regressions on a
@@ -52,9 +52,9 @@ namespace
 {
 const double Pi = 3.14159265358979323846;
 
-/// How far from a whole period a seam's jump may be, in periods (the worst measured is
-/// 6e-4 at 2 mm and 1e-3 at 1 mm; the free jumps are off by up to half a period).
-const double SeamTolerance = 2e-3;
+/// How far from a whole period a seam's jump may be, in periods (the free jumps are off
+/// by up to half a period).
+const double SeamTolerance = 1e-3;
 
 /// The global field's smoothing length on the brain, in mm (the gallery's).
 const double SmoothingLength = 10.0;
@@ -240,9 +240,9 @@ Measure Run(vtkPolyData* surface, bool local, const std::string& what)
             << m.CrossSingular << " (" << 1000.0 * m.CrossSingular / m.Triangles << " per 1000, "
             << 1000.0 * m.CrossSingular / m.Area << " per 1000 mm^2); " << m.SeamEdges
             << " seam edges (" << m.Seams.Flips << " reflections, " << m.Seams.Ambiguous
-            << " of them told by the coordinates, " << m.Seams.Off << " off a whole period of "
-            << m.Period << " mm, worst " << m.Seams.WorstOff << " periods)"
-            << (m.Warned ? "; warned: " + m.Warning : "") << std::endl;
+            << " of them meeting the relation the gradients do not tell, " << m.Seams.Off
+            << " off a whole period of " << m.Period << " mm, worst " << m.Seams.WorstOff
+            << " periods)" << (m.Warned ? "; warned: " + m.Warning : "") << std::endl;
   return m;
 }
 }

@@ -262,8 +262,9 @@ SeamMeasure SeamJumps(
     {
       agree += gu[0][j] * gu[1][j] + gv[0][j] * gv[1][j];
     }
-    // the relation the gradients show; where they are too weak or bent to tell (near a
-    // singularity), the one of the two that the coordinates meet
+    // the relation the gradients show, or the other where the coordinates meet that one
+    // better (near a singularity the gradients are weak or bent, and the coordinates
+    // near the fixed value of the reflection, where the two relations nearly agree)
     auto worstFor = [&](double sigma)
     {
       double worst = 0.0;
@@ -280,10 +281,11 @@ SeamMeasure SeamJumps(
     };
     double sigma = agree < 0.0 ? -1.0 : 1.0;
     double worst = worstFor(sigma);
-    if (worst > tolerance && worstFor(-sigma) <= tolerance)
+    const double other = worstFor(-sigma);
+    if (other < worst)
     {
       sigma = -sigma;
-      worst = worstFor(sigma);
+      worst = other;
       ++m.Ambiguous;
     }
     m.Flips += sigma < 0.0 ? 1 : 0;

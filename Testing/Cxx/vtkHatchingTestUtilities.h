@@ -69,7 +69,7 @@ struct SeamMeasure
   vtkIdType Edges = 0;     // seam edges (the output's cut edges that have a second side)
   vtkIdType Flips = 0;     // of which the coordinates reflect (u2 = -u1 + c)
   vtkIdType Off = 0;       // seam edges with an end whose jump is off a whole period
-  vtkIdType Ambiguous = 0; // seam edges whose gradients tell the other relation
+  vtkIdType Ambiguous = 0; // seam edges that meet the relation their gradients do not tell
   double WorstOff = 0.0;   // the largest distance of a jump from a whole period, in periods
 };
 
@@ -80,9 +80,9 @@ struct SeamMeasure
  * end points, by position, are those of an edge of another triangle with other point
  * ids; its two sides are related by a translation (u2 = u1 + c, where the gradients of
  * the coordinates on the two triangles agree) or a reflection (u2 = -u1 + c, where they
- * are opposite; where they tell the one relation and the coordinates meet the other, as
- * near a singularity where the gradients are weak, the other is taken and the edge
- * counted as Ambiguous), and at each of its two ends the c of u and of v are compared
+ * are opposite; where the coordinates meet the other relation better, as near a
+ * singularity, the other is taken and the edge counted as Ambiguous), and at each of
+ * its two ends the c of u and of v are compared
  * with the nearest multiple of `period`: an edge is Off when one of those four is
  * farther than `tolerance` periods from it, or when its two ends' c differ by more than
  * that.
