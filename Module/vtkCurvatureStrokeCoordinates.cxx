@@ -616,11 +616,12 @@ JumpResult SolveWithIntegerJumps(double period, vtkIdType nPts, vtkIdType nOut,
   }
   // per coordinate: the least squares in (x, j) with the jumps free, then the jumps
   // rounded to whole periods, then the least squares in x alone with them held (the
-  // uncut mesh: a pattern without the jumps' dense rows, analysed once more)
+  // uncut mesh: a pattern without the jumps' dense rows, factored in the order chosen
+  // for the first, the jumps left out)
   Eigen::VectorXd held[2];
+  std::vector<int> chosen;
   {
-    vtkHatchingSparse::Cholesky<double> solver;
-    vtkHatchingSparse::Quiet(solver);
+    vtkHatchingSparse::OrderedCholesky solver(false);
     for (int fam = 0; fam < 2; ++fam)
     {
       const Eigen::SparseMatrix<double> M = Qt * A[fam] * Qt.transpose();
@@ -628,6 +629,7 @@ JumpResult SolveWithIntegerJumps(double period, vtkIdType nPts, vtkIdType nOut,
       if (fam == 0)
       {
         solver.analyzePattern(M);
+        chosen = solver.Order();
       }
       solver.factorize(M);
       if (solver.info() != Eigen::Success)
@@ -648,24 +650,44 @@ JumpResult SolveWithIntegerJumps(double period, vtkIdType nPts, vtkIdType nOut,
   }
   const Eigen::SparseMatrix<double> St = Qt.topRows(nFree);
   const Eigen::SparseMatrix<double> Jt = Qt.bottomRows(nJumps);
-  vtkHatchingSparse::Cholesky<double> solver;
-  vtkHatchingSparse::Quiet(solver);
+  // the order of x: that of the first factorisation without the jumps (when it is told)
+  const bool given = static_cast<vtkIdType>(chosen.size()) == nAll;
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> permutation(nFree);
+  if (given)
+  {
+    int position = 0;
+    for (int index : chosen)
+    {
+      if (index < nFree)
+      {
+        permutation.indices()[index] = position++;
+      }
+    }
+  }
+  else
+  {
+    permutation.setIdentity();
+  }
+  vtkHatchingSparse::OrderedCholesky solver(given);
   std::vector<double> tied[2];
   for (int fam = 0; fam < 2; ++fam)
   {
     const Eigen::VectorXd T = Jt.transpose() * held[fam];
     const Eigen::SparseMatrix<double> M = St * A[fam] * St.transpose();
     const Eigen::VectorXd b = St * (rhs[fam] - A[fam] * T);
+    Eigen::SparseMatrix<double> ordered;
+    ordered = M.selfadjointView<Eigen::Upper>().twistedBy(permutation);
     if (fam == 0)
     {
-      solver.analyzePattern(M);
+      solver.analyzePattern(ordered);
     }
-    solver.factorize(M);
+    solver.factorize(ordered);
     if (solver.info() != Eigen::Success)
     {
       return result;
     }
-    const Eigen::VectorXd x = solver.solve(b);
+    const Eigen::VectorXd x =
+      permutation.transpose() * Eigen::VectorXd(solver.solve(permutation * b));
     const double bnorm = b.norm();
     const double residual = bnorm > 0.0 ? (M * x - b).norm() / bnorm : 0.0;
     if (solver.info() != Eigen::Success || !std::isfinite(residual))

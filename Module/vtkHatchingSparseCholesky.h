@@ -21,6 +21,8 @@
 
 #include <Eigen/Sparse>
 
+#include <vector>
+
 #ifdef VTKHATCHING_HAS_CHOLMOD
 #include <Eigen/CholmodSupport>
 #else
@@ -58,6 +60,48 @@ template <typename Solver>
 void Quiet(Solver&)
 {
 }
+#endif
+
+/**
+ * The factorisation of a real symmetric positive definite matrix (as Cholesky<double>),
+ * which tells the fill-reducing order it chose, or factors in the order given: a
+ * matrix whose pattern contains another's can lend it its order (the other's indices
+ * in the order they come), which saves that one the ordering. Without CHOLMOD the order
+ * is not told (Order() is empty) and each factorisation orders its own.
+ */
+#ifdef VTKHATCHING_HAS_CHOLMOD
+class OrderedCholesky
+  : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Upper>
+{
+public:
+  /// natural: factor in the order given (the matrix is ordered already)
+  explicit OrderedCholesky(bool natural)
+  {
+    this->cholmod().print = 0;
+    if (natural)
+    {
+      this->cholmod().nmethods = 1;
+      this->cholmod().method[0].ordering = CHOLMOD_NATURAL;
+    }
+  }
+  /// After analyzePattern: position k of the factor holds index Order()[k].
+  std::vector<int> Order() const
+  {
+    if (!this->m_cholmodFactor || !this->m_cholmodFactor->Perm)
+    {
+      return std::vector<int>();
+    }
+    const int* perm = static_cast<const int*>(this->m_cholmodFactor->Perm);
+    return std::vector<int>(perm, perm + this->m_cholmodFactor->n);
+  }
+};
+#else
+class OrderedCholesky : public Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper>
+{
+public:
+  explicit OrderedCholesky(bool) {}
+  std::vector<int> Order() const { return std::vector<int>(); }
+};
 #endif
 }
 
