@@ -36,12 +36,14 @@
  * the mesh along a seam: the edges where neighbouring triangles disagree after that
  * (by more than half the angle between the field's directions), and a cut graph (the
  * edges not crossed by the tree, pruned of dangling branches) that opens every handle
- * and every path between boundaries. Points on the seam are duplicated, so each side
- * keeps its own coordinate; strokes are continuous everywhere else. A stroke family
- * that crosses a seam may show a break there (the second family on a cylinder, whose
- * coordinate jumps by the circumference; both families across a seam of a cross field,
- * where u and v trade places); the fewer singularities the field has
- * (vtkPrincipalCurvatureDirections' cross field), the shorter the seams.
+ * and every path between boundaries. Points on the seam are duplicated. Across the seam
+ * of a line field the two sides' coordinates are related by u2 = +-u1 + c (a reflection
+ * where the combed field flips, a translation elsewhere, the same for v); with
+ * IntegerJumps (default) every c is a whole multiple of Period, so that the line and
+ * dot screens drawn at that period continue across the seam. A stroke map, which has no
+ * such symmetry and a much larger tile, still shows the seams (as do a cross field's,
+ * where u and v trade places); the fewer singularities the field has, the shorter the
+ * seams.
  *
  * Input: a surface with a 3-component point array of tangent directions
  * (DirectionArrayName, default "MaxCurvatureDirection"). Polygons are split into fans
@@ -143,6 +145,45 @@ public:
 
   ///@{
   /**
+   * Whole periods across the seams (default on): the jump of u and of v across every
+   * seam curve is made a multiple of Period, so that an even periodic pattern drawn on
+   * the coordinates (the line and dot screens) continues across the seam without a
+   * break. The least squares is solved with the two sides of every seam curve tied by
+   * one unknown jump (a singular point then lies where its seam's reflection puts it,
+   * and the curves that meet at a branch point close the loop around it), the jumps are
+   * rounded to multiples of Period, and the least squares is solved again with them
+   * held: the seams cost the spacing some evenness instead (the field is not a
+   * gradient), most near singularities closer together than a period. This takes two
+   * to three times the processor time of the free solve (two factorisations per
+   * coordinate instead of one, the first with a dense block for the jumps). Line
+   * fields only: across a cross field's seam u and v trade places, and the seams stay
+   * free there. Off: each side of a seam has its own coordinates (the seams show in
+   * every pattern).
+   */
+  vtkSetMacro(IntegerJumps, bool);
+  vtkGetMacro(IntegerJumps, bool);
+  vtkBooleanMacro(IntegerJumps, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The period, in model units, that every jump across a seam is a multiple of (with
+   * IntegerJumps). For vtkHatchingPolyDataMapper's CurvatureAligned mode it is the
+   * period of the coarsest octave drawn along each coordinate: at the pattern Angle 0
+   * (or a multiple of 90 degrees) one tile, ObjectUnit * StrokeScale * tile units (8
+   * for the halftone screens, vtkHatchingStyle::GetPatternTileUnits), and sqrt(2)
+   * times that at 45 degrees (the rotated tile's lattice then holds whole multiples of
+   * it along u and v); the finer octaves, each half the period of the one before,
+   * follow. The octaves coarser than one tile (a surface seen small) still break.
+   * 0 (default): 1/64 of the input's bounds' diagonal, the halftone screen's tile at
+   * the mapper's default ObjectUnit (1/512 of the diagonal) and StrokeScale 1.
+   */
+  vtkSetClampMacro(Period, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Period, double);
+  ///@}
+
+  ///@{
+  /**
    * What the last update did: triangles used, seam edges (mesh cut there), points
    * added on seams, and the relative residual (the larger of the two coordinates).
    */
@@ -150,6 +191,19 @@ public:
   vtkGetMacro(NumberOfSeamEdges, vtkIdType);
   vtkGetMacro(NumberOfSeamPoints, vtkIdType);
   vtkGetMacro(Residual, double);
+  ///@}
+
+  ///@{
+  /**
+   * With IntegerJumps, what the last update did: the period used (0 when the jumps were
+   * left free: IntegerJumps off, a cross field, no seam or a failed solve), the seam
+   * curves (paths of seam edges between branch points, singularities and boundaries,
+   * each with one jump), and the seam points whose jump could not be made to agree with
+   * the curves around them (0 when every seam point is tied).
+   */
+  vtkGetMacro(UsedPeriod, double);
+  vtkGetMacro(NumberOfSeamCurves, vtkIdType);
+  vtkGetMacro(NumberOfSeamConflicts, vtkIdType);
   ///@}
 
   /**
@@ -169,12 +223,17 @@ protected:
   double DirectionWeight = 100.0;
   int FieldSymmetry = SymmetryFromInput;
   double Tolerance = 1e-6;
+  bool IntegerJumps = true;
+  double Period = 0.0;
 
   vtkIdType NumberOfTriangles = 0;
   vtkIdType NumberOfSeamEdges = 0;
   vtkIdType NumberOfSeamPoints = 0;
   double Residual = 0.0;
   int UsedFieldSymmetry = 2;
+  double UsedPeriod = 0.0;
+  vtkIdType NumberOfSeamCurves = 0;
+  vtkIdType NumberOfSeamConflicts = 0;
 
 private:
   vtkCurvatureStrokeCoordinates(const vtkCurvatureStrokeCoordinates&) = delete;
