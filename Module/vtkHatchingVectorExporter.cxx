@@ -24,6 +24,7 @@
 #include "vtkProperty.h"
 #include "vtkRenderPass.h"
 #include "vtkRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkRendererCollection.h"
 #include "vtkSmartPointer.h"
@@ -44,6 +45,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <memory>
 #include <vector>
 
 vtkStandardNewMacro(vtkHatchingVectorExporter);
@@ -90,6 +92,44 @@ Picture Grab(vtkRenderWindow* window, int scale)
   picture.RGB.assign(rgb->GetPointer(0), rgb->GetPointer(0) + 3 * dims[0] * dims[1]);
   return picture;
 }
+
+/// The window set up for the exporter's own renders while it lives: read from the back
+/// buffer and not shown (the window keeps its picture), and rendered by the window
+/// itself, not through its interactor. vtkWindowToImageFilter renders through the
+/// interactor when the window has one, and an application's interactor may do more
+/// than render: ParaView's sends the render to the view proxy, whose render sets the
+/// view's backgrounds again over the coverage render's marker (which would then be
+/// read as ink), a GUI toolkit's may paint the widget in its own state.
+class ExporterRenders
+{
+public:
+  explicit ExporterRenders(vtkRenderWindow* window)
+    : Window(window)
+    , Swap(window->GetSwapBuffers())
+    , Interactor(window->GetInteractor())
+  {
+    window->SwapBuffersOff();
+    if (this->Interactor)
+    {
+      window->SetInteractor(nullptr);
+    }
+  }
+  ~ExporterRenders()
+  {
+    this->Window->SetSwapBuffers(this->Swap);
+    if (this->Interactor)
+    {
+      this->Window->SetInteractor(this->Interactor);
+    }
+  }
+  ExporterRenders(const ExporterRenders&) = delete;
+  ExporterRenders& operator=(const ExporterRenders&) = delete;
+
+private:
+  vtkRenderWindow* Window;
+  vtkTypeBool Swap;
+  vtkSmartPointer<vtkRenderWindowInteractor> Interactor;
+};
 
 /// Whether `actor` is drawn by a hatching mapper with its hatching on.
 bool IsHatched(vtkActor* actor)
@@ -1041,10 +1081,8 @@ void vtkHatchingVectorExporter::WriteData()
 
   const int scale = this->Magnification;
   // the ordinary picture (colours), the coverage, and the props that are not actors
-  // the coverage first; the ordinary picture only when colours or rasters need it. The
-  // renders are read from the back buffer and not shown: the window keeps its picture.
-  const vtkTypeBool swap = window->GetSwapBuffers();
-  window->SwapBuffersOff();
+  // the coverage first; the ordinary picture only when colours or rasters need it
+  std::unique_ptr<ExporterRenders> renders(new ExporterRenders(window));
   scene.EnterCoverage();
   const Picture coverage = Grab(window, scale);
   scene.Restore();
@@ -1057,7 +1095,6 @@ void vtkHatchingVectorExporter::WriteData()
   }
   if (coverage.RGB.empty() || (!scene.Overlay.empty() && overlay.Width != coverage.Width))
   {
-    window->SetSwapBuffers(swap);
     vtkErrorMacro("Could not read the window's pictures back. Nothing written.");
     return;
   }
@@ -1139,7 +1176,7 @@ void vtkHatchingVectorExporter::WriteData()
   {
     color = Grab(window, scale);
   }
-  window->SetSwapBuffers(swap);
+  renders.reset(); // the window as it was
   if (!color.RGB.empty() && (color.Width != coverage.Width || color.Height != coverage.Height))
   {
     vtkErrorMacro("Could not read the window's pictures back. Nothing written.");

@@ -98,7 +98,7 @@ float hatchOctavePow2(float k)
 vec4 hatchOctaveLevel(float rate, vec2 extra)
 {
 #if !defined(HATCH_OCTAVE_FIXED)
-  float L = hatchOctaveLog2(clamp(hatchOctaveRate / max(rate, 1e-12), 9.094947e-13, 1.0995116e12));
+  float L = hatchOctaveLog2(clamp(hatchOctaveRate / max(rate, 1e-12), exp2(-40.0), exp2(40.0)));
 #else
   float L = 0.0; // a lightmap without scale coherence: the pattern's own size
 #endif

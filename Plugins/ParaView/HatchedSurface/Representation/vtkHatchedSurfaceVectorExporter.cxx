@@ -14,10 +14,8 @@
 #include "vtkProcessModule.h"
 #include "vtkPropCollection.h"
 #include "vtkRenderWindow.h"
-#include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkRendererCollection.h"
-#include "vtkSmartPointer.h"
 
 namespace
 {
@@ -93,23 +91,15 @@ void vtkHatchedSurfaceVectorExporter::WriteData()
     return;
   }
 
-  // The design: the exporter renders the view's own window, window->Render(), with its
-  // renderers and props as the view left them, and reads it back; not through the view's
-  // render path (vtkSMViewProxy::StillRender()). A ParaView view's window has an
-  // interactor whose Render() is sent to the view proxy's StillRender() (by
-  // vtkSMViewProxyInteractorHelper), and vtkWindowToImageFilter renders through the
-  // interactor when there is one. That path calls vtkPVRenderView::Render(), which sets
-  // the renderers' backgrounds from the view's properties again: the coverage render then
-  // has the view's background (white, read as full coverage) where the exporter marked it
-  // blue, and the file has the background written as ink. Rendering through the view
-  // would need every change the coverage render makes (backgrounds, outline colours,
-  // hidden props) made through view and representation properties instead. So the
-  // interactor is taken off the window while the exporter renders and reads back, and put
-  // back after. On one process the window's props are the whole view:
-  // vtkSMRenderViewExporterProxy renders the view locally (RemoteRenderThreshold at its
-  // maximum) before Write(), and image reduction and compositing
-  // (vtkPVSynchronizedRenderer) are enabled only inside vtkPVRenderView::Render(), off
-  // between the view's renders.
+  // The exporter renders the view's own window with its renderers and props as the view
+  // left them (vtkHatchingVectorExporter renders the window itself, not through the
+  // interactor, whose render ParaView sends to the view proxy), not through the view's
+  // render path: that would need every change the coverage render makes (backgrounds,
+  // outline colours, hidden props) made through view and representation properties. On
+  // one process the window's props are the whole view: vtkSMRenderViewExporterProxy
+  // renders the view locally (RemoteRenderThreshold at its maximum) before Write(), and
+  // image reduction and compositing (vtkPVSynchronizedRenderer) are enabled only inside
+  // vtkPVRenderView::Render(), off between the view's renders.
   // In client-server mode the client's window holds the geometry only when the view
   // renders on the client. vtkSMRenderViewExporterProxy sets the view's
   // RemoteRenderThreshold to its maximum for that before Write(), but does not push the
@@ -123,11 +113,6 @@ void vtkHatchedSurfaceVectorExporter::WriteData()
     return;
   }
 
-  vtkSmartPointer<vtkRenderWindowInteractor> interactor = window->GetInteractor();
-  if (interactor)
-  {
-    window->SetInteractor(nullptr);
-  }
   vtkNew<vtkHatchingVectorExporter> exporter;
   exporter->SetRenderWindow(window);
   exporter->SetFileName(this->FileName);
@@ -135,10 +120,6 @@ void vtkHatchedSurfaceVectorExporter::WriteData()
   // the messages (no hatched prop, an unwritable path, a cap) are the exporter's own
   exporter->Write();
   this->Written = exporter->GetWritten();
-  if (interactor)
-  {
-    window->SetInteractor(interactor);
-  }
 }
 
 //------------------------------------------------------------------------------

@@ -11,9 +11,9 @@
  * VTK::IOExport, forwards to it. The proxy is "HatchedVectorExporter" of the group
  * "exporters" (HatchedSurface.xml).
  *
- * The exporter renders the view's window itself, with the interactor taken off it
- * while it does: a ParaView window's interactor sends renders to the view proxy, whose
- * render sets the view's backgrounds again over the exporter's coverage render. It
+ * vtkHatchingVectorExporter renders the view's window itself, not through its
+ * interactor (a ParaView window's interactor sends renders to the view proxy, whose
+ * render sets the view's backgrounds again over the exporter's coverage render). It
  * needs one process (pvpython, pvbatch on one rank); on several
  * ranks it writes nothing and says why. Connected to a pvserver, the view must render
  * on the client (RemoteRenderThreshold above the data's size) for the client's window
