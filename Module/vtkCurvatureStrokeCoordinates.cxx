@@ -618,14 +618,21 @@ JumpResult SolveWithIntegerJumps(double period, vtkIdType nPts, vtkIdType nOut,
   // rounded to whole periods, then the least squares in x alone with them held (the
   // uncut mesh: a pattern without the jumps' dense rows, factored in the order chosen
   // for the first, the jumps left out)
+  const vtkHatchingSparse::DynamicThreads threads;
   Eigen::VectorXd held[2];
   std::vector<int> chosen;
+  // the relaxed systems; the held ones are their blocks in x (the uncut mesh's system is
+  // St A St^T, and its right-hand side St (rhs - A Jt^T held))
+  Eigen::SparseMatrix<double> relaxed[2];
+  Eigen::VectorXd relaxedRhs[2];
   {
     vtkHatchingSparse::OrderedCholesky solver(false);
     for (int fam = 0; fam < 2; ++fam)
     {
-      const Eigen::SparseMatrix<double> M = Qt * A[fam] * Qt.transpose();
-      const Eigen::VectorXd b = Qt * rhs[fam];
+      relaxed[fam] = Qt * A[fam] * Qt.transpose();
+      relaxedRhs[fam] = Qt * rhs[fam];
+      const Eigen::SparseMatrix<double>& M = relaxed[fam];
+      const Eigen::VectorXd& b = relaxedRhs[fam];
       if (fam == 0)
       {
         solver.analyzePattern(M);
@@ -650,6 +657,7 @@ JumpResult SolveWithIntegerJumps(double period, vtkIdType nPts, vtkIdType nOut,
   }
   const Eigen::SparseMatrix<double> St = Qt.topRows(nFree);
   const Eigen::SparseMatrix<double> Jt = Qt.bottomRows(nJumps);
+  Qt.resize(0, 0);
   // the order of x: that of the first factorisation without the jumps (when it is told)
   const bool given = static_cast<vtkIdType>(chosen.size()) == nAll;
   Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> permutation(nFree);
@@ -673,8 +681,10 @@ JumpResult SolveWithIntegerJumps(double period, vtkIdType nPts, vtkIdType nOut,
   for (int fam = 0; fam < 2; ++fam)
   {
     const Eigen::VectorXd T = Jt.transpose() * held[fam];
-    const Eigen::SparseMatrix<double> M = St * A[fam] * St.transpose();
-    const Eigen::VectorXd b = St * (rhs[fam] - A[fam] * T);
+    const Eigen::SparseMatrix<double> M = relaxed[fam].topLeftCorner(nFree, nFree);
+    const Eigen::VectorXd b = relaxedRhs[fam].head(nFree) -
+      Eigen::SparseMatrix<double>(relaxed[fam].topRightCorner(nFree, nJumps)) * held[fam];
+    relaxed[fam].resize(0, 0);
     Eigen::SparseMatrix<double> ordered;
     ordered = M.selfadjointView<Eigen::Upper>().twistedBy(permutation);
     if (fam == 0)
@@ -1379,6 +1389,7 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
   {
     // free jumps: one sparse Cholesky factorisation per coordinate, on one shared
     // analysis
+    const vtkHatchingSparse::DynamicThreads threads;
     vtkHatchingSparse::Cholesky<double> solver;
     vtkHatchingSparse::Quiet(solver);
     for (int fam = 0; fam < 2; ++fam)

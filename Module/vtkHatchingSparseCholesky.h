@@ -28,9 +28,44 @@
 #else
 #include <Eigen/SparseCholesky>
 #endif
+#ifdef VTKHATCHING_HAS_OPENMP
+#include <omp.h>
+#endif
 
 namespace vtkHatchingSparse
 {
+/**
+ * While it lives, OpenMP regions opened by the calling thread get as many threads as the
+ * runtime judges free: at most OMP_NUM_THREADS (or the cores), fewer on a loaded machine
+ * (OpenMP's dynamic adjustment, a setting of the calling thread only, restored after).
+ * Why: CHOLMOD's supernodal factorisation asks for a fixed number of threads (4 in
+ * Debian's build, CHOLMOD_OMP_NUM_THREADS) in its many small parallel regions, whatever
+ * OMP_NUM_THREADS says; where the cores are busy those threads wait and spin, which
+ * costs the filters a fifth or more of their processor time without making them faster.
+ */
+class DynamicThreads
+{
+public:
+#ifdef VTKHATCHING_HAS_OPENMP
+  DynamicThreads()
+    : Was(omp_get_dynamic())
+  {
+    omp_set_dynamic(1);
+  }
+  ~DynamicThreads()
+  {
+    omp_set_dynamic(this->Was);
+  }
+
+private:
+  int Was;
+#else
+  DynamicThreads() = default;
+#endif
+  DynamicThreads(const DynamicThreads&) = delete;
+  DynamicThreads& operator=(const DynamicThreads&) = delete;
+};
+
 #ifdef VTKHATCHING_HAS_CHOLMOD
 /// Factorisation of a symmetric (Hermitian) positive definite matrix; reads its upper
 /// half (CHOLMOD permutes an upper half with one transpose, a lower half with two; the
