@@ -1388,9 +1388,9 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
   if (!solved)
   {
     // free jumps: one sparse Cholesky factorisation per coordinate, on one shared
-    // analysis
+    // analysis (of the cut mesh, which fills little)
     const vtkHatchingSparse::DynamicThreads threads;
-    vtkHatchingSparse::Cholesky<double> solver;
+    vtkHatchingSparse::LowFillCholesky<double> solver;
     vtkHatchingSparse::Quiet(solver);
     for (int fam = 0; fam < 2; ++fam)
     {

@@ -72,6 +72,12 @@ private:
 /// filters store both halves).
 template <typename Scalar>
 using Cholesky = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<Scalar>, Eigen::Upper>;
+/// For a matrix whose factor fills little (the cut mesh of vtkCurvatureStrokeCoordinates, a
+/// topological disk): CHOLMOD picks its simplicial or its supernodal factorisation by the
+/// flops per entry of the factor. At low fill the supernodal one's cost per supernode
+/// dominates (the brain at 1 mm, cut: 0.3 s supernodal, 0.1 s simplicial).
+template <typename Scalar>
+using LowFillCholesky = Eigen::CholmodDecomposition<Eigen::SparseMatrix<Scalar>, Eigen::Upper>;
 /// The name given in messages and printed by the filters.
 inline const char* CholeskyName()
 {
@@ -87,6 +93,8 @@ void Quiet(Solver& solver)
 #else
 template <typename Scalar>
 using Cholesky = Eigen::SimplicialLDLT<Eigen::SparseMatrix<Scalar>, Eigen::Lower>;
+template <typename Scalar>
+using LowFillCholesky = Cholesky<Scalar>;
 inline const char* CholeskyName()
 {
   return "Eigen SimplicialLDLT";
