@@ -153,9 +153,10 @@ public:
    * and the curves that meet at a branch point close the loop around it), the jumps are
    * rounded to multiples of Period, and the least squares is solved again with them
    * held: the seams cost the spacing some evenness instead (the field is not a
-   * gradient), most near singularities closer together than a period. This takes two
-   * to three times the processor time of the free solve (two factorisations per
-   * coordinate instead of one, the first with a dense block for the jumps). Line
+   * gradient), most near singularities closer together than a period. This takes about
+   * 2.5 times the processor time of the free solve (two factorisations per coordinate
+   * instead of one, both of the uncut mesh's system, which fills about three times more
+   * than the cut mesh's: the brain at 404k triangles, 3.1 s against 1.3 s). Line
    * fields only: across a cross field's seam u and v trade places, and the seams stay
    * free there. Off: each side of a seam has its own coordinates (the seams show in
    * every pattern).
