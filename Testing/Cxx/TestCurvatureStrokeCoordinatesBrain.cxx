@@ -26,9 +26,7 @@
 #include "vtkHatchingTestUtilities.h"
 #include "vtkPrincipalCurvatureDirections.h"
 
-#include "vtkCellArray.h"
 #include "vtkDataArray.h"
-#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
@@ -51,8 +49,6 @@ using vtkHatchingTest::Num;
 
 namespace
 {
-const double Pi = 3.14159265358979323846;
-
 /// How far from a whole period a seam's jump may be, in periods (the free jumps are off
 /// by up to half a period): 1e-3 on all but a thousandth of the seam edges, and at most
 /// SeamWorst on those (a fifth of a pixel at the gallery's zoom, where a period is about
@@ -66,92 +62,6 @@ const double SmoothingLength = 10.0;
 double Since(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-/// Angle difference reduced to [-period/2, period/2).
-double Reduce(double a, double period)
-{
-  return a - period * std::floor(a / period + 0.5);
-}
-
-/**
- * Triangles around which the per-point direction array `name`, as a field of
- * symmetry `n` (2: a line field, 4: a cross field), turns by a multiple of 2 pi / n:
- * the corner directions projected into the triangle's plane, their angle
- * differences along the edges reduced to the nearest of the n equivalent directions,
- * summed. Also the total area.
- */
-vtkIdType Singular(vtkPolyData* mesh, const char* name, int n, double& area)
-{
-  vtkDataArray* dir = mesh->GetPointData()->GetArray(name);
-  area = 0.0;
-  if (!dir)
-  {
-    return -1;
-  }
-  const double period = 2.0 * Pi / n;
-  vtkIdType count = 0;
-  vtkNew<vtkIdList> ids;
-  vtkCellArray* polys = mesh->GetPolys();
-  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
-  {
-    polys->GetCellAtId(c, ids);
-    if (ids->GetNumberOfIds() != 3)
-    {
-      continue;
-    }
-    double p[3][3], d[3][3];
-    for (int k = 0; k < 3; ++k)
-    {
-      mesh->GetPoint(ids->GetId(k), p[k]);
-      dir->GetTuple(ids->GetId(k), d[k]);
-    }
-    double e1[3], e2[3], nn[3];
-    for (int j = 0; j < 3; ++j)
-    {
-      e1[j] = p[1][j] - p[0][j];
-      e2[j] = p[2][j] - p[0][j];
-    }
-    nn[0] = e1[1] * e2[2] - e1[2] * e2[1];
-    nn[1] = e1[2] * e2[0] - e1[0] * e2[2];
-    nn[2] = e1[0] * e2[1] - e1[1] * e2[0];
-    const double l = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
-    const double el = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
-    if (!(l > 0.0) || !(el > 0.0))
-    {
-      continue;
-    }
-    area += 0.5 * l;
-    double x[3], y[3];
-    for (int j = 0; j < 3; ++j)
-    {
-      x[j] = e1[j] / el;
-      nn[j] /= l;
-    }
-    y[0] = nn[1] * x[2] - nn[2] * x[1];
-    y[1] = nn[2] * x[0] - nn[0] * x[2];
-    y[2] = nn[0] * x[1] - nn[1] * x[0];
-    double angle[3];
-    bool defined = true;
-    for (int k = 0; k < 3; ++k)
-    {
-      const double a = d[k][0] * x[0] + d[k][1] * x[1] + d[k][2] * x[2];
-      const double b = d[k][0] * y[0] + d[k][1] * y[1] + d[k][2] * y[2];
-      defined &= a * a + b * b > 1e-12;
-      angle[k] = std::atan2(b, a);
-    }
-    if (!defined)
-    {
-      continue;
-    }
-    const double turn = Reduce(angle[1] - angle[0], period) + Reduce(angle[2] - angle[1], period) +
-      Reduce(angle[0] - angle[2], period);
-    if (std::fabs(turn) > 0.5 * period)
-    {
-      ++count;
-    }
-  }
-  return count;
 }
 
 struct Measure
@@ -230,8 +140,10 @@ Measure Run(vtkPolyData* surface, bool local, const std::string& what)
   m.Symmetry = curvature->GetFieldSmoothing() == vtkPrincipalCurvatureDirections::LocalSmoothing
     ? 2
     : curvature->GetFieldSymmetry();
-  m.LineSingular = Singular(curvature->GetOutput(), "MaxCurvatureDirection", 2, m.Area);
-  m.CrossSingular = Singular(curvature->GetOutput(), "MaxCurvatureDirection", 4, m.Area);
+  m.LineSingular =
+    vtkHatchingTest::SingularTriangles(curvature->GetOutput(), "MaxCurvatureDirection", 2, m.Area);
+  m.CrossSingular =
+    vtkHatchingTest::SingularTriangles(curvature->GetOutput(), "MaxCurvatureDirection", 4, m.Area);
   std::cout << std::fixed << std::setprecision(2) << what << " (smoothing length "
             << curvature->GetUsedSmoothingLength() << " mm): " << m.Triangles << " triangles, "
             << m.Area << " mm^2; curvature directions " << m.CurvatureSeconds

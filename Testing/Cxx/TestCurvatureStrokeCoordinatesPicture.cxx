@@ -44,7 +44,6 @@
 #include "vtkTransform.h"
 #include "vtkTransformFilter.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <algorithm>
 #include <cmath>
@@ -162,105 +161,15 @@ Measure MeasurePicture(vtkHatchingTest::Scene& scene, const DirectionFunction& k
   scene.Window->Render();
   auto image = vtkHatchingTest::Capture(scene.Window);
   vtkHatchingTest::Save(image, argc, argv, name);
-  vtkNew<vtkWindowToImageFilter> depthGrab;
-  depthGrab->SetInput(scene.Window);
-  depthGrab->SetInputBufferTypeToZBuffer();
-  depthGrab->ReadFrontBufferOff();
-  depthGrab->Update();
-  vtkDataArray* depth = depthGrab->GetOutput()->GetPointData()->GetScalars();
+  auto depthImage = vtkHatchingTest::CaptureDepth(scene.Window);
+  vtkDataArray* depth = depthImage->GetPointData()->GetScalars();
   auto* rgb = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
   const int nc = rgb->GetNumberOfComponents();
   auto at = [](int x, int y) { return static_cast<vtkIdType>(y) * Size + x; };
-  auto lum = [&](int x, int y)
-  {
-    const unsigned char* c = rgb->GetPointer(at(x, y) * nc);
-    return (0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]) / 255.0;
-  };
-
-  // the structure tensor: Scharr gradients, their products smoothed by a separable
-  // Gaussian (truncated at 3 sigma, renormalized at the picture's border)
-  std::vector<double> jt(static_cast<std::size_t>(3) * Size * Size, 0.0);
-  for (int y = 1; y + 1 < Size; ++y)
-  {
-    for (int x = 1; x + 1 < Size; ++x)
-    {
-      const double gx = 3.0 * (lum(x + 1, y + 1) - lum(x - 1, y + 1)) +
-        10.0 * (lum(x + 1, y) - lum(x - 1, y)) + 3.0 * (lum(x + 1, y - 1) - lum(x - 1, y - 1));
-      const double gy = 3.0 * (lum(x + 1, y + 1) - lum(x + 1, y - 1)) +
-        10.0 * (lum(x, y + 1) - lum(x, y - 1)) + 3.0 * (lum(x - 1, y + 1) - lum(x - 1, y - 1));
-      double* v = &jt[3 * at(x, y)];
-      v[0] = gx * gx;
-      v[1] = gx * gy;
-      v[2] = gy * gy;
-    }
-  }
-  const int radius = static_cast<int>(std::ceil(3.0 * Sigma));
-  std::vector<double> kernel(2 * radius + 1);
-  for (int i = -radius; i <= radius; ++i)
-  {
-    kernel[i + radius] = std::exp(-0.5 * i * i / (Sigma * Sigma));
-  }
-  auto blur = [&](const std::vector<double>& in, std::vector<double>& out, int sx, int sy)
-  {
-    out.assign(in.size(), 0.0);
-    for (int y = 0; y < Size; ++y)
-    {
-      for (int x = 0; x < Size; ++x)
-      {
-        double sum[3] = { 0.0, 0.0, 0.0 };
-        double weight = 0.0;
-        for (int i = -radius; i <= radius; ++i)
-        {
-          const int xx = x + i * sx;
-          const int yy = y + i * sy;
-          if (xx < 0 || yy < 0 || xx >= Size || yy >= Size)
-          {
-            continue;
-          }
-          const double w = kernel[i + radius];
-          const double* v = &in[3 * at(xx, yy)];
-          sum[0] += w * v[0];
-          sum[1] += w * v[1];
-          sum[2] += w * v[2];
-          weight += w;
-        }
-        double* o = &out[3 * at(x, y)];
-        o[0] = sum[0] / weight;
-        o[1] = sum[1] / weight;
-        o[2] = sum[2] / weight;
-      }
-    }
-  };
-  std::vector<double> rows;
-  std::vector<double> js;
-  blur(jt, rows, 1, 0);
-  blur(rows, js, 0, 1);
-
-  // the surface, less a margin at the silhouette (a square window: the Chebyshev distance)
-  std::vector<unsigned char> surface(static_cast<std::size_t>(Size) * Size, 0);
-  for (int y = 0; y < Size; ++y)
-  {
-    for (int x = 0; x < Size; ++x)
-    {
-      surface[at(x, y)] = depth->GetComponent(at(x, y), 0) < 1.0 ? 1 : 0;
-    }
-  }
-  std::vector<unsigned char> inner(surface.size(), 0);
-  for (int y = Margin; y < Size - Margin; ++y)
-  {
-    for (int x = Margin; x < Size - Margin; ++x)
-    {
-      bool all = true;
-      for (int dy = -Margin; dy <= Margin && all; ++dy)
-      {
-        for (int dx = -Margin; dx <= Margin && all; ++dx)
-        {
-          all = surface[at(x + dx, y + dy)] != 0;
-        }
-      }
-      inner[at(x, y)] = all ? 1 : 0;
-    }
-  }
+  // the structure tensor (Scharr gradients, Gaussian of Sigma), the surface less a
+  // margin at the silhouette
+  const std::vector<double> js = vtkHatchingTest::StructureTensor(image, Sigma);
+  const std::vector<unsigned char> inner = vtkHatchingTest::SurfaceInterior(depthImage, Margin);
 
   vtkRenderer* renderer = scene.Renderer;
   auto toWorld = [renderer](double x, double y, double z, double w[3])
@@ -311,7 +220,7 @@ Measure MeasurePicture(vtkHatchingTest::Scene& scene, const DirectionFunction& k
       const double expected = std::atan2(sq[1] - sp[1], sq[0] - sp[0]) * 180.0 / Pi;
       const double* t = &js[3 * at(x, y)];
       // the dominant gradient; the stroke runs across it
-      const double gradient = 0.5 * std::atan2(2.0 * t[1], t[0] - t[2]) * 180.0 / Pi;
+      const double gradient = vtkHatchingTest::TensorAngle(t);
       const double error = LineDifference(gradient + 90.0, expected);
       angles.push_back(error);
       if (error > Bound)

@@ -4,6 +4,7 @@
 get_property(vtkhatching_data_before DIRECTORY PROPERTY TESTS)
 vtkhatching_add_tests(surfaces
   TestCurvatureStrokeCoordinatesBrain.cxx,NO_VALID
+  TestCurvatureStrokeCoordinatesBrainPicture.cxx,NO_VALID
   TestHatchingBrain.cxx
   )
 get_property(vtkhatching_data_tests DIRECTORY PROPERTY TESTS)

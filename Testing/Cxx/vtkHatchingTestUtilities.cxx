@@ -524,6 +524,233 @@ void Orientation(
   coherence = trace > 0.0 ? std::sqrt((jxx - jyy) * (jxx - jyy) + 4.0 * jxy * jxy) / trace : 0.0;
 }
 
+std::vector<double> StructureTensor(vtkImageData* image, double sigma)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  const int w = dims[0];
+  const int h = dims[1];
+  std::vector<double> tensor(static_cast<std::size_t>(3) * w * h, 0.0);
+  auto* rgb = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  if (!rgb || w < 3 || h < 3)
+  {
+    return tensor;
+  }
+  const int n = rgb->GetNumberOfComponents();
+  auto at = [w](int x, int y) { return static_cast<vtkIdType>(y) * w + x; };
+  auto lum = [&](int x, int y)
+  {
+    const unsigned char* c = rgb->GetPointer(at(x, y) * n);
+    return n >= 3 ? (0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]) / 255.0 : c[0] / 255.0;
+  };
+  for (int y = 1; y + 1 < h; ++y)
+  {
+    for (int x = 1; x + 1 < w; ++x)
+    {
+      // Scharr's derivative, as Orientation
+      const double gx = 3.0 * (lum(x + 1, y + 1) - lum(x - 1, y + 1)) +
+        10.0 * (lum(x + 1, y) - lum(x - 1, y)) + 3.0 * (lum(x + 1, y - 1) - lum(x - 1, y - 1));
+      const double gy = 3.0 * (lum(x + 1, y + 1) - lum(x + 1, y - 1)) +
+        10.0 * (lum(x, y + 1) - lum(x, y - 1)) + 3.0 * (lum(x - 1, y + 1) - lum(x - 1, y - 1));
+      double* v = &tensor[3 * at(x, y)];
+      v[0] = gx * gx;
+      v[1] = gx * gy;
+      v[2] = gy * gy;
+    }
+  }
+  if (!(sigma > 0.0))
+  {
+    return tensor;
+  }
+  const int radius = static_cast<int>(std::ceil(3.0 * sigma));
+  std::vector<double> kernel(2 * radius + 1);
+  for (int i = -radius; i <= radius; ++i)
+  {
+    kernel[i + radius] = std::exp(-0.5 * i * i / (sigma * sigma));
+  }
+  auto blur = [&](const std::vector<double>& in, std::vector<double>& out, int sx, int sy)
+  {
+    out.assign(in.size(), 0.0);
+    for (int y = 0; y < h; ++y)
+    {
+      for (int x = 0; x < w; ++x)
+      {
+        double sum[3] = { 0.0, 0.0, 0.0 };
+        double weight = 0.0;
+        for (int i = -radius; i <= radius; ++i)
+        {
+          const int xx = x + i * sx;
+          const int yy = y + i * sy;
+          if (xx < 0 || yy < 0 || xx >= w || yy >= h)
+          {
+            continue;
+          }
+          const double k = kernel[i + radius];
+          const double* v = &in[3 * at(xx, yy)];
+          sum[0] += k * v[0];
+          sum[1] += k * v[1];
+          sum[2] += k * v[2];
+          weight += k;
+        }
+        double* o = &out[3 * at(x, y)];
+        o[0] = sum[0] / weight;
+        o[1] = sum[1] / weight;
+        o[2] = sum[2] / weight;
+      }
+    }
+  };
+  std::vector<double> rows;
+  blur(tensor, rows, 1, 0);
+  blur(rows, tensor, 0, 1);
+  return tensor;
+}
+
+double TensorAngle(const double* t)
+{
+  return 0.5 * std::atan2(2.0 * t[1], t[0] - t[2]) * 180.0 / 3.14159265358979323846;
+}
+
+double TensorCoherence(const double* t)
+{
+  const double trace = t[0] + t[2];
+  return trace > 0.0 ? std::sqrt((t[0] - t[2]) * (t[0] - t[2]) + 4.0 * t[1] * t[1]) / trace : 0.0;
+}
+
+vtkSmartPointer<vtkImageData> CaptureDepth(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToZBuffer();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkSmartPointer<vtkImageData> depth = vtkSmartPointer<vtkImageData>::New();
+  depth->DeepCopy(grab->GetOutput());
+  return depth;
+}
+
+std::vector<unsigned char> SurfaceInterior(vtkImageData* depth, int margin)
+{
+  int dims[3];
+  depth->GetDimensions(dims);
+  const int w = dims[0];
+  const int h = dims[1];
+  auto at = [w](int x, int y) { return static_cast<vtkIdType>(y) * w + x; };
+  std::vector<unsigned char> inner(static_cast<std::size_t>(w) * h, 0);
+  vtkDataArray* z = depth->GetPointData()->GetScalars();
+  if (!z)
+  {
+    return inner;
+  }
+  std::vector<unsigned char> surface(inner.size(), 0);
+  for (vtkIdType i = 0; i < static_cast<vtkIdType>(surface.size()); ++i)
+  {
+    surface[i] = z->GetComponent(i, 0) < 1.0 ? 1 : 0;
+  }
+  // a square neighbourhood (the Chebyshev distance): first along the rows, then the columns
+  std::vector<unsigned char> rows(inner.size(), 0);
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = margin; x < w - margin; ++x)
+    {
+      bool all = true;
+      for (int d = -margin; d <= margin && all; ++d)
+      {
+        all = surface[at(x + d, y)] != 0;
+      }
+      rows[at(x, y)] = all ? 1 : 0;
+    }
+  }
+  for (int y = margin; y < h - margin; ++y)
+  {
+    for (int x = 0; x < w; ++x)
+    {
+      bool all = true;
+      for (int d = -margin; d <= margin && all; ++d)
+      {
+        all = rows[at(x, y + d)] != 0;
+      }
+      inner[at(x, y)] = all ? 1 : 0;
+    }
+  }
+  return inner;
+}
+
+vtkIdType SingularTriangles(vtkPolyData* mesh, const char* name, int symmetry, double& area)
+{
+  const double pi = 3.14159265358979323846;
+  vtkDataArray* dir = mesh->GetPointData()->GetArray(name);
+  area = 0.0;
+  if (!dir || symmetry < 1)
+  {
+    return -1;
+  }
+  const double period = 2.0 * pi / symmetry;
+  // an angle difference reduced to [-period/2, period/2)
+  auto reduce = [period](double a) { return a - period * std::floor(a / period + 0.5); };
+  vtkIdType count = 0;
+  vtkNew<vtkIdList> ids;
+  vtkCellArray* polys = mesh->GetPolys();
+  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
+  {
+    polys->GetCellAtId(c, ids);
+    if (ids->GetNumberOfIds() != 3)
+    {
+      continue;
+    }
+    double p[3][3], d[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      mesh->GetPoint(ids->GetId(k), p[k]);
+      dir->GetTuple(ids->GetId(k), d[k]);
+    }
+    double e1[3], e2[3], nn[3];
+    for (int j = 0; j < 3; ++j)
+    {
+      e1[j] = p[1][j] - p[0][j];
+      e2[j] = p[2][j] - p[0][j];
+    }
+    nn[0] = e1[1] * e2[2] - e1[2] * e2[1];
+    nn[1] = e1[2] * e2[0] - e1[0] * e2[2];
+    nn[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    const double l = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+    const double el = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
+    if (!(l > 0.0) || !(el > 0.0))
+    {
+      continue;
+    }
+    area += 0.5 * l;
+    double x[3], y[3];
+    for (int j = 0; j < 3; ++j)
+    {
+      x[j] = e1[j] / el;
+      nn[j] /= l;
+    }
+    y[0] = nn[1] * x[2] - nn[2] * x[1];
+    y[1] = nn[2] * x[0] - nn[0] * x[2];
+    y[2] = nn[0] * x[1] - nn[1] * x[0];
+    double angle[3];
+    bool defined = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double a = d[k][0] * x[0] + d[k][1] * x[1] + d[k][2] * x[2];
+      const double b = d[k][0] * y[0] + d[k][1] * y[1] + d[k][2] * y[2];
+      defined &= a * a + b * b > 1e-12;
+      angle[k] = std::atan2(b, a);
+    }
+    if (!defined)
+    {
+      continue;
+    }
+    const double turn =
+      reduce(angle[1] - angle[0]) + reduce(angle[2] - angle[1]) + reduce(angle[0] - angle[2]);
+    if (std::fabs(turn) > 0.5 * period)
+    {
+      ++count;
+    }
+  }
+  return count;
+}
+
 double LineDifference(double a, double b)
 {
   double d = std::fmod(std::fabs(a - b), 180.0);

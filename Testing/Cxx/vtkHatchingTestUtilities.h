@@ -18,6 +18,7 @@
 #include "vtkTestErrorObserver.h"
 
 #include <string>
+#include <vector>
 
 class vtkAlgorithm;
 class vtkAlgorithmOutput;
@@ -141,6 +142,46 @@ long DifferingBytes(vtkImageData* a, vtkImageData* b);
  */
 void Orientation(
   vtkImageData* image, int x0, int x1, int y0, int y1, double& angle, double& coherence);
+
+/**
+ * The structure tensor of the luminance of `image` at every pixel: Scharr gradients
+ * (zero on the picture's border), their products smoothed by a separable Gaussian of
+ * `sigma` pixels (truncated at 3 sigma, renormalized at the border). Three values per
+ * pixel, (Jxx, Jxy, Jyy), in the image's row order. The stroke of a line drawing runs
+ * across the tensor's dominant direction, TensorAngle.
+ */
+std::vector<double> StructureTensor(vtkImageData* image, double sigma);
+
+/// The dominant gradient orientation of a structure tensor (Jxx, Jxy, Jyy), in degrees
+/// (0 = horizontal, counter-clockwise, in (-90, 90]).
+double TensorAngle(const double* tensor);
+
+/**
+ * The coherence of a structure tensor (Jxx, Jxy, Jyy): (l1 - l2) / (l1 + l2) of its
+ * eigenvalues, in [0, 1] (1: one orientation only, 0: none dominates, or no gradient).
+ */
+double TensorCoherence(const double* tensor);
+
+/// The window's depth buffer (one float per pixel, 1 on the background).
+vtkSmartPointer<vtkImageData> CaptureDepth(vtkRenderWindow* window);
+
+/**
+ * The pixels of the surface (depth below 1) whose square neighbourhood of half width
+ * `margin` is all surface (and inside the picture): 1 there, else 0, in the image's
+ * row order. A structure tensor smoothed over about `margin` pixels sees no silhouette
+ * there.
+ */
+std::vector<unsigned char> SurfaceInterior(vtkImageData* depth, int margin);
+
+/**
+ * The triangles around which the per-point direction array `name` of `mesh`, as a
+ * field of symmetry `symmetry` (2: a line field, 4: a cross field), turns by a multiple
+ * of 2 pi / symmetry: the corners' directions projected into the triangle's plane,
+ * their angle differences along the edges reduced to the nearest of the `symmetry`
+ * equivalent directions, summed. `area` is the total area of the triangles. -1 when
+ * there is no such array.
+ */
+vtkIdType SingularTriangles(vtkPolyData* mesh, const char* name, int symmetry, double& area);
 
 /// Unsigned difference of two line orientations in degrees, in [0, 90].
 double LineDifference(double a, double b);
