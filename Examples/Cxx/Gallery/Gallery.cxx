@@ -7,7 +7,8 @@
 // Real data from Debian packages, drawn when installed: the Stanford bunny of
 // glmark2-data (/usr/share/glmark2/models/bunny.obj, triplanar strokes) and the
 // brain of mricron-data (/usr/share/mricron/templates/ch2bet.nii.gz, strokes along
-// its principal curvature directions). A synthetic field (an isosurface of
+// its principal curvature directions; brain-local-*.png: the same with the earlier,
+// locally smoothed field). A synthetic field (an isosurface of
 // vtkRTAnalyticSource toned by a second scalar) comes with its hatched legend.
 #include "RegionFigures.h"
 #include "vtkCurvatureStrokeCoordinates.h"
@@ -275,20 +276,35 @@ int main(int argc, char* argv[])
     vtkNew<vtkPolyDataNormals> normals;
     normals->SetInputConnection(smooth->GetOutputPort());
     normals->SplittingOff();
-    vtkNew<vtkPrincipalCurvatureDirections> curvature;
-    curvature->SetInputConnection(normals->GetOutputPort());
-    curvature->SetSmoothingLength(10.0); // mm: about a gyrus; smaller bumps are smoothed over
-    vtkNew<vtkCurvatureStrokeCoordinates> strokes;
-    strokes->SetInputConnection(curvature->GetOutputPort());
-    strokes->SetPeriod(SeamPeriod(normals));
-    strokes->Update();
-    Subject brain("brain", strokes, vtkHatchingStyle::CurvatureAligned, 0.0, 0.0, 1.45);
-    brain.Angle = 45.0;
-    brain.StrokeScale = 1.0;
-    brain.ViewFrom[0] = -1.0; // seen from the left, superior up
-    brain.ViewUp[1] = 0.0;
-    brain.ViewUp[2] = 1.0;
-    subjects.push_back(brain);
+    const double period = SeamPeriod(normals);
+    // the field the strokes follow: the global line field (the default), and beside it,
+    // for comparison, the earlier one: the principal direction after 8 local passes
+    for (const bool earlier : { false, true })
+    {
+      vtkNew<vtkPrincipalCurvatureDirections> curvature;
+      curvature->SetInputConnection(normals->GetOutputPort());
+      if (earlier)
+      {
+        curvature->SetFieldSmoothingToLocal();
+        curvature->SetSmoothingIterations(8);
+      }
+      else
+      {
+        curvature->SetSmoothingLength(10.0); // mm: about a gyrus; smaller bumps are smoothed over
+      }
+      vtkNew<vtkCurvatureStrokeCoordinates> strokes;
+      strokes->SetInputConnection(curvature->GetOutputPort());
+      strokes->SetPeriod(period);
+      strokes->Update();
+      Subject brain(earlier ? "brain-local" : "brain", strokes, vtkHatchingStyle::CurvatureAligned,
+        0.0, 0.0, 1.45);
+      brain.Angle = 45.0;
+      brain.StrokeScale = 1.0;
+      brain.ViewFrom[0] = -1.0; // seen from the left, superior up
+      brain.ViewUp[1] = 0.0;
+      brain.ViewUp[2] = 1.0;
+      subjects.push_back(brain);
+    }
   }
   else
   {
