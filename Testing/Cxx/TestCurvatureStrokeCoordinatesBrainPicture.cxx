@@ -28,8 +28,8 @@
 // grey 0.900 against 0.749, lit 0.808 against 0.693; both fields the same: 0 apart);
 // and the global field has fewer singular triangles per unit area than the earlier one,
 // both counted as line fields (vtkHatchingTest::SingularTriangles; measured once: 3.72
-// against 8.15 per 1000 mm^2). The pictures are saved (-T). Without mricron-data the
-// test reports skipped (exit 125).
+// against 8.15 per 1000 mm^2). The pictures and maps of the coherence are saved
+// (-T). Without mricron-data the test reports skipped (exit 125).
 #include "vtkCurvatureStrokeCoordinates.h"
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
@@ -41,11 +41,13 @@
 #include "vtkLight.h"
 #include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -148,14 +150,32 @@ Coherence Draw(const Field& field, bool lit, int argc, char* argv[])
   const std::vector<unsigned char> inner = vtkHatchingTest::SurfaceInterior(depth, Margin);
   Coherence c;
   double sum = 0.0;
+  // the coherence per measured pixel, for a person to look at: black 0, white 1, the
+  // pixels left out light blue
+  vtkNew<vtkImageData> map;
+  map->DeepCopy(image);
+  auto* rgb = vtkUnsignedCharArray::SafeDownCast(map->GetPointData()->GetScalars());
+  const int nc = rgb->GetNumberOfComponents();
   for (std::size_t i = 0; i < inner.size(); ++i)
   {
+    unsigned char* pixel = rgb->GetPointer(static_cast<vtkIdType>(i) * nc);
     if (inner[i])
     {
-      sum += vtkHatchingTest::TensorCoherence(&tensor[3 * i]);
+      const double coherence = vtkHatchingTest::TensorCoherence(&tensor[3 * i]);
+      sum += coherence;
       ++c.Pixels;
+      pixel[0] = pixel[1] = pixel[2] = static_cast<unsigned char>(255.0 * coherence + 0.5);
+    }
+    else
+    {
+      pixel[0] = 200;
+      pixel[1] = 220;
+      pixel[2] = 255;
     }
   }
+  vtkHatchingTest::Save(map, argc, argv,
+    "TestCurvatureStrokeCoordinatesBrainPicture-" + field.Name + (lit ? "-lit" : "-grey") +
+      "-coherence");
   c.Mean = c.Pixels ? sum / c.Pixels : 0.0;
   return c;
 }
