@@ -282,19 +282,14 @@ void vtkHatchingIllustrationTextures::Bind(vtkOpenGLRenderWindow* window, vtkHat
 {
   this->Pattern = nullptr;
   this->PatternBound = false;
+  this->Layers = nullptr;
   this->LightmapBound = false;
   this->PaperBound = false;
+  this->Window = window;
+  this->Style = style;
   if (!window)
   {
     return;
-  }
-  // the window keeps one pattern texture per style for all the mappers that share it
-  bool uploaded = false;
-  this->Pattern =
-    vtkHatchingTextureCache::For(window)->GetPatternTexture(style, &uploaded, &this->PatternLevels);
-  if (uploaded)
-  {
-    ++this->PatternUploadCount;
   }
   int size[2] = { 1, 1 };
   if (this->Lightmap == 2)
@@ -328,9 +323,35 @@ void vtkHatchingIllustrationTextures::Bind(vtkOpenGLRenderWindow* window, vtkHat
 }
 
 //------------------------------------------------------------------------------
+vtkTextureObject* vtkHatchingIllustrationTextures::FindPattern()
+{
+  if (!this->Pattern && this->Window && this->Style)
+  {
+    // the window keeps one pattern texture per style for all the mappers that share it;
+    // fetched (and uploaded) only by a draw that samples it: the octave layers take its
+    // place in the octave-blended modes, the line screen is computed
+    bool uploaded = false;
+    this->Pattern = vtkHatchingTextureCache::For(this->Window)
+                      ->GetPatternTexture(this->Style, &uploaded, &this->PatternLevels);
+    if (uploaded)
+    {
+      ++this->PatternUploadCount;
+    }
+  }
+  return this->Pattern;
+}
+
+//------------------------------------------------------------------------------
+int vtkHatchingIllustrationTextures::GetPatternLevels()
+{
+  this->FindPattern();
+  return this->PatternLevels;
+}
+
+//------------------------------------------------------------------------------
 int vtkHatchingIllustrationTextures::BindPattern()
 {
-  if (!this->Pattern)
+  if (!this->FindPattern())
   {
     return -1;
   }
@@ -343,12 +364,39 @@ int vtkHatchingIllustrationTextures::BindPattern()
 }
 
 //------------------------------------------------------------------------------
+int vtkHatchingIllustrationTextures::BindOctaveLayers()
+{
+  if (!this->Layers && this->Window && this->Style)
+  {
+    bool uploaded = false;
+    this->Layers =
+      vtkHatchingTextureCache::For(this->Window)->GetOctaveLayersTexture(this->Style, &uploaded);
+    if (uploaded)
+    {
+      ++this->PatternUploadCount;
+    }
+    if (this->Layers)
+    {
+      this->Layers->Activate();
+    }
+  }
+  return this->Layers ? this->Layers->GetTextureUnit() : -1;
+}
+
+//------------------------------------------------------------------------------
 void vtkHatchingIllustrationTextures::Unbind()
 {
   if (this->Pattern && this->PatternBound)
   {
     this->Pattern->Deactivate();
   }
+  if (this->Layers)
+  {
+    this->Layers->Deactivate();
+  }
+  this->Layers = nullptr;
+  this->Window = nullptr;
+  this->Style = nullptr;
   this->Pattern = nullptr;
   this->PatternBound = false;
   if (this->LightmapBound)

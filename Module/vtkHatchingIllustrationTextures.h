@@ -63,7 +63,8 @@ public:
 
   /**
    * Upload what changed for a draw in `window` and bind the lightmap and paper images
-   * that Resolve() chose; the pattern is bound when first sampled (BindPattern()).
+   * that Resolve() chose; the pattern and its octave layers are uploaded and bound when
+   * first sampled (BindPattern(), BindOctaveLayers()).
    */
   void Bind(vtkOpenGLRenderWindow* window, vtkHatchingStyle* style);
 
@@ -74,6 +75,12 @@ public:
    * without a pattern texture.
    */
   int BindPattern();
+
+  /**
+   * The texture unit of the pattern's octave layers (the window's cache uploads them on
+   * first use), activated on the first call of a draw as BindPattern(); -1 without.
+   */
+  int BindOctaveLayers();
 
   /// Unbind what this draw bound.
   void Unbind();
@@ -86,7 +93,7 @@ public:
   const int* GetPaperSize() const { return this->PaperSize; }
 
   /// The tonal art map levels the pattern texture holds as mip levels (0: none).
-  int GetPatternLevels() const { return this->PatternLevels; }
+  int GetPatternLevels();
 
   /// Release the lightmap and paper textures in `window`'s context (and forget the
   /// pattern, which the window's cache keeps).
@@ -130,8 +137,14 @@ protected:
   Inputs Checked;
   std::string CheckedArray; // the lightmap array name of that check
 
+  /// The window's pattern texture for this draw, uploaded if it changed.
+  vtkTextureObject* FindPattern();
+
   vtkTextureObject* Pattern = nullptr; // the window's, for this draw
   bool PatternBound = false;
+  vtkOpenGLRenderWindow* Window = nullptr; // this draw's, for the octave layers
+  vtkHatchingStyle* Style = nullptr;
+  vtkTextureObject* Layers = nullptr; // the window's, once bound in this draw
   int PatternLevels = 0;
   int PatternUploadCount = 0;
 

@@ -640,6 +640,108 @@ inline float OctaveCoverage(const float* table, float c, float f)
   return glm::mix(glm::mix(r0[0], r0[1], b), glm::mix(r1[0], r1[1], b), a);
 }
 
+/**
+ * The octave layers of a 2D pattern: what the shader samples, in one trilinear fetch,
+ * instead of two octaves and the octave table. Layer j, for blend f_j = j / (Depth - 1),
+ * holds over one tile of octave k the value whose threshold at c is the union of the
+ * two octaves: min(T_k / (1 - f (1 - share)), T_k+1 / f) (octave k + 1 at twice the
+ * frequency), T_k = T(p + offset), T_k+1 = T(2 p + offset), bilinear in the pattern,
+ * and then equalized over the layer (each texel replaced by the share of the layer's
+ * filtered values below it), so that thresholding any layer at c inks about c of the
+ * surface without a table. `offset` as for OctaveCoverageTable. The layers have twice the pattern's
+ * texels per axis (at most 512), so T_k+1 lands on the pattern's texel centres.
+ */
+constexpr int OctaveLayerMaxSize = 1024;
+
+struct OctaveLayerSet
+{
+  int Width = 0;
+  int Height = 0;
+  int Depth = 0;
+  std::vector<float> Values; ///< Depth layers of Width x Height, row-major, layer 0 first
+};
+
+inline OctaveLayerSet OctaveLayers(
+  const std::vector<float>& pattern, int width, int height, float share, float offset)
+{
+  OctaveLayerSet set;
+  if (pattern.empty() || width < 1 || height < 1)
+  {
+    set.Width = set.Height = 1;
+    set.Depth = OctaveRows;
+    set.Values.assign(OctaveRows, 1.0f); // paper
+    return set;
+  }
+  set.Width = std::min(OctaveLayerMaxSize, 2 * width);
+  set.Height = std::min(OctaveLayerMaxSize, 2 * height);
+  set.Depth = OctaveRows;
+  const std::size_t n = static_cast<std::size_t>(set.Width) * set.Height;
+  set.Values.resize(n * set.Depth);
+  std::vector<float> tk(n);
+  std::vector<float> tk1(n);
+  for (int y = 0; y < set.Height; ++y)
+  {
+    for (int x = 0; x < set.Width; ++x)
+    {
+      const glm::vec2 st((x + 0.5f) / set.Width, (y + 0.5f) / set.Height);
+      const std::size_t i = static_cast<std::size_t>(y) * set.Width + x;
+      tk[i] = SampleRepeat(pattern.data(), width, height, st + glm::vec2(offset));
+      tk1[i] = SampleRepeat(pattern.data(), width, height, 2.0f * st + glm::vec2(offset));
+    }
+  }
+  const int nx = std::min(256, set.Width);
+  const int ny = std::min(256, set.Height);
+  std::vector<float> sorted(static_cast<std::size_t>(nx) * ny);
+  for (int j = 0; j < set.Depth; ++j)
+  {
+    const float f = static_cast<float>(j) / (set.Depth - 1);
+    const float coarse = std::max(1.0f - f * (1.0f - share), 1e-4f);
+    float* layer = set.Values.data() + n * j;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      layer[i] = f > 0.0f ? std::min(tk[i] / coarse, tk1[i] / f) : tk[i] / coarse;
+    }
+    // equalize by the values the GPU's bilinear filter returns (sampled off the texel
+    // grid, as OctaveCoverageTable): each texel becomes the share of filtered values
+    // below it (its mid-rank among equal ones). Between two texel values the filtered
+    // value is linear, so the inked share at c follows c at every texel value and about
+    // linearly in between.
+    for (int y = 0; y < ny; ++y)
+    {
+      for (int x = 0; x < nx; ++x)
+      {
+        sorted[static_cast<std::size_t>(y) * nx + x] = SampleRepeat(
+          layer, set.Width, set.Height, glm::vec2((x + 0.382f) / nx, (y + 0.618f) / ny));
+      }
+    }
+    std::sort(sorted.begin(), sorted.end());
+    const float count = static_cast<float>(sorted.size());
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const auto lo = std::lower_bound(sorted.begin(), sorted.end(), layer[i]);
+      const auto hi = std::upper_bound(lo, sorted.end(), layer[i]);
+      layer[i] = 0.5f * static_cast<float>((lo - sorted.begin()) + (hi - sorted.begin())) / count;
+    }
+  }
+  return set;
+}
+
+/// The layers sampled as the GPU's trilinear fetch does: bilinear and repeating over
+/// the tile, linear between layers at f (GLSL hatchOctavePaperAtValid).
+inline float SampleOctaveLayers(const OctaveLayerSet& set, const glm::vec2& st, float f)
+{
+  if (set.Values.empty())
+  {
+    return 1.0f;
+  }
+  const float r = glm::clamp(f, 0.0f, 1.0f) * static_cast<float>(set.Depth - 1);
+  const int j = std::min(static_cast<int>(std::floor(r)), set.Depth - 2);
+  const std::size_t n = static_cast<std::size_t>(set.Width) * set.Height;
+  const float v0 = SampleRepeat(set.Values.data() + n * j, set.Width, set.Height, st);
+  const float v1 = SampleRepeat(set.Values.data() + n * (j + 1), set.Width, set.Height, st);
+  return glm::mix(v0, v1, r - static_cast<float>(j));
+}
+
 /// The line screen of octave k (k integer): every octave has a line at y = 0.
 inline float OctaveLine(float y, float k)
 {
@@ -732,15 +834,16 @@ inline float OctaveAxes(const glm::vec3& H, const glm::vec4& m)
 /**
  * Mean ink that the octave-blended shader draws on a flat patch of intensity I whose
  * pattern coordinates are affine in the pixel centres, st = A (x, y) + b (a quad facing
- * the camera under a parallel projection). `pattern` is what the style uploads
- * (GetPatternTexels), `table` its octave table (null for the line screen, which is
+ * the camera under a parallel projection). `layers` are the pattern's octave layers
+ * (OctaveLayers of what the style uploads; null for the line screen, which is
  * computed), `target` the wanted tiles per pixel. Calibrated (`sharpness` c) or
  * Antialiased (coarse derivatives over 2x2 pixel quads, as the GPU takes them).
  */
-inline double PredictMeanInkOctaves(const std::vector<float>& pattern, int width, int height,
-  bool halftone, bool lineScreen, const float* table, float share, float I, bool antialiased,
-  float sharpness, const glm::mat2& A, const glm::vec2& b, float target, int pixelsX, int pixelsY)
+inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone, float I,
+  bool antialiased, float sharpness, const glm::mat2& A, const glm::vec2& b, float target,
+  int pixelsX, int pixelsY)
 {
+  const bool lineScreen = !layers;
   // the line screen by the change across its lines, 2D patterns by the change of each
   // coordinate (the more compressed one; the other axis gets extra octaves)
   const glm::vec2 rates(
@@ -753,22 +856,22 @@ inline double PredictMeanInkOctaves(const std::vector<float>& pattern, int width
   const Octave o = OctaveOf(rate, target);
   const glm::vec2 s = std::exp2(o.K) * glm::exp2(extra);
   const float f = o.F;
-  const float g = OctaveCoverage(lineScreen ? nullptr : table, 1.0f - I, f);
-  // towards black octave k alone inks everything, so I = 0 is solid ink
+  const float c = 1.0f - I;
+  // the line screen's octaves: octave k at coverage (1 - f/2) c (all of it towards
+  // black) and k + 1 at f c; a sampled pattern: the layers' value at coverage c
   const float a0 =
-    glm::mix((1.0f - f * (1.0f - share)) * g, 1.0f, glm::smoothstep(0.99f, 1.0f, 1.0f - I));
-  const float a1 = f * g;
+    lineScreen ? glm::mix((1.0f - 0.5f * f) * c, 1.0f, glm::smoothstep(0.99f, 1.0f, c)) : c;
+  const float a1 = f * c;
+  const int levels = lineScreen ? 2 : 1;
   // the value of octave k (level 0) or k + 1 (level 1) at pixel centre (px, py)
   auto value = [&](int level, float px, float py)
   {
     const glm::vec2 st = A * glm::vec2(px, py) + b;
-    const glm::vec2 m = level ? 2.0f * s : s;
     if (lineScreen)
     {
-      return TriangleWave(m.y * st.y + 0.5f);
+      return TriangleWave((level ? 2.0f : 1.0f) * s.y * st.y + 0.5f);
     }
-    const glm::vec2 shift = halftone ? glm::vec2(0.5f + 0.5f / width) : glm::vec2(0.0f);
-    return SampleRepeat(pattern.data(), width, height, m * st + shift);
+    return SampleOctaveLayers(*layers, s * st, f);
   };
   double ink = 0.0;
   for (int y = 0; y < pixelsY; ++y)
@@ -780,7 +883,7 @@ inline double PredictMeanInkOctaves(const std::vector<float>& pattern, int width
       const float qx = static_cast<float>(x - (x & 1)) + 0.5f;
       const float qy = static_cast<float>(y - (y & 1)) + 0.5f;
       float paper = 1.0f;
-      for (int level = 0; level < 2; ++level)
+      for (int level = 0; level < levels; ++level)
       {
         const float t = value(level, cx, cy);
         float w = 1.0f / sharpness;

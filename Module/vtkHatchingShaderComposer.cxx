@@ -146,6 +146,13 @@ std::string vtkHatchingShaderComposer::OctaveDefines(const State& state)
     // the detail is an octave shift: the octave code at the pattern's own size
     defines += "#define HATCH_OCTAVES\n#define HATCH_OCTAVE_FIXED\n";
   }
+  if (!state.TonalArtMap && (state.Octaves || state.Lightmap != 0) &&
+    (state.StrokeMap || !state.LineScreen))
+  {
+    // a sampled pattern: both octaves and their union's tone in one trilinear fetch of
+    // the octave layers (the line screen computes its octaves exactly)
+    defines += "#define HATCH_OCTAVE_LAYERS\n";
+  }
   return defines;
 }
 

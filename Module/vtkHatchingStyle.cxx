@@ -580,6 +580,48 @@ const std::vector<float>* vtkHatchingStyle::GetOctaveTable(float& share)
 }
 
 //------------------------------------------------------------------------------
+const std::vector<float>* vtkHatchingStyle::GetOctaveLayers(int dims[3])
+{
+  const bool halftone = this->Mode == Halftone;
+  if (halftone && this->Screen == LineScreen)
+  {
+    dims[0] = dims[1] = dims[2] = 0;
+    return nullptr;
+  }
+  const vtkMTimeType t = this->GetPatternMTime();
+  const int mode = halftone ? this->Screen : -2;
+  if (t != this->OctaveLayersTime || mode != this->OctaveLayersMode || this->OctaveLayers.empty())
+  {
+    std::vector<float> texels;
+    int width = 0;
+    int height = 0;
+    this->GetPatternTexels(texels, width, height);
+    if (2 * std::max(width, height) > vtkHatching::OctaveLayerMaxSize)
+    {
+      vtkWarningMacro("The pattern (" << width << "x" << height
+                                      << ") is larger than scale coherence samples: it is "
+                                         "resampled to "
+                                      << vtkHatching::OctaveLayerMaxSize / 2
+                                      << " texels per axis and tile, finer strokes blur.");
+    }
+    const float share =
+      vtkHatching::OctaveShare(halftone, static_cast<vtkHatching::Screen>(this->Screen));
+    // sampled where the shader sampled the screens' octaves (as GetOctaveTable)
+    const float offset = halftone ? 0.5f + 0.5f / ScreenTileSize : 0.0f;
+    vtkHatching::OctaveLayerSet set =
+      vtkHatching::OctaveLayers(texels, width, height, share, offset);
+    this->OctaveLayers.swap(set.Values);
+    this->OctaveLayerDims[0] = set.Width;
+    this->OctaveLayerDims[1] = set.Height;
+    this->OctaveLayerDims[2] = set.Depth;
+    this->OctaveLayersTime = t;
+    this->OctaveLayersMode = mode;
+  }
+  std::copy_n(this->OctaveLayerDims, 3, dims);
+  return &this->OctaveLayers;
+}
+
+//------------------------------------------------------------------------------
 const std::vector<float>* vtkHatchingStyle::GetToneCurveSamples()
 {
   if (!this->ToneCurve)

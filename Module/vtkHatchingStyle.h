@@ -433,6 +433,15 @@ public:
   const std::vector<float>* GetOctaveTable(float& share);
 
   /**
+   * The octave layers of the current pattern for scale coherence
+   * (vtkHatching::OctaveLayers): `dims` layers of dims[0] x dims[1] values, layer j at
+   * blend j / (dims[2] - 1). What the octave-blended stroke maps and texture screens
+   * sample instead of two octaves and the octave table. Null for the line screen.
+   * Computed again only when the pattern changed. Used by the rendering side.
+   */
+  const std::vector<float>* GetOctaveLayers(int dims[3]);
+
+  /**
    * The tone curve as the shader gets it: 65 values at I = i / 64, or null without a
    * curve. Resampled only when the curve changed.
    */
@@ -581,12 +590,16 @@ protected:
   std::vector<float> ScreenTexels;
   vtkTimeStamp ScreenTime;
 
-  // scale coherence and tone curve (issue coherence)
+  // scale coherence and tone curve
   bool ScaleCoherence = true;
   std::vector<float> OctaveTable;
   float OctaveTableShare = 0.0f;
   vtkMTimeType OctaveTableTime = 0;
   int OctaveTableMode = -1;
+  std::vector<float> OctaveLayers;
+  int OctaveLayerDims[3] = { 0, 0, 0 };
+  vtkMTimeType OctaveLayersTime = 0;
+  int OctaveLayersMode = -1;
   double ToneGamma = 1.0;
   vtkSmartPointer<vtkPiecewiseFunction> ToneCurve;
   std::vector<float> ToneCurveSamples;

@@ -165,6 +165,10 @@ void vtkHatchingTextureCache::Release(vtkWindow* window, vtkHatchingStyle* style
         {
           it->Texture->ReleaseGraphicsResources(item.Window);
         }
+        if (it->Layers && item.Window)
+        {
+          it->Layers->ReleaseGraphicsResources(item.Window);
+        }
         it = cache->Patterns.erase(it);
       }
       else
@@ -196,26 +200,7 @@ vtkTextureObject* vtkHatchingTextureCache::GetPatternTexture(
   {
     return nullptr;
   }
-  PatternEntry* entry = nullptr;
-  for (auto it = this->Patterns.begin(); it != this->Patterns.end();)
-  {
-    if (!it->Style)
-    {
-      it = this->Patterns.erase(it); // its style is gone
-      continue;
-    }
-    if (it->Style == style)
-    {
-      entry = &*it;
-    }
-    ++it;
-  }
-  if (!entry)
-  {
-    this->Patterns.emplace_back();
-    entry = &this->Patterns.back();
-    entry->Style = style;
-  }
+  PatternEntry* entry = this->FindEntry(style);
   if (!entry->Texture || !entry->Texture->GetHandle() || entry->Texture->GetContext() != context)
   {
     // new, or released with the window's resources (Finalize, a new context): start
@@ -242,6 +227,94 @@ vtkTextureObject* vtkHatchingTextureCache::GetPatternTexture(
     *levels = entry->Levels;
   }
   return entry->Texture;
+}
+
+//------------------------------------------------------------------------------
+vtkHatchingTextureCache::PatternEntry* vtkHatchingTextureCache::FindEntry(vtkHatchingStyle* style)
+{
+  PatternEntry* entry = nullptr;
+  for (auto it = this->Patterns.begin(); it != this->Patterns.end();)
+  {
+    if (!it->Style)
+    {
+      it = this->Patterns.erase(it); // its style is gone
+      continue;
+    }
+    if (it->Style == style)
+    {
+      entry = &*it;
+    }
+    ++it;
+  }
+  if (!entry)
+  {
+    this->Patterns.emplace_back();
+    entry = &this->Patterns.back();
+    entry->Style = style;
+  }
+  return entry;
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkHatchingTextureCache::GetOctaveLayersTexture(
+  vtkHatchingStyle* style, bool* uploaded)
+{
+  if (uploaded)
+  {
+    *uploaded = false;
+  }
+  vtkOpenGLRenderWindow* context = this->Window;
+  if (!context || !style)
+  {
+    return nullptr;
+  }
+  PatternEntry* entry = this->FindEntry(style);
+  if (!entry->Layers || !entry->Layers->GetHandle() || entry->Layers->GetContext() != context)
+  {
+    entry->Layers = vtkSmartPointer<vtkTextureObject>::New();
+    entry->LayersTime = 0;
+    entry->Layers->SetContext(context);
+    // the tile repeats; f runs from the first layer's centre to the last's
+    entry->Layers->SetWrapS(vtkTextureObject::Repeat);
+    entry->Layers->SetWrapT(vtkTextureObject::Repeat);
+    entry->Layers->SetWrapR(vtkTextureObject::ClampToEdge);
+    entry->Layers->SetMinificationFilter(vtkTextureObject::Linear);
+    entry->Layers->SetMagnificationFilter(vtkTextureObject::Linear);
+  }
+  const vtkMTimeType patternTime = style->GetPatternMTime();
+  if (patternTime != entry->LayersTime || style->GetMode() != entry->LayersMode ||
+    !entry->Layers->GetHandle())
+  {
+    int dims[3] = { 0, 0, 0 };
+    const std::vector<float>* layers = style->GetOctaveLayers(dims);
+    if (!layers || layers->empty())
+    {
+      return nullptr; // the line screen: computed, nothing to sample
+    }
+    // (GL 3.2 promises 3D textures of 256 texels only; llvmpipe and GPUs take 2048)
+    GLint maxSize = 0;
+    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
+    if (maxSize > 0 && (dims[0] > maxSize || dims[1] > maxSize || dims[2] > maxSize))
+    {
+      vtkWarningWithObjectMacro(style,
+        "The octave layers (" << dims[0] << "x" << dims[1] << "x" << dims[2]
+                              << ") exceed the largest texture this context takes (" << maxSize
+                              << "); the pattern is drawn as paper.");
+      return nullptr;
+    }
+    entry->Layers->Create3DFromRaw(static_cast<unsigned int>(dims[0]),
+      static_cast<unsigned int>(dims[1]), static_cast<unsigned int>(dims[2]), 1, VTK_FLOAT,
+      const_cast<float*>(layers->data()));
+    vtkOpenGLCheckErrorMacro("failed after uploading the hatching octave layers");
+    entry->LayersTime = patternTime;
+    entry->LayersMode = style->GetMode();
+    ++this->PatternUploadCount;
+    if (uploaded)
+    {
+      *uploaded = true;
+    }
+  }
+  return entry->Layers;
 }
 
 //------------------------------------------------------------------------------

@@ -66,6 +66,14 @@ public:
     vtkHatchingStyle* style, bool* uploaded = nullptr, int* levels = nullptr);
 
   /**
+   * The octave layers of `style`'s pattern (vtkHatchingStyle::GetOctaveLayers) as a 3D
+   * texture of this window (repeating across the tile, clamped across the layers,
+   * trilinear), uploaded (`*uploaded` set) only when the pattern changed since its
+   * last upload here or the texture was released. Null for the line screen.
+   */
+  vtkTextureObject* GetOctaveLayersTexture(vtkHatchingStyle* style, bool* uploaded = nullptr);
+
+  /**
    * The built-in screens of the region patterns (line, dot, cross-hatch, stipple in
    * the four channels of one RGBA texture), uploaded once per window.
    */
@@ -87,7 +95,12 @@ protected:
     vtkMTimeType Time = 0;
     int Mode = -1;
     int Levels = 0;
+    vtkSmartPointer<vtkTextureObject> Layers;
+    vtkMTimeType LayersTime = 0;
+    int LayersMode = -1;
   };
+  /// The entry of `style`, made on first use (entries of deleted styles dropped).
+  PatternEntry* FindEntry(vtkHatchingStyle* style);
   /// Upload the pattern of `entry.Style` into its texture.
   void UploadPattern(PatternEntry& entry, vtkMTimeType patternTime);
 

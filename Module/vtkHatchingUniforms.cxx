@@ -46,6 +46,14 @@ void vtkHatchingUniforms::Set(vtkShaderProgram* program, const Draw& draw)
       program->SetUniformi("hatchPattern", unit);
     }
   }
+  if (program->IsUniformUsed("hatchOctaveLayers"))
+  {
+    const int unit = draw.Textures->BindOctaveLayers();
+    if (unit >= 0)
+    {
+      program->SetUniformi("hatchOctaveLayers", unit);
+    }
+  }
 
   // pattern matrix: rotate the hatch coordinates, then scale one tile to [0,1]
   double tileUnits[2];

@@ -11,10 +11,13 @@
 // A pixel is ink where octave k is ink at coverage a or octave k + 1 at coverage b:
 // a = (1 - f (1 - share)) g and b = f g, with g chosen so that the union inks the wanted
 // coverage c = 1 - I. For the line screen (octave k + 1 holds octave k's lines as half
-// of its own) g = c exactly; for the other patterns g comes from a table that the style
-// measures on the pattern itself (vtkHatching::OctaveCoverageTable), which also takes
-// in the bilinear filtering of the texels. Each octave is thresholded on its own, so
-// the antialiased threshold sees smooth values and every edge stays about a pixel wide.
+// of its own) g = c exactly, and each octave is thresholded on its own. For a sampled
+// pattern that union is precomputed (vtkHatching::OctaveLayers): a 3D texture whose
+// layer j holds, for f = j / 8, min(T_k / (1 - f (1 - share)), T_k+1 / f), equalized
+// over the layer so that its threshold at c inks c (bilinear filtering included), so a
+// pixel costs one trilinear fetch and one threshold instead of two fetches, two
+// thresholds and a table of g (a tonal art map still reads the table's row f = 0,
+// the filtered pattern's tone correction).
 // The CPU twins are in vtkHatchingMath.h: keep both identical.
 
 #define HATCH_OCTAVE_ROWS 9     // f = 0, 1/8, ..., 1
@@ -25,7 +28,13 @@ flat in float hatchOctaveRateVSOutput;  // wanted pattern tiles per pixel
 #define hatchOctaveRate hatchOctaveRateVSOutput
 flat in float hatchOctaveShareVSOutput; // share of octave k + 1's strokes that octave k has
 #define hatchOctaveShare hatchOctaveShareVSOutput
+#if defined(HATCH_OCTAVE_LAYERS)
+// the octave layers (vtkHatching::OctaveLayers): layer j, at blend f = j / (rows - 1),
+// the union of octaves k and k + 1 as one value whose threshold at c inks c
+uniform sampler3D hatchOctaveLayers;
+#else
 uniform float hatchOctaveTable[HATCH_OCTAVE_ROWS * HATCH_OCTAVE_COLUMNS];
+#endif
 
 #if defined(HATCH_OCTAVE_AXES)
 // log2(|grad st.y| / |grad st.x|) along the surface, per vertex (vtkHatching::OctaveAxes)
@@ -123,8 +132,8 @@ vec4 hatchOctaveOf(vec2 dx, vec2 dy)
 // g of the union at coverage c and blend f (bilinear in the table)
 float hatchOctaveCoverage(float c, float f)
 {
-#if defined(HATCH_LINE_SCREEN)
-  return c;
+#if defined(HATCH_LINE_SCREEN) || defined(HATCH_OCTAVE_LAYERS)
+  return c; // exact, or the layers are equalized
 #else
   float x = clamp(f, 0.0, 1.0) * float(HATCH_OCTAVE_ROWS - 1);
   float y = clamp(c, 0.0, 1.0) * float(HATCH_OCTAVE_COLUMNS - 1);
@@ -189,6 +198,9 @@ vec2 hatchOctaveScale(vec4 o)
 // on neither the pattern coordinates nor the projection.
 vec2 hatchOctaveInk(float I, float f)
 {
+#if defined(HATCH_OCTAVE_LAYERS)
+  return vec2(1.0 - I, 0.0); // one threshold of the layers' union value
+#endif
   float g = hatchOctaveCoverage(1.0 - I, f);
   // towards black octave k alone inks everything (the union of two antialiased octaves
   // leaves paper where both ramps overlap: 3% at I = 0), so I = 0 is solid ink
@@ -207,26 +219,25 @@ float hatchOctavePaperAtValid(vec2 st, vec4 o, vec2 ink, vec2 valid)
   // |2 fract(2 x + 1/2) - 1| = 1 - |1 - 2 |2 fract(x + 1/2) - 1||
   float tk = abs(2.0 * fract(s * st.y + 0.5) - 1.0);
   float tk1 = 1.0 - abs(1.0 - 2.0 * tk);
-#else
-#if defined(HATCH_HALFTONE)
-  vec2 s = hatchOctaveScale(o);
-  // texture screens: dots and crossings at integer points of every octave (texel x of
-  // the tile holds u = x / 64, the dot centre is at u = 1/2)
-  float tk = texture(hatchPattern, s * st + 0.5 + 0.5 / 64.0).r;
-  float tk1 = texture(hatchPattern, 2.0 * s * st + 0.5 + 0.5 / 64.0).r;
-#else
-  vec2 s = hatchOctaveScale(o);
-  // level 0 of the stroke map, bilinear: its texture has MaxLevel 0 (vtkHatchingStyle),
-  // so a derivative-based LOD could only pick level 0 with the same bilinear filter;
-  // textureLod skips computing it (the same texels, fewer instructions on llvmpipe)
-  float tk = textureLod(hatchPattern, s * st, 0.0).r;
-  float tk1 = textureLod(hatchPattern, 2.0 * s * st, 0.0).r;
-#endif
-#endif
   float pk = hatchOctaveThresholdWidth(tk, ink.x, hatchOctaveSlope(tk, valid));
   float pk1 = hatchOctaveThresholdWidth(tk1, ink.y, hatchOctaveSlope(tk1, valid));
   // ink where either octave is ink
   return pk * pk1;
+#elif defined(HATCH_OCTAVE_LAYERS)
+  // A sampled pattern (stroke map, dot or cross-hatch screen): both octaves and their
+  // blend in one trilinear fetch of the octave layers, whose texels run over one tile
+  // of octave k (the screens' dot centres and half-texel offset are in the layers);
+  // f from the first layer's centre to the last's. One value, one threshold: edges stay
+  // about a pixel wide (its slope), and the layers' equalization keeps the tone
+  // (textureLod: the layers have no mip levels; it skips the LOD arithmetic).
+  vec2 s = hatchOctaveScale(o);
+  float u = textureLod(hatchOctaveLayers,
+    vec3(s * st, (o.y * float(HATCH_OCTAVE_ROWS - 1) + 0.5) / float(HATCH_OCTAVE_ROWS)), 0.0)
+              .r;
+  return hatchOctaveThresholdWidth(u, ink.x, hatchOctaveSlope(u, valid));
+#else
+  return 1.0; // a tonal art map: its levels take the octaves' place (not called)
+#endif
 }
 
 float hatchOctavePaperAt(vec2 st, vec4 o, vec2 ink)

@@ -76,8 +76,16 @@ int TestCoherenceMirror(int, char*[])
       int w = 0;
       int h = 0;
       style->GetPatternTexels(texels, w, h);
-      float share = 0.5f;
-      const std::vector<float>* table = style->GetOctaveTable(share);
+      int dims[3] = { 0, 0, 0 };
+      const std::vector<float>* values = style->GetOctaveLayers(dims);
+      vtkHatching::OctaveLayerSet layers;
+      if (values)
+      {
+        layers.Values = *values;
+        layers.Width = dims[0];
+        layers.Height = dims[1];
+        layers.Depth = dims[2];
+      }
       double tile[2];
       style->GetPatternTileUnits(tile);
       const bool halftone = c.Mode == vtkHatchingStyle::Halftone;
@@ -107,8 +115,8 @@ int TestCoherenceMirror(int, char*[])
           scene.Actor->GetProperty()->SetColor(I, I, I);
           scene.Window->Render();
           const double gpu = vtkHatchingTest::MeanInk(vtkHatchingTest::Capture(scene.Window));
-          const double cpu = vtkHatching::PredictMeanInkOctaves(texels, w, h, halftone, line,
-            table ? table->data() : nullptr, share, I, c.Threshold == vtkHatchingStyle::Antialiased,
+          const double cpu = vtkHatching::PredictMeanInkOctaves(line ? nullptr : &layers, halftone,
+            I, c.Threshold == vtkHatchingStyle::Antialiased,
             static_cast<float>(style->GetSharpness()), A, b, target, size, size);
           maxError = std::max(maxError, std::abs(gpu - cpu));
           if (std::abs(gpu - cpu) > 0.02)

@@ -112,6 +112,7 @@ int TestHatchingTextureSharing(int, char*[])
     // a second style in the first window uploads its own pattern, once
     vtkNew<vtkHatchingStyle> other;
     other->SetModeToHalftone();
+    other->SetScreenToDot(); // (the line screen is computed, it uploads nothing)
     first.Mappers[1]->SetStyle(other);
     first.Window->Render();
     first.Window->Render();

@@ -24,7 +24,8 @@ int TestHatchingUniforms(int, char*[])
   const int builds = scene.Mapper->GetShaderBuildCount();
   const int uploads = scene.Mapper->GetPatternUploadCount();
   const vtkMTimeType mapperTime = scene.Mapper->GetMTime();
-  bool ok = Check(builds >= 1 && uploads == 1, "first frame builds the shader and uploads once");
+  // (the line screen is computed: no pattern to upload)
+  bool ok = Check(builds >= 1 && uploads == 0, "first frame builds the shader and uploads nothing");
 
   auto before = vtkHatchingTest::Capture(scene.Window);
   bool changes = true;

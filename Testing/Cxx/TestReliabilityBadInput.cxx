@@ -272,7 +272,9 @@ int TestReliabilityBadInput(int, char*[])
     const int uploads = scene.Mapper->GetPatternUploadCount();
     scene.Window->Render();
     ok &= Check(!observer->GetError(), "tall map: no error");
-    ok &= Says(observer, false, "exceeds the largest texture", "tall map: cropped with a warning");
+    // (scale coherence samples the map's octave layers, at most 512 texels a tile per
+    // axis: the style resamples it and says so; the plain texture would be cropped)
+    ok &= Says(observer, false, "is resampled", "tall map: resampled with a warning");
     ok &= Check(scene.Mapper->GetPatternUploadCount() == uploads + 1, "tall map: uploaded once");
     ok &= Check(GLErrors(scene.Window) == 0, "tall map: no GL error");
     auto picture = vtkHatchingTest::Capture(scene.Window);

@@ -201,7 +201,7 @@ int TestReliabilityLifecycle(int, char*[])
     data->Modified();
     ok &= frame(1, "stroke map data modified");
     style->SetModeToHalftone();
-    ok &= frame(1, "halftone mode");
+    ok &= frame(0, "halftone mode (the line screen is computed: nothing to upload)");
     style->SetScreenToDot();
     ok &= frame(1, "dot screen");
     ok &= frame(0, "unchanged frame");
