@@ -100,7 +100,7 @@ if (VTKHATCHING_USE_CHOLMOD AND VTKHATCHING_CHOLMOD_INCLUDE_DIR AND VTKHATCHING_
   # (vtkHatchingSparse::DynamicThreads), which needs the OpenMP runtime CHOLMOD uses
   find_package(OpenMP COMPONENTS CXX)
   if (OpenMP_CXX_FOUND)
-    vtk_module_link(vtkHatching::Hatching PRIVATE OpenMP::OpenMP_CXX)
+    vtk_module_link(vtkHatching::Hatching PRIVATE $<BUILD_INTERFACE:OpenMP::OpenMP_CXX>)
     vtk_module_definitions(vtkHatching::Hatching PRIVATE VTKHATCHING_HAS_OPENMP)
   endif ()
 endif ()
