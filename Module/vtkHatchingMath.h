@@ -524,11 +524,7 @@ inline float OctaveLog2(float q)
 
 inline Octave OctaveOf(float rate, float target)
 {
-  float L = OctaveLog2(
-    glm::clamp(target / std::max(rate, 1e-12f), std::ldexp(1.0f, -40), std::ldexp(1.0f, 40)));
-  // at (about) the wanted size, octave k alone: screen space, exact zooms
-  const float n = std::floor(L + 0.5f);
-  L = std::abs(L - n) < 1e-3f ? n : L;
+  const float L = OctaveLog2(target / std::max(rate, 1e-12f));
   Octave o;
   o.K = std::floor(L);
   o.F = L - o.K;
@@ -699,7 +695,9 @@ inline OctaveLayerSet OctaveLayers(
     float* layer = set.Values.data() + n * j;
     for (std::size_t i = 0; i < n; ++i)
     {
-      layer[i] = f > 0.0f ? std::min(tk[i] / coarse, tk1[i] / f) : tk[i] / coarse;
+      // (f = 1 of a map without nesting: octave k + 1 alone)
+      layer[i] = f <= 0.0f ? tk[i] / coarse
+                           : (coarse <= 1e-4f ? tk1[i] / f : std::min(tk[i] / coarse, tk1[i] / f));
     }
     // equalize by the values the GPU's bilinear filter returns (sampled off the texel
     // grid, as OctaveCoverageTable): each texel becomes the share of filtered values
@@ -857,21 +855,32 @@ inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone,
   const glm::vec2 s = std::exp2(o.K) * glm::exp2(extra);
   const float f = o.F;
   const float c = 1.0f - I;
-  // the line screen's octaves: octave k at coverage (1 - f/2) c (all of it towards
-  // black) and k + 1 at f c; a sampled pattern: the layers' value at coverage c
-  const float a0 =
-    lineScreen ? glm::mix((1.0f - 0.5f * f) * c, 1.0f, glm::smoothstep(0.99f, 1.0f, c)) : c;
-  const float a1 = f * c;
-  const int levels = lineScreen ? 2 : 1;
-  // the value of octave k (level 0) or k + 1 (level 1) at pixel centre (px, py)
-  auto value = [&](int level, float px, float py)
+  // the union value of the two octaves, thresholded at c: the line screen's from its
+  // triangle waves, min(T_k / (1 - f/2), T_k+1 / f), a sampled pattern's from the layers
+  const float scaleK = 1.0f / (1.0f - 0.5f * f);
+  const float scaleK1 = 1.0f / std::max(f, 1e-6f);
+  auto value = [&](float px, float py)
   {
     const glm::vec2 st = A * glm::vec2(px, py) + b;
     if (lineScreen)
     {
-      return TriangleWave((level ? 2.0f : 1.0f) * s.y * st.y + 0.5f);
+      const float tk = TriangleWave(s.y * st.y + 0.5f);
+      const float tk1 = 1.0f - std::abs(1.0f - 2.0f * tk);
+      return std::min(tk * scaleK, tk1 * scaleK1);
     }
     return SampleOctaveLayers(*layers, s * st, f);
+  };
+  // the line screen's octave drawn at the pixel: the factor of its union value
+  auto scaleAt = [&](float px, float py)
+  {
+    if (!lineScreen)
+    {
+      return 1.0f;
+    }
+    const glm::vec2 st = A * glm::vec2(px, py) + b;
+    const float tk = TriangleWave(s.y * st.y + 0.5f);
+    const float tk1 = 1.0f - std::abs(1.0f - 2.0f * tk);
+    return tk1 * scaleK1 < tk * scaleK ? scaleK1 : scaleK;
   };
   double ink = 0.0;
   for (int y = 0; y < pixelsY; ++y)
@@ -882,19 +891,20 @@ inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone,
       const float cy = y + 0.5f;
       const float qx = static_cast<float>(x - (x & 1)) + 0.5f;
       const float qy = static_cast<float>(y - (y & 1)) + 0.5f;
-      float paper = 1.0f;
-      for (int level = 0; level < levels; ++level)
+      const float t = value(cx, cy);
+      float w = 1.0f / sharpness;
+      if (antialiased)
       {
-        const float t = value(level, cx, cy);
-        float w = 1.0f / sharpness;
-        if (antialiased)
-        {
-          const float t00 = value(level, qx, qy);
-          const float dx = value(level, qx + 1.0f, qy) - t00;
-          const float dy = value(level, qx, qy + 1.0f) - t00;
-          w = std::sqrt(dx * dx + dy * dy);
-        }
-        paper *= OctaveThreshold(t, level ? a1 : a0, w, halftone && antialiased);
+        const float t00 = value(qx, qy);
+        const float dx = value(qx + 1.0f, qy) - t00;
+        const float dy = value(qx, qy + 1.0f) - t00;
+        w = std::sqrt(dx * dx + dy * dy);
+      }
+      float paper = Ramp(t, c, w);
+      if (halftone && antialiased)
+      {
+        // a screen finer than a pixel: its flat tone, by the drawn octave's own change
+        paper = glm::mix(paper, 1.0f - c, glm::smoothstep(0.5f, 1.0f, w / scaleAt(cx, cy)));
       }
       ink += 1.0 - paper;
     }

@@ -83,7 +83,7 @@ float hatchPaperAmount(float I)
 #endif
   // na: the largest component, nb: the middle one
   float na = max(n.x, max(n.y, n.z));
-  float nb = n.x + n.y + n.z - na - min(n.x, min(n.y, n.z));
+  float nb = max(min(n.x, n.y), min(max(n.x, n.y), n.z));
 #if defined(HATCH_OCTAVES) && !defined(HATCH_REGIONS) && !defined(HATCH_TONAL_ART_MAP)
   // One projection per pixel: the axis the normal faces most (a) and, in a band where
   // the next one (b) faces it almost as much, b on a share of the pixels rising from 0
@@ -109,11 +109,11 @@ float hatchPaperAmount(float I)
   float rate = hatchOctaveRateOf(hatchPatternVector(hatchProject(dpx, axis)),
     hatchPatternVector(hatchProject(dpy, axis)), extra);
   vec4 o = hatchOctaveLevel(rate, extra);
-  vec2 ink = hatchOctaveInk(I, o.y);
-  // a neighbour in the pixel quad that draws another projection or octave gives no slope
-  // (hatchOctaveSlope)
-  float code = axis + 4.0 * o.x;
-  vec2 valid = vec2(equal(vec2(dFdx(code), dFdy(code)), vec2(0.0)));
+  vec3 ink = hatchOctaveInk(I, o.y);
+  // a neighbour in the pixel quad that draws another projection gives no slope
+  // (hatchOctaveSlope; another octave is continuous with this one: f -> 1 of octave k is
+  // octave k + 1 at f = 0)
+  vec2 valid = vec2(equal(vec2(dFdx(axis), dFdy(axis)), vec2(0.0)));
   return hatchOctavePaperAtValid(
     hatchPatternVector(hatchProject(p, axis)) + hatchPatternOffset, o, ink, valid);
 #else

@@ -10,8 +10,10 @@
 //
 // A pixel is ink where octave k is ink at coverage a or octave k + 1 at coverage b:
 // a = (1 - f (1 - share)) g and b = f g, with g chosen so that the union inks the wanted
-// coverage c = 1 - I. For the line screen (octave k + 1 holds octave k's lines as half
-// of its own) g = c exactly, and each octave is thresholded on its own. For a sampled
+// coverage c = 1 - I; that is where the union value min(T_k / (1 - f (1 - share)),
+// T_k+1 / f) is below g, so a pixel thresholds that one value. For the line screen
+// (octave k + 1 holds octave k's lines as half of its own) g = c exactly, and the value
+// is computed from the two octaves' triangle waves. For a sampled
 // pattern that union is precomputed (vtkHatching::OctaveLayers): a 3D texture whose
 // layer j holds, for f = j / 8, min(T_k / (1 - f (1 - share)), T_k+1 / f), equalized
 // over the layer so that its threshold at c inks c (bilinear filtering included), so a
@@ -107,16 +109,18 @@ float hatchOctavePow2(float k)
 vec4 hatchOctaveLevel(float rate, vec2 extra)
 {
 #if !defined(HATCH_OCTAVE_FIXED)
-  float L = hatchOctaveLog2(clamp(hatchOctaveRate / max(rate, 1e-12), exp2(-40.0), exp2(40.0)));
+  // (a huge or zero rate gives an octave far off, never a non-finite one: the rate is
+  // at least 1e-12 and hatchOctaveRate about 1/256, and a ratio that underflows to 0 has
+  // k = -127, drawn as the pattern's flat value)
+  float L = hatchOctaveLog2(hatchOctaveRate / max(rate, 1e-12));
 #else
   float L = 0.0; // a lightmap without scale coherence: the pattern's own size
 #endif
 #if defined(HATCH_LIGHTMAP)
   L += hatchDetailShift; // coarser where the lightmap asks less detail
 #endif
-  // at (about) the wanted size, octave k alone: screen space, exact zooms
-  float n = floor(L + 0.5);
-  L = abs(L - n) < 1e-3 ? n : L;
+  // (no snap to whole octaves: the picture at f -> 1 of octave k is octave k + 1's at
+  // f = 0, so where L rounds either way the picture is the same)
   float k = floor(L);
   return vec4(k, L - k, extra);
 }
@@ -150,7 +154,7 @@ float hatchOctaveCoverage(float c, float f)
 
 // Paper amount of one octave's value T at ink coverage a with a ramp w wide in T
 // (hatchRamp), or 1/c wide for the calibrated threshold.
-float hatchOctaveThresholdWidth(float T, float a, float w)
+float hatchOctaveThresholdFade(float T, float a, float w, float fine)
 {
 #if defined(HATCH_THRESHOLD_SEED)
   return hatchThresholdSeed(T, 1.0 - a, hatchSharpness);
@@ -160,11 +164,17 @@ float hatchOctaveThresholdWidth(float T, float a, float w)
 #endif
   float paper = hatchRamp(T, a, w);
 #if defined(HATCH_HALFTONE) && defined(HATCH_THRESHOLD_ANTIALIASED)
-  // a screen finer than a pixel cannot be drawn: its box-filtered tone instead
-  paper = mix(paper, 1.0 - a, smoothstep(0.5, 1.0, w));
+  // a screen finer than a pixel cannot be drawn: its box-filtered tone instead (`fine`:
+  // the screen's own change across the pixel)
+  paper = mix(paper, 1.0 - a, smoothstep(0.5, 1.0, fine));
 #endif
   return paper;
 #endif
+}
+
+float hatchOctaveThresholdWidth(float T, float a, float w)
+{
+  return hatchOctaveThresholdFade(T, a, w, w);
 }
 
 // The change of a sampled pattern value T across one pixel: the length of its gradient,
@@ -194,23 +204,18 @@ vec2 hatchOctaveScale(vec4 o)
 #endif
 }
 
-// Ink coverages of octaves k (x) and k + 1 (y) at intensity I and blend f: they depend
-// on neither the pattern coordinates nor the projection.
-vec2 hatchOctaveInk(float I, float f)
+// The threshold of the octave blend at intensity I and blend f: the ink coverage
+// c = 1 - I (x) and, for the line screen, the factors of its union value (y: 1 / (1 - f/2)
+// of octave k, z: 1 / f of octave k + 1). They depend on neither the pattern coordinates
+// nor the projection.
+vec3 hatchOctaveInk(float I, float f)
 {
-#if defined(HATCH_OCTAVE_LAYERS)
-  return vec2(1.0 - I, 0.0); // one threshold of the layers' union value
-#endif
-  float g = hatchOctaveCoverage(1.0 - I, f);
-  // towards black octave k alone inks everything (the union of two antialiased octaves
-  // leaves paper where both ramps overlap: 3% at I = 0), so I = 0 is solid ink
-  float a0 = mix((1.0 - f * (1.0 - hatchOctaveShare)) * g, 1.0, smoothstep(0.99, 1.0, 1.0 - I));
-  return vec2(a0, f * g);
+  return vec3(1.0 - I, 1.0 / (1.0 - f * (1.0 - hatchOctaveShare)), 1.0 / max(f, 1e-6));
 }
 
-// paper amount of the octave-blended pattern at st, with octave o (hatchOctaveOf) and ink
-// coverages ink (hatchOctaveInk); `valid` as in hatchOctaveSlope
-float hatchOctavePaperAtValid(vec2 st, vec4 o, vec2 ink, vec2 valid)
+// paper amount of the octave-blended pattern at st, with octave o (hatchOctaveOf) and the
+// threshold ink (hatchOctaveInk); `valid` as in hatchOctaveSlope
+float hatchOctavePaperAtValid(vec2 st, vec4 o, vec3 ink, vec2 valid)
 {
 #if defined(HATCH_LINE_SCREEN)
   float s = hatchOctavePow2(o.x);
@@ -219,10 +224,15 @@ float hatchOctavePaperAtValid(vec2 st, vec4 o, vec2 ink, vec2 valid)
   // |2 fract(2 x + 1/2) - 1| = 1 - |1 - 2 |2 fract(x + 1/2) - 1||
   float tk = abs(2.0 * fract(s * st.y + 0.5) - 1.0);
   float tk1 = 1.0 - abs(1.0 - 2.0 * tk);
-  float pk = hatchOctaveThresholdWidth(tk, ink.x, hatchOctaveSlope(tk, valid));
-  float pk1 = hatchOctaveThresholdWidth(tk1, ink.y, hatchOctaveSlope(tk1, valid));
-  // ink where either octave is ink
-  return pk * pk1;
+  // ink where octave k is below (1 - f/2) c or octave k + 1 below f c: where their union
+  // value min(tk / (1 - f/2), tk1 / f), uniform as tk is (the union inks exactly c), is
+  // below c; one threshold, its slope a pixel wide as each octave's was
+  float u = min(tk * ink.y, tk1 * ink.z);
+  float w = hatchOctaveSlope(u, valid);
+  // the octave drawn here fades by its own screen's change across the pixel (the union
+  // value's is that times 1 / (1 - f/2) or 1 / f: no finer screen)
+  float own = u < tk * ink.y ? max(o.y, 1e-6) : 1.0 - 0.5 * o.y;
+  return hatchOctaveThresholdFade(u, ink.x, w, w * own);
 #elif defined(HATCH_OCTAVE_LAYERS)
   // A sampled pattern (stroke map, dot or cross-hatch screen): both octaves and their
   // blend in one trilinear fetch of the octave layers, whose texels run over one tile
@@ -240,7 +250,7 @@ float hatchOctavePaperAtValid(vec2 st, vec4 o, vec2 ink, vec2 valid)
 #endif
 }
 
-float hatchOctavePaperAt(vec2 st, vec4 o, vec2 ink)
+float hatchOctavePaperAt(vec2 st, vec4 o, vec3 ink)
 {
   return hatchOctavePaperAtValid(st, o, ink, vec2(1.0));
 }
