@@ -54,10 +54,10 @@ float hatchPaperAmount(float I)
 }
 #elif defined(HATCH_COORDINATES_OBJECT)
 // Triplanar: three axis-aligned projections of the model coordinates. A fragment draws
-// the projection its normal faces most (axis a) and, in a narrow band where the next
-// axis b faces it almost as much, b's on a share t of the pixels, half where the two
-// are equal (so the picture is continuous where a and b trade places). Each projection
-// draws 1 - I ink, so the tone holds in the bands too.
+// the projection its normal faces most (axis a); without scale coherence (and with
+// regions or a tonal art map), in a narrow band where the next axis b faces it almost
+// as much, b's is blended in with weight t, half where the two are equal. Each
+// projection draws 1 - I ink, so the tone holds across the switch and in the bands.
 in vec3 hatchPositionVSOutput;
 #if defined(HATCH_HAVE_NORMALS)
 in vec3 hatchNormalVSOutput;
@@ -81,24 +81,15 @@ float hatchPaperAmount(float I)
 #else
   vec3 n = abs(cross(dFdx(hatchPositionVSOutput), dFdy(hatchPositionVSOutput)));
 #endif
-  // na: the largest component, nb: the middle one
-  float na = max(n.x, max(n.y, n.z));
-  float nb = max(min(n.x, n.y), min(max(n.x, n.y), n.z));
 #if defined(HATCH_OCTAVES) && !defined(HATCH_REGIONS) && !defined(HATCH_TONAL_ART_MAP)
-  // One projection per pixel: the axis the normal faces most (a) and, in a band where
-  // the next one (b) faces it almost as much, b on a share of the pixels rising from 0
-  // where nb = (1 - band) na to one half where nb = na (so the picture is continuous
-  // where a and b trade places): b where nb > na (1 - band + 2 band d), d an
-  // interleaved-gradient dither fixed to the screen. The pattern switches by coverage,
-  // each pixel keeps a whole black or white stroke of one projection, and a pixel costs
-  // one projection's fetches and thresholds (llvmpipe runs both sides of a branch, so a
-  // second projection evaluated only in the bands would cost everywhere); the choice is
-  // the component the pixel takes, found again by value (no index arithmetic).
-  vec2 q = gl_FragCoord.xy;
-  float dither = fract(52.9829189 * fract(dot(q, vec2(0.06711056, 0.00583715))));
-  float drawn = nb > na * (1.0 - HATCH_TRIPLANAR_BAND + 2.0 * HATCH_TRIPLANAR_BAND * dither)
-    ? nb
-    : na;
+  // One projection per pixel: the axis the normal faces most, switched where two axes
+  // face it alike, a line fixed on the surface (not a band: a band dithered between the
+  // two projections drew the other projection's strokes as speckles and short ticks
+  // along the seam, and cost its dither and second axis on every pixel, as llvmpipe runs
+  // both sides of a branch). The pattern switches by coverage, each pixel keeps a whole
+  // black or white stroke of one projection, and a pixel costs one projection's fetch
+  // and threshold; the axis is the component found again by value (no index arithmetic).
+  float drawn = max(n.x, max(n.y, n.z));
   float axis = n.x == drawn ? 0.0 : (n.y == drawn ? 1.0 : 2.0);
   // Scale coherence: the octave of the projection drawn, from the position's screen
   // derivatives projected along its axis (a projected coordinate jumps where the
@@ -117,6 +108,9 @@ float hatchPaperAmount(float I)
   return hatchOctavePaperAtValid(
     hatchPatternVector(hatchProject(p, axis)) + hatchPatternOffset, o, ink, valid);
 #else
+  // na: the largest component, nb: the middle one
+  float na = max(n.x, max(n.y, n.z));
+  float nb = max(min(n.x, n.y), min(max(n.x, n.y), n.z));
   // each projection on its own (its own fwidth), all three in uniform control flow so
   // that their derivatives are continuous, weighted 1 - t and t for a and b (b's weight
   // rising from 0 at nb = (1 - band) na to one half at nb = na)
