@@ -900,11 +900,14 @@ inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone,
         const float dy = value(qx, qy + 1.0f) - t00;
         w = std::sqrt(dx * dx + dy * dy);
       }
-      float paper = Ramp(t, c, w);
-      if (halftone && antialiased)
+      // the line screen in the units of the octave that sets the value here
+      const float own = 1.0f / scaleAt(cx, cy);
+      // (calibrated: 1/c wide in the octave's own units, as the GPU's threshold takes it)
+      float paper = OctaveThreshold(
+        t * own, c * own, antialiased ? w * own : 1.0f / sharpness, halftone && antialiased);
+      if (lineScreen)
       {
-        // a screen finer than a pixel: its flat tone, by the drawn octave's own change
-        paper = glm::mix(paper, 1.0f - c, glm::smoothstep(0.5f, 1.0f, w / scaleAt(cx, cy)));
+        paper *= 1.0f - glm::smoothstep(0.99f, 1.0f, c); // towards black all ink
       }
       ink += 1.0 - paper;
     }

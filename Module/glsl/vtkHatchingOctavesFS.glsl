@@ -154,7 +154,7 @@ float hatchOctaveCoverage(float c, float f)
 
 // Paper amount of one octave's value T at ink coverage a with a ramp w wide in T
 // (hatchRamp), or 1/c wide for the calibrated threshold.
-float hatchOctaveThresholdFade(float T, float a, float w, float fine)
+float hatchOctaveThresholdWidth(float T, float a, float w)
 {
 #if defined(HATCH_THRESHOLD_SEED)
   return hatchThresholdSeed(T, 1.0 - a, hatchSharpness);
@@ -164,17 +164,11 @@ float hatchOctaveThresholdFade(float T, float a, float w, float fine)
 #endif
   float paper = hatchRamp(T, a, w);
 #if defined(HATCH_HALFTONE) && defined(HATCH_THRESHOLD_ANTIALIASED)
-  // a screen finer than a pixel cannot be drawn: its box-filtered tone instead (`fine`:
-  // the screen's own change across the pixel)
-  paper = mix(paper, 1.0 - a, smoothstep(0.5, 1.0, fine));
+  // a screen finer than a pixel cannot be drawn: its box-filtered tone instead
+  paper = mix(paper, 1.0 - a, smoothstep(0.5, 1.0, w));
 #endif
   return paper;
 #endif
-}
-
-float hatchOctaveThresholdWidth(float T, float a, float w)
-{
-  return hatchOctaveThresholdFade(T, a, w, w);
 }
 
 // The change of a sampled pattern value T across one pixel: the length of its gradient,
@@ -229,10 +223,15 @@ float hatchOctavePaperAtValid(vec2 st, vec4 o, vec3 ink, vec2 valid)
   // below c; one threshold, its slope a pixel wide as each octave's was
   float u = min(tk * ink.y, tk1 * ink.z);
   float w = hatchOctaveSlope(u, valid);
-  // the octave drawn here fades by its own screen's change across the pixel (the union
-  // value's is that times 1 / (1 - f/2) or 1 / f: no finer screen)
+  // thresholded in the units of the octave that sets u here (u times 1 - f/2 or f: its
+  // own triangle wave at its own coverage), so the ramp is that octave's, a pixel wide,
+  // with its end corrections (in u's units the fading-in octave's ramp is 1 / f times
+  // wider and its ends would be corrected for the wrong width: too dark towards black)
   float own = u < tk * ink.y ? max(o.y, 1e-6) : 1.0 - 0.5 * o.y;
-  return hatchOctaveThresholdFade(u, ink.x, w, w * own);
+  // towards black all ink (the octave's coverage c own stays below 1 at c = 1, so its
+  // ramp would leave paper at the top of its triangle wave)
+  return hatchOctaveThresholdWidth(u * own, ink.x * own, w * own) *
+    (1.0 - smoothstep(0.99, 1.0, ink.x));
 #elif defined(HATCH_OCTAVE_LAYERS)
   // A sampled pattern (stroke map, dot or cross-hatch screen): both octaves and their
   // blend in one trilinear fetch of the octave layers, whose texels run over one tile
