@@ -692,7 +692,7 @@ void vtkHatchingStyle::PrintSelf(ostream& os, vtkIndent indent)
 }
 
 //------------------------------------------------------------------------------
-// Lightmap and paper texture (issue illustration)
+// Lightmap and paper texture
 //------------------------------------------------------------------------------
 void vtkHatchingStyle::SetLightmapArrayName(const char* name)
 {

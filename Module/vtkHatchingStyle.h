@@ -325,7 +325,7 @@ public:
 
   ///@{
   /**
-   * A nested tonal art map for the StrokeMap mode (issue coherence), used as Praun et
+   * A nested tonal art map for the StrokeMap mode, used as Praun et
    * al. use theirs: its levels become the mip levels of the pattern texture (the finest
    * level is mip level 0, each coarser level the next one), and the shader picks the
    * level per pixel from the screen-space derivative of the pattern coordinates, one
@@ -385,7 +385,7 @@ public:
 
   ///@{
   /**
-   * Tone curve (issue coherence): the target intensity I is remapped to
+   * Tone curve: the target intensity I is remapped to
    * `ToneCurve(I ^ ToneGamma)` before the pattern is thresholded, so a flat patch of
    * intensity I draws `1 - ToneCurve(I ^ ToneGamma)` ink. ToneGamma above 1 darkens the
    * mid tones, below 1 lightens them; default 1 (the calibrated `1 - I`). Clamped to
@@ -404,14 +404,14 @@ public:
 
   ///@{
   /**
-   * Scale coherence (issue coherence): on surface-attached coordinates (texture
+   * Scale coherence: on surface-attached coordinates (texture
    * coordinates, object space) the pattern is drawn at the power-of-two multiple of its
    * frequency that keeps one tile about StrokeScale * tile units pixels wide on screen,
    * blended with the next octave (Freudenberg's octave blending, Praun's nesting), so
    * strokes keep their width and spacing in pixels at any zoom while staying on the
    * surface, and the strokes of the next octave fade in between the old ones. The
-   * blend keeps the tone, and the octave table also corrects the tone of filtered
-   * stroke maps (within 0.05 of 1 - I, measured), in every coordinate mode (screen
+   * blend keeps the tone, and the octave layers (GetOctaveLayers) also correct the tone
+   * of filtered stroke maps (within 0.05 of 1 - I, measured), in every coordinate mode (screen
    * space keeps octave 0, its size already). 2D patterns choose the octave of each
    * axis from the change of that coordinate, so on anisotropic coordinates (a sphere's
    * near its poles) dots stay round and strokes keep their length. In a magnified
@@ -428,7 +428,9 @@ public:
    * The octave table of the current pattern for scale coherence
    * (vtkHatching::OctaveCoverageTable) and the share of octave k + 1's strokes that
    * octave k holds. Null (share 1/2) for the line screen, whose blend is exact without
-   * a table. Measured again only when the pattern changed. Used by the mapper.
+   * a table. Measured again only when the pattern changed. A tonal art map reads its
+   * row f = 0 (the filtered pattern's tone correction); the octave-blended patterns
+   * sample GetOctaveLayers instead.
    */
   const std::vector<float>* GetOctaveTable(float& share);
 
@@ -449,7 +451,7 @@ public:
 
   ///@{
   /**
-   * Lightmap (issue illustration, the seed's "lightmaps to vary the amount of detail"):
+   * Lightmap (the seed's "lightmaps to vary the amount of detail"):
    * a detail value d in [0,1] per fragment, independent of the tone, from a
    * one-component point array (LightmapArrayName; values clamped to [0,1]) or from an
    * image placed by the mesh's texture coordinates (SetLightmapImage / Texture:
@@ -504,7 +506,7 @@ public:
 
   ///@{
   /**
-   * Paper texture (issue illustration): an image (grey or RGB, any scalar type as for
+   * Paper texture: an image (grey or RGB, any scalar type as for
    * the lightmap) that replaces the flat paper colour; it is multiplied by PaperColor
    * (white by default: the image itself). Null (default): flat PaperColor, and no
    * paper code in the shader. vtkHatchingPaperSource makes tileable grain. Of a
@@ -605,7 +607,7 @@ protected:
   std::vector<float> ToneCurveSamples;
   vtkMTimeType ToneCurveSampledTime = 0;
 
-  // lightmap and paper texture (issue illustration)
+  // lightmap and paper texture
   std::string LightmapArrayName;
   vtkSmartPointer<vtkImageData> LightmapImage;
   vtkSmartPointer<vtkTexture> LightmapTexture;

@@ -1,4 +1,4 @@
-# vtkHatchingBenchmark: frame time of the hatching mapper against stock VTK (issue 8).
+# vtkHatchingBenchmark: frame time of the hatching mapper against stock VTK.
 # Not a test: run it with Examples/Benchmark/run_benchmark.sh.
 set(vtkhatching_benchmark_components
   CommonTransforms FiltersCore FiltersGeneral FiltersSources FiltersTexture IOGeometry IOImage)

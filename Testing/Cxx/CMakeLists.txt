@@ -1,5 +1,5 @@
 # Tests of the vtkHatching module, one executable per capability; each capability
-# has a ctest label (the issue's label): `ctest -L core` runs the foundation's tests.
+# has a ctest label: `ctest -L core` runs the foundation's tests.
 #
 # Image tests compare against Testing/Data/Baseline/<Test>.png (plain PNG files,
 # alternates <Test>_1.png ...). Tests that only measure pass NO_VALID.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Unchanged frames allocate no more with the hatching mapper than with the stock
-// mapper (issue benchmark). Counts every C++ allocation of the process (operator new
+// mapper. Counts every C++ allocation of the process (operator new
 // is replaced in this test's own executable) over blocks of unchanged frames, for
 // stock, stock drawing with a texture (VTK 9.1's texture activation allocates a map
 // node per frame, which every texture pays), and hatching configurations: the

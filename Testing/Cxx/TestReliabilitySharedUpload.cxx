@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Many actors sharing one vtkHatchingStyle (one stroke map) in one window: the issue
-// asks for one texture upload in all. Prints the count; fails while every mapper
+// Many actors sharing one vtkHatchingStyle (one stroke map) in one window: one texture
+// upload for all of them. Prints the count; fails while every mapper
 // uploads its own copy of the pattern.
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"

@@ -1,4 +1,4 @@
-# Scale coherence, antialiasing and tone reproduction (issue: coherence).
+# Scale coherence, antialiasing and tone reproduction.
 
 vtkhatching_add_tests(coherence
   TestCoherenceToneCurve.cxx,NO_VALID

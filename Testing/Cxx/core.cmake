@@ -1,4 +1,4 @@
-# The foundation (issue: core): the mapper, its styles and stroke maps.
+# The foundation: the mapper, its styles and stroke maps.
 
 # extra arguments of tests that share a source file
 set(TestHatchingStrokeMapTorus_ARGS -torus)

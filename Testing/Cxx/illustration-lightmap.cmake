@@ -1,4 +1,4 @@
-# A complete illustration (issue 5): the seed's lightmap (detail independent of tone)
+# A complete illustration: the seed's lightmap (detail independent of tone)
 # and a paper texture. Measured properties, and regression images.
 
 vtkhatching_add_tests(illustration

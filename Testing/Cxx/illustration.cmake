@@ -1,4 +1,4 @@
-# A complete illustration (issue 5): VTK features that keep working with the hatching
+# A complete illustration: VTK features that keep working with the hatching
 # mapper, outlines, shadows, print export. Tests measure (ink, widths, picks); image
 # tests compare with Testing/Data/Baseline.
 

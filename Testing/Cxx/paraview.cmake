@@ -1,4 +1,4 @@
-# ParaView plugin tests (label `paraview`, issue 7). The plugin is a project of its
+# ParaView plugin tests (label `paraview`). The plugin is a project of its
 # own, built against ParaView's VTK (Plugins/ParaView); the main project never
 # loads ParaView's CMake package, whose VTK targets would clash with the VTK this
 # project builds against. So this file only locates ParaView, and the tests build

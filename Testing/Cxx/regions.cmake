@@ -1,4 +1,4 @@
-# A pattern per region (issue: regions): a categorical cell or point array picks the
+# A pattern per region: a categorical cell or point array picks the
 # hatch pattern per value; tone from a cell array through the same per-cell buffer.
 
 vtkhatching_add_tests(regions

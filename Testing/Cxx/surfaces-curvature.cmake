@@ -1,4 +1,4 @@
-# Scientific surfaces (issue: surfaces): curvature-aligned strokes, the stroke
+# Scientific surfaces: curvature-aligned strokes, the stroke
 # coordinates integrated from vtkPrincipalCurvatureDirections' field.
 
 vtkhatching_add_tests(surfaces

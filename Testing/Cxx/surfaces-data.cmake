@@ -1,4 +1,4 @@
-# Scientific surfaces (issue: surfaces) on real data: tests that need a Debian data
+# Scientific surfaces on real data: tests that need a Debian data
 # package report skipped (exit 125, with a message) when it is not installed.
 
 get_property(vtkhatching_data_before DIRECTORY PROPERTY TESTS)

@@ -1,4 +1,4 @@
-# Scientific surfaces (issue: surfaces): the hatched legend that decodes tone from data.
+# Scientific surfaces: the hatched legend that decodes tone from data.
 
 vtkhatching_add_tests(surfaces
   TestHatchingLegend.cxx

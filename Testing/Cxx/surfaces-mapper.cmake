@@ -1,4 +1,4 @@
-# Scientific surfaces (issue: surfaces): the mapper's coordinates without texture
+# Scientific surfaces: the mapper's coordinates without texture
 # coordinates and tone from data.
 
 set(TestHatchingTriplanarHalftone_ARGS -halftone)

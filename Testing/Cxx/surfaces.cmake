@@ -1,4 +1,4 @@
-# Scientific surfaces (issue: surfaces): the principal curvature directions filter.
+# Scientific surfaces: the principal curvature directions filter.
 # These tests do not render.
 
 # bad input, one case per test (TestPrincipalCurvatureDirectionsBadInput.cxx)

@@ -40,7 +40,7 @@ style.SetInkColor(0.25, 0.5, 0.75)
 checks.append((tuple(style.GetInkColor()) == (0.25, 0.5, 0.75), "InkColor round trip"))
 style.SetToneArrayName("Height")
 checks.append((style.GetToneArrayName() == "Height", "ToneArrayName round trip"))
-# lightmap and paper texture (issue illustration)
+# lightmap and paper texture
 style.SetLightmapArrayName("Detail")
 style.SetLightmapOctaves(9.0)  # clamped to [0, 4]
 checks.append((style.GetLightmapArrayName() == "Detail" and style.GetLightmapOctaves() == 4.0,
