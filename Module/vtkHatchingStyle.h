@@ -87,8 +87,8 @@ public:
     /// Fixed to the paper, in pixels: strokes do not follow the surface.
     ScreenSpace = 1,
     /// Triplanar: axis-aligned projections of the model coordinates, the one the normal
-    /// faces most, two blended in narrow bands where they trade places. Needs no
-    /// texture coordinates; strokes stay on the surface.
+    /// faces most (without scale coherence, two blended in narrow bands where they trade
+    /// places). Needs no texture coordinates; strokes stay on the surface.
     ObjectSpace = 2,
     /// Strokes along the principal curvature directions: the point array
     /// CurvatureCoordinatesArrayName (made by vtkCurvatureStrokeCoordinates), in model

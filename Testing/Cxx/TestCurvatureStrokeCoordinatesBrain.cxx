@@ -28,7 +28,6 @@
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
-#include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -165,24 +164,18 @@ Measure Run(vtkPolyData* surface, bool local, const std::string& what)
 
 int TestCurvatureStrokeCoordinatesBrain(int, char*[])
 {
-  const std::string path = vtkHatchingTest::FindBrain();
-  if (path.empty())
+  vtkSmartPointer<vtkImageData> volume = vtkHatchingTest::ReadBrain();
+  if (!volume)
   {
-    std::cout << "skipped: ch2bet.nii.gz not found (apt-get install mricron-data, or set "
-                 "VTKHATCHING_MRICRON_DIR)"
-              << std::endl;
     return 125;
   }
   bool ok = true;
-  vtkNew<vtkNIFTIImageReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
   const int factors[2] = { 2, 1 };
   const double limits[2] = { 3.0, 30.0 };
   for (int r = 0; r < 2; ++r)
   {
     const std::string what = factors[r] == 2 ? "2 mm" : "1 mm";
-    auto surface = vtkHatchingTest::MakeBrainSurface(reader->GetOutput(), factors[r]);
+    auto surface = vtkHatchingTest::MakeBrainSurface(volume.GetPointer(), factors[r]);
     const Measure local = Run(surface, true, what + ", 8 local passes");
     const Measure m = Run(surface, false, what + ", global field");
     ok &= Check(!m.Warned && m.Residual < 1e-6,

@@ -39,7 +39,6 @@
 #include "vtkCamera.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
-#include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -183,19 +182,13 @@ Coherence Draw(const Field& field, bool lit, int argc, char* argv[])
 
 int TestCurvatureStrokeCoordinatesBrainPicture(int argc, char* argv[])
 {
-  const std::string path = vtkHatchingTest::FindBrain();
-  if (path.empty())
+  vtkSmartPointer<vtkImageData> volume = vtkHatchingTest::ReadBrain();
+  if (!volume)
   {
-    std::cout << "skipped: ch2bet.nii.gz not found (apt-get install mricron-data, or set "
-                 "VTKHATCHING_MRICRON_DIR)"
-              << std::endl;
     return 125;
   }
   bool ok = true;
-  vtkNew<vtkNIFTIImageReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  auto surface = vtkHatchingTest::MakeBrainSurface(reader->GetOutput(), 2);
+  auto surface = vtkHatchingTest::MakeBrainSurface(volume.GetPointer(), 2);
   // the gallery's period: the line screen's tile (8 units of the mapper's default
   // ObjectUnit, 1/512 of the bounds' diagonal) times sqrt 2, whole tiles at Angle 45
   const double diagonal = surface->GetLength();

@@ -26,12 +26,12 @@
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
-#include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRegressionTestImage.h"
+#include "vtkSmartPointer.h"
 #include "vtkTestErrorObserver.h"
 
 #include <algorithm>
@@ -132,32 +132,27 @@ double FieldAngle(vtkPolyData* mesh, int component, const char* direction, vtkId
 
 int TestHatchingBrain(int argc, char* argv[])
 {
-  const std::string path = vtkHatchingTest::FindBrain();
-  if (path.empty())
+  vtkSmartPointer<vtkImageData> volume = vtkHatchingTest::ReadBrain();
+  if (!volume)
   {
-    std::cout << "skipped: ch2bet.nii.gz not found (apt-get install mricron-data, or set "
-                 "VTKHATCHING_MRICRON_DIR)"
-              << std::endl;
     return 125;
   }
   bool ok = true;
   auto clock = std::chrono::steady_clock::now();
   const auto start = clock;
 
-  vtkNew<vtkNIFTIImageReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
   double range[2];
-  reader->GetOutput()->GetScalarRange(range);
+  volume.GetPointer()->GetScalarRange(range);
   int dims[3];
-  reader->GetOutput()->GetDimensions(dims);
-  std::cout << "read " << path << ": " << dims[0] << "x" << dims[1] << "x" << dims[2] << ", values "
-            << range[0] << ".." << range[1] << ", " << Seconds(clock) << " s" << std::endl;
+  volume.GetPointer()->GetDimensions(dims);
+  std::cout << "read " << vtkHatchingTest::FindBrain() << ": " << dims[0] << "x" << dims[1] << "x"
+            << dims[2] << ", values " << range[0] << ".." << range[1] << ", " << Seconds(clock)
+            << " s" << std::endl;
 
   // VTKHATCHING_BRAIN_SHRINK (1-4) times other resolutions (the baseline is at 3)
   const char* factor = std::getenv("VTKHATCHING_BRAIN_SHRINK");
   const int f = factor ? std::max(1, std::min(4, std::atoi(factor))) : 3;
-  auto surface = vtkHatchingTest::MakeBrainSurface(reader->GetOutput(), f);
+  auto surface = vtkHatchingTest::MakeBrainSurface(volume.GetPointer(), f);
   std::cout << "isosurface, smoothing and normals: " << surface->GetNumberOfPolys()
             << " triangles, " << Seconds(clock) << " s" << std::endl;
 

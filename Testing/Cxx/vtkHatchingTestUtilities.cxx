@@ -10,6 +10,7 @@
 #include "vtkFlyingEdges3D.h"
 #include "vtkIdList.h"
 #include "vtkImageShrink3D.h"
+#include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
@@ -114,6 +115,23 @@ std::string FindBrain()
   const std::string dir = env ? env : "/usr/share/mricron/templates";
   const std::string path = dir + "/ch2bet.nii.gz";
   return std::ifstream(path).good() ? path : std::string();
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkImageData> ReadBrain()
+{
+  const std::string path = FindBrain();
+  if (path.empty())
+  {
+    std::cout << "skipped: ch2bet.nii.gz not found (apt-get install mricron-data, or set "
+                 "VTKHATCHING_MRICRON_DIR)"
+              << std::endl;
+    return nullptr;
+  }
+  vtkNew<vtkNIFTIImageReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  return reader->GetOutput();
 }
 
 //------------------------------------------------------------------------------

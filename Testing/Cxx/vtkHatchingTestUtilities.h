@@ -55,6 +55,10 @@ vtkSmartPointer<vtkAlgorithm> MakeTorus();
 /// is the only place looked at, so that a skip can be tried).
 std::string FindBrain();
 
+/// The brain volume (FindBrain) read, or null after printing the test's skip message
+/// (the caller returns 125, ctest's skip code for these tests).
+vtkSmartPointer<vtkImageData> ReadBrain();
+
 /**
  * The brain's surface as the gallery draws it: `volume` shrunk `shrink` times
  * (averaging), vtkFlyingEdges3D at a quarter of its value range, 30 windowed-sinc
