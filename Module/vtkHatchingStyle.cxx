@@ -363,12 +363,12 @@ vtkMTimeType vtkHatchingStyle::GetPatternMTime()
   }
   // a refused map falls back to the default one: a change to either counts
   vtkImageData* image = this->GetStrokeMapImage();
-  vtkImageData* usable = this->GetUsableStrokeMap(image, false);
+  vtkImageData* usable = this->GetUsableStrokeMap(image);
   return std::max(image ? image->GetMTime() : 0, usable->GetMTime());
 }
 
 //------------------------------------------------------------------------------
-vtkImageData* vtkHatchingStyle::GetUsableStrokeMap(vtkImageData* image, bool report)
+vtkImageData* vtkHatchingStyle::GetUsableStrokeMap(vtkImageData* image)
 {
   int dims[3] = { 0, 0, 0 };
   vtkDataArray* scalars = nullptr;
@@ -399,9 +399,17 @@ vtkImageData* vtkHatchingStyle::GetUsableStrokeMap(vtkImageData* image, bool rep
   {
     return image;
   }
-  if (report)
+  // reported once per problem and image state, by whichever caller meets it first: the first
+  // to update a failing pipeline may be a query (GetPatternMTime), and the next update
+  // may already have given the map another fallback of its own
+  const vtkMTimeType imageTime = image ? image->GetMTime() : 0;
+  if (problem != this->ReportedStrokeMapProblem || image != this->ReportedStrokeMap ||
+    imageTime != this->ReportedStrokeMapTime)
   {
     vtkErrorMacro("The stroke map " << problem << "; using the default stroke map instead.");
+    this->ReportedStrokeMapProblem = problem;
+    this->ReportedStrokeMap = image;
+    this->ReportedStrokeMapTime = imageTime;
   }
   if (!this->DefaultStrokeMap)
   {
@@ -422,7 +430,7 @@ bool vtkHatchingStyle::GetPatternTexels(std::vector<float>& texels, int& width, 
     return true;
   }
 
-  vtkImageData* image = this->GetUsableStrokeMap(this->GetStrokeMapImage(), true);
+  vtkImageData* image = this->GetUsableStrokeMap(this->GetStrokeMapImage());
   int dims[3];
   image->GetDimensions(dims);
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
@@ -458,7 +466,7 @@ int vtkHatchingStyle::GetPatternMipLevels(std::vector<vtkImageData*>& levels, bo
     return 0;
   }
   int finest[3] = { 0, 0, 0 };
-  this->GetUsableStrokeMap(this->GetStrokeMapImage(), false)->GetDimensions(finest);
+  this->GetUsableStrokeMap(this->GetStrokeMapImage())->GetDimensions(finest);
   for (int l = this->TonalArtMap->GetNumberOfOutputLevels() - 2; l >= 0; --l)
   {
     vtkImageData* level = this->TonalArtMap->GetLevelImage(l);
@@ -499,7 +507,7 @@ void vtkHatchingStyle::GetPatternTileUnits(double units[2])
     return;
   }
   int dims[3];
-  this->GetUsableStrokeMap(this->GetStrokeMapImage(), false)->GetDimensions(dims);
+  this->GetUsableStrokeMap(this->GetStrokeMapImage())->GetDimensions(dims);
   units[0] = dims[0] > 0 ? dims[0] : 256.0;
   units[1] = dims[1] > 0 ? dims[1] : 256.0;
 }

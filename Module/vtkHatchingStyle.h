@@ -558,8 +558,12 @@ protected:
 
   vtkImageData* GetStrokeMapImage();
 
-  /// `image` if it is a usable stroke map, else (with an error when `report`) the default.
-  vtkImageData* GetUsableStrokeMap(vtkImageData* image, bool report);
+  /// `image` if it is a usable stroke map, else the default (with an error, once per
+  /// problem and state of the image).
+  vtkImageData* GetUsableStrokeMap(vtkImageData* image);
+  const char* ReportedStrokeMapProblem = nullptr;
+  vtkImageData* ReportedStrokeMap = nullptr; // compared only, never dereferenced
+  vtkMTimeType ReportedStrokeMapTime = 0;
 
   int Mode = StrokeMap;
   int Screen = LineScreen;
