@@ -859,28 +859,27 @@ inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone,
   // triangle waves, min(T_k / (1 - f/2), T_k+1 / f), a sampled pattern's from the layers
   const float scaleK = 1.0f / (1.0f - 0.5f * f);
   const float scaleK1 = 1.0f / std::max(f, 1e-6f);
-  auto value = [&](float px, float py)
+  // `own` (when asked): the factor that takes the value back to the units of the line
+  // screen's octave that sets it (1 - f/2 or f; 1 for the layers)
+  auto value = [&](float px, float py, float* own)
   {
     const glm::vec2 st = A * glm::vec2(px, py) + b;
     if (lineScreen)
     {
       const float tk = TriangleWave(s.y * st.y + 0.5f);
       const float tk1 = 1.0f - std::abs(1.0f - 2.0f * tk);
-      return std::min(tk * scaleK, tk1 * scaleK1);
+      const bool fine = tk1 * scaleK1 < tk * scaleK;
+      if (own)
+      {
+        *own = 1.0f / (fine ? scaleK1 : scaleK);
+      }
+      return fine ? tk1 * scaleK1 : tk * scaleK;
+    }
+    if (own)
+    {
+      *own = 1.0f;
     }
     return SampleOctaveLayers(*layers, s * st, f);
-  };
-  // the line screen's octave drawn at the pixel: the factor of its union value
-  auto scaleAt = [&](float px, float py)
-  {
-    if (!lineScreen)
-    {
-      return 1.0f;
-    }
-    const glm::vec2 st = A * glm::vec2(px, py) + b;
-    const float tk = TriangleWave(s.y * st.y + 0.5f);
-    const float tk1 = 1.0f - std::abs(1.0f - 2.0f * tk);
-    return tk1 * scaleK1 < tk * scaleK ? scaleK1 : scaleK;
   };
   double ink = 0.0;
   for (int y = 0; y < pixelsY; ++y)
@@ -891,17 +890,17 @@ inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone,
       const float cy = y + 0.5f;
       const float qx = static_cast<float>(x - (x & 1)) + 0.5f;
       const float qy = static_cast<float>(y - (y & 1)) + 0.5f;
-      const float t = value(cx, cy);
+      float own = 1.0f;
+      const float t = value(cx, cy, &own);
       float w = 1.0f / sharpness;
       if (antialiased)
       {
-        const float t00 = value(qx, qy);
-        const float dx = value(qx + 1.0f, qy) - t00;
-        const float dy = value(qx, qy + 1.0f) - t00;
+        const float t00 = value(qx, qy, nullptr);
+        const float dx = value(qx + 1.0f, qy, nullptr) - t00;
+        const float dy = value(qx, qy + 1.0f, nullptr) - t00;
         w = std::sqrt(dx * dx + dy * dy);
       }
       // the line screen in the units of the octave that sets the value here
-      const float own = 1.0f / scaleAt(cx, cy);
       // (calibrated: 1/c wide in the octave's own units, as the GPU's threshold takes it)
       float paper = OctaveThreshold(
         t * own, c * own, antialiased ? w * own : 1.0f / sharpness, halftone && antialiased);
