@@ -758,6 +758,31 @@ inline float OctaveThreshold(float T, float a, float w, bool fade)
   return fade ? glm::mix(paper, 1.0f - a, glm::smoothstep(0.5f, 1.0f, w)) : paper;
 }
 
+/**
+ * Paper amount of the line screen's octave value T at ink coverage a under the
+ * antialiased threshold (GLSL hatchOctavePaperAtValid, HATCH_LINE_SCREEN): a ramp w
+ * wide (the octave's known change across a pixel, LineOctaveSlope), its centre moved
+ * where the line is thinner than the ramp so that a line fading in starts from nothing,
+ * fading to the flat tone where w passes 1/2.
+ */
+inline float LineOctaveThreshold(float T, float a, float w)
+{
+  const float h = 0.5f * std::min(w, 1.0f);
+  const float e = a < h ? std::sqrt(4.0f * h * a) - h : a;
+  const float paper = glm::clamp(0.5f + (T - e) / std::max(w, 1e-4f), 0.0f, 1.0f);
+  return glm::mix(paper, 1.0f - a, glm::clamp(2.0f * w - 1.0f, 0.0f, 1.0f));
+}
+
+/**
+ * The line screen octave's change across a pixel at blend f for the wanted `rate`
+ * (tiles per pixel): 2 rate 2^-f, 2^-f being 1 / (1 + f) for OctaveLog2; twice that for
+ * octave k + 1 (`next`).
+ */
+inline float LineOctaveSlope(float rate, float f, bool next)
+{
+  return rate * (next ? 4.0f : 2.0f) / (1.0f + f);
+}
+
 /// Most extra octaves the less compressed axis of a 2D pattern gets.
 constexpr float OctaveMaxExtra = 6.0f;
 
@@ -814,6 +839,34 @@ inline bool TriangleTCoordMetric(const glm::dvec3 p[3], const glm::dvec2 st[3], 
 }
 
 /**
+ * The frame of a triangle's coordinates st along its own plane: the model-space
+ * vectors Ts = dP/ds and Tt = dP/dt (st is affine on the triangle, so P = P0 + Ts (s -
+ * s0) + Tt (t - t0) over it), from its corners' positions p and coordinates st. The
+ * mapper averages them per vertex (weighted by area) for the octave level the vertex
+ * shader takes from them (GLSL hatchOctaveLevelsOf: the screen's change of st follows
+ * from the screen images of Ts and Tt, no facet normal needed). Returns false for a
+ * triangle whose coordinates do not span two directions (or are not finite).
+ */
+inline bool TriangleCoordinateFrame(
+  const glm::dvec3 p[3], const glm::dvec2 st[3], glm::dvec3& Ts, glm::dvec3& Tt)
+{
+  const glm::dvec3 e1 = p[1] - p[0];
+  const glm::dvec3 e2 = p[2] - p[0];
+  const glm::dvec2 d1 = st[1] - st[0];
+  const glm::dvec2 d2 = st[2] - st[0];
+  // e1 = Ts d1.s + Tt d1.t and e2 = Ts d2.s + Tt d2.t
+  const double det = d1.x * d2.y - d2.x * d1.y;
+  const double scale = glm::dot(d1, d1) * glm::dot(d2, d2);
+  if (!(det * det > 1e-24 * scale) || !std::isfinite(det))
+  {
+    return false;
+  }
+  Ts = (e1 * d2.y - e2 * d1.y) / det;
+  Tt = (e2 * d1.x - e1 * d2.x) / det;
+  return std::isfinite(Ts.x + Ts.y + Ts.z + Tt.x + Tt.y + Tt.z);
+}
+
+/**
  * The per-axis octave measure of pattern coordinates st = (m.xy . (s, t), m.zw . (s, t))
  * (the style's pattern matrix m) on texture coordinates of metric H
  * (TriangleTCoordMetric; the mapper passes (H_ss, H_st), the trace being 1):
@@ -835,7 +888,8 @@ inline float OctaveAxes(const glm::vec3& H, const glm::vec4& m)
  * the camera under a parallel projection). `layers` are the pattern's octave layers
  * (OctaveLayers of what the style uploads; null for the line screen, which is
  * computed), `target` the wanted tiles per pixel. Calibrated (`sharpness` c) or
- * Antialiased (coarse derivatives over 2x2 pixel quads, as the GPU takes them).
+ * Antialiased (a sampled pattern's slope from coarse derivatives over 2x2 pixel quads,
+ * as the GPU takes them; the line screen's known, LineOctaveSlope).
  */
 inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone, float I,
   bool antialiased, float sharpness, const glm::mat2& A, const glm::vec2& b, float target,
@@ -861,17 +915,22 @@ inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone,
   const float scaleK1 = 1.0f / std::max(f, 1e-6f);
   // `own` (when asked): the factor that takes the value back to the units of the line
   // screen's octave that sets it (1 - f/2 or f; 1 for the layers)
-  auto value = [&](float px, float py, float* own)
+  auto value = [&](float px, float py, float* own, bool* next = nullptr)
   {
     const glm::vec2 st = A * glm::vec2(px, py) + b;
     if (lineScreen)
     {
       const float tk = TriangleWave(s.y * st.y + 0.5f);
       const float tk1 = 1.0f - std::abs(1.0f - 2.0f * tk);
-      const bool fine = tk1 * scaleK1 < tk * scaleK;
+      // (compared without dividing, as the GPU does)
+      const bool fine = tk1 * (1.0f - 0.5f * f) < tk * f;
       if (own)
       {
         *own = 1.0f / (fine ? scaleK1 : scaleK);
+      }
+      if (next)
+      {
+        *next = fine;
       }
       return fine ? tk1 * scaleK1 : tk * scaleK;
     }
@@ -891,7 +950,17 @@ inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone,
       const float qx = static_cast<float>(x - (x & 1)) + 0.5f;
       const float qy = static_cast<float>(y - (y & 1)) + 0.5f;
       float own = 1.0f;
-      const float t = value(cx, cy, &own);
+      bool next = false;
+      const float t = value(cx, cy, &own, &next);
+      if (lineScreen)
+      {
+        // in the units of the octave that sets the value here, the slope known
+        const float paper = antialiased
+          ? LineOctaveThreshold(t * own, c * own, LineOctaveSlope(target, f, next))
+          : OctaveThreshold(t * own, c * own, 1.0f / sharpness, false);
+        ink += 1.0 - paper * glm::clamp(100.0f * (1.0f - c), 0.0f, 1.0f); // black: all ink
+        continue;
+      }
       float w = 1.0f / sharpness;
       if (antialiased)
       {
@@ -900,15 +969,8 @@ inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone,
         const float dy = value(qx, qy + 1.0f, nullptr) - t00;
         w = std::sqrt(dx * dx + dy * dy);
       }
-      // the line screen in the units of the octave that sets the value here
-      // (calibrated: 1/c wide in the octave's own units, as the GPU's threshold takes it)
-      float paper = OctaveThreshold(
-        t * own, c * own, antialiased ? w * own : 1.0f / sharpness, halftone && antialiased);
-      if (lineScreen)
-      {
-        paper *= 1.0f - glm::smoothstep(0.99f, 1.0f, c); // towards black all ink
-      }
-      ink += 1.0 - paper;
+      ink +=
+        1.0 - OctaveThreshold(t, c, antialiased ? w : 1.0f / sharpness, halftone && antialiased);
     }
   }
   return ink / (static_cast<double>(pixelsX) * pixelsY);

@@ -24,12 +24,12 @@ vtkStandardNewMacro(vtkHatchingPointAttributes);
 
 namespace
 {
-// Adds every triangle's metric (times its area) into the sums of its corners, metric
-// as (H_ss, H_st), H_tt being 1 - H_ss, and the areas into weight. Points xyz and
+// Calls add(ids, p, st) for every triangle of `poly` (polygons as fans, strips as their
+// triangles) with its corners' ids, positions and coordinates, for points xyz and
 // coordinates st of the types that the arrays hold, `pc` and `sc` components each.
-template <typename PointType, typename CoordType>
-void AddTriangleMetrics(vtkPolyData* poly, const PointType* xyz, int pc, const CoordType* st,
-  int sc, float* sum, float* weight)
+template <typename PointType, typename CoordType, typename Add>
+void ForEachTriangle(
+  vtkPolyData* poly, const PointType* xyz, int pc, const CoordType* st, int sc, Add&& add)
 {
   const vtkIdType n = poly->GetNumberOfPoints();
   auto addTriangle = [&](vtkIdType i0, vtkIdType i1, vtkIdType i2)
@@ -39,7 +39,7 @@ void AddTriangleMetrics(vtkPolyData* poly, const PointType* xyz, int pc, const C
     {
       if (id < 0 || id >= n)
       {
-        return; // a malformed cell: no metric from it (and no read past the arrays)
+        return; // a malformed cell: nothing from it (and no read past the arrays)
       }
     }
     glm::dvec3 p[3];
@@ -51,21 +51,10 @@ void AddTriangleMetrics(vtkPolyData* poly, const PointType* xyz, int pc, const C
       p[k] = glm::dvec3(x[0], x[1], x[2]);
       c[k] = glm::dvec2(t[0], t[1]);
     }
-    glm::dvec3 H;
-    if (vtkHatching::TriangleTCoordMetric(p, c, H))
-    {
-      const double area = glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
-      for (const vtkIdType id : ids)
-      {
-        sum[2 * id] += static_cast<float>(area * H.x);
-        sum[2 * id + 1] += static_cast<float>(area * H.y);
-        weight[id] += static_cast<float>(area);
-      }
-    }
+    add(ids, p, c);
   };
   vtkIdType npts = 0;
   const vtkIdType* pts = nullptr;
-  // polygons as fans, strips as their triangles
   auto polys = vtk::TakeSmartPointer(poly->GetPolys()->NewIterator());
   for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
   {
@@ -102,6 +91,42 @@ const T* ValuesOf(vtkDataArray* array, std::vector<T>& copy)
   return copy.data();
 }
 
+// ForEachTriangle with the arrays' values as the types they hold (float or double read
+// in place, others copied as double).
+template <typename Add>
+void ForEachTriangleOf(vtkPolyData* poly, vtkDataArray* coords, Add&& add)
+{
+  vtkDataArray* points = poly->GetPoints()->GetData();
+  const int pc = points->GetNumberOfComponents();
+  const int sc = coords->GetNumberOfComponents();
+  std::vector<float> floatPoints;
+  std::vector<double> doublePoints;
+  std::vector<float> floatCoords;
+  std::vector<double> doubleCoords;
+  const bool doubleP = points->GetDataType() != VTK_FLOAT;
+  const bool doubleC = coords->GetDataType() != VTK_FLOAT;
+  if (doubleP && doubleC)
+  {
+    ForEachTriangle(
+      poly, ValuesOf(points, doublePoints), pc, ValuesOf(coords, doubleCoords), sc, add);
+  }
+  else if (doubleP)
+  {
+    ForEachTriangle(
+      poly, ValuesOf(points, doublePoints), pc, ValuesOf(coords, floatCoords), sc, add);
+  }
+  else if (doubleC)
+  {
+    ForEachTriangle(
+      poly, ValuesOf(points, floatPoints), pc, ValuesOf(coords, doubleCoords), sc, add);
+  }
+  else
+  {
+    ForEachTriangle(
+      poly, ValuesOf(points, floatPoints), pc, ValuesOf(coords, floatCoords), sc, add);
+  }
+}
+
 // The metric of the texture coordinates at every point (vtkHatching::TriangleTCoordMetric
 // of the triangles around it, weighted by their areas; isotropic where none has area)
 // as (H_ss, H_st) (the trace is 1), from which the vertex shader takes the per-axis
@@ -117,40 +142,74 @@ void ComputeTCoordMetric(vtkPolyData* poly, vtkDataArray* tcoords, vtkFloatArray
   float* sum = out->GetPointer(0);
   std::fill(sum, sum + 2 * n, 0.0f);
   std::vector<float> weight(static_cast<std::size_t>(n), 0.0f);
-  vtkDataArray* points = poly->GetPoints()->GetData();
-  const int pc = points->GetNumberOfComponents();
-  const int sc = tcoords->GetNumberOfComponents();
-  std::vector<float> floatPoints;
-  std::vector<double> doublePoints;
-  std::vector<float> floatCoords;
-  std::vector<double> doubleCoords;
-  const bool doubleP = points->GetDataType() == VTK_DOUBLE;
-  const bool doubleC = tcoords->GetDataType() == VTK_DOUBLE;
-  if (doubleP && doubleC)
-  {
-    AddTriangleMetrics(poly, ValuesOf(points, doublePoints), pc, ValuesOf(tcoords, doubleCoords),
-      sc, sum, weight.data());
-  }
-  else if (doubleP)
-  {
-    AddTriangleMetrics(poly, ValuesOf(points, doublePoints), pc, ValuesOf(tcoords, floatCoords), sc,
-      sum, weight.data());
-  }
-  else if (doubleC)
-  {
-    AddTriangleMetrics(poly, ValuesOf(points, floatPoints), pc, ValuesOf(tcoords, doubleCoords), sc,
-      sum, weight.data());
-  }
-  else
-  {
-    AddTriangleMetrics(poly, ValuesOf(points, floatPoints), pc, ValuesOf(tcoords, floatCoords), sc,
-      sum, weight.data());
-  }
+  ForEachTriangleOf(poly, tcoords,
+    [&](const vtkIdType ids[3], const glm::dvec3 p[3], const glm::dvec2 c[3])
+    {
+      glm::dvec3 H;
+      if (vtkHatching::TriangleTCoordMetric(p, c, H))
+      {
+        const double area = glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
+        for (int k = 0; k < 3; ++k)
+        {
+          sum[2 * ids[k]] += static_cast<float>(area * H.x);
+          sum[2 * ids[k] + 1] += static_cast<float>(area * H.y);
+          weight[ids[k]] += static_cast<float>(area);
+        }
+      }
+    });
   for (vtkIdType i = 0; i < n; ++i)
   {
     const float w = weight[static_cast<std::size_t>(i)];
     sum[2 * i] = w > 0.0f ? sum[2 * i] / w : 0.5f; // none with area: isotropic
     sum[2 * i + 1] = w > 0.0f ? sum[2 * i + 1] / w : 0.0f;
+  }
+}
+
+// The frame of the coordinates at every point (vtkHatching::TriangleCoordinateFrame of
+// the triangles around it, weighted by their areas; zero where none has one): dP/ds in
+// `ts`, dP/dt in `tt`, from which the vertex shader takes the octave level (the screen's
+// change of the pattern coordinates there), so the fragment shader needs no derivatives,
+// no length and no logarithm for it.
+void ComputeCoordinateFrame(
+  vtkPolyData* poly, vtkDataArray* coords, vtkFloatArray* ts, vtkFloatArray* tt)
+{
+  const vtkIdType n = poly->GetNumberOfPoints();
+  ts->SetNumberOfComponents(3);
+  ts->SetNumberOfTuples(n);
+  tt->SetNumberOfComponents(3);
+  tt->SetNumberOfTuples(n);
+  float* s = ts->GetPointer(0);
+  float* t = tt->GetPointer(0);
+  std::fill(s, s + 3 * n, 0.0f);
+  std::fill(t, t + 3 * n, 0.0f);
+  std::vector<float> weight(static_cast<std::size_t>(n), 0.0f);
+  ForEachTriangleOf(poly, coords,
+    [&](const vtkIdType ids[3], const glm::dvec3 p[3], const glm::dvec2 c[3])
+    {
+      glm::dvec3 Ts;
+      glm::dvec3 Tt;
+      if (vtkHatching::TriangleCoordinateFrame(p, c, Ts, Tt))
+      {
+        const double area = glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
+        for (int k = 0; k < 3; ++k)
+        {
+          for (int j = 0; j < 3; ++j)
+          {
+            s[3 * ids[k] + j] += static_cast<float>(area * Ts[j]);
+            t[3 * ids[k] + j] += static_cast<float>(area * Tt[j]);
+          }
+          weight[ids[k]] += static_cast<float>(area);
+        }
+      }
+    });
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const float w = weight[static_cast<std::size_t>(i)];
+    for (int j = 0; j < 3; ++j)
+    {
+      s[3 * i + j] = w > 0.0f ? s[3 * i + j] / w : 0.0f;
+      t[3 * i + j] = w > 0.0f ? t[3 * i + j] / w : 0.0f;
+    }
   }
 }
 }
@@ -227,7 +286,7 @@ vtkDataArray* vtkHatchingPointAttributes::GetCurvatureCoordinates(
 
 //------------------------------------------------------------------------------
 bool vtkHatchingPointAttributes::NeedsRebuild(
-  vtkHatchingStyle* style, bool octaveAxes, bool lightmapArray, bool toneFromData) const
+  vtkHatchingStyle* style, bool octaveAxes, int frame, bool lightmapArray, bool toneFromData) const
 {
   // the curvature attribute is taken from the array the style names
   if (this->CurvatureArrayBuilt != style->GetCurvatureCoordinatesArrayName())
@@ -236,6 +295,11 @@ bool vtkHatchingPointAttributes::NeedsRebuild(
   }
   // the per-axis octave attribute, built once the shader needs it (and then kept)
   if (octaveAxes && !this->OctaveAxesBuilt)
+  {
+    return true;
+  }
+  // the frame of the coordinates the octave level is taken from
+  if (frame != this->FrameBuilt)
   {
     return true;
   }
@@ -251,7 +315,7 @@ bool vtkHatchingPointAttributes::NeedsRebuild(
 //------------------------------------------------------------------------------
 void vtkHatchingPointAttributes::Build(vtkOpenGLVertexBufferObjectGroup* vbos,
   vtkOpenGLRenderWindow* window, vtkPolyData* input, vtkHatchingStyle* style, bool octaveAxes,
-  vtkDataArray* curvature, vtkDataArray* pointTone, vtkDataArray* lightmap)
+  int frame, vtkDataArray* curvature, vtkDataArray* pointTone, vtkDataArray* lightmap)
 {
   vtkDataArray* tcoords = input ? input->GetPointData()->GetTCoords() : nullptr;
   if (tcoords && tcoords->GetNumberOfComponents() != 2 && tcoords->GetNumberOfComponents() != 3)
@@ -273,6 +337,23 @@ void vtkHatchingPointAttributes::Build(vtkOpenGLVertexBufferObjectGroup* vbos,
   // no rebuild)
   this->CurvatureArrayBuilt = style->GetCurvatureCoordinatesArrayName();
   vbos->CacheDataArray("hatchCurvatureMC", curvature, window->GetVBOCache(), VTK_FLOAT);
+
+  // the frame of the coordinates the pattern is placed by, for the octave level per
+  // vertex (when the draw takes it so)
+  vtkDataArray* frameCoords = frame == TCoordFrame ? tcoords
+    : frame == CurvatureFrame                      ? curvature
+                                                   : nullptr;
+  vtkNew<vtkFloatArray> frameS;
+  vtkNew<vtkFloatArray> frameT;
+  if (frameCoords && input)
+  {
+    ComputeCoordinateFrame(input, frameCoords, frameS, frameT);
+  }
+  this->FrameBuilt = frame;
+  vbos->CacheDataArray(
+    "hatchFrameSMC", frameCoords ? frameS.GetPointer() : nullptr, window->GetVBOCache(), VTK_FLOAT);
+  vbos->CacheDataArray(
+    "hatchFrameTMC", frameCoords ? frameT.GetPointer() : nullptr, window->GetVBOCache(), VTK_FLOAT);
 
   // tone from data: the array through the tone function, once per change
   vtkNew<vtkFloatArray> tone;
@@ -304,4 +385,5 @@ void vtkHatchingPointAttributes::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CurvatureArrayBuilt: " << this->CurvatureArrayBuilt << "\n";
   os << indent << "LightmapArrayBuilt: " << this->LightmapArrayBuilt << "\n";
   os << indent << "OctaveAxesBuilt: " << (this->OctaveAxesBuilt ? "On" : "Off") << "\n";
+  os << indent << "FrameBuilt: " << this->FrameBuilt << "\n";
 }

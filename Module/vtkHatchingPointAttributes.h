@@ -7,7 +7,9 @@
  * shader takes its per-point inputs under its own attribute names, added to the
  * mapper's vertex buffer group before the superclass builds it: a copy of the texture
  * coordinates (hatchTCoordMC), their metric for per-axis octaves (hatchTCoordMetricMC,
- * computed here, so the fragment shader needs no derivatives of it), the
+ * computed here, so the fragment shader needs no derivatives of it), the frame of the
+ * coordinates the pattern is placed by (hatchFrameSMC, hatchFrameTMC: dP/ds and dP/dt,
+ * from which the vertex shader takes the octave level), the
  * curvature-aligned stroke coordinates (hatchCurvatureMC), the tone array through the
  * style's tone function (hatchToneMC) and the lightmap's point array
  * (hatchLightmapMC). It finds the tone and curvature arrays in the input (a warning
@@ -56,22 +58,31 @@ public:
    */
   vtkDataArray* GetCurvatureCoordinates(vtkPolyData* input, vtkHatchingStyle* style, bool warn);
 
+  /// Which coordinates the frame attribute (hatchFrameSMC, hatchFrameTMC) is made of.
+  enum FrameSource
+  {
+    NoFrame = 0,
+    TCoordFrame = 1,   ///< the texture coordinates
+    CurvatureFrame = 2 ///< the curvature-aligned stroke coordinates
+  };
+
   /**
    * The buffers hold other arrays than a draw with `style` needs: `octaveAxes` (the
-   * texture coordinates' metric), `lightmapArray` (the lightmap's point array),
-   * `toneFromData` (the tone through the tone function).
+   * texture coordinates' metric), `frame` (FrameSource), `lightmapArray` (the
+   * lightmap's point array), `toneFromData` (the tone through the tone function).
    */
-  bool NeedsRebuild(
-    vtkHatchingStyle* style, bool octaveAxes, bool lightmapArray, bool toneFromData) const;
+  bool NeedsRebuild(vtkHatchingStyle* style, bool octaveAxes, int frame, bool lightmapArray,
+    bool toneFromData) const;
 
   /**
    * Put the arrays of `input` into `vbos` (through `window`'s buffer cache): the
-   * texture coordinates and, with `octaveAxes`, their metric; `curvature`;
-   * `pointTone` through the style's tone function; `lightmap`. Null arrays are left out.
+   * texture coordinates and, with `octaveAxes`, their metric; `curvature`; the frame of
+   * the coordinates `frame` names (FrameSource); `pointTone` through the style's tone
+   * function; `lightmap`. Null arrays are left out.
    */
   void Build(vtkOpenGLVertexBufferObjectGroup* vbos, vtkOpenGLRenderWindow* window,
-    vtkPolyData* input, vtkHatchingStyle* style, bool octaveAxes, vtkDataArray* curvature,
-    vtkDataArray* pointTone, vtkDataArray* lightmap);
+    vtkPolyData* input, vtkHatchingStyle* style, bool octaveAxes, int frame,
+    vtkDataArray* curvature, vtkDataArray* pointTone, vtkDataArray* lightmap);
 
 protected:
   vtkHatchingPointAttributes();
@@ -81,6 +92,7 @@ protected:
   std::string CurvatureArrayBuilt; // the arrays in the buffers
   std::string LightmapArrayBuilt;
   bool OctaveAxesBuilt = false;
+  int FrameBuilt = NoFrame;
   vtkTimeStamp ToneBuildTime;
   vtkMTimeType WarnedToneTime = 0;
   vtkMTimeType WarnedCurvatureTime = 0;

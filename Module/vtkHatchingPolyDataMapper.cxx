@@ -294,7 +294,7 @@ bool vtkHatchingPolyDataMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, 
 {
   const bool rebuild = this->Superclass::GetNeedToRebuildBufferObjects(ren, act);
   return rebuild ||
-    this->Points->NeedsRebuild(this->Style, this->UseOctaveAxes(),
+    this->Points->NeedsRebuild(this->Style, this->UseOctaveAxes(), this->GetOctaveLevelFrame(),
       this->Textures->GetLightmap() == 1, this->Tone != vtkHatchingStyle::ToneFromLight) ||
     this->Cells->NeedsRebuild();
 }
@@ -414,6 +414,7 @@ void vtkHatchingPolyDataMapper::ComputeShaderState(vtkRenderer* ren, vtkActor* a
     complexity > 0 && this->VBOs->GetNumberOfComponents("normalMC") == 3;
   state.Octaves = this->UseOctaves();
   state.OctaveAxes = this->UseOctaveAxes();
+  state.OctaveVertexLevel = this->GetOctaveLevelFrame() != vtkHatchingPointAttributes::NoFrame;
   state.TonalArtMap = this->UseTonalArtMap();
   state.Lightmap = this->Textures->GetLightmap();
   state.PaperImage = this->Textures->GetPaperImage();
@@ -569,6 +570,9 @@ void vtkHatchingPolyDataMapper::ReplaceShaderTCoord(
     const vtkHatchingShaderComposer::Outputs out =
       vtkHatchingShaderComposer::VertexOutputs(*this->ShaderState);
     std::string vs = shaders[vtkShader::Vertex]->GetSource();
+    vtkShaderProgram::Substitute(vs, "//VTK::System::Dec",
+      "//VTK::System::Dec\n" + vtkHatchingShaderComposer::VertexExtensions(*this->ShaderState),
+      false);
     vtkShaderProgram::Substitute(
       vs, "//VTK::TCoord::Dec", out.VertexDeclarations + "//VTK::TCoord::Dec");
     vtkShaderProgram::Substitute(
@@ -605,7 +609,7 @@ void vtkHatchingPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* a
   // curvature-aligned stroke coordinates whatever the mode (a mode change then needs no
   // rebuild); CurrentInput is the input being built
   this->Points->Build(this->VBOs, renWin, poly, this->Style, this->UseOctaveAxes(),
-    this->GetCurvatureCoordinates(), pointTone, lightmap);
+    this->GetOctaveLevelFrame(), this->GetCurvatureCoordinates(), pointTone, lightmap);
   this->Superclass::BuildBufferObjects(ren, act);
   this->Cells->Build(renWin, this->CurrentInput, this->Style,
     this->Cells->GetCellTone() ? this->GetToneArray() : nullptr, this->CellCellMap,
@@ -653,6 +657,28 @@ bool vtkHatchingPolyDataMapper::UseOctaveAxes() const
   return this->UseOctaves() && this->Coordinates == vtkHatchingStyle::TextureCoordinates &&
     !(this->Style->GetMode() == vtkHatchingStyle::Halftone &&
       this->Style->GetScreen() == vtkHatchingStyle::LineScreen);
+}
+
+//------------------------------------------------------------------------------
+int vtkHatchingPolyDataMapper::GetOctaveLevelFrame()
+{
+  // The octave level from the vertices: the coordinates are the mesh's own (texture or
+  // curvature coordinates, affine on each triangle), so their frame per vertex tells the
+  // screen's change of the pattern there. The level is then interpolated over the
+  // triangles instead of measured per pixel (exact at the vertices; on triangles that
+  // span a wide range of depths the strokes' spacing drifts a little between them).
+  // Regions place their own patterns, and object space chooses its projection per pixel.
+  if (!this->Hatching || !this->UseOctaves() || this->Cells->GetRegions())
+  {
+    return vtkHatchingPointAttributes::NoFrame;
+  }
+  if (this->Coordinates == vtkHatchingStyle::TextureCoordinates)
+  {
+    return vtkHatchingPointAttributes::TCoordFrame;
+  }
+  return this->Coordinates == vtkHatchingStyle::CurvatureAligned
+    ? vtkHatchingPointAttributes::CurvatureFrame
+    : vtkHatchingPointAttributes::NoFrame;
 }
 
 //------------------------------------------------------------------------------

@@ -194,6 +194,9 @@ protected:
   /// the shader blends octaves, its declarations, its uniforms.
   bool UseOctaves() const;
   bool UseTonalArtMap() const;
+  /// The coordinates whose frame gives the octave level per vertex
+  /// (vtkHatchingPointAttributes::FrameSource), NoFrame where it is taken per pixel.
+  int GetOctaveLevelFrame();
   bool UseOctaveAxes() const;
   ///@}
 

@@ -8,6 +8,7 @@
 #include "vtkHatchingCoordinatesFS.h"
 #include "vtkHatchingIllustrationFS.h"
 #include "vtkHatchingInkFS.h"
+#include "vtkHatchingOctaveLevelVS.h"
 #include "vtkHatchingOctavesFS.h"
 #include "vtkHatchingRegionsFS.h"
 #include "vtkHatchingTonalArtMapFS.h"
@@ -23,10 +24,10 @@ bool vtkHatchingShaderState::operator==(const vtkHatchingShaderState& o) const
   return this->StrokeMap == o.StrokeMap && this->LineScreen == o.LineScreen &&
     this->Threshold == o.Threshold && this->Coordinates == o.Coordinates &&
     this->NormalMC == o.NormalMC && this->Octaves == o.Octaves &&
-    this->OctaveAxes == o.OctaveAxes && this->TonalArtMap == o.TonalArtMap &&
-    this->Lightmap == o.Lightmap && this->PaperImage == o.PaperImage &&
-    this->PaperOnSurface == o.PaperOnSurface && this->Tone == o.Tone &&
-    this->CellTone == o.CellTone && this->Regions == o.Regions &&
+    this->OctaveAxes == o.OctaveAxes && this->OctaveVertexLevel == o.OctaveVertexLevel &&
+    this->TonalArtMap == o.TonalArtMap && this->Lightmap == o.Lightmap &&
+    this->PaperImage == o.PaperImage && this->PaperOnSurface == o.PaperOnSurface &&
+    this->Tone == o.Tone && this->CellTone == o.CellTone && this->Regions == o.Regions &&
     this->RegionScreens == o.RegionScreens && this->RegionMap == o.RegionMap &&
     this->InkFromColor == o.InkFromColor && this->LightOnly == o.LightOnly &&
     this->ToneCurve == o.ToneCurve && this->Edges == o.Edges &&
@@ -131,6 +132,7 @@ std::string vtkHatchingShaderComposer::OctaveDefines(const State& state)
 {
   std::string defines;
   defines += state.OctaveAxes ? "#define HATCH_OCTAVE_AXES\n" : "";
+  defines += state.OctaveVertexLevel ? "#define HATCH_OCTAVE_VERTEX_LEVEL\n" : "";
   if (state.TonalArtMap)
   {
     // the map's levels take the octaves' place; the octave code serves its tone table
@@ -181,6 +183,18 @@ std::string vtkHatchingShaderComposer::FragmentExtensions(const State& state)
   return "";
 #else
   return UsesOctaveCode(state) ? "#extension GL_ARB_shader_bit_encoding : enable\n" : "";
+#endif
+}
+
+//------------------------------------------------------------------------------
+std::string vtkHatchingShaderComposer::VertexExtensions(const State& state)
+{
+  // the octave level per vertex takes its logarithms as the fragment shader does
+#ifdef GL_ES_VERSION_3_0
+  (void)state;
+  return "";
+#else
+  return state.OctaveVertexLevel ? "#extension GL_ARB_shader_bit_encoding : enable\n" : "";
 #endif
 }
 
@@ -323,6 +337,32 @@ void vtkHatchingShaderComposer::AddCoordinateOutputs(const State& state, Outputs
 }
 
 //------------------------------------------------------------------------------
+void vtkHatchingShaderComposer::AddOctaveLevelOutputs(const State& state, Outputs& out)
+{
+  if (!state.OctaveVertexLevel)
+  {
+    return;
+  }
+  // the octave level of each pattern axis from the frame of the coordinates
+  // (vtkHatchingOctaveLevelVS.glsl); VTK declares MCDCMatrix after the texture-coordinate
+  // tag, so the function takes it (and the pattern's uniforms) as arguments in main()
+  const bool curvature = state.Coordinates == vtkHatchingStyle::CurvatureAligned;
+  out.VertexDeclarations += "in vec3 hatchFrameSMC;\nin vec3 hatchFrameTMC;\n"
+                            "uniform vec3 hatchFrameScale;\nuniform vec2 hatchViewportHalf;\n" +
+    std::string(vtkHatchingOctaveLevelVS) + "\n";
+  // interpolated linearly on the screen (noperspective): see the snippet
+  const std::string value =
+    std::string("hatchOctaveLevelsOf(MCDCMatrix, vertexMC, hatchFrameSMC * hatchFrameScale, "
+                "hatchFrameTMC * hatchFrameScale, hatchPatternMatrix, ") +
+    (curvature ? "hatchObjectScale" : "1.0") + ", hatchOctaveRate, hatchViewportHalf)";
+  out.VertexDeclarations += "noperspective out vec2 hatchOctaveLevelsVSOutput;\n";
+  out.VertexImplementation += "hatchOctaveLevelsVSOutput = " + value + ";\n";
+  out.GeometryDeclarations += "noperspective in vec2 hatchOctaveLevelsVSOutput[];\n"
+                              "noperspective out vec2 hatchOctaveLevelsGSOutput;\n";
+  out.GeometryImplementation += "hatchOctaveLevelsGSOutput = hatchOctaveLevelsVSOutput[i];\n";
+}
+
+//------------------------------------------------------------------------------
 void vtkHatchingShaderComposer::AddConstants(const State& state, Outputs& out)
 {
   // per-draw constants: the vertex shader passes its uniforms on as flat inputs of the
@@ -361,5 +401,6 @@ vtkHatchingShaderComposer::Outputs vtkHatchingShaderComposer::VertexOutputs(cons
   AddIllustrationOutputs(state, out);
   AddCoordinateOutputs(state, out);
   AddConstants(state, out);
+  AddOctaveLevelOutputs(state, out);
   return out;
 }

@@ -26,13 +26,14 @@
 /// Everything the hatching shader's text depends on.
 struct vtkHatchingShaderState
 {
-  bool StrokeMap = false;  ///< stroke map mode (else halftone)
-  bool LineScreen = false; ///< halftone with the computed line screen
-  int Threshold = 0;       ///< vtkHatchingStyle::ThresholdType in effect
-  int Coordinates = 0;     ///< vtkHatchingStyle::CoordinateModeType in effect
-  bool NormalMC = false;   ///< VTK's vertex shader declares normalMC (object space)
-  bool Octaves = false;    ///< scale coherence by octave blending
-  bool OctaveAxes = false; ///< per-axis octaves on the mesh's texture coordinates
+  bool StrokeMap = false;         ///< stroke map mode (else halftone)
+  bool LineScreen = false;        ///< halftone with the computed line screen
+  int Threshold = 0;              ///< vtkHatchingStyle::ThresholdType in effect
+  int Coordinates = 0;            ///< vtkHatchingStyle::CoordinateModeType in effect
+  bool NormalMC = false;          ///< VTK's vertex shader declares normalMC (object space)
+  bool Octaves = false;           ///< scale coherence by octave blending
+  bool OctaveAxes = false;        ///< per-axis octaves on the mesh's texture coordinates
+  bool OctaveVertexLevel = false; ///< the octave level from the coordinates' frame per vertex
   bool TonalArtMap = false;
   int Lightmap = 0;            ///< 0 none, 1 point array, 2 image on the texture coordinates
   bool PaperImage = false;     ///< a paper image
@@ -73,6 +74,8 @@ public:
    * VTK's version line (the //VTK::System::Dec tag, kept).
    */
   static std::string FragmentExtensions(const State& state);
+  /// The same for the vertex shader.
+  static std::string VertexExtensions(const State& state);
   static std::string FragmentImplementation(const State& state);
   /// Statements that go before VTK's lighting code (they set its material).
   static std::string MaterialImplementation(const State& state);
@@ -106,6 +109,7 @@ private:
   static void AddToneOutputs(const State& state, Outputs& out);
   static void AddIllustrationOutputs(const State& state, Outputs& out);
   static void AddCoordinateOutputs(const State& state, Outputs& out);
+  static void AddOctaveLevelOutputs(const State& state, Outputs& out);
   static void AddConstants(const State& state, Outputs& out);
 };
 

@@ -101,6 +101,7 @@ void vtkHatchingUniforms::Set(vtkShaderProgram* program, const Draw& draw)
     SetRegionParameters(program, draw, unit, strokeScale);
   }
   SetCoherenceParameters(program, draw, tileUnits);
+  SetOctaveLevelParameters(program, draw);
   SetIllustrationParameters(program, draw);
 }
 
@@ -166,6 +167,35 @@ void vtkHatchingUniforms::SetCoherenceParameters(
   {
     program->SetUniform1fv("hatchToneCurve", static_cast<int>(curve->size()), curve->data());
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingUniforms::SetOctaveLevelParameters(vtkShaderProgram* program, const Draw& draw)
+{
+  if (!program->IsUniformUsed("hatchViewportHalf") || !draw.Renderer)
+  {
+    return;
+  }
+  // the octave level per vertex: the viewport's pixels per unit of normalized device
+  // coordinates (a tile's, while a magnified picture is drawn in tiles: VTK's camera
+  // then projects the tile onto the whole viewport), and the buffer's coordinate scale
+  int size[2] = { 1, 1 };
+  int origin[2] = { 0, 0 };
+  draw.Renderer->GetTiledSizeAndOrigin(size, size + 1, origin, origin + 1);
+  const float half[2] = { 0.5f * static_cast<float>(std::max(size[0], 1)),
+    0.5f * static_cast<float>(std::max(size[1], 1)) };
+  program->SetUniform2f("hatchViewportHalf", half);
+  float scale[3] = { 1.0f, 1.0f, 1.0f };
+  vtkOpenGLVertexBufferObject* positions = draw.Positions;
+  if (positions && positions->GetCoordShiftAndScaleEnabled())
+  {
+    const std::vector<double>& k = positions->GetScale();
+    for (std::size_t i = 0; i < 3 && i < k.size(); ++i)
+    {
+      scale[i] = static_cast<float>(k[i] != 0.0 ? k[i] : 1.0);
+    }
+  }
+  program->SetUniform3f("hatchFrameScale", scale);
 }
 
 //------------------------------------------------------------------------------

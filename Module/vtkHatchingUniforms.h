@@ -52,6 +52,7 @@ public:
 private:
   static void SetObjectSpaceParameters(vtkShaderProgram* program, const Draw& draw);
   static void SetObjectUnitParameters(vtkShaderProgram* program, const Draw& draw);
+  static void SetOctaveLevelParameters(vtkShaderProgram* program, const Draw& draw);
   static void SetRegionParameters(
     vtkShaderProgram* program, const Draw& draw, double unit, double strokeScale);
   static void SetCoherenceParameters(

@@ -100,13 +100,12 @@ float hatchPaperAmount(float I)
   float rate = hatchOctaveRateOf(hatchPatternVector(hatchProject(dpx, axis)),
     hatchPatternVector(hatchProject(dpy, axis)), extra);
   vec4 o = hatchOctaveLevel(rate, extra);
-  vec3 ink = hatchOctaveInk(I, o.y);
   // a neighbour in the pixel quad that draws another projection gives no slope
   // (hatchOctaveSlope; another octave is continuous with this one: f -> 1 of octave k is
   // octave k + 1 at f = 0)
   vec2 valid = vec2(equal(vec2(dFdx(axis), dFdy(axis)), vec2(0.0)));
   return hatchOctavePaperAtValid(
-    hatchPatternVector(hatchProject(p, axis)) + hatchPatternOffset, o, ink, valid);
+    hatchPatternVector(hatchProject(p, axis)) + hatchPatternOffset, o, 1.0 - I, valid);
 #else
   // na: the largest component, nb: the middle one
   float na = max(n.x, max(n.y, n.z));

@@ -42,6 +42,11 @@ uniform float hatchOctaveTable[HATCH_OCTAVE_ROWS * HATCH_OCTAVE_COLUMNS];
 // log2(|grad st.y| / |grad st.x|) along the surface, per vertex (vtkHatching::OctaveAxes)
 in float hatchOctaveAxesVSOutput;
 #endif
+#if defined(HATCH_OCTAVE_VERTEX_LEVEL)
+// the octave level of st.x and st.y from the vertices plus 2 log2 of the clip w there
+// (vtkHatchingOctaveLevelVS), linear on the screen
+noperspective in vec2 hatchOctaveLevelsVSOutput;
+#endif
 
 // The screen frequency that picks the octave, of pattern coordinates whose screen
 // derivatives are dx and dy (dFdx(st), dFdy(st), or what the triplanar mode shares among
@@ -104,18 +109,9 @@ float hatchOctavePow2(float k)
 #endif
 }
 
-// Octave k (x), blend f (y) and the extra octaves of each axis (zw) at screen frequency
-// `rate` (hatchOctaveRateOf).
-vec4 hatchOctaveLevel(float rate, vec2 extra)
+// Octave k (x), blend f (y) and the extra octaves (zw) of level L.
+vec4 hatchOctaveSplit(float L, vec2 extra)
 {
-#if !defined(HATCH_OCTAVE_FIXED)
-  // (a huge or zero rate gives an octave far off, never a non-finite one: the rate is
-  // at least 1e-12 and hatchOctaveRate about 1/256, and a ratio that underflows to 0 has
-  // k = -127, drawn as the pattern's flat value)
-  float L = hatchOctaveLog2(hatchOctaveRate / max(rate, 1e-12));
-#else
-  float L = 0.0; // a lightmap without scale coherence: the pattern's own size
-#endif
 #if defined(HATCH_LIGHTMAP)
   L += hatchDetailShift; // coarser where the lightmap asks less detail
 #endif
@@ -124,6 +120,44 @@ vec4 hatchOctaveLevel(float rate, vec2 extra)
   float k = floor(L);
   return vec4(k, L - k, extra);
 }
+
+// Octave k (x), blend f (y) and the extra octaves of each axis (zw) at screen frequency
+// `rate` (hatchOctaveRateOf).
+vec4 hatchOctaveLevel(float rate, vec2 extra)
+{
+#if !defined(HATCH_OCTAVE_FIXED)
+  // (a huge or zero rate gives an octave far off, never a non-finite one: the rate is
+  // at least 1e-12 and hatchOctaveRate about 1/256, and a ratio that underflows to 0 has
+  // k = -127, drawn as the pattern's flat value)
+  return hatchOctaveSplit(hatchOctaveLog2(hatchOctaveRate / max(rate, 1e-12)), extra);
+#else
+  return hatchOctaveSplit(0.0, extra); // a lightmap without scale coherence: own size
+#endif
+}
+
+#if defined(HATCH_OCTAVE_VERTEX_LEVEL)
+// The octave from the vertices' levels of st.x and st.y (interpolated over the
+// triangle): the line screen goes by st.y's, a 2D pattern by the finer of the two (the
+// smaller level), the extra octaves of an axis taken off its level as
+// hatchOctaveRateOf multiplies its rate by them.
+vec4 hatchOctaveOfVertices()
+{
+  // (gl_FragCoord.w is 1 / w)
+  vec2 levels = hatchOctaveLevelsVSOutput + 2.0 * hatchOctaveLog2(gl_FragCoord.w);
+  vec2 extra = vec2(0.0);
+#if defined(HATCH_LINE_SCREEN)
+  float L = levels.y;
+#else
+#if defined(HATCH_OCTAVE_AXES)
+  float axes = hatchOctaveAxesVSOutput;
+  extra = clamp(floor(vec2(axes, -axes) + 0.5), 0.0, HATCH_OCTAVE_MAX_EXTRA);
+  levels -= extra;
+#endif
+  float L = min(levels.x, levels.y);
+#endif
+  return hatchOctaveSplit(L, extra);
+}
+#endif
 
 // the octave of pattern coordinates whose screen derivatives are dx and dy
 vec4 hatchOctaveOf(vec2 dx, vec2 dy)
@@ -198,40 +232,55 @@ vec2 hatchOctaveScale(vec4 o)
 #endif
 }
 
-// The threshold of the octave blend at intensity I and blend f: the ink coverage
-// c = 1 - I (x) and, for the line screen, the factors of its union value (y: 1 / (1 - f/2)
-// of octave k, z: 1 / f of octave k + 1). They depend on neither the pattern coordinates
-// nor the projection.
-vec3 hatchOctaveInk(float I, float f)
-{
-  return vec3(1.0 - I, 1.0 / (1.0 - f * (1.0 - hatchOctaveShare)), 1.0 / max(f, 1e-6));
-}
-
 // paper amount of the octave-blended pattern at st, with octave o (hatchOctaveOf) and the
-// threshold ink (hatchOctaveInk); `valid` as in hatchOctaveSlope
-float hatchOctavePaperAtValid(vec2 st, vec4 o, vec3 ink, vec2 valid)
+// ink coverage c = 1 - I; `valid` as in hatchOctaveSlope
+float hatchOctavePaperAtValid(vec2 st, vec4 o, float c, vec2 valid)
 {
 #if defined(HATCH_LINE_SCREEN)
   float s = hatchOctavePow2(o.x);
+  float f = o.y;
   // every octave has a line at st.y = 0, so octave k + 1 holds octave k's lines; its
   // triangle wave at twice the frequency is a function of octave k's,
   // |2 fract(2 x + 1/2) - 1| = 1 - |1 - 2 |2 fract(x + 1/2) - 1||
   float tk = abs(2.0 * fract(s * st.y + 0.5) - 1.0);
   float tk1 = 1.0 - abs(1.0 - 2.0 * tk);
-  // ink where octave k is below (1 - f/2) c or octave k + 1 below f c: where their union
-  // value min(tk / (1 - f/2), tk1 / f), uniform as tk is (the union inks exactly c), is
-  // below c; one threshold, its slope a pixel wide as each octave's was
-  float u = min(tk * ink.y, tk1 * ink.z);
-  float w = hatchOctaveSlope(u, valid);
-  // thresholded in the units of the octave that sets u here (u times 1 - f/2 or f: its
-  // own triangle wave at its own coverage), so the ramp is that octave's, a pixel wide,
-  // with its end corrections (in u's units the fading-in octave's ramp is 1 / f times
-  // wider and its ends would be corrected for the wrong width: too dark towards black)
-  float own = u < tk * ink.y ? max(o.y, 1e-6) : 1.0 - 0.5 * o.y;
-  // towards black all ink (the octave's coverage c own stays below 1 at c = 1, so its
-  // ramp would leave paper at the top of its triangle wave)
-  return hatchOctaveThresholdWidth(u * own, ink.x * own, w * own) *
-    (1.0 - smoothstep(0.99, 1.0, ink.x));
+  // ink where octave k is below g c (g = 1 - f/2, its share) or octave k + 1 below f c:
+  // where their union value min(tk / g, tk1 / f), uniform as tk is (the union inks
+  // exactly c), is below c. Thresholded in the units of the octave that sets that value
+  // here (compared without dividing): its own triangle wave at its own coverage, so the
+  // ramp is that octave's, a pixel wide (in the union value's units the fading-in
+  // octave's ramp would be 1 / f times wider)
+  float g = 1.0 - f * (1.0 - hatchOctaveShare);
+  bool next = tk1 * g < tk * f;
+  float T = next ? tk1 : tk;
+  float a = c * (next ? f : g);
+#if defined(HATCH_OCTAVE_FIXED)
+  float w = hatchOctaveSlope(T, valid);
+#else
+  // the octave's change across a pixel, known: its triangle wave changes by 2 per period,
+  // 2^k periods per unit of st.y, which changes by hatchOctaveRate 2^-L per pixel, so
+  // 2 hatchOctaveRate 2^-f (2^-f is 1 / (1 + f) for the float-bits logarithm), twice
+  // that for octave k + 1; no derivatives, and none across projections
+  float w = hatchOctaveRate * (next ? 4.0 : 2.0) / (1.0 + f);
+#if defined(HATCH_LIGHTMAP)
+  w *= exp2(hatchDetailShift); // coarser lines: the level moved by the shift
+#endif
+#endif
+#if defined(HATCH_THRESHOLD_ANTIALIASED)
+  // the ramp a pixel wide, its centre moved where the line is thinner than the ramp so
+  // that the pixels' mean is the coverage and a line fading in starts from nothing
+  // (hatchRamp's end towards white); towards black the fade below inks all
+  float h = 0.5 * min(w, 1.0);
+  float e = a < h ? sqrt(4.0 * h * a) - h : a;
+  float paper = clamp(0.5 + (T - e) / max(w, 1e-4), 0.0, 1.0);
+  // lines finer than two pixels cannot be drawn: their box-filtered tone instead
+  paper = mix(paper, 1.0 - a, clamp(2.0 * w - 1.0, 0.0, 1.0));
+#else
+  float paper = hatchOctaveThresholdWidth(T, a, w);
+#endif
+  // towards black all ink (the octave's coverage stays below 1 at c = 1, so its ramp
+  // would leave paper at the top of its triangle wave)
+  return paper * clamp(100.0 * (1.0 - c), 0.0, 1.0);
 #elif defined(HATCH_OCTAVE_LAYERS)
   // A sampled pattern (stroke map, dot or cross-hatch screen): both octaves and their
   // blend in one trilinear fetch of the octave layers, whose texels run over one tile
@@ -243,20 +292,24 @@ float hatchOctavePaperAtValid(vec2 st, vec4 o, vec3 ink, vec2 valid)
   float u = textureLod(hatchOctaveLayers,
     vec3(s * st, (o.y * float(HATCH_OCTAVE_ROWS - 1) + 0.5) / float(HATCH_OCTAVE_ROWS)), 0.0)
               .r;
-  return hatchOctaveThresholdWidth(u, ink.x, hatchOctaveSlope(u, valid));
+  return hatchOctaveThresholdWidth(u, c, hatchOctaveSlope(u, valid));
 #else
   return 1.0; // a tonal art map: its levels take the octaves' place (not called)
 #endif
 }
 
-float hatchOctavePaperAt(vec2 st, vec4 o, vec3 ink)
+float hatchOctavePaperAt(vec2 st, vec4 o, float c)
 {
-  return hatchOctavePaperAtValid(st, o, ink, vec2(1.0));
+  return hatchOctavePaperAtValid(st, o, c, vec2(1.0));
 }
 
 // paper amount of the octave-blended pattern at st for intensity I
 float hatchOctavePaper(vec2 st, float I)
 {
+#if defined(HATCH_OCTAVE_VERTEX_LEVEL)
+  vec4 o = hatchOctaveOfVertices();
+#else
   vec4 o = hatchOctaveOf(dFdx(st), dFdy(st));
-  return hatchOctavePaperAt(st, o, hatchOctaveInk(I, o.y));
+#endif
+  return hatchOctavePaperAt(st, o, 1.0 - I);
 }

@@ -7,6 +7,7 @@ vtkhatching_add_tests(coherence
   TestCoherenceMirror.cxx,NO_VALID
   TestCoherenceAntialiasing.cxx,NO_VALID
   TestCoherenceZoomStrip.cxx,NO_VALID
+  TestCoherencePerspective.cxx,NO_VALID
   TestCoherenceTonalArtMap.cxx,NO_VALID
   TestCoherenceTonalArtMapZoom.cxx,NO_VALID
   )
