@@ -759,18 +759,24 @@ inline float OctaveThreshold(float T, float a, float w, bool fade)
 }
 
 /**
- * Paper amount of the line screen's octave value T at ink coverage a under the
- * antialiased threshold (GLSL hatchOctavePaperAtValid, HATCH_LINE_SCREEN): a ramp w
- * wide (the octave's known change across a pixel, LineOctaveSlope), its centre moved
- * where the line is thinner than the ramp so that a line fading in starts from nothing,
- * fading to the flat tone where w passes 1/2.
+ * Paper amount of an octave value T at ink coverage a under the antialiased threshold
+ * (GLSL hatchOctaveRampAntialiased): a ramp w wide, its centre moved where the stroke is
+ * thinner than the ramp so that a stroke fading in starts from nothing; a halftone
+ * screen (`fade`) fades to its flat tone where w passes 1/2. Towards black OctaveBlack.
  */
-inline float LineOctaveThreshold(float T, float a, float w)
+inline float OctaveRampAntialiased(float T, float a, float w, bool fade)
 {
+  w = std::max(w, 1e-4f);
   const float h = 0.5f * std::min(w, 1.0f);
   const float e = a < h ? std::sqrt(4.0f * h * a) - h : a;
-  const float paper = glm::clamp(0.5f + (T - e) / std::max(w, 1e-4f), 0.0f, 1.0f);
-  return glm::mix(paper, 1.0f - a, glm::clamp(2.0f * w - 1.0f, 0.0f, 1.0f));
+  const float paper = glm::clamp(0.5f + (T - e) / w, 0.0f, 1.0f);
+  return fade ? glm::mix(paper, 1.0f - a, glm::clamp(2.0f * w - 1.0f, 0.0f, 1.0f)) : paper;
+}
+
+/// Towards black all ink (GLSL hatchOctaveBlack): the factor of the paper at coverage c.
+inline float OctaveBlack(float c)
+{
+  return glm::clamp(100.0f * (1.0f - c), 0.0f, 1.0f);
 }
 
 /**
@@ -956,9 +962,9 @@ inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone,
       {
         // in the units of the octave that sets the value here, the slope known
         const float paper = antialiased
-          ? LineOctaveThreshold(t * own, c * own, LineOctaveSlope(target, f, next))
+          ? OctaveRampAntialiased(t * own, c * own, LineOctaveSlope(target, f, next), true)
           : OctaveThreshold(t * own, c * own, 1.0f / sharpness, false);
-        ink += 1.0 - paper * glm::clamp(100.0f * (1.0f - c), 0.0f, 1.0f); // black: all ink
+        ink += 1.0 - paper * OctaveBlack(c);
         continue;
       }
       float w = 1.0f / sharpness;
@@ -969,8 +975,9 @@ inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone,
         const float dy = value(qx, qy + 1.0f, nullptr) - t00;
         w = std::sqrt(dx * dx + dy * dy);
       }
-      ink +=
-        1.0 - OctaveThreshold(t, c, antialiased ? w : 1.0f / sharpness, halftone && antialiased);
+      ink += 1.0 -
+        (antialiased ? OctaveRampAntialiased(t, c, w, halftone) * OctaveBlack(c)
+                     : OctaveThreshold(t, c, 1.0f / sharpness, false));
     }
   }
   return ink / (static_cast<double>(pixelsX) * pixelsY);

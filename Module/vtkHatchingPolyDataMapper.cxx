@@ -66,6 +66,18 @@ constexpr int KeyLightmapImage = 1 << 27;
 constexpr int KeyPaperImage = 1 << 28;
 // the stroke coverage alone, for vtkHatchingVectorExporter's render
 constexpr int KeyCoverage = 1 << 30;
+// black ink on white paper: the colours' mix folded away
+constexpr int KeyBlackOnWhite = 1 << 24;
+
+// The style draws black ink on white paper (its default colours): the shader may write
+// the paper amount as the colour.
+bool UsesBlackOnWhite(vtkHatchingStyle* style)
+{
+  const double* ink = style->GetInkColor();
+  const double* paper = style->GetPaperColor();
+  return !style->GetInkFromColor() && ink[0] == 0.0 && ink[1] == 0.0 && ink[2] == 0.0 &&
+    paper[0] == 1.0 && paper[1] == 1.0 && paper[2] == 1.0;
+}
 
 }
 
@@ -255,6 +267,12 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
   key |= this->UseOctaves() ? KeyOctaves : 0;
   key |= this->UseTonalArtMap() ? KeyTonalArtMap : 0;
   key |= style->GetInkFromColor() ? KeyInkFromColor : 0;
+  // The colours are uniforms, but for black ink on white paper (the default) the shader
+  // writes the paper amount itself (llvmpipe reads two flat colours per pixel quad for
+  // the mix). Like the tone curve's code, the mix is compiled in when the colours first
+  // leave black on white, and then kept: one build, none for later colour changes.
+  this->ColorsCompiled = this->ColorsCompiled || !UsesBlackOnWhite(style);
+  key |= this->ColorsCompiled ? 0 : KeyBlackOnWhite;
   // The tone curve is uniforms, but llvmpipe runs both sides of every branch: its pow and
   // table lookups cost about half of the halftone's per-pixel work even when off. So the
   // code is compiled in from the first frame with a gamma or a curve, and then kept:
@@ -429,6 +447,7 @@ void vtkHatchingPolyDataMapper::ComputeShaderState(vtkRenderer* ren, vtkActor* a
   state.RegionMap =
     state.Regions && (regionPatterns & (1 << vtkHatchingRegionTable::StrokeMap)) != 0;
   state.InkFromColor = style->GetInkFromColor();
+  state.BlackOnWhite = (this->ShaderKey & KeyBlackOnWhite) != 0 && !state.PaperImage;
   // an unlit surface has no light to take the tone from: it keeps its colour's
   state.LightOnly = this->LightOnlyTone && state.Lit;
   state.ToneCurve = this->ToneCurveCompiled;

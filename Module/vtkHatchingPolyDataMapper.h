@@ -213,6 +213,7 @@ protected:
   vtkTimeStamp ShaderKeyTime;
   // the shader key time whose hatching program failed to compile (0: none): drawn
   // without hatching until the key changes
+  bool ColorsCompiled = false; // the ink and paper colours' mix is in the shader
   vtkMTimeType FailedShaderKeyTime = 0;
   bool HatchedShaderBuilt = false;                     // the program being built hatches
   std::unique_ptr<vtkHatchingShaderState> ShaderState; // what it is built for

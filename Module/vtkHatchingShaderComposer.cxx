@@ -29,8 +29,8 @@ bool vtkHatchingShaderState::operator==(const vtkHatchingShaderState& o) const
     this->PaperImage == o.PaperImage && this->PaperOnSurface == o.PaperOnSurface &&
     this->Tone == o.Tone && this->CellTone == o.CellTone && this->Regions == o.Regions &&
     this->RegionScreens == o.RegionScreens && this->RegionMap == o.RegionMap &&
-    this->InkFromColor == o.InkFromColor && this->LightOnly == o.LightOnly &&
-    this->ToneCurve == o.ToneCurve && this->Edges == o.Edges &&
+    this->InkFromColor == o.InkFromColor && this->BlackOnWhite == o.BlackOnWhite &&
+    this->LightOnly == o.LightOnly && this->ToneCurve == o.ToneCurve && this->Edges == o.Edges &&
     this->EdgeOpacity == o.EdgeOpacity && this->Lit == o.Lit && this->Coverage == o.Coverage;
 }
 
@@ -82,6 +82,7 @@ std::string vtkHatchingShaderComposer::PatternDefines(const State& state)
     defines += state.LineScreen ? "#define HATCH_LINE_SCREEN\n" : "";
   }
   defines += state.InkFromColor ? "#define HATCH_INK_FROM_COLOR\n" : "";
+  defines += state.BlackOnWhite ? "#define HATCH_BLACK_ON_WHITE\n" : "";
   return defines;
 }
 

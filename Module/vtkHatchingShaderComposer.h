@@ -44,12 +44,13 @@ struct vtkHatchingShaderState
   bool RegionScreens = false;  ///< regions use the built-in screens
   bool RegionMap = false;      ///< regions use the style's pattern
   bool InkFromColor = false;
-  bool LightOnly = false;   ///< VTK's lights on a white material set the tone
-  bool ToneCurve = false;   ///< gamma and curve code compiled in
-  bool Edges = false;       ///< VTK draws the edges of this surface (its emix)
-  bool EdgeOpacity = false; ///< VTK's edge code fades the edges by edgeOpacity
-  bool Lit = false;         ///< VTK's lighting code ran (else the unlit colour)
-  bool Coverage = false;    ///< write the ink coverage, not colours (vector export)
+  bool BlackOnWhite = false; ///< black ink, white paper, no paper image
+  bool LightOnly = false;    ///< VTK's lights on a white material set the tone
+  bool ToneCurve = false;    ///< gamma and curve code compiled in
+  bool Edges = false;        ///< VTK draws the edges of this surface (its emix)
+  bool EdgeOpacity = false;  ///< VTK's edge code fades the edges by edgeOpacity
+  bool Lit = false;          ///< VTK's lighting code ran (else the unlit colour)
+  bool Coverage = false;     ///< write the ink coverage, not colours (vector export)
 
   bool operator==(const vtkHatchingShaderState& o) const;
   bool operator!=(const vtkHatchingShaderState& o) const { return !(*this == o); }

@@ -89,8 +89,15 @@ void vtkHatchingUniforms::Set(vtkShaderProgram* program, const Draw& draw)
   program->SetUniform4f("hatchPatternMatrix", matrix);
   program->SetUniform2f("hatchPatternOffset", offset);
   program->SetUniformf("hatchSharpness", static_cast<float>(style->GetSharpness()));
-  program->SetUniform3f("hatchInkColor", style->GetInkColor());
-  program->SetUniform3f("hatchPaperColor", style->GetPaperColor());
+  // (black ink on white paper compiles the colours in: HATCH_BLACK_ON_WHITE)
+  if (program->IsUniformUsed("hatchInkColor"))
+  {
+    program->SetUniform3f("hatchInkColor", style->GetInkColor());
+  }
+  if (program->IsUniformUsed("hatchPaperColor"))
+  {
+    program->SetUniform3f("hatchPaperColor", style->GetPaperColor());
+  }
   const int cellUnit = draw.Cells->GetCellDataUnit();
   if (cellUnit >= 0 && program->IsUniformUsed("hatchCellData"))
   {

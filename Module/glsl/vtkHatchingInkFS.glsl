@@ -31,7 +31,13 @@
     hatchPaperRGB *= hatchPaperTex.rgb;
     hatchPaper = max(hatchPaper, hatchPaperTex.a); // rough paper breaks the ink
 #endif
+#if defined(HATCH_BLACK_ON_WHITE)
+    // black ink on white paper (the style's default colours): the mix below, without
+    // reading the two colours per pixel (llvmpipe loads flat inputs per pixel quad)
+    gl_FragData[0].rgb = vec3(hatchPaper);
+#else
     gl_FragData[0].rgb = mix(hatchInk, hatchPaperRGB, hatchPaper);
+#endif
 #if defined(HATCH_EDGE_MIX)
     gl_FragData[0].rgb = mix(gl_FragData[0].rgb, edgeColor, HATCH_EDGE_MIX);
 #endif

@@ -205,6 +205,32 @@ float hatchOctaveThresholdWidth(float T, float a, float w)
 #endif
 }
 
+// Paper amount of an octave value T at ink coverage a under the antialiased threshold:
+// a ramp a pixel wide (w, T's change across the pixel), its centre moved where the
+// stroke is thinner than the ramp so that the pixels' mean is the coverage and a stroke
+// fading in starts from nothing (hatchRamp's end towards white; towards black
+// hatchOctaveBlack inks all, at a quarter of the cost of the other end's correction).
+// A halftone screen finer than two pixels fades to its box-filtered tone.
+// Twin: vtkHatching::OctaveRampAntialiased.
+float hatchOctaveRampAntialiased(float T, float a, float w)
+{
+  w = max(w, 1e-4);
+  float h = 0.5 * min(w, 1.0);
+  float e = a < h ? sqrt(4.0 * h * a) - h : a;
+  float paper = clamp(0.5 + (T - e) / w, 0.0, 1.0);
+#if defined(HATCH_HALFTONE)
+  paper = mix(paper, 1.0 - a, clamp(2.0 * w - 1.0, 0.0, 1.0));
+#endif
+  return paper;
+}
+
+// towards black all ink: at coverage c near 1 a ramp a pixel wide leaves paper at the top
+// of the octave values (the union's coverage stays below 1 there)
+float hatchOctaveBlack(float c)
+{
+  return clamp(100.0 * (1.0 - c), 0.0, 1.0);
+}
+
 // The change of a sampled pattern value T across one pixel: the length of its gradient,
 // so edges are one pixel wide in every direction. `valid` zeroes a direction in which
 // the neighbour pixel sampled another projection or octave (its difference would be
@@ -267,20 +293,10 @@ float hatchOctavePaperAtValid(vec2 st, vec4 o, float c, vec2 valid)
 #endif
 #endif
 #if defined(HATCH_THRESHOLD_ANTIALIASED)
-  // the ramp a pixel wide, its centre moved where the line is thinner than the ramp so
-  // that the pixels' mean is the coverage and a line fading in starts from nothing
-  // (hatchRamp's end towards white); towards black the fade below inks all
-  float h = 0.5 * min(w, 1.0);
-  float e = a < h ? sqrt(4.0 * h * a) - h : a;
-  float paper = clamp(0.5 + (T - e) / max(w, 1e-4), 0.0, 1.0);
-  // lines finer than two pixels cannot be drawn: their box-filtered tone instead
-  paper = mix(paper, 1.0 - a, clamp(2.0 * w - 1.0, 0.0, 1.0));
+  return hatchOctaveRampAntialiased(T, a, w) * hatchOctaveBlack(c);
 #else
-  float paper = hatchOctaveThresholdWidth(T, a, w);
+  return hatchOctaveThresholdWidth(T, a, w) * hatchOctaveBlack(c);
 #endif
-  // towards black all ink (the octave's coverage stays below 1 at c = 1, so its ramp
-  // would leave paper at the top of its triangle wave)
-  return paper * clamp(100.0 * (1.0 - c), 0.0, 1.0);
 #elif defined(HATCH_OCTAVE_LAYERS)
   // A sampled pattern (stroke map, dot or cross-hatch screen): both octaves and their
   // blend in one trilinear fetch of the octave layers, whose texels run over one tile
@@ -292,7 +308,11 @@ float hatchOctavePaperAtValid(vec2 st, vec4 o, float c, vec2 valid)
   float u = textureLod(hatchOctaveLayers,
     vec3(s * st, (o.y * float(HATCH_OCTAVE_ROWS - 1) + 0.5) / float(HATCH_OCTAVE_ROWS)), 0.0)
               .r;
+#if defined(HATCH_THRESHOLD_ANTIALIASED)
+  return hatchOctaveRampAntialiased(u, c, hatchOctaveSlope(u, valid)) * hatchOctaveBlack(c);
+#else
   return hatchOctaveThresholdWidth(u, c, hatchOctaveSlope(u, valid));
+#endif
 #else
   return 1.0; // a tonal art map: its levels take the octaves' place (not called)
 #endif

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Uniforms that change between frames rebuild neither shaders nor buffers nor the
-// pattern texture; only shader-affecting choices rebuild, and only pattern changes
-// upload. The picture still changes with every uniform.
+// pattern texture (but for the first change away from black ink on white paper, which
+// builds the shader once with the colours' mix, then kept); only shader-affecting
+// choices rebuild, and only pattern changes upload. The picture still changes with
+// every uniform.
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTestUtilities.h"
@@ -49,9 +51,16 @@ int TestHatchingUniforms(int, char*[])
     << scene.Mapper->GetShaderBuildCount() - builds << ", uploads "
     << scene.Mapper->GetPatternUploadCount() - uploads << ", mapper MTime "
     << (scene.Mapper->GetMTime() == mapperTime ? "unchanged" : "changed");
-  ok &= Check(scene.Mapper->GetShaderBuildCount() == builds &&
+  // (leaving black ink on white paper compiles the colours' mix in, once)
+  ok &= Check(scene.Mapper->GetShaderBuildCount() == builds + 1 &&
       scene.Mapper->GetPatternUploadCount() == uploads && scene.Mapper->GetMTime() == mapperTime,
     a.str());
+  style->SetInkColor(0.0, 0.0, 0.0);
+  style->SetPaperColor(1.0, 1.0, 1.0);
+  scene.Window->Render();
+  ok &= Check(scene.Mapper->GetShaderBuildCount() == builds + 1,
+    "back to black on white: the colours' mix kept, no build");
+  const int colourBuilds = scene.Mapper->GetShaderBuildCount();
 
   // the line screen is computed in the shader, the others are sampled: leaving it
   // builds the shader once; between sampled screens only the texture changes
@@ -59,7 +68,7 @@ int TestHatchingUniforms(int, char*[])
   scene.Window->Render();
   const int dotBuilds = scene.Mapper->GetShaderBuildCount();
   scene.Window->Render();
-  ok &= Check(dotBuilds > builds && scene.Mapper->GetShaderBuildCount() == dotBuilds &&
+  ok &= Check(dotBuilds > colourBuilds && scene.Mapper->GetShaderBuildCount() == dotBuilds &&
       scene.Mapper->GetPatternUploadCount() == uploads + 1,
     "line to dot screen: shaders built once, one upload");
   style->SetScreenToCrossHatch();

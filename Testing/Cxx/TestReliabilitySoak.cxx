@@ -6,7 +6,8 @@
 // a leak of 256 bytes per frame (1.15 MB over those 4,500 frames) fails. Resident memory
 // is reported and bounded loosely (4 MB): the allocator's arenas make it move in steps.
 // No GL error may be raised, and no shader may be rebuilt nor the pattern uploaded
-// again after the first frame. First each parameter is changed alone for 3 frames to
+// again after the first frame (the colours start other than black on white, so their mix
+// is compiled in from it). First each parameter is changed alone for 3 frames to
 // attribute shader rebuilds: the actor's colour (a vtkProperty) is reported, not
 // asserted, since VTK 9.1's vtkOpenGLPolyDataMapper regenerates shader source whenever
 // the actor's MTime changes.
@@ -105,6 +106,9 @@ int TestReliabilitySoak(int argc, char* argv[])
   vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(sphere->GetOutputPort(), 128, 128);
   vtkHatchingStyle* style = scene.Mapper->GetStyle();
   style->SetThresholdToCalibrated(); // so that the sharpness matters
+  // not black on white: the colours' mix is in the shader from the first frame (black
+  // ink on white paper builds it once when the colours first change)
+  style->SetInkColor(0.05, 0.0, 0.0);
   style->AddObserver(vtkCommand::WarningEvent, observer);
   style->AddObserver(vtkCommand::ErrorEvent, observer);
   scene.Mapper->AddObserver(vtkCommand::WarningEvent, observer);
