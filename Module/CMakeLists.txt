@@ -96,8 +96,9 @@ if (VTKHATCHING_USE_CHOLMOD AND VTKHATCHING_CHOLMOD_INCLUDE_DIR AND VTKHATCHING_
   vtk_module_link(vtkHatching::Hatching PRIVATE "${VTKHATCHING_CHOLMOD_LIBRARY}")
   vtk_module_definitions(vtkHatching::Hatching PRIVATE VTKHATCHING_HAS_CHOLMOD)
   # CHOLMOD's supernodal factorisation opens OpenMP regions of a fixed thread count; the
-  # filters let the runtime size them to OMP_NUM_THREADS and the machine's load
-  # (vtkHatchingSparse::DynamicThreads), which needs the OpenMP runtime CHOLMOD uses
+  # filters run them on the calling thread (vtkHatchingSparse::CallingThreadOnly), which
+  # needs the OpenMP runtime CHOLMOD uses, and look OpenBLAS's thread count up at run time
+  vtk_module_link(vtkHatching::Hatching PRIVATE ${CMAKE_DL_LIBS})
   find_package(OpenMP COMPONENTS CXX)
   if (OpenMP_CXX_FOUND)
     vtk_module_link(vtkHatching::Hatching PRIVATE $<BUILD_INTERFACE:OpenMP::OpenMP_CXX>)

@@ -618,7 +618,7 @@ JumpResult SolveWithIntegerJumps(double period, vtkIdType nPts, vtkIdType nOut,
   // rounded to whole periods, then the least squares in x alone with them held (the
   // uncut mesh: a pattern without the jumps' dense rows, factored in the order chosen
   // for the first, the jumps left out)
-  const vtkHatchingSparse::DynamicThreads threads;
+  const vtkHatchingSparse::CallingThreadOnly threads;
   Eigen::VectorXd held[2];
   std::vector<int> chosen;
   // the relaxed systems; the held ones are their blocks in x (the uncut mesh's system is
@@ -1389,7 +1389,7 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
   {
     // free jumps: one sparse Cholesky factorisation per coordinate, on one shared
     // analysis (of the cut mesh, which fills little)
-    const vtkHatchingSparse::DynamicThreads threads;
+    const vtkHatchingSparse::CallingThreadOnly threads;
     vtkHatchingSparse::LowFillCholesky<double> solver;
     vtkHatchingSparse::Quiet(solver);
     for (int fam = 0; fam < 2; ++fam)

@@ -31,39 +31,112 @@
 #ifdef VTKHATCHING_HAS_OPENMP
 #include <omp.h>
 #endif
+// OpenBLAS's thread count is looked up at run time (it is not what the module links)
+#if defined(VTKHATCHING_HAS_CHOLMOD) && defined(__has_include)
+#if __has_include(<dlfcn.h>)
+#include <dlfcn.h>
+#define VTKHATCHING_HAS_DLSYM 1
+#endif
+#endif
+#ifndef VTKHATCHING_HAS_DLSYM
+#define VTKHATCHING_HAS_DLSYM 0
+#endif
 
 namespace vtkHatchingSparse
 {
+#if VTKHATCHING_HAS_DLSYM
+/// A function of the BLAS loaded, or null: in the global scope, else in OpenBLAS's
+/// library or the system's BLAS when they are loaded already (into a Python process, for
+/// example, whose extension modules load privately)
+inline void* FindBlasFunction(const char* name)
+{
+  if (void* found = dlsym(RTLD_DEFAULT, name))
+  {
+    return found;
+  }
+  for (const char* library : { "libopenblas.so.0", "libblas.so.3" })
+  {
+    if (void* handle = dlopen(library, RTLD_LAZY | RTLD_NOLOAD))
+    {
+      void* found = dlsym(handle, name);
+      dlclose(handle); // (still loaded: CHOLMOD uses it)
+      if (found)
+      {
+        return found;
+      }
+    }
+  }
+  return nullptr;
+}
+#endif
+
 /**
- * While it lives, OpenMP regions opened by the calling thread get as many threads as the
- * runtime judges free: at most OMP_NUM_THREADS (or the cores), fewer on a loaded machine
- * (OpenMP's dynamic adjustment, a setting of the calling thread only, restored after).
- * Why: CHOLMOD's supernodal factorisation asks for a fixed number of threads (4 in
- * Debian's build, CHOLMOD_OMP_NUM_THREADS) in its many small parallel regions, whatever
- * OMP_NUM_THREADS says; where the cores are busy those threads wait and spin, which
- * costs the filters a fifth or more of their processor time without making them faster.
+ * While it lives, the factorisations run on the calling thread alone: OpenMP regions it
+ * opens get one thread (dynamic adjustment with a thread count of one, settings of the
+ * calling thread only), and OpenBLAS, where it is the BLAS loaded, uses one thread (a
+ * setting of the process, found at run time; other BLAS libraries are left as they are).
+ * Both are restored after.
+ * Why: on a surface mesh CHOLMOD's supernodes are small. Factoring the brain at 1 mm it
+ * opens about 200,000 OpenMP regions per factorisation, asking for a fixed number of
+ * threads (4 in Debian's build) whatever OMP_NUM_THREADS says, and makes as many BLAS
+ * calls of a few microseconds each. Extra threads there wait and spin between regions
+ * and calls: with OpenBLAS's two threads on a 2-core machine the two curvature filters
+ * took 1.6 times the processor time of one thread (6.6 s against 4.2 s on the brain at
+ * 1 mm) for 3% less wall-clock time.
  */
-class DynamicThreads
+class CallingThreadOnly
 {
 public:
+  CallingThreadOnly()
+  {
 #ifdef VTKHATCHING_HAS_OPENMP
-  DynamicThreads()
-    : Was(omp_get_dynamic())
-  {
+    this->Dynamic = omp_get_dynamic();
+    this->Threads = omp_get_max_threads();
     omp_set_dynamic(1);
+    omp_set_num_threads(1);
+#endif
+#if VTKHATCHING_HAS_DLSYM
+    using Get = int (*)();
+    this->SetBlasThreads =
+      reinterpret_cast<SetThreads>(FindBlasFunction("openblas_set_num_threads"));
+    const Get get = reinterpret_cast<Get>(FindBlasFunction("openblas_get_num_threads"));
+    if (this->SetBlasThreads && get)
+    {
+      this->BlasThreads = get();
+      this->SetBlasThreads(1);
+    }
+    else
+    {
+      this->SetBlasThreads = nullptr;
+    }
+#endif
   }
-  ~DynamicThreads()
+  ~CallingThreadOnly()
   {
-    omp_set_dynamic(this->Was);
+#ifdef VTKHATCHING_HAS_OPENMP
+    omp_set_num_threads(this->Threads);
+    omp_set_dynamic(this->Dynamic);
+#endif
+#if VTKHATCHING_HAS_DLSYM
+    if (this->SetBlasThreads)
+    {
+      this->SetBlasThreads(this->BlasThreads);
+    }
+#endif
   }
+  CallingThreadOnly(const CallingThreadOnly&) = delete;
+  CallingThreadOnly& operator=(const CallingThreadOnly&) = delete;
 
 private:
-  int Was;
-#else
-  DynamicThreads() = default;
+#ifdef VTKHATCHING_HAS_OPENMP
+  int Dynamic = 0;
+  int Threads = 1;
 #endif
-  DynamicThreads(const DynamicThreads&) = delete;
-  DynamicThreads& operator=(const DynamicThreads&) = delete;
+#if VTKHATCHING_HAS_DLSYM
+  using SetThreads = void (*)(int);
+  SetThreads SetBlasThreads = nullptr;
+  int BlasThreads = 1;
+#endif
 };
 
 #ifdef VTKHATCHING_HAS_CHOLMOD

@@ -482,10 +482,11 @@ bool SolveField(const std::vector<V3>& P, const std::vector<V3>& N, const std::v
   std::copy(outer.begin(), outer.end(), A.outerIndexPtr());
   std::copy(inner.begin(), inner.end(), A.innerIndexPtr());
   std::copy(values.begin(), values.end(), A.valuePtr());
-  const vtkHatchingSparse::DynamicThreads threads;
+  const vtkHatchingSparse::CallingThreadOnly threads;
   vtkHatchingSparse::Cholesky<Complex> solver;
   vtkHatchingSparse::Quiet(solver);
-  solver.compute(A);
+  solver.analyzePattern(A);
+  solver.factorize(A);
   if (solver.info() != Eigen::Success)
   {
     return false;
