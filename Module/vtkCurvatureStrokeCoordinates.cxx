@@ -615,98 +615,94 @@ JumpResult SolveWithIntegerJumps(double period, vtkIdType nPts, vtkIdType nOut,
     Qt.setFromTriplets(entries.begin(), entries.end());
   }
   // per coordinate: the least squares in (x, j) with the jumps free, then the jumps
-  // rounded to whole periods, then the least squares in x alone with them held (the
-  // uncut mesh: a pattern without the jumps' dense rows, factored in the order chosen
-  // for the first, the jumps left out)
+  // rounded to whole periods, then the least squares in x alone with them held. All four
+  // systems have one pattern, that of the relaxed ones, and one analysis: the held system
+  // is the relaxed one with the jumps' rows and columns those of the identity (zeros kept
+  // as entries) and the held jumps on the right-hand side: its factor is that of the
+  // uncut mesh's system in the same order with unit jumps interleaved (the zeros stay
+  // zeros). That saves the second analysis and a copy of the matrices.
   const vtkHatchingSparse::CallingThreadOnly threads;
+  vtkHatchingSparse::Cholesky<double> solver;
+  vtkHatchingSparse::Quiet(solver);
+  vtkHatchingSparse::Amalgamate(solver);
   Eigen::VectorXd held[2];
-  std::vector<int> chosen;
-  // the relaxed systems; the held ones are their blocks in x (the uncut mesh's system is
-  // St A St^T, and its right-hand side St (rhs - A Jt^T held))
   Eigen::SparseMatrix<double> relaxed[2];
   Eigen::VectorXd relaxedRhs[2];
+  for (int fam = 0; fam < 2; ++fam)
   {
-    vtkHatchingSparse::OrderedCholesky solver(false);
-    for (int fam = 0; fam < 2; ++fam)
+    relaxed[fam] = Qt * A[fam] * Qt.transpose();
+    relaxedRhs[fam] = Qt * rhs[fam];
+    const Eigen::SparseMatrix<double>& M = relaxed[fam];
+    if (fam == 0)
     {
-      relaxed[fam] = Qt * A[fam] * Qt.transpose();
-      relaxedRhs[fam] = Qt * rhs[fam];
-      const Eigen::SparseMatrix<double>& M = relaxed[fam];
-      const Eigen::VectorXd& b = relaxedRhs[fam];
-      if (fam == 0)
-      {
-        solver.analyzePattern(M);
-        chosen = solver.Order();
-      }
-      solver.factorize(M);
-      if (solver.info() != Eigen::Success)
-      {
-        return result;
-      }
-      const Eigen::VectorXd y = solver.solve(b);
-      if (solver.info() != Eigen::Success || !y.allFinite())
-      {
-        return result;
-      }
-      held[fam].resize(nJumps);
-      for (vtkIdType k = 0; k < nJumps; ++k)
-      {
-        held[fam][k] = period * std::floor(y[nFree + k] / period + 0.5);
-      }
+      solver.analyzePattern(M);
+    }
+    solver.factorize(M);
+    if (solver.info() != Eigen::Success)
+    {
+      return result;
+    }
+    const Eigen::VectorXd y = solver.solve(relaxedRhs[fam]);
+    if (solver.info() != Eigen::Success || !y.allFinite())
+    {
+      return result;
+    }
+    held[fam].resize(nJumps);
+    for (vtkIdType k = 0; k < nJumps; ++k)
+    {
+      held[fam][k] = period * std::floor(y[nFree + k] / period + 0.5);
     }
   }
   const Eigen::SparseMatrix<double> St = Qt.topRows(nFree);
   const Eigen::SparseMatrix<double> Jt = Qt.bottomRows(nJumps);
   Qt.resize(0, 0);
-  // the order of x: that of the first factorisation without the jumps (when it is told)
-  const bool given = static_cast<vtkIdType>(chosen.size()) == nAll;
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> permutation(nFree);
-  if (given)
-  {
-    int position = 0;
-    for (int index : chosen)
-    {
-      if (index < nFree)
-      {
-        permutation.indices()[index] = position++;
-      }
-    }
-  }
-  else
-  {
-    permutation.setIdentity();
-  }
-  vtkHatchingSparse::OrderedCholesky solver(given);
   std::vector<double> tied[2];
   for (int fam = 0; fam < 2; ++fam)
   {
-    const Eigen::VectorXd T = Jt.transpose() * held[fam];
-    const Eigen::SparseMatrix<double> M = relaxed[fam].topLeftCorner(nFree, nFree);
-    const Eigen::VectorXd b = relaxedRhs[fam].head(nFree) -
-      Eigen::SparseMatrix<double>(relaxed[fam].topRightCorner(nFree, nJumps)) * held[fam];
-    relaxed[fam].resize(0, 0);
-    Eigen::SparseMatrix<double> ordered;
-    ordered = M.selfadjointView<Eigen::Upper>().twistedBy(permutation);
-    if (fam == 0)
+    // the uncut mesh's system H x = b - B held, with B the block of x's rows in the
+    // jumps' columns, and held = held
+    Eigen::SparseMatrix<double>& M = relaxed[fam];
+    Eigen::VectorXd b = relaxedRhs[fam];
+    const int* outer = M.outerIndexPtr();
+    const int* inner = M.innerIndexPtr();
+    double* values = M.valuePtr();
+    for (Eigen::Index c = nFree; c < nAll; ++c)
     {
-      solver.analyzePattern(ordered);
+      for (int k = outer[c]; k < outer[c + 1]; ++k)
+      {
+        if (inner[k] < nFree)
+        {
+          b[inner[k]] -= values[k] * held[fam][c - nFree];
+        }
+      }
     }
-    solver.factorize(ordered);
+    for (Eigen::Index c = 0; c < nAll; ++c)
+    {
+      for (int k = outer[c]; k < outer[c + 1]; ++k)
+      {
+        if (c >= nFree || inner[k] >= nFree)
+        {
+          values[k] = inner[k] == c ? 1.0 : 0.0;
+        }
+      }
+    }
+    b.tail(nJumps) = held[fam];
+    solver.factorize(M);
     if (solver.info() != Eigen::Success)
     {
       return result;
     }
-    const Eigen::VectorXd x =
-      permutation.transpose() * Eigen::VectorXd(solver.solve(permutation * b));
-    const double bnorm = b.norm();
-    const double residual = bnorm > 0.0 ? (M * x - b).norm() / bnorm : 0.0;
+    const Eigen::VectorXd y = solver.solve(b);
+    const double bnorm = b.head(nFree).norm();
+    const double residual = bnorm > 0.0 ? (M * y - b).norm() / bnorm : 0.0;
     if (solver.info() != Eigen::Success || !std::isfinite(residual))
     {
       return result;
     }
     result.Residual = std::max(result.Residual, residual);
-    const Eigen::VectorXd all = St.transpose() * x + T;
+    const Eigen::VectorXd all = St.transpose() * y.head(nFree) + Jt.transpose() * held[fam];
     tied[fam].assign(all.data(), all.data() + nOut);
+    M.resize(0, 0);
   }
   solution[0].swap(tied[0]);
   solution[1].swap(tied[1]);

@@ -179,46 +179,28 @@ void Quiet(Solver&)
 #endif
 
 /**
- * The factorisation of a real symmetric positive definite matrix (as Cholesky<double>),
- * which tells the fill-reducing order it chose, or factors in the order given: a
- * matrix whose pattern contains another's can lend it its order (the other's indices
- * in the order they come), which saves that one the ordering. Without CHOLMOD the order
- * is not told (Order() is empty) and each factorisation orders its own.
+ * Lets CHOLMOD merge three times as many columns into a supernode as its defaults allow
+ * (a supernode of fewer than 12 columns always takes its child, of fewer than 48 or 144
+ * while at most 80% or 10% of the merged block is zero, else 5%). The factor holds more
+ * entries and flops, but has far fewer supernodes, and on a surface mesh the cost of a
+ * real factorisation is in its supernodes (an OpenMP region and a few BLAS calls each)
+ * as much as in its flops: the stroke coordinates' systems of the brain at 1 mm took
+ * 0.28 s to 0.30 s per factorisation instead of 0.37 s to 0.40 s. Not for the complex
+ * systems, whose four times the flops per entry outweigh that (the same time or more).
  */
+template <typename Solver>
+void Amalgamate(Solver& solver)
+{
 #ifdef VTKHATCHING_HAS_CHOLMOD
-class OrderedCholesky
-  : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Upper>
-{
-public:
-  /// natural: factor in the order given (the matrix is ordered already)
-  explicit OrderedCholesky(bool natural)
+  cholmod_common& common = solver.cholmod();
+  for (int k = 0; k < 3; ++k)
   {
-    this->cholmod().print = 0;
-    if (natural)
-    {
-      this->cholmod().nmethods = 1;
-      this->cholmod().method[0].ordering = CHOLMOD_NATURAL;
-    }
+    common.nrelax[k] *= 3;
   }
-  /// After analyzePattern: position k of the factor holds index Order()[k].
-  std::vector<int> Order() const
-  {
-    if (!this->m_cholmodFactor || !this->m_cholmodFactor->Perm)
-    {
-      return std::vector<int>();
-    }
-    const int* perm = static_cast<const int*>(this->m_cholmodFactor->Perm);
-    return std::vector<int>(perm, perm + this->m_cholmodFactor->n);
-  }
-};
 #else
-class OrderedCholesky : public Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper>
-{
-public:
-  explicit OrderedCholesky(bool) {}
-  std::vector<int> Order() const { return std::vector<int>(); }
-};
+  (void)solver;
 #endif
+}
 }
 
 #endif
