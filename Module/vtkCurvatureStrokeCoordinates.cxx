@@ -329,6 +329,97 @@ struct JumpResult
 };
 
 /**
+ * M = Qt A Qt^T for a symmetric A, with both halves stored and rows sorted in each
+ * column. Q = Qt^T is given as well (its columns are Qt's rows). With `patterned`, M
+ * already has the pattern of that product (computed for another A of the same pattern)
+ * and only its values are computed.
+ * Why not Eigen's two products: the product in one pass (each column of M gathered from
+ * the columns of A that Q sends to it, Gustavson's way), with the pattern kept for the
+ * second coordinate, takes the brain at 1 mm 0.085 s for both coordinates instead of
+ * 0.23 s, with the same values.
+ */
+void TripleProduct(const Eigen::SparseMatrix<double>& Qt, const Eigen::SparseMatrix<double>& Q,
+  const Eigen::SparseMatrix<double>& A, bool patterned, Eigen::SparseMatrix<double>& M)
+{
+  const int n = static_cast<int>(Qt.rows());
+  std::vector<double> work(static_cast<std::size_t>(n), 0.0);
+  std::vector<char> touched(static_cast<std::size_t>(n), 0);
+  std::vector<int> rows;
+  std::vector<int> outer;
+  std::vector<int> inner;
+  std::vector<double> values;
+  if (!patterned)
+  {
+    outer.assign(static_cast<std::size_t>(n) + 1, 0);
+    inner.reserve(static_cast<std::size_t>(A.nonZeros()) + 8 * static_cast<std::size_t>(n));
+    values.reserve(inner.capacity());
+  }
+  const int* qOuter = Q.outerIndexPtr();
+  const int* qInner = Q.innerIndexPtr();
+  const double* qValues = Q.valuePtr();
+  const int* aOuter = A.outerIndexPtr();
+  const int* aInner = A.innerIndexPtr();
+  const double* aValues = A.valuePtr();
+  const int* tOuter = Qt.outerIndexPtr();
+  const int* tInner = Qt.innerIndexPtr();
+  const double* tValues = Qt.valuePtr();
+  for (int s = 0; s < n; ++s)
+  {
+    // column s of M: sum over the points j that Q sends to s (weight beta), over the
+    // entries a of A's column j, of a beta times Qt's column of the entry's row
+    for (int p = qOuter[s]; p < qOuter[s + 1]; ++p)
+    {
+      const int j = qInner[p];
+      const double beta = qValues[p];
+      for (int k = aOuter[j]; k < aOuter[j + 1]; ++k)
+      {
+        const int i = aInner[k];
+        const double ab = aValues[k] * beta;
+        for (int t = tOuter[i]; t < tOuter[i + 1]; ++t)
+        {
+          const int r = tInner[t];
+          if (!patterned && !touched[r])
+          {
+            touched[r] = 1;
+            rows.push_back(r);
+          }
+          work[r] += ab * tValues[t];
+        }
+      }
+    }
+    if (patterned)
+    {
+      double* mValues = M.valuePtr();
+      const int* mInner = M.innerIndexPtr();
+      for (int k = M.outerIndexPtr()[s]; k < M.outerIndexPtr()[s + 1]; ++k)
+      {
+        mValues[k] = work[mInner[k]];
+        work[mInner[k]] = 0.0;
+      }
+      continue;
+    }
+    std::sort(rows.begin(), rows.end());
+    for (int r : rows)
+    {
+      inner.push_back(r);
+      values.push_back(work[r]);
+      work[r] = 0.0;
+      touched[r] = 0;
+    }
+    rows.clear();
+    outer[s + 1] = static_cast<int>(inner.size());
+  }
+  if (!patterned)
+  {
+    M.resize(n, n);
+    M.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+    std::copy(outer.begin(), outer.end(), M.outerIndexPtr());
+    std::copy(inner.begin(), inner.end(), M.innerIndexPtr());
+    std::copy(values.begin(), values.end(), M.valuePtr());
+  }
+}
+
+/**
  * The coordinates with every seam curve's jump a multiple of `period` (see
  * RequestData), into `solution`; left as they are when a factorisation fails.
  */
@@ -628,9 +719,14 @@ JumpResult SolveWithIntegerJumps(double period, vtkIdType nPts, vtkIdType nOut,
   Eigen::VectorXd held[2];
   Eigen::SparseMatrix<double> relaxed[2];
   Eigen::VectorXd relaxedRhs[2];
+  const Eigen::SparseMatrix<double> Q = Qt.transpose();
   for (int fam = 0; fam < 2; ++fam)
   {
-    relaxed[fam] = Qt * A[fam] * Qt.transpose();
+    if (fam == 1)
+    {
+      relaxed[1] = relaxed[0]; // the pattern
+    }
+    TripleProduct(Qt, Q, A[fam], fam == 1, relaxed[fam]);
     relaxedRhs[fam] = Qt * rhs[fam];
     const Eigen::SparseMatrix<double>& M = relaxed[fam];
     if (fam == 0)
