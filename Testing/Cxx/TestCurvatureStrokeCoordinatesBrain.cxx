@@ -16,12 +16,13 @@
 // the jumps of u and v are within 0.02 periods of a whole multiple of the filter's
 // (default) period, and on all but 0.1% of the seam edges within 1e-3, with no seam
 // conflict (vtkHatchingTest::SeamJumps);
-// the processor time of
-// the two filters below 3 s at 2 mm and 30 s at 1 mm (bounds for gross regressions on a
-// shared machine; the figures are printed); the field has fewer singular triangles per
-// unit area than the earlier field (LocalSmoothing of 8 passes, what the gallery used)
-// on the same mesh, both counted as line fields, and at 2 mm at most half as many. Wall-clock times
-// are printed too. Without mricron-data the test reports skipped (exit 125).
+// the processor time of the two filters below 1.5 s at 2 mm and 8 s at 1 mm (the
+// targets are 1 s and 4 s; these bounds leave room for a shared machine and catch
+// factorisations that spin extra threads, which took up to 1.7 s and 8.3 s; the figures
+// are printed); the field has fewer singular triangles per unit area than the earlier
+// field (LocalSmoothing of 8 passes, what the gallery used) on the same mesh, both
+// counted as line fields, and at 2 mm at most half as many. Wall-clock times are printed
+// too. Without mricron-data the test reports skipped (exit 125).
 #include "vtkCurvatureStrokeCoordinates.h"
 #include "vtkHatchingTestUtilities.h"
 #include "vtkPrincipalCurvatureDirections.h"
@@ -171,7 +172,7 @@ int TestCurvatureStrokeCoordinatesBrain(int, char*[])
   }
   bool ok = true;
   const int factors[2] = { 2, 1 };
-  const double limits[2] = { 3.0, 30.0 };
+  const double limits[2] = { 1.5, 8.0 };
   for (int r = 0; r < 2; ++r)
   {
     const std::string what = factors[r] == 2 ? "2 mm" : "1 mm";
