@@ -1329,12 +1329,19 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
   // with g and a swapped. A large alpha keeps the level lines on the field where it
   // is not a gradient and lets the spacing give instead. Slivers use the edge form
   // of the same fit instead (bounded weights).
-  auto assemble = [&](double alpha, int fam, Eigen::SparseMatrix<double>& A, Eigen::VectorXd& rhs)
+  // Both coordinates in one pass (their systems share the pattern and each entry's slot):
+  // the same sums in the same order as one pass per coordinate.
+  auto assemble = [&](double alpha, Eigen::SparseMatrix<double>* A, Eigen::VectorXd* rhs)
   {
-    std::vector<double> diag(static_cast<std::size_t>(nOut), 0.0);
-    double* values = A.valuePtr();
-    std::fill(values, values + A.nonZeros(), 0.0);
-    rhs.setZero(nOut);
+    std::vector<double> diag[2];
+    double* values[2];
+    for (int fam = 0; fam < 2; ++fam)
+    {
+      diag[fam].assign(static_cast<std::size_t>(nOut), 0.0);
+      values[fam] = A[fam].valuePtr();
+      std::fill(values[fam], values[fam] + A[fam].nonZeros(), 0.0);
+      rhs[fam].setZero(nOut);
+    }
     for (vtkIdType f = 0; f < nTris; ++f)
     {
       const auto& t = tris[f];
@@ -1342,8 +1349,9 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
       const V3 d = faceD[f];
       const bool directed = Norm(d) > 0.5;
       const V3 c = Cross(n, d);
-      const V3& g = fam == 0 ? d : c;     // grows along
-      const V3& along = fam == 0 ? c : d; // constant along
+      // per coordinate: the direction it grows along, the one it is constant along
+      const V3* g[2] = { &d, &c };
+      const V3* along[2] = { &c, &d };
       const V3 e[3] = { P[t[2]] - P[t[1]], P[t[0]] - P[t[2]], P[t[1]] - P[t[0]] };
       const double area = 0.5 * Norm(Cross(e[2], P[t[2]] - P[t[0]]));
       const double lengths = Dot(e[0], e[0]) + Dot(e[1], e[1]) + Dot(e[2], e[2]);
@@ -1353,29 +1361,40 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
       {
         // the gradient G of the linear coordinate: area (alpha (G.a)^2 + (G.g - 1)^2),
         // or area |G|^2 (smooth interpolation) without a direction
-        double gg[3], aa[3];
+        double gg[2][3], aa[2][3];
         V3 grad[3];
         for (int k = 0; k < 3; ++k)
         {
           grad[k] = (0.5 / area) * Cross(n, e[k]); // of the barycentric coordinate k
-          gg[k] = Dot(grad[k], g);
-          aa[k] = Dot(grad[k], along);
+          for (int fam = 0; fam < 2; ++fam)
+          {
+            gg[fam][k] = Dot(grad[k], *g[fam]);
+            aa[fam][k] = Dot(grad[k], *along[fam]);
+          }
         }
         for (int i = 0; i < 3; ++i)
         {
           const vtkIdType I = cornerPoint[3 * f + i];
-          rhs[I] += directed ? area * gg[i] : 0.0;
+          for (int fam = 0; fam < 2; ++fam)
+          {
+            rhs[fam][I] += directed ? area * gg[fam][i] : 0.0;
+          }
           for (int j = 0; j < 3; ++j)
           {
-            const double k = directed ? area * (alpha * aa[i] * aa[j] + gg[i] * gg[j])
-                                      : area * Dot(grad[i], grad[j]);
-            if (i == j)
+            const int at = i == j ? -1 : slot(I, cornerPoint[3 * f + j]);
+            for (int fam = 0; fam < 2; ++fam)
             {
-              diag[I] += k;
-            }
-            else
-            {
-              values[slot(I, cornerPoint[3 * f + j])] += k;
+              const double k = directed
+                ? area * (alpha * aa[fam][i] * aa[fam][j] + gg[fam][i] * gg[fam][j])
+                : area * Dot(grad[i], grad[j]);
+              if (i == j)
+              {
+                diag[fam][I] += k;
+              }
+              else
+              {
+                values[fam][at] += k;
+              }
             }
           }
         }
@@ -1388,30 +1407,43 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
         const int l = (k + 1) % 3;
         const vtkIdType I = cornerPoint[3 * f + k];
         const vtkIdType J = cornerPoint[3 * f + l];
+        const int ij = slot(I, J);
+        const int ji = slot(J, I);
         const V3 edge = P[t[l]] - P[t[k]];
-        const double target = Dot(g, edge); // zero without a direction
-        const double cosine = Dot(Normalized(edge), along);
-        const double w = 1.0 + (alpha - 1.0) * cosine * cosine;
-        diag[I] += w;
-        diag[J] += w;
-        values[slot(I, J)] -= w;
-        values[slot(J, I)] -= w;
-        rhs[I] -= w * target;
-        rhs[J] += w * target;
+        for (int fam = 0; fam < 2; ++fam)
+        {
+          const double target = Dot(*g[fam], edge); // zero without a direction
+          const double cosine = Dot(Normalized(edge), *along[fam]);
+          const double w = 1.0 + (alpha - 1.0) * cosine * cosine;
+          diag[fam][I] += w;
+          diag[fam][J] += w;
+          values[fam][ij] -= w;
+          values[fam][ji] -= w;
+          rhs[fam][I] -= w * target;
+          rhs[fam][J] += w * target;
+        }
       }
     }
     // each piece of the cut mesh leaves its coordinate free up to a constant: a tiny
     // pull towards 0 (relative to the mean diagonal) makes the system definite; points
     // no triangle uses get 1 on the diagonal (their value stays 0)
-    double mean = 0.0;
-    for (double value : diag)
+    double mean[2] = { 0.0, 0.0 };
+    for (int fam = 0; fam < 2; ++fam)
     {
-      mean += value;
+      for (double value : diag[fam])
+      {
+        mean[fam] += value;
+      }
+      mean[fam] /= static_cast<double>(std::max<vtkIdType>(1, nOut));
     }
-    mean /= static_cast<double>(std::max<vtkIdType>(1, nOut));
     for (vtkIdType i = 0; i < nOut; ++i)
     {
-      values[slot(i, i)] += diag[i] > 0.0 ? diag[i] + RegularizationWeight * mean : 1.0;
+      const int at = slot(i, i);
+      for (int fam = 0; fam < 2; ++fam)
+      {
+        values[fam][at] +=
+          diag[fam][i] > 0.0 ? diag[fam][i] + RegularizationWeight * mean[fam] : 1.0;
+      }
     }
   };
   // the two least-squares systems, on the pattern of the cut mesh
@@ -1424,9 +1456,9 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
     A[fam].resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
     std::copy(outer.begin(), outer.end(), A[fam].outerIndexPtr());
     std::copy(inner.begin(), inner.end(), A[fam].innerIndexPtr());
-    assemble(this->DirectionWeight, fam, A[fam], rhs[fam]);
     solution[fam].assign(static_cast<std::size_t>(nOut), 0.0);
   }
+  assemble(this->DirectionWeight, A, rhs);
 
   // Whole periods across the seams (as in mixed-integer quadrangulation, Bommes et al.
   // 2009): across a seam the two sides' coordinates satisfy x1 = sigma x0 + j (sigma -1
