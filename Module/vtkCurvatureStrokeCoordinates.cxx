@@ -896,6 +896,8 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
   // triangles, with the input cell each comes from
   std::vector<std::array<vtkIdType, 3>> tris;
   std::vector<vtkIdType> source;
+  tris.reserve(static_cast<std::size_t>(input->GetNumberOfPolys()));
+  source.reserve(tris.capacity());
   vtkIdType skipped = 0;
   auto addTriangle = [&](vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType cell)
   {
@@ -1026,6 +1028,7 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
     }
   }
   std::vector<InteriorEdge> interior;
+  interior.reserve(edges.size() / 2 + 1);
   // the interior edges of each triangle, -1 for the others
   std::vector<vtkIdType> faceEdges(static_cast<std::size_t>(3 * nTris), -1);
   // edges of the cut graph that are never removed: boundary and non-manifold edges
