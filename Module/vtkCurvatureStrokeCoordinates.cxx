@@ -755,8 +755,8 @@ JumpResult SolveWithIntegerJumps(double period, vtkIdType nPts, vtkIdType nOut,
   std::vector<double> tied[2];
   for (int fam = 0; fam < 2; ++fam)
   {
-    // the uncut mesh's system H x = b - B held, with B the block of x's rows in the
-    // jumps' columns, and held = held
+    // the uncut mesh's system H x = b_x - B held (B: the x rows of the jumps' columns),
+    // its jumps' rows j = held
     Eigen::SparseMatrix<double>& M = relaxed[fam];
     Eigen::VectorXd b = relaxedRhs[fam];
     const int* outer = M.outerIndexPtr();
