@@ -329,6 +329,97 @@ struct JumpResult
 };
 
 /**
+ * M = Qt A Qt^T for a symmetric A, with both halves stored and rows sorted in each
+ * column. Q = Qt^T is given as well (its columns are Qt's rows). With `patterned`, M
+ * already has the pattern of that product (computed for another A of the same pattern)
+ * and only its values are computed.
+ * Why not Eigen's two products: the product in one pass (each column of M gathered from
+ * the columns of A that Q sends to it, Gustavson's way), with the pattern kept for the
+ * second coordinate, takes the brain at 1 mm 0.085 s for both coordinates instead of
+ * 0.23 s, with the same values.
+ */
+void TripleProduct(const Eigen::SparseMatrix<double>& Qt, const Eigen::SparseMatrix<double>& Q,
+  const Eigen::SparseMatrix<double>& A, bool patterned, Eigen::SparseMatrix<double>& M)
+{
+  const int n = static_cast<int>(Qt.rows());
+  std::vector<double> work(static_cast<std::size_t>(n), 0.0);
+  std::vector<char> touched(static_cast<std::size_t>(n), 0);
+  std::vector<int> rows;
+  std::vector<int> outer;
+  std::vector<int> inner;
+  std::vector<double> values;
+  if (!patterned)
+  {
+    outer.assign(static_cast<std::size_t>(n) + 1, 0);
+    inner.reserve(static_cast<std::size_t>(A.nonZeros()) + 8 * static_cast<std::size_t>(n));
+    values.reserve(inner.capacity());
+  }
+  const int* qOuter = Q.outerIndexPtr();
+  const int* qInner = Q.innerIndexPtr();
+  const double* qValues = Q.valuePtr();
+  const int* aOuter = A.outerIndexPtr();
+  const int* aInner = A.innerIndexPtr();
+  const double* aValues = A.valuePtr();
+  const int* tOuter = Qt.outerIndexPtr();
+  const int* tInner = Qt.innerIndexPtr();
+  const double* tValues = Qt.valuePtr();
+  for (int s = 0; s < n; ++s)
+  {
+    // column s of M: sum over the points j that Q sends to s (weight beta), over the
+    // entries a of A's column j, of a beta times Qt's column of the entry's row
+    for (int p = qOuter[s]; p < qOuter[s + 1]; ++p)
+    {
+      const int j = qInner[p];
+      const double beta = qValues[p];
+      for (int k = aOuter[j]; k < aOuter[j + 1]; ++k)
+      {
+        const int i = aInner[k];
+        const double ab = aValues[k] * beta;
+        for (int t = tOuter[i]; t < tOuter[i + 1]; ++t)
+        {
+          const int r = tInner[t];
+          if (!patterned && !touched[r])
+          {
+            touched[r] = 1;
+            rows.push_back(r);
+          }
+          work[r] += ab * tValues[t];
+        }
+      }
+    }
+    if (patterned)
+    {
+      double* mValues = M.valuePtr();
+      const int* mInner = M.innerIndexPtr();
+      for (int k = M.outerIndexPtr()[s]; k < M.outerIndexPtr()[s + 1]; ++k)
+      {
+        mValues[k] = work[mInner[k]];
+        work[mInner[k]] = 0.0;
+      }
+      continue;
+    }
+    std::sort(rows.begin(), rows.end());
+    for (int r : rows)
+    {
+      inner.push_back(r);
+      values.push_back(work[r]);
+      work[r] = 0.0;
+      touched[r] = 0;
+    }
+    rows.clear();
+    outer[s + 1] = static_cast<int>(inner.size());
+  }
+  if (!patterned)
+  {
+    M.resize(n, n);
+    M.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+    std::copy(outer.begin(), outer.end(), M.outerIndexPtr());
+    std::copy(inner.begin(), inner.end(), M.innerIndexPtr());
+    std::copy(values.begin(), values.end(), M.valuePtr());
+  }
+}
+
+/**
  * The coordinates with every seam curve's jump a multiple of `period` (see
  * RequestData), into `solution`; left as they are when a factorisation fails.
  */
@@ -615,98 +706,99 @@ JumpResult SolveWithIntegerJumps(double period, vtkIdType nPts, vtkIdType nOut,
     Qt.setFromTriplets(entries.begin(), entries.end());
   }
   // per coordinate: the least squares in (x, j) with the jumps free, then the jumps
-  // rounded to whole periods, then the least squares in x alone with them held (the
-  // uncut mesh: a pattern without the jumps' dense rows, factored in the order chosen
-  // for the first, the jumps left out)
-  const vtkHatchingSparse::DynamicThreads threads;
+  // rounded to whole periods, then the least squares in x alone with them held. All four
+  // systems have one pattern, that of the relaxed ones, and one analysis: the held system
+  // is the relaxed one with the jumps' rows and columns those of the identity (zeros kept
+  // as entries) and the held jumps on the right-hand side: its factor is that of the
+  // uncut mesh's system in the same order with unit jumps interleaved (the zeros stay
+  // zeros). That saves the second analysis and a copy of the matrices.
+  const vtkHatchingSparse::CallingThreadOnly threads;
+  vtkHatchingSparse::Cholesky<double> solver;
+  vtkHatchingSparse::Quiet(solver);
+  vtkHatchingSparse::Amalgamate(solver);
   Eigen::VectorXd held[2];
-  std::vector<int> chosen;
-  // the relaxed systems; the held ones are their blocks in x (the uncut mesh's system is
-  // St A St^T, and its right-hand side St (rhs - A Jt^T held))
   Eigen::SparseMatrix<double> relaxed[2];
   Eigen::VectorXd relaxedRhs[2];
+  const Eigen::SparseMatrix<double> Q = Qt.transpose();
+  for (int fam = 0; fam < 2; ++fam)
   {
-    vtkHatchingSparse::OrderedCholesky solver(false);
-    for (int fam = 0; fam < 2; ++fam)
+    if (fam == 1)
     {
-      relaxed[fam] = Qt * A[fam] * Qt.transpose();
-      relaxedRhs[fam] = Qt * rhs[fam];
-      const Eigen::SparseMatrix<double>& M = relaxed[fam];
-      const Eigen::VectorXd& b = relaxedRhs[fam];
-      if (fam == 0)
-      {
-        solver.analyzePattern(M);
-        chosen = solver.Order();
-      }
-      solver.factorize(M);
-      if (solver.info() != Eigen::Success)
-      {
-        return result;
-      }
-      const Eigen::VectorXd y = solver.solve(b);
-      if (solver.info() != Eigen::Success || !y.allFinite())
-      {
-        return result;
-      }
-      held[fam].resize(nJumps);
-      for (vtkIdType k = 0; k < nJumps; ++k)
-      {
-        held[fam][k] = period * std::floor(y[nFree + k] / period + 0.5);
-      }
+      relaxed[1] = relaxed[0]; // the pattern
+    }
+    TripleProduct(Qt, Q, A[fam], fam == 1, relaxed[fam]);
+    relaxedRhs[fam] = Qt * rhs[fam];
+    const Eigen::SparseMatrix<double>& M = relaxed[fam];
+    if (fam == 0)
+    {
+      solver.analyzePattern(M);
+    }
+    solver.factorize(M);
+    if (solver.info() != Eigen::Success)
+    {
+      return result;
+    }
+    const Eigen::VectorXd y = solver.solve(relaxedRhs[fam]);
+    if (solver.info() != Eigen::Success || !y.allFinite())
+    {
+      return result;
+    }
+    held[fam].resize(nJumps);
+    for (vtkIdType k = 0; k < nJumps; ++k)
+    {
+      held[fam][k] = period * std::floor(y[nFree + k] / period + 0.5);
     }
   }
   const Eigen::SparseMatrix<double> St = Qt.topRows(nFree);
   const Eigen::SparseMatrix<double> Jt = Qt.bottomRows(nJumps);
   Qt.resize(0, 0);
-  // the order of x: that of the first factorisation without the jumps (when it is told)
-  const bool given = static_cast<vtkIdType>(chosen.size()) == nAll;
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> permutation(nFree);
-  if (given)
-  {
-    int position = 0;
-    for (int index : chosen)
-    {
-      if (index < nFree)
-      {
-        permutation.indices()[index] = position++;
-      }
-    }
-  }
-  else
-  {
-    permutation.setIdentity();
-  }
-  vtkHatchingSparse::OrderedCholesky solver(given);
   std::vector<double> tied[2];
   for (int fam = 0; fam < 2; ++fam)
   {
-    const Eigen::VectorXd T = Jt.transpose() * held[fam];
-    const Eigen::SparseMatrix<double> M = relaxed[fam].topLeftCorner(nFree, nFree);
-    const Eigen::VectorXd b = relaxedRhs[fam].head(nFree) -
-      Eigen::SparseMatrix<double>(relaxed[fam].topRightCorner(nFree, nJumps)) * held[fam];
-    relaxed[fam].resize(0, 0);
-    Eigen::SparseMatrix<double> ordered;
-    ordered = M.selfadjointView<Eigen::Upper>().twistedBy(permutation);
-    if (fam == 0)
+    // the uncut mesh's system H x = b_x - B held (B: the x rows of the jumps' columns),
+    // its jumps' rows j = held
+    Eigen::SparseMatrix<double>& M = relaxed[fam];
+    Eigen::VectorXd b = relaxedRhs[fam];
+    const int* outer = M.outerIndexPtr();
+    const int* inner = M.innerIndexPtr();
+    double* values = M.valuePtr();
+    for (Eigen::Index c = nFree; c < nAll; ++c)
     {
-      solver.analyzePattern(ordered);
+      for (int k = outer[c]; k < outer[c + 1]; ++k)
+      {
+        if (inner[k] < nFree)
+        {
+          b[inner[k]] -= values[k] * held[fam][c - nFree];
+        }
+      }
     }
-    solver.factorize(ordered);
+    for (Eigen::Index c = 0; c < nAll; ++c)
+    {
+      for (int k = outer[c]; k < outer[c + 1]; ++k)
+      {
+        if (c >= nFree || inner[k] >= nFree)
+        {
+          values[k] = inner[k] == c ? 1.0 : 0.0;
+        }
+      }
+    }
+    b.tail(nJumps) = held[fam];
+    solver.factorize(M);
     if (solver.info() != Eigen::Success)
     {
       return result;
     }
-    const Eigen::VectorXd x =
-      permutation.transpose() * Eigen::VectorXd(solver.solve(permutation * b));
-    const double bnorm = b.norm();
-    const double residual = bnorm > 0.0 ? (M * x - b).norm() / bnorm : 0.0;
+    const Eigen::VectorXd y = solver.solve(b);
+    const double bnorm = b.head(nFree).norm();
+    const double residual = bnorm > 0.0 ? (M * y - b).norm() / bnorm : 0.0;
     if (solver.info() != Eigen::Success || !std::isfinite(residual))
     {
       return result;
     }
     result.Residual = std::max(result.Residual, residual);
-    const Eigen::VectorXd all = St.transpose() * x + T;
+    const Eigen::VectorXd all = St.transpose() * y.head(nFree) + Jt.transpose() * held[fam];
     tied[fam].assign(all.data(), all.data() + nOut);
+    M.resize(0, 0);
   }
   solution[0].swap(tied[0]);
   solution[1].swap(tied[1]);
@@ -804,6 +896,8 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
   // triangles, with the input cell each comes from
   std::vector<std::array<vtkIdType, 3>> tris;
   std::vector<vtkIdType> source;
+  tris.reserve(static_cast<std::size_t>(input->GetNumberOfPolys()));
+  source.reserve(tris.capacity());
   vtkIdType skipped = 0;
   auto addTriangle = [&](vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType cell)
   {
@@ -934,6 +1028,7 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
     }
   }
   std::vector<InteriorEdge> interior;
+  interior.reserve(edges.size() / 2 + 1);
   // the interior edges of each triangle, -1 for the others
   std::vector<vtkIdType> faceEdges(static_cast<std::size_t>(3 * nTris), -1);
   // edges of the cut graph that are never removed: boundary and non-manifold edges
@@ -1237,12 +1332,19 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
   // with g and a swapped. A large alpha keeps the level lines on the field where it
   // is not a gradient and lets the spacing give instead. Slivers use the edge form
   // of the same fit instead (bounded weights).
-  auto assemble = [&](double alpha, int fam, Eigen::SparseMatrix<double>& A, Eigen::VectorXd& rhs)
+  // Both coordinates in one pass (their systems share the pattern and each entry's slot):
+  // the same sums in the same order as one pass per coordinate.
+  auto assemble = [&](double alpha, Eigen::SparseMatrix<double>* A, Eigen::VectorXd* rhs)
   {
-    std::vector<double> diag(static_cast<std::size_t>(nOut), 0.0);
-    double* values = A.valuePtr();
-    std::fill(values, values + A.nonZeros(), 0.0);
-    rhs.setZero(nOut);
+    std::vector<double> diag[2];
+    double* values[2];
+    for (int fam = 0; fam < 2; ++fam)
+    {
+      diag[fam].assign(static_cast<std::size_t>(nOut), 0.0);
+      values[fam] = A[fam].valuePtr();
+      std::fill(values[fam], values[fam] + A[fam].nonZeros(), 0.0);
+      rhs[fam].setZero(nOut);
+    }
     for (vtkIdType f = 0; f < nTris; ++f)
     {
       const auto& t = tris[f];
@@ -1250,8 +1352,9 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
       const V3 d = faceD[f];
       const bool directed = Norm(d) > 0.5;
       const V3 c = Cross(n, d);
-      const V3& g = fam == 0 ? d : c;     // grows along
-      const V3& along = fam == 0 ? c : d; // constant along
+      // per coordinate: the direction it grows along, the one it is constant along
+      const V3* g[2] = { &d, &c };
+      const V3* along[2] = { &c, &d };
       const V3 e[3] = { P[t[2]] - P[t[1]], P[t[0]] - P[t[2]], P[t[1]] - P[t[0]] };
       const double area = 0.5 * Norm(Cross(e[2], P[t[2]] - P[t[0]]));
       const double lengths = Dot(e[0], e[0]) + Dot(e[1], e[1]) + Dot(e[2], e[2]);
@@ -1261,29 +1364,40 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
       {
         // the gradient G of the linear coordinate: area (alpha (G.a)^2 + (G.g - 1)^2),
         // or area |G|^2 (smooth interpolation) without a direction
-        double gg[3], aa[3];
+        double gg[2][3], aa[2][3];
         V3 grad[3];
         for (int k = 0; k < 3; ++k)
         {
           grad[k] = (0.5 / area) * Cross(n, e[k]); // of the barycentric coordinate k
-          gg[k] = Dot(grad[k], g);
-          aa[k] = Dot(grad[k], along);
+          for (int fam = 0; fam < 2; ++fam)
+          {
+            gg[fam][k] = Dot(grad[k], *g[fam]);
+            aa[fam][k] = Dot(grad[k], *along[fam]);
+          }
         }
         for (int i = 0; i < 3; ++i)
         {
           const vtkIdType I = cornerPoint[3 * f + i];
-          rhs[I] += directed ? area * gg[i] : 0.0;
+          for (int fam = 0; fam < 2; ++fam)
+          {
+            rhs[fam][I] += directed ? area * gg[fam][i] : 0.0;
+          }
           for (int j = 0; j < 3; ++j)
           {
-            const double k = directed ? area * (alpha * aa[i] * aa[j] + gg[i] * gg[j])
-                                      : area * Dot(grad[i], grad[j]);
-            if (i == j)
+            const int at = i == j ? -1 : slot(I, cornerPoint[3 * f + j]);
+            for (int fam = 0; fam < 2; ++fam)
             {
-              diag[I] += k;
-            }
-            else
-            {
-              values[slot(I, cornerPoint[3 * f + j])] += k;
+              const double k = directed
+                ? area * (alpha * aa[fam][i] * aa[fam][j] + gg[fam][i] * gg[fam][j])
+                : area * Dot(grad[i], grad[j]);
+              if (i == j)
+              {
+                diag[fam][I] += k;
+              }
+              else
+              {
+                values[fam][at] += k;
+              }
             }
           }
         }
@@ -1296,30 +1410,43 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
         const int l = (k + 1) % 3;
         const vtkIdType I = cornerPoint[3 * f + k];
         const vtkIdType J = cornerPoint[3 * f + l];
+        const int ij = slot(I, J);
+        const int ji = slot(J, I);
         const V3 edge = P[t[l]] - P[t[k]];
-        const double target = Dot(g, edge); // zero without a direction
-        const double cosine = Dot(Normalized(edge), along);
-        const double w = 1.0 + (alpha - 1.0) * cosine * cosine;
-        diag[I] += w;
-        diag[J] += w;
-        values[slot(I, J)] -= w;
-        values[slot(J, I)] -= w;
-        rhs[I] -= w * target;
-        rhs[J] += w * target;
+        for (int fam = 0; fam < 2; ++fam)
+        {
+          const double target = Dot(*g[fam], edge); // zero without a direction
+          const double cosine = Dot(Normalized(edge), *along[fam]);
+          const double w = 1.0 + (alpha - 1.0) * cosine * cosine;
+          diag[fam][I] += w;
+          diag[fam][J] += w;
+          values[fam][ij] -= w;
+          values[fam][ji] -= w;
+          rhs[fam][I] -= w * target;
+          rhs[fam][J] += w * target;
+        }
       }
     }
     // each piece of the cut mesh leaves its coordinate free up to a constant: a tiny
     // pull towards 0 (relative to the mean diagonal) makes the system definite; points
     // no triangle uses get 1 on the diagonal (their value stays 0)
-    double mean = 0.0;
-    for (double value : diag)
+    double mean[2] = { 0.0, 0.0 };
+    for (int fam = 0; fam < 2; ++fam)
     {
-      mean += value;
+      for (double value : diag[fam])
+      {
+        mean[fam] += value;
+      }
+      mean[fam] /= static_cast<double>(std::max<vtkIdType>(1, nOut));
     }
-    mean /= static_cast<double>(std::max<vtkIdType>(1, nOut));
     for (vtkIdType i = 0; i < nOut; ++i)
     {
-      values[slot(i, i)] += diag[i] > 0.0 ? diag[i] + RegularizationWeight * mean : 1.0;
+      const int at = slot(i, i);
+      for (int fam = 0; fam < 2; ++fam)
+      {
+        values[fam][at] +=
+          diag[fam][i] > 0.0 ? diag[fam][i] + RegularizationWeight * mean[fam] : 1.0;
+      }
     }
   };
   // the two least-squares systems, on the pattern of the cut mesh
@@ -1332,9 +1459,9 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
     A[fam].resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
     std::copy(outer.begin(), outer.end(), A[fam].outerIndexPtr());
     std::copy(inner.begin(), inner.end(), A[fam].innerIndexPtr());
-    assemble(this->DirectionWeight, fam, A[fam], rhs[fam]);
     solution[fam].assign(static_cast<std::size_t>(nOut), 0.0);
   }
+  assemble(this->DirectionWeight, A, rhs);
 
   // Whole periods across the seams (as in mixed-integer quadrangulation, Bommes et al.
   // 2009): across a seam the two sides' coordinates satisfy x1 = sigma x0 + j (sigma -1
@@ -1389,7 +1516,7 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
   {
     // free jumps: one sparse Cholesky factorisation per coordinate, on one shared
     // analysis (of the cut mesh, which fills little)
-    const vtkHatchingSparse::DynamicThreads threads;
+    const vtkHatchingSparse::CallingThreadOnly threads;
     vtkHatchingSparse::LowFillCholesky<double> solver;
     vtkHatchingSparse::Quiet(solver);
     for (int fam = 0; fam < 2; ++fam)
