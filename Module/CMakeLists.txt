@@ -68,6 +68,7 @@ endforeach ()
 
 # Classes used by the mapper alone: not installed, not wrapped.
 set(private_classes
+  vtkHatchingAutomaticCoordinates
   vtkHatchingCellAttributes
   vtkHatchingIllustrationTextures
   vtkHatchingPointAttributes

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHatchingPolyDataMapper.h"
 
+#include "vtkHatchingAutomaticCoordinates.h"
 #include "vtkHatchingCellAttributes.h"
 #include "vtkHatchingIllustrationTextures.h"
 #include "vtkHatchingPointAttributes.h"
@@ -14,6 +15,7 @@
 #include "vtkActor.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkHardwareSelector.h"
 #include "vtkInformation.h"
 #include "vtkInformationObjectBaseVectorKey.h"
 #include "vtkNew.h"
@@ -112,6 +114,7 @@ vtkHatchingPolyDataMapper::vtkHatchingPolyDataMapper()
   this->Cells->SetOwner(this);
   this->Textures->SetOwner(this);
   this->Points->SetOwner(this);
+  this->Automatic->SetOwner(this);
 }
 
 //------------------------------------------------------------------------------
@@ -188,14 +191,8 @@ void vtkHatchingPolyDataMapper::CheckInput()
     vtkWarningMacro("The input has no normals: the light, and so the hatching, is "
                     "computed per facet. Run vtkPolyDataNormals for smooth tone.");
   }
-  if (this->GetRequestedCoordinateMode() == vtkHatchingStyle::TextureCoordinates &&
-    !input->GetPointData()->GetTCoords())
-  {
-    vtkWarningMacro("The input has no texture coordinates: the strokes are placed in "
-                    "object space (triplanar) instead. Choose that mode "
-                    "(SetCoordinateModeToObjectSpace) to silence this, or generate "
-                    "coordinates (e.g. vtkTextureMapToSphere).");
-  }
+  // a mesh without texture coordinates: automatic coordinates, or object space with a
+  // warning saying why (vtkHatchingAutomaticCoordinates, once the pipeline has run)
 }
 
 //------------------------------------------------------------------------------
@@ -210,7 +207,68 @@ void vtkHatchingPolyDataMapper::ComputeBounds()
 void vtkHatchingPolyDataMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
 {
   this->CheckInput();
+  this->DrawnInputChosen = false; // a new render: the drawn mesh is chosen again
   this->Superclass::RenderPiece(ren, act);
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::UseDrawnInput(vtkRenderer* ren)
+{
+  if (!this->DrawnInputChosen)
+  {
+    this->DrawnInputChosen = true;
+    this->DrawnInput = nullptr;
+    vtkPolyData* input = this->GetInput();
+    vtkDataArray* tcoords = input ? input->GetPointData()->GetTCoords() : nullptr;
+    const bool haveTCoords =
+      tcoords && (tcoords->GetNumberOfComponents() == 2 || tcoords->GetNumberOfComponents() == 3);
+    // Hardware selection draws the input itself, so that point ids are the input's (the
+    // drawn mesh has more points, on its seams); its picture is ids, not strokes.
+    if (input && this->Hatching && !ren->GetSelector() &&
+      this->GetRequestedCoordinateMode() == vtkHatchingStyle::TextureCoordinates && !haveTCoords &&
+      input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0)
+    {
+      this->DrawnInput = this->Automatic->GetDrawnInput(input, this->Style);
+    }
+  }
+  if (this->DrawnInput)
+  {
+    this->CurrentInput = this->DrawnInput;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingPolyDataMapper::UpdateCameraShiftScale(vtkRenderer* ren, vtkActor* act)
+{
+  // VTK's RenderPiece sets CurrentInput to the input and updates the pipeline (VTK 9.1
+  // to 9.7), then uploads the points here when the camera's shift and scale changed:
+  // they must be those of the drawn mesh
+  this->UseDrawnInput(ren);
+  this->Superclass::UpdateCameraShiftScale(ren, act);
+}
+
+//------------------------------------------------------------------------------
+vtkUnsignedCharArray* vtkHatchingPolyDataMapper::MapScalars(double alpha)
+{
+  int cellFlag = 0;
+  return this->MapScalars(alpha, cellFlag);
+}
+
+//------------------------------------------------------------------------------
+vtkUnsignedCharArray* vtkHatchingPolyDataMapper::MapScalars(double alpha, int& cellFlag)
+{
+  // vtkMapper maps the pipeline input's scalars; the drawn mesh may have more points
+  vtkDataSet* input = this->DrawnInput && this->CurrentInput == this->DrawnInput
+    ? static_cast<vtkDataSet*>(this->DrawnInput)
+    : this->GetInput();
+  if (input != this->ColoredInput)
+  {
+    // vtkMapper reuses its colours while they are newer than the input: not for another
+    // mesh with another number of points
+    this->ColoredInput = input;
+    this->ClearColorArrays();
+  }
+  return this->Superclass::MapScalars(input, alpha, cellFlag);
 }
 
 //------------------------------------------------------------------------------
@@ -228,7 +286,10 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
   this->Coordinates = this->GetRequestedCoordinateMode();
   if (this->Coordinates == vtkHatchingStyle::TextureCoordinates && !haveTCoords)
   {
-    this->Coordinates = vtkHatchingStyle::ObjectSpace; // what suits isosurfaces best
+    // the automatic stroke coordinates, else object space (warned)
+    this->Coordinates = this->DrawnInput && this->CurrentInput == this->DrawnInput
+      ? vtkHatchingStyle::CurvatureAligned
+      : vtkHatchingStyle::ObjectSpace;
   }
   if (this->Coordinates == vtkHatchingStyle::CurvatureAligned && !this->GetCurvatureCoordinates())
   {
@@ -285,6 +346,10 @@ int vtkHatchingPolyDataMapper::GetRequestedCoordinateMode()
 //------------------------------------------------------------------------------
 vtkDataArray* vtkHatchingPolyDataMapper::GetCurvatureCoordinates()
 {
+  if (this->DrawnInput && this->CurrentInput == this->DrawnInput)
+  {
+    return this->Automatic->GetCoordinates();
+  }
   return this->Points->GetCurvatureCoordinates(this->CurrentInput, this->Style,
     this->GetRequestedCoordinateMode() == vtkHatchingStyle::CurvatureAligned);
 }
@@ -316,6 +381,7 @@ void vtkHatchingPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act
     window->MakeCurrent();
   }
   this->LastWindow = window;
+  this->UseDrawnInput(ren); // done before the camera's shift and scale; the same mesh
 
   const int key = this->ComputeShaderKey() |
     (this->Hatching && vtkHatchingVectorExporter::IsCoverageRender(ren) ? KeyCoverage : 0);
@@ -665,6 +731,9 @@ void vtkHatchingPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
   os << indent << "CellBufferUploadCount: " << this->GetCellBufferUploadCount() << "\n";
   os << indent << "ImageUploadCount: " << this->GetImageUploadCount() << "\n";
+  os << indent << "UsedCoordinateMode: " << this->Coordinates << "\n";
+  os << indent << "AutomaticCoordinates:\n";
+  this->Automatic->PrintSelf(os, indent.GetNextIndent());
   os << indent << "Style:\n";
   this->Style->PrintSelf(os, indent.GetNextIndent());
   os << indent << "RegionTable: " << this->RegionTable.GetPointer() << "\n";
@@ -708,4 +777,16 @@ int vtkHatchingPolyDataMapper::GetImageUploadCount()
 int vtkHatchingPolyDataMapper::GetCellBufferUploadCount()
 {
   return this->Cells->GetUploadCount();
+}
+
+//------------------------------------------------------------------------------
+int vtkHatchingPolyDataMapper::GetAutomaticCoordinatesComputeCount()
+{
+  return this->Automatic->GetComputeCount();
+}
+
+//------------------------------------------------------------------------------
+double vtkHatchingPolyDataMapper::GetAutomaticCoordinatesSeconds()
+{
+  return this->Automatic->GetComputeSeconds();
 }

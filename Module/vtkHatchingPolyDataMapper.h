@@ -22,10 +22,21 @@
  * result later (depth peeling, hardware picking) keep working. Points and lines, and
  * surfaces drawn as wireframe or points, are drawn as the stock mapper draws them.
  *
- * Texture coordinates: in TextureCoordinates mode the mesh's own coordinates place the
- * pattern on the surface; when the input has none (an isosurface, a scan), the mapper
- * warns once and places the strokes in object space (triplanar) instead: they stay on
- * the surface, with an even density, and need no preprocessing.
+ * Texture coordinates: in TextureCoordinates mode (the default) the mesh's own
+ * coordinates place the pattern on the surface. A mesh without them (an isosurface, a
+ * scan) is drawn with curvature-aligned stroke coordinates that the mapper computes
+ * once and keeps until the mesh changes (vtkHatchingStyle::AutomaticCoordinates; the
+ * CurvatureAligned mode's drawing): strokes that run along the lines of curvature, as
+ * an illustrator's do. The rule: the mesh is made of triangles only (the drawn mesh
+ * then keeps the input's cell ids, for picking and cell data), has at most
+ * vtkHatchingStyle::AutomaticCoordinatesMaximumPoints points (default 50,000, about a
+ * second of processor time), is not animated (a mesh that changed since the render
+ * before and at that render too is drawn in object space without computing, until a
+ * render finds it unchanged) and has curvature that sets a direction (not a sphere or a
+ * plane). Otherwise, or when the computation fails, the strokes are placed in object
+ * space (triplanar), with one warning per mesh and reason: they stay on the surface,
+ * with an even density, and need no preprocessing. GetUsedCoordinateMode tells what the
+ * last draw used. Hardware selection draws the input itself (its point ids).
  *
  * @code
  * vtkNew<vtkHatchingPolyDataMapper> mapper;
@@ -55,6 +66,8 @@
 
 class vtkAbstractArray;
 class vtkDataArray;
+class vtkDataSet;
+class vtkHatchingAutomaticCoordinates;
 class vtkHatchingCellAttributes;
 class vtkHatchingIllustrationTextures;
 class vtkHatchingPointAttributes;
@@ -62,8 +75,10 @@ class vtkHatchingRegionTable;
 class vtkHatchingStyle;
 class vtkImageData;
 class vtkOpenGLBufferObject;
+class vtkPolyData;
 class vtkRenderWindow;
 class vtkTextureObject;
+class vtkUnsignedCharArray;
 struct vtkHatchingShaderState;
 
 class VTKHATCHING_EXPORT vtkHatchingPolyDataMapper : public vtkOpenGLPolyDataMapper
@@ -150,12 +165,39 @@ public:
    */
   int GetImageUploadCount();
 
+  /**
+   * The coordinate mode the last draw used (a vtkHatchingStyle::CoordinateModeType):
+   * the requested one, CurvatureAligned for a mesh without texture coordinates drawn
+   * with automatic coordinates, or ObjectSpace where the coordinates asked for are
+   * missing.
+   */
+  int GetUsedCoordinateMode() { return this->Coordinates; }
+
+  ///@{
+  /**
+   * Computations of automatic stroke coordinates so far (for tests and benchmarks: an
+   * unchanged mesh is computed once), and the processor time of the last one, seconds.
+   */
+  int GetAutomaticCoordinatesComputeCount();
+  double GetAutomaticCoordinatesSeconds();
+  ///@}
+
 protected:
   vtkHatchingPolyDataMapper();
   ~vtkHatchingPolyDataMapper() override;
 
   void ComputeBounds() override;
+  /// Draws the mesh with automatic coordinates in place of the input (see above): from
+  /// here on, before the camera's shift and scale upload the points.
+  void UpdateCameraShiftScale(vtkRenderer* ren, vtkActor* act) override;
   void RenderPieceStart(vtkRenderer* ren, vtkActor* act) override;
+  ///@{
+  /// The scalars of the mesh drawn (the input, or the one with automatic coordinates,
+  /// which has more points), as VTK's mapper reads them from the pipeline input.
+  using vtkOpenGLPolyDataMapper::MapScalars;
+  vtkUnsignedCharArray* MapScalars(double alpha) override;
+  vtkUnsignedCharArray* MapScalars(double alpha, int& cellFlag) override;
+  ///@}
   void RenderPieceFinish(vtkRenderer* ren, vtkActor* act) override;
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   bool GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
@@ -173,8 +215,12 @@ protected:
   void BuildShaders(
     std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
 
-  /// Warn about empty data, missing normals or texture coordinates, once per input.
+  /// Warn about empty data or missing normals, once per input.
   void CheckInput();
+
+  /// Makes CurrentInput the mesh this render draws: the input, or the input with
+  /// automatic stroke coordinates (chosen once per render, see above).
+  void UseDrawnInput(vtkRenderer* ren);
 
   /// True when the primitive being built is a surface that gets hatched.
   bool IsHatchedPrimitive(vtkActor* act) const;
@@ -234,6 +280,14 @@ protected:
 
   /// The coordinate mode asked for: the override, else the style's.
   int GetRequestedCoordinateMode();
+
+  // the automatic stroke coordinates, the mesh drawn with them this render (null: the
+  // input), whether this render has chosen, and the input whose scalars were mapped
+  // (compared only)
+  vtkNew<vtkHatchingAutomaticCoordinates> Automatic;
+  vtkSmartPointer<vtkPolyData> DrawnInput;
+  bool DrawnInputChosen = false;
+  const vtkDataSet* ColoredInput = nullptr;
 
   // the per-point buffers (texture coordinates and their metric, curvature, tone,
   // lightmap)

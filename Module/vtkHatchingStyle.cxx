@@ -676,6 +676,9 @@ void vtkHatchingStyle::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StrokeScale: " << this->StrokeScale << "\n";
   os << indent << "ObjectUnit: " << this->ObjectUnit << "\n";
   os << indent << "CurvatureCoordinatesArrayName: " << this->CurvatureCoordinatesArrayName << "\n";
+  os << indent << "AutomaticCoordinates: " << (this->AutomaticCoordinates ? "On" : "Off") << "\n";
+  os << indent << "AutomaticCoordinatesMaximumPoints: " << this->AutomaticCoordinatesMaximumPoints
+     << "\n";
   os << indent << "Angle: " << this->Angle << "\n";
   os << indent << "InkColor: (" << this->InkColor[0] << ", " << this->InkColor[1] << ", "
      << this->InkColor[2] << ")\n";

@@ -82,7 +82,10 @@ public:
 
   enum CoordinateModeType
   {
-    /// The mesh's own texture coordinates; object space (triplanar) when it has none.
+    /// The mesh's own texture coordinates. A mesh without them gets curvature-aligned
+    /// stroke coordinates computed once (AutomaticCoordinates: triangles only, at most
+    /// AutomaticCoordinatesMaximumPoints points, not changing at every render, curvature
+    /// that sets a direction), else object space (triplanar), with a warning.
     TextureCoordinates = 0,
     /// Fixed to the paper, in pixels: strokes do not follow the surface.
     ScreenSpace = 1,
@@ -153,6 +156,44 @@ public:
   {
     return this->CurvatureCoordinatesArrayName.c_str();
   }
+  ///@}
+
+  ///@{
+  /**
+   * Curvature-aligned strokes for meshes without texture coordinates (default on). In
+   * TextureCoordinates mode, a mesh that has no (2- or 3-component) texture coordinates
+   * is drawn with stroke coordinates that vtkHatchingPolyDataMapper computes once per
+   * mesh (vtkPrincipalCurvatureDirections, a line field smoothed over 0.15 of the bounds'
+   * diagonal, then vtkCurvatureStrokeCoordinates; as CurvatureAligned draws them), kept
+   * until the mesh changes. The rule, checked at every render: the mesh is made of
+   * triangles only (no vertex, line or strip cells, no polygon of more than three
+   * points: the drawn mesh then keeps the input's cell ids, for picking and cell data),
+   * has at most AutomaticCoordinatesMaximumPoints points, and is not animated: a mesh
+   * that changed since the render before and had changed at that render too is drawn in
+   * object space without computing, until a render finds it unchanged (that render
+   * computes); so a mesh that changes at every render costs one computation, at its
+   * first render, and none after. After computing, object space is kept too when a filter
+   * fails or warns of an inaccurate solve, and when the absolute principal curvatures
+   * differ by more than 2 / (bounds' diagonal) on less than a tenth of the points (a
+   * sphere, a plane: no lines of curvature to follow). Each fallback gives one warning per mesh
+   * object and reason. Off: object space (triplanar) as before, with a warning.
+   * vtkHatchingCompositePolyDataMapper applies the rule to each block.
+   */
+  vtkSetMacro(AutomaticCoordinates, bool);
+  vtkGetMacro(AutomaticCoordinates, bool);
+  vtkBooleanMacro(AutomaticCoordinates, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The most points a mesh may have to get automatic coordinates (see
+   * AutomaticCoordinates). Default 50,000: the two filters then take about a second of
+   * processor time on one core of a 2020s desktop (35,000 points of the Stanford bunny,
+   * 0.8 s); larger meshes are drawn in object space unless their coordinates are made
+   * beforehand (vtkCurvatureStrokeCoordinates and the CurvatureAligned mode).
+   */
+  vtkSetClampMacro(AutomaticCoordinatesMaximumPoints, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(AutomaticCoordinatesMaximumPoints, vtkIdType);
   ///@}
 
   ///@{
@@ -573,6 +614,8 @@ protected:
   double StrokeScale = 1.0;
   double ObjectUnit = 0.0;
   std::string CurvatureCoordinatesArrayName = "CurvatureStrokeCoordinates";
+  bool AutomaticCoordinates = true;
+  vtkIdType AutomaticCoordinatesMaximumPoints = 50000;
   double Angle = 0.0;
   int ToneSource = ToneFromLight;
   int LightTone = AutomaticLightTone;

@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkHatchingAutomaticCoordinates
+ * @brief   Curvature-aligned stroke coordinates for a mesh that has no texture
+ *          coordinates, computed once per mesh, with the rule of when not to.
+ *
+ * Why: strokes along the lines of curvature show a shape as an illustrator draws it,
+ * where object-space (triplanar) strokes lay the same 45-degree grid over every form.
+ * Most scientific meshes (isosurfaces, scans) have no texture coordinates, so a
+ * vtkHatchingPolyDataMapper asked for the mesh's coordinates (the default) draws such a
+ * mesh with stroke coordinates made here, on the CPU, by vtkPrincipalCurvatureDirections
+ * (a line field, smoothing length 0.15 of the bounds' diagonal) and
+ * vtkCurvatureStrokeCoordinates, and keeps them until the mesh changes.
+ *
+ * The rule (GetDrawnInput): coordinates are made for an input that
+ * - the style allows (vtkHatchingStyle::AutomaticCoordinates on),
+ * - is made of triangles only (no vertex, line or strip cells, no polygon of more than
+ *   three points): the drawn mesh then has the input's cells in their order, so that
+ *   picking and cell data keep their ids,
+ * - has at most vtkHatchingStyle::AutomaticCoordinatesMaximumPoints points, and
+ * - is not animated: an input that changed (a new modification time or another object)
+ *   since the render before, and had changed at that render too, is drawn in object
+ *   space without computing anything, until a render finds it unchanged since the
+ *   render before (that render computes). So the first render of a mesh computes, as
+ *   does the first render after a single change; a mesh that changes at every render
+ *   costs one computation, at its first render, and none after.
+ * Otherwise the mapper places the strokes in object space, with one warning saying why;
+ * so it does too, after computing, when a filter fails or warns of an inaccurate solve,
+ * and when the absolute principal curvatures differ by more than 2 / (bounds' diagonal)
+ * (a bend of radius half the diagonal) on less than a tenth of the points (a sphere, a plane: nearly umbilic everywhere, the field is
+ * arbitrary and its coordinates draw rings of uneven spacing around its singularities).
+ *
+ * The drawn mesh is the stroke-coordinate filter's output: the input's points (same ids)
+ * followed by duplicates on the seams, all point arrays copied, the input's cells and
+ * cell data. Triangles the filters skip (degenerate ones) are put back with the input's
+ * points, so the cells stay those of the input.
+ *
+ * Errors and warnings are reported by the owner (the mapper), whose observers see
+ * them. Private to the module: not installed, not wrapped.
+ *
+ * @sa vtkHatchingPolyDataMapper vtkHatchingStyle vtkPrincipalCurvatureDirections
+ * vtkCurvatureStrokeCoordinates
+ */
+
+#ifndef vtkHatchingAutomaticCoordinates_h
+#define vtkHatchingAutomaticCoordinates_h
+
+#include "vtkObject.h"
+#include "vtkSmartPointer.h" // for members
+
+#include <string> // for members
+
+class vtkDataArray;
+class vtkHatchingStyle;
+class vtkPolyData;
+
+class vtkHatchingAutomaticCoordinates : public vtkObject
+{
+public:
+  static vtkHatchingAutomaticCoordinates* New();
+  vtkTypeMacro(vtkHatchingAutomaticCoordinates, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The object whose errors and warnings these are (not referenced).
+  void SetOwner(vtkObject* owner) { this->Owner = owner; }
+
+  /// Why the last GetDrawnInput gave what it gave.
+  enum ResultType
+  {
+    /// the drawn mesh has the computed coordinates
+    Computed = 0,
+    /// vtkHatchingStyle::AutomaticCoordinates is off
+    Disabled = 1,
+    /// the input has cells other than triangles (or none)
+    NotTriangles = 2,
+    /// the input has more points than vtkHatchingStyle::AutomaticCoordinatesMaximumPoints
+    TooLarge = 3,
+    /// the input changed at this render and the one before
+    Animated = 4,
+    /// a filter failed or warned of an inaccurate solve on this input
+    Failed = 5,
+    /// the principal curvatures are nearly equal almost everywhere (a sphere, a plane):
+    /// no lines of curvature to follow
+    Umbilic = 6
+  };
+
+  /// The share of points whose principal curvatures' absolute values must differ by more
+  /// than 2 / (bounds' diagonal) for the coordinates to be drawn.
+  static constexpr double AnisotropicShare = 0.1;
+
+  /**
+   * The mesh to draw in place of `input` (which needs coordinates: it has no usable
+   * texture coordinates), with the stroke coordinates in GetCoordinates(), or null (with
+   * the reason in GetResult(), and a warning once per input object and reason). Called
+   * once per render: each call is a render of the input's history.
+   */
+  vtkPolyData* GetDrawnInput(vtkPolyData* input, vtkHatchingStyle* style);
+
+  /// The stroke coordinates of the mesh GetDrawnInput returned (2 components, model units).
+  vtkDataArray* GetCoordinates();
+
+  /// The ResultType of the last GetDrawnInput.
+  vtkGetMacro(Result, int);
+
+  ///@{
+  /// Computations so far (for tests: a second frame computes nothing), and the processor
+  /// time (user and system, all threads) of the last one, in seconds.
+  vtkGetMacro(ComputeCount, int);
+  vtkGetMacro(ComputeSeconds, double);
+  ///@}
+
+  /// The smoothing length of the stroke field, as a share of the bounds' diagonal.
+  static constexpr double SmoothingShare = 0.15;
+
+protected:
+  vtkHatchingAutomaticCoordinates();
+  ~vtkHatchingAutomaticCoordinates() override;
+
+  /// The reason `input` gets no coordinates, or Computed when it can have them.
+  static int Eligibility(vtkPolyData* input, vtkHatchingStyle* style);
+
+  /// Runs the filters on `input`; the ResultType (Computed, Failed with `problem` said,
+  /// or Umbilic).
+  int Compute(vtkPolyData* input, std::string& problem);
+
+  /// Warns once per input object and reason.
+  void Report(vtkPolyData* input);
+
+  vtkObject* Owner = nullptr;
+  int Result = Disabled;
+  vtkPolyData* Drawn = nullptr; // what the last GetDrawnInput returned
+
+  // the input's history, one entry per render: the last input seen (compared only, never
+  // dereferenced), its time, and whether it had changed at that render
+  const vtkPolyData* SeenInput = nullptr;
+  vtkMTimeType SeenTime = 0;
+  bool ChangedAtLastRender = false;
+
+  // the computed mesh and the input it is for (compared only)
+  vtkSmartPointer<vtkPolyData> Output;
+  const vtkPolyData* OutputInput = nullptr;
+  vtkMTimeType OutputTime = 0;
+  // the input the filters failed on, and why
+  const vtkPolyData* FailedInput = nullptr;
+  vtkMTimeType FailedTime = 0;
+  int FailedResult = Failed;
+
+  // the last warning: input object and reason
+  const vtkPolyData* WarnedInput = nullptr;
+  int WarnedResult = -1;
+
+  int ComputeCount = 0;
+  double ComputeSeconds = 0.0;
+
+private:
+  vtkHatchingAutomaticCoordinates(const vtkHatchingAutomaticCoordinates&) = delete;
+  void operator=(const vtkHatchingAutomaticCoordinates&) = delete;
+};
+
+#endif
