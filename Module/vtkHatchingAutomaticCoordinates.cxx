@@ -172,8 +172,13 @@ vtkPolyData* vtkHatchingAutomaticCoordinates::GetDrawnInput(
   // animation does not compute at once
   const vtkMTimeType time = input->GetMTime();
   const bool changed = input != this->SeenInput || time != this->SeenTime;
-  const bool animated = changed && this->ChangedAtLastRender;
-  this->ChangedAtLastRender = changed;
+  this->ChangeHistory = ((this->ChangeHistory << 1) | (changed ? 1u : 0u)) & 0xFu;
+  int changes = 0;
+  for (unsigned int bits = this->ChangeHistory; bits; bits >>= 1)
+  {
+    changes += static_cast<int>(bits & 1u);
+  }
+  const bool animated = changes >= 2;
   this->SeenInput = input;
   this->SeenTime = time;
 

@@ -18,17 +18,21 @@
  *   three points): the drawn mesh then has the input's cells in their order, so that
  *   picking and cell data keep their ids,
  * - has at most vtkHatchingStyle::AutomaticCoordinatesMaximumPoints points, and
- * - is not animated: an input that changed (a new modification time or another object)
- *   since the render before, and had changed at that render too, is drawn in object
- *   space without computing anything, until a render finds it unchanged since the
- *   render before (that render computes). So the first render of a mesh computes, as
- *   does the first render after a single change; a mesh that changes at every render
- *   costs one computation, at its first render, and none after.
+ * - is not animated: an input that changed (a new modification time or another object
+ *   than at the render before) at two or more of the last four renders, this one
+ *   included, is drawn in object space without computing anything. So the first render
+ *   of a mesh computes, as does the first render after a single change; a mesh that
+ *   changes at every render, or at every other one (an animation saved frame by frame
+ *   through vtkWindowToImageFilter, which renders again to capture), costs one
+ *   computation, at its first render, and none after, until the renders since its last
+ *   change leave one change in the last four (the third render without a change, or the
+ *   second after a change at every other render), which computes.
  * Otherwise the mapper places the strokes in object space, with one warning saying why;
  * so it does too, after computing, when a filter fails or warns of an inaccurate solve,
  * and when the absolute principal curvatures differ by more than 2 / (bounds' diagonal)
- * (a bend of radius half the diagonal) on less than a tenth of the points (a sphere, a plane: nearly umbilic everywhere, the field is
- * arbitrary and its coordinates draw rings of uneven spacing around its singularities).
+ * (a bend of radius half the diagonal) on less than a tenth of the points (a sphere, a plane:
+ * nearly umbilic everywhere, the field is arbitrary and its coordinates draw rings of uneven
+ * spacing around its singularities).
  *
  * The drawn mesh is the stroke-coordinate filter's output: the input's points (same ids)
  * followed by duplicates on the seams, all point arrays copied, the input's cells and
@@ -130,11 +134,11 @@ protected:
   int Result = Disabled;
   vtkPolyData* Drawn = nullptr; // what the last GetDrawnInput returned
 
-  // the input's history, one entry per render: the last input seen (compared only, never
-  // dereferenced), its time, and whether it had changed at that render
+  // the input's history: the last input seen (compared only, never dereferenced), its
+  // time, and whether it had changed at each of the last four renders (bit 0: this one)
   const vtkPolyData* SeenInput = nullptr;
   vtkMTimeType SeenTime = 0;
-  bool ChangedAtLastRender = false;
+  unsigned int ChangeHistory = 0;
 
   // the computed mesh and the input it is for (compared only)
   vtkSmartPointer<vtkPolyData> Output;

@@ -30,10 +30,9 @@
  * an illustrator's do. The rule: the mesh is made of triangles only (the drawn mesh
  * then keeps the input's cell ids, for picking and cell data), has at most
  * vtkHatchingStyle::AutomaticCoordinatesMaximumPoints points (default 50,000, about a
- * second of processor time), is not animated (a mesh that changed since the render
- * before and at that render too is drawn in object space without computing, until a
- * render finds it unchanged) and has curvature that sets a direction (not a sphere or a
- * plane). Otherwise, or when the computation fails, the strokes are placed in object
+ * second of processor time), is not animated (a mesh that changed at two or more of the
+ * last four renders is drawn in object space without computing) and has curvature that
+ * sets a direction (not a sphere or a plane). Otherwise, or when the computation fails, the strokes are placed in object
  * space (triplanar), with one warning per mesh and reason: they stay on the surface,
  * with an even density, and need no preprocessing. GetUsedCoordinateMode tells what the
  * last draw used. Hardware selection draws the input itself (its point ids).

@@ -169,10 +169,12 @@ public:
    * triangles only (no vertex, line or strip cells, no polygon of more than three
    * points: the drawn mesh then keeps the input's cell ids, for picking and cell data),
    * has at most AutomaticCoordinatesMaximumPoints points, and is not animated: a mesh
-   * that changed since the render before and had changed at that render too is drawn in
-   * object space without computing, until a render finds it unchanged (that render
-   * computes); so a mesh that changes at every render costs one computation, at its
-   * first render, and none after. After computing, object space is kept too when a filter
+   * that changed (a new modification time or another object) at two or more of the last
+   * four renders, this one included, is drawn in object space without computing; so a
+   * mesh that changes at every render, or at every other one (frames saved through
+   * vtkWindowToImageFilter, which renders again), costs one computation, at its first
+   * render, and none until it holds still (the render that leaves one change in the last
+   * four computes). After computing, object space is kept too when a filter
    * fails or warns of an inaccurate solve, and when the absolute principal curvatures
    * differ by more than 2 / (bounds' diagonal) on less than a tenth of the points (a
    * sphere, a plane: no lines of curvature to follow). Each fallback gives one warning per mesh

@@ -22,5 +22,6 @@ vtkhatching_add_tests(core
   TestHatchingCombinations.cxx,NO_VALID
   TestHatchingLightTone.cxx,NO_VALID
   TestHatchingTextureSharing.cxx,NO_VALID
+  TestHatchingAutomaticCoordinatesRule.cxx,NO_VALID
   TestStrokeMapSource.cxx,NO_VALID
   )

@@ -2,6 +2,7 @@
 # coordinates integrated from vtkPrincipalCurvatureDirections' field.
 
 vtkhatching_add_tests(surfaces
+  TestHatchingAutomaticCoordinates.cxx,NO_VALID
   TestCurvatureStrokeCoordinates.cxx,NO_VALID
   TestCurvatureStrokeCoordinatesPicture.cxx,NO_VALID
   TestCurvatureStrokeCoordinatesSeams.cxx,NO_VALID
