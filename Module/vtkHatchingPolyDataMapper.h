@@ -32,9 +32,9 @@
  * vtkHatchingStyle::AutomaticCoordinatesMaximumPoints points (default 50,000, about a
  * second of processor time), is not animated (a mesh that changed at two or more of the
  * last four renders is drawn in object space without computing) and has curvature that
- * sets a direction (not a sphere or a plane). Otherwise, or when the computation fails, the strokes are placed in object
- * space (triplanar), with one warning per mesh and reason: they stay on the surface,
- * with an even density, and need no preprocessing. GetUsedCoordinateMode tells what the
+ * sets a direction (not a sphere or a plane). Otherwise, or when the computation fails, the strokes
+ * are placed in object space (triplanar), with one warning per mesh and reason: they stay on the
+ * surface, with an even density, and need no preprocessing. GetUsedCoordinateMode tells what the
  * last draw used. Hardware selection draws the input itself (its point ids).
  *
  * @code
@@ -137,6 +137,16 @@ public:
   vtkGetMacro(CoordinateModeOverride, int);
   ///@}
 
+  ///@{
+  /**
+   * The colours of the mesh drawn: the input, or the one with automatic coordinates,
+   * which has more points (vtkMapper maps the pipeline input's scalars).
+   */
+  using vtkOpenGLPolyDataMapper::MapScalars;
+  vtkUnsignedCharArray* MapScalars(double alpha) override;
+  vtkUnsignedCharArray* MapScalars(double alpha, int& cellFlag) override;
+  ///@}
+
   /**
    * Release the pattern texture together with the superclass's resources.
    */
@@ -190,13 +200,6 @@ protected:
   /// here on, before the camera's shift and scale upload the points.
   void UpdateCameraShiftScale(vtkRenderer* ren, vtkActor* act) override;
   void RenderPieceStart(vtkRenderer* ren, vtkActor* act) override;
-  ///@{
-  /// The scalars of the mesh drawn (the input, or the one with automatic coordinates,
-  /// which has more points), as VTK's mapper reads them from the pipeline input.
-  using vtkOpenGLPolyDataMapper::MapScalars;
-  vtkUnsignedCharArray* MapScalars(double alpha) override;
-  vtkUnsignedCharArray* MapScalars(double alpha, int& cellFlag) override;
-  ///@}
   void RenderPieceFinish(vtkRenderer* ren, vtkActor* act) override;
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   bool GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;

@@ -32,6 +32,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkPNGWriter.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkPrincipalCurvatureDirections.h"
@@ -218,7 +219,7 @@ struct Options
   std::vector<Size> Sizes{ { 1280, 720 }, { 1920, 1080 }, { 3840, 2160 } };
   std::vector<std::string> Modes{ "stock-b", "halftone-tcoord", "halftone-screen",
     "strokemap-tcoord", "strokemap-screen", "halftone-object", "strokemap-object",
-    "halftone-curvature", "strokemap-curvature" };
+    "halftone-curvature", "strokemap-curvature", "strokemap-default" };
   int Rounds = 8;
   int Frames = 10;
   int MinRounds = 3;
@@ -250,7 +251,11 @@ void Usage(const char* program)
     << "                       halftone-object strokemap-object (triplanar, when the\n"
     << "                       style has vtkHatchingStyle::ObjectSpace)\n"
     << "                       halftone-curvature strokemap-curvature (stroke\n"
-    << "                       coordinates from vtkCurvatureStrokeCoordinates); append\n"
+    << "                       coordinates from vtkCurvatureStrokeCoordinates)\n"
+    << "                       strokemap-default halftone-default (the scene without\n"
+    << "                       its texture coordinates, as a scan or an isosurface\n"
+    << "                       comes: the mapper's automatic curvature coordinates,\n"
+    << "                       computed in the first frame, or object space); append\n"
     << "                       -calibrated for the Calibrated threshold (no fwidth),\n"
     << "                       -octaves / -nooctaves for ScaleCoherence on / off;\n"
     << "                       probe-procedural probe-r8 probe-r32f: the stock shader\n"
@@ -765,6 +770,7 @@ struct Mode
   std::string Name;
   vtkSmartPointer<vtkOpenGLPolyDataMapper> Mapper;
   vtkHatchingPolyDataMapper* Hatching = nullptr; // null for the stock mappers
+  vtkSmartPointer<vtkPolyData> Input;            // the mode's own input (-default), or null
   long long TextureBytes = 0;
   // results of one case
   double FirstFrameMs = 0.0;
@@ -858,6 +864,18 @@ bool MakeMode(const std::string& fullName, vtkPolyData* data, Mode& mode)
         return false;
       }
     }
+    const bool automatic = name.find("-default") != std::string::npos;
+    if (automatic)
+    {
+      // the default TextureCoordinates mode on the scene without texture coordinates:
+      // what vtkHatchingStyle::AutomaticCoordinates makes of it (curvature-aligned
+      // coordinates computed once, in the first frame, within the style's rule; object
+      // space otherwise)
+      auto bare = vtkSmartPointer<vtkPolyData>::New();
+      bare->ShallowCopy(data);
+      bare->GetPointData()->SetTCoords(nullptr);
+      mode.Input = bare;
+    }
     if (hatching->GetHatching())
     {
       // what the mapper uploads: one float per texel (one level; stroke maps are
@@ -873,7 +891,7 @@ bool MakeMode(const std::string& fullName, vtkPolyData* data, Mode& mode)
     mode.Hatching = hatching;
     mode.Mapper = hatching;
   }
-  mode.Mapper->SetInputData(data);
+  mode.Mapper->SetInputData(mode.Input ? mode.Input.GetPointer() : data);
   return true;
 }
 
@@ -1118,6 +1136,18 @@ void RunCase(Stage& stage, const std::string& sceneName, vtkIdType triangles,
     mode.BuildsUnchanged = mode.UploadsUnchanged = -1;
     stage.Actor->SetMapper(mode.Mapper);
     mode.FirstFrameMs = stage.Frame();
+    if (mode.Hatching && mode.Input)
+    {
+      // what the default style made of the scene without texture coordinates
+      const int used = mode.Hatching->GetUsedCoordinateMode();
+      std::cout << "mode " << mode.Name << ": "
+                << (used == vtkHatchingStyle::CurvatureAligned ? "automatic curvature-aligned"
+                                                               : "object space")
+                << " coordinates (" << mode.Hatching->GetAutomaticCoordinatesComputeCount()
+                << " computed, "
+                << static_cast<long>(1000.0 * mode.Hatching->GetAutomaticCoordinatesSeconds())
+                << " ms of processor time)" << std::endl;
+    }
   }
   // warm-up: a second frame of each
   double roundMs = 0.0;
