@@ -13,6 +13,13 @@
  * mapper's colouring settings (scalar visibility, lookup table, colour mode and array,
  * clipping planes). A plain vtkPolyData input is drawn as one block.
  *
+ * Texture coordinates: each block's mapper applies the rule of
+ * vtkHatchingStyle::AutomaticCoordinates to its block, so a block without texture
+ * coordinates gets its own curvature-aligned stroke coordinates, computed once (a block
+ * of triangles only, within the point limit, not animated), and the others object
+ * space. The limit is per block: a dataset of many small blocks computes each of them
+ * at its first render.
+ *
  * Cost: one draw per block (no batching into one buffer as VTK's composite mappers do),
  * so meshes of thousands of tiny blocks draw slower than with VTK's mappers; blocks are
  * rebuilt only when the input changes, and the shared style keeps one pattern texture.
