@@ -11,8 +11,11 @@
 //    family of strokes along the meridians, the other along the parallels; and the
 //    PBR and geometry-shader (edges) paths hatch in this mode too.
 // 3. fallback: without the coordinate array the mapper warns, naming the filter to
-//    run, and draws exactly what object space (triplanar) draws; so does the default
-//    mode (texture coordinates) on a mesh that has none.
+//    run, and draws exactly what object space (triplanar) draws. The default mode
+//    (texture coordinates) on a mesh that has none draws the mapper's automatic
+//    curvature-aligned coordinates (GetUsedCoordinateMode), without a warning, a
+//    picture with ink that differs from object space's; with AutomaticCoordinates off
+//    it warns and draws exactly what object space draws.
 #include "vtkCurvatureStrokeCoordinates.h"
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
@@ -164,18 +167,30 @@ int TestHatchingCurvatureAligned(int argc, char* argv[])
         vtkHatchingTest::MeanInk(fallback, 110, 190, 40, 260) > 0.3,
       "no coordinate array: drawn exactly as object space, not blank");
     warnings->Clear();
-    // the default mode on a mesh without texture coordinates (an isosurface) is
-    // object space too
+    // the default mode on a mesh without texture coordinates (an isosurface): the
+    // mapper's own curvature-aligned coordinates, without a warning; with them off,
+    // object space with a warning
     style->SetCoordinateModeToTextureCoordinates();
     scene.Mapper->SetInputData(nullptr);
     scene.Mapper->SetInputData(cylinder);
     cylinder->Modified(); // a new input time: the mapper checks it again
     scene.Window->Render();
+    ok &= Check(scene.Mapper->GetUsedCoordinateMode() == vtkHatchingStyle::CurvatureAligned &&
+        !warnings->GetWarning(),
+      "no texture coordinates: automatic curvature-aligned coordinates, no warning (" +
+        warnings->GetWarningMessage() + ")");
+    auto automatic = vtkHatchingTest::Capture(scene.Window);
+    ok &= Check(vtkHatchingTest::DifferingBytes(automatic, triplanar) > 0 &&
+        vtkHatchingTest::MeanInk(automatic, 110, 190, 40, 260) > 0.3,
+      "no texture coordinates: drawn otherwise than object space, not blank");
+    style->AutomaticCoordinatesOff();
+    scene.Window->Render();
     ok &= vtkHatchingTest::Says(
-      warnings, false, "no texture coordinates", "no texture coordinates: warning");
+      warnings, false, "no texture coordinates", "automatic coordinates off: warning");
     auto fallbackTCoords = vtkHatchingTest::Capture(scene.Window);
     ok &= Check(vtkHatchingTest::DifferingBytes(fallbackTCoords, triplanar) == 0,
-      "no texture coordinates: drawn exactly as object space");
+      "automatic coordinates off: drawn exactly as object space");
+    style->AutomaticCoordinatesOn();
     // an array of the wrong size under the style's name: a warning saying so
     style->SetCoordinateModeToCurvatureAligned();
     style->SetCurvatureCoordinatesArrayName("Normals");
