@@ -20,6 +20,12 @@
 // - a sphere (vtkSphereSource, all umbilic): computed once, drawn in object space, a
 //   warning that there are no lines of curvature to follow; a second render computes
 //   nothing;
+// - the cylinder with one point set to NaN (the filters drop its triangles, the drawn
+//   mesh gets them back on the input's points): drawn curvature-aligned, with ink, no
+//   error;
+// - the cylinder with every point at one place (the filters cannot compute): object
+//   space after one computation, not computed again, one warning that the coordinates
+//   could not be computed, no error;
 // - the cylinder coloured by a point scalar array (the drawn mesh has more points than
 //   the input, on its seam): drawn curvature-aligned, with ink and no error;
 // - during hardware selection the input itself is drawn: the selector's point ids are
@@ -36,6 +42,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -47,7 +54,9 @@
 #include "vtkTransformFilter.h"
 #include "vtkTriangleFilter.h"
 
+#include <algorithm>
 #include <iostream>
+#include <limits>
 #include <string>
 
 using vtkHatchingTest::Check;
@@ -200,6 +209,34 @@ int TestHatchingAutomaticCoordinatesRule(int, char*[])
     ok &= Check(b.Mode == Object && b.Computed == 1,
       "and not computed again in a second frame" + Describe(b));
     ok &= Says(observer, false, "no lines of curvature", "the sphere's warning");
+  }
+  // a non-finite point: the filters drop its triangles, which are put back
+  {
+    vtkNew<vtkTest::ErrorObserver> observer;
+    auto broken = vtkSmartPointer<vtkPolyData>::New();
+    broken->DeepCopy(tris);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    broken->GetPoints()->SetPoint(0, nan, nan, nan);
+    auto s = scene(broken, observer);
+    const Draw a = Render(s);
+    ok &= Check(a.Mode == Curvature && a.Computed == 1 && a.Ink > 0.02 && !observer->GetError(),
+      "a mesh with a non-finite point draws curvature-aligned" + Describe(a));
+  }
+  // the filters fail (every point at one place: no bounds, no usable triangle)
+  {
+    vtkNew<vtkTest::ErrorObserver> observer;
+    auto collapsed = vtkSmartPointer<vtkPolyData>::New();
+    collapsed->DeepCopy(tris);
+    for (vtkIdType i = 0; i < collapsed->GetNumberOfPoints(); ++i)
+    {
+      collapsed->GetPoints()->SetPoint(i, 0.5, 0.5, 0.5);
+    }
+    auto s = scene(collapsed, observer);
+    const Draw a = Render(s);
+    const Draw b = Render(s);
+    ok &= Check(a.Mode == Object && a.Computed == 1 && b.Computed == 1 && !observer->GetError(),
+      "a mesh the filters cannot use: object space, computed once" + Describe(b));
+    ok &= Says(observer, false, "could not be computed", "the failure's warning");
   }
   // point scalars: coloured through the drawn mesh's points
   {
