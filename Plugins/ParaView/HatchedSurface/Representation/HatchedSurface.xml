@@ -48,7 +48,8 @@
           <Entry text="Screen space" value="1" />
           <Entry text="Object space" value="2" />
         </EnumerationDomain>
-        <Documentation>Where the pattern lives: the mesh's texture coordinates, the
+        <Documentation>Where the pattern lives: the mesh's texture coordinates
+          (without them, curvature-aligned coordinates computed once per piece), the
           paper (pixels), or the model (triplanar; continuous across pieces and
           ranks).</Documentation>
       </IntVectorProperty>
