@@ -217,7 +217,7 @@ void vtkHatchingPolyDataMapper::UseDrawnInput(vtkRenderer* ren)
   if (!this->DrawnInputChosen)
   {
     this->DrawnInputChosen = true;
-    this->DrawnInput = nullptr;
+    vtkPolyData* drawn = nullptr;
     vtkPolyData* input = this->GetInput();
     vtkDataArray* tcoords = input ? input->GetPointData()->GetTCoords() : nullptr;
     const bool haveTCoords =
@@ -228,8 +228,11 @@ void vtkHatchingPolyDataMapper::UseDrawnInput(vtkRenderer* ren)
       this->GetRequestedCoordinateMode() == vtkHatchingStyle::TextureCoordinates && !haveTCoords &&
       input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0)
     {
-      this->DrawnInput = this->Automatic->GetDrawnInput(input, this->Style);
+      drawn = this->Automatic->GetDrawnInput(input, this->Style);
     }
+    // assigned once: releasing the mesh and taking it again would run VTK's garbage
+    // collector, which allocates, at every frame
+    this->DrawnInput = drawn;
   }
   if (this->DrawnInput)
   {

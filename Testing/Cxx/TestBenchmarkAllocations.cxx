@@ -5,7 +5,9 @@
 // stock, stock drawing with a texture (VTK 9.1's texture activation allocates a map
 // node per frame, which every texture pays), and hatching configurations: the
 // computed line screen must allocate what stock does, textured patterns what stock
-// with a texture does.
+// with a texture does; so must the default style on an ellipsoid without texture
+// coordinates, drawn with its automatic curvature-aligned coordinates (computed once,
+// before the counted frames).
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTestUtilities.h"
@@ -15,8 +17,12 @@
 #include "vtkNew.h"
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
 #include "vtkTexture.h"
+#include "vtkTransform.h"
+#include "vtkTransformFilter.h"
+#include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -182,5 +188,32 @@ int TestBenchmarkAllocations(int, char*[])
         (c.Textured ? "stock with a texture " : "stock ") + Num(reference));
     ok &= Check(builds == 0, std::string(c.Name) + ": no shader build over the counted frames");
   }
+
+  // the default style on a mesh without texture coordinates: the automatic
+  // curvature-aligned coordinates, computed once, then frames like any stroke map's
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkTransform> stretch; // an ellipsoid: curvature that sets a direction
+  stretch->Scale(1.6, 1.0, 0.6);
+  vtkNew<vtkTransformFilter> ellipsoid;
+  ellipsoid->SetInputConnection(triangles->GetOutputPort());
+  ellipsoid->SetTransform(stretch);
+  ellipsoid->Update();
+  vtkNew<vtkPolyData> bare;
+  bare->DeepCopy(ellipsoid->GetOutput());
+  bare->GetPointData()->SetTCoords(nullptr);
+  scene.Mapper->SetStyle(nullptr); // a default style
+  scene.Mapper->SetInputData(bare);
+  int builds = -1;
+  const double perFrame = AllocationsPerFrame(scene.Window, scene.Mapper, &builds);
+  ok &= Check(scene.Mapper->GetUsedCoordinateMode() == vtkHatchingStyle::CurvatureAligned &&
+      scene.Mapper->GetAutomaticCoordinatesComputeCount() == 1,
+    "default style, no texture coordinates: automatic coordinates, computed once (mode " +
+      std::to_string(scene.Mapper->GetUsedCoordinateMode()) + ", computed " +
+      std::to_string(scene.Mapper->GetAutomaticCoordinatesComputeCount()) + ")");
+  ok &= Check(perFrame <= texturedPerFrame,
+    "default style, automatic coordinates: " + Num(perFrame) +
+      " C++ allocations per unchanged frame, stock with a texture " + Num(texturedPerFrame));
+  ok &= Check(builds == 0, "default style, automatic coordinates: no shader build");
   return ok ? 0 : 1;
 }
