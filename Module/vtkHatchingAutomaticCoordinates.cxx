@@ -147,15 +147,24 @@ int vtkHatchingAutomaticCoordinates::Eligibility(vtkPolyData* input, vtkHatching
   }
   // triangles only: the drawn mesh's cells are then the input's, in their order
   if (input->GetNumberOfVerts() + input->GetNumberOfLines() + input->GetNumberOfStrips() > 0 ||
-    input->GetNumberOfPolys() == 0 || input->GetPolys()->IsHomogeneous() != 3)
+    input->GetNumberOfPolys() == 0)
   {
     return NotTriangles;
   }
+  // before the scan of every polygon's size, which a mesh of millions of triangles
+  // would pay at every frame
   if (input->GetNumberOfPoints() > style->GetAutomaticCoordinatesMaximumPoints())
   {
     return TooLarge;
   }
-  return Computed;
+  // polygons of three points, scanned once per input and time
+  if (input != this->ScannedInput || input->GetMTime() != this->ScannedTime)
+  {
+    this->ScannedInput = input;
+    this->ScannedTime = input->GetMTime();
+    this->ScannedTriangles = input->GetPolys()->IsHomogeneous() == 3;
+  }
+  return this->ScannedTriangles ? Computed : NotTriangles;
 }
 
 //------------------------------------------------------------------------------

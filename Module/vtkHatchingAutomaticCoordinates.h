@@ -121,7 +121,7 @@ protected:
   ~vtkHatchingAutomaticCoordinates() override;
 
   /// The reason `input` gets no coordinates, or Computed when it can have them.
-  static int Eligibility(vtkPolyData* input, vtkHatchingStyle* style);
+  int Eligibility(vtkPolyData* input, vtkHatchingStyle* style);
 
   /// Runs the filters on `input`; the ResultType (Computed, Failed with `problem` said,
   /// or Umbilic).
@@ -139,6 +139,11 @@ protected:
   const vtkPolyData* SeenInput = nullptr;
   vtkMTimeType SeenTime = 0;
   unsigned int ChangeHistory = 0;
+
+  // whether the polygons of the input scanned last (compared only) are all triangles
+  const vtkPolyData* ScannedInput = nullptr;
+  vtkMTimeType ScannedTime = 0;
+  bool ScannedTriangles = false;
 
   // the computed mesh and the input it is for (compared only)
   vtkSmartPointer<vtkPolyData> Output;
