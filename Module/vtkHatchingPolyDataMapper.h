@@ -153,8 +153,9 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
   /**
-   * Check the input (empty data, missing normals or texture coordinates) before
-   * drawing; warns once per input change.
+   * Check the input (empty data, missing normals) before drawing, warning once per
+   * input change, and choose the mesh this render draws (the input, or the input with
+   * automatic coordinates when it has no texture coordinates; see above).
    */
   void RenderPiece(vtkRenderer* ren, vtkActor* act) override;
 
