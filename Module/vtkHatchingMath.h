@@ -748,14 +748,13 @@ inline float OctaveLine(float y, float k)
 
 /**
  * Paper amount of one octave's value T at ink coverage a (GLSL hatchOctaveThreshold):
- * a Ramp() w wide in T (the pattern's change across a pixel, or 1/c). `fade`: a
- * halftone screen under the antialiased threshold fades to its flat tone when w passes
- * 1/2. Not for the Seed threshold.
+ * a Ramp() w wide in T (1/c for the calibrated threshold, a tonal art map's level's
+ * change across a pixel). Not for the Seed threshold; the antialiased octave patterns
+ * take OctaveRampAntialiased.
  */
-inline float OctaveThreshold(float T, float a, float w, bool fade)
+inline float OctaveThreshold(float T, float a, float w)
 {
-  const float paper = Ramp(T, a, w);
-  return fade ? glm::mix(paper, 1.0f - a, glm::smoothstep(0.5f, 1.0f, w)) : paper;
+  return Ramp(T, a, w);
 }
 
 /**
@@ -963,7 +962,7 @@ inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone,
         // in the units of the octave that sets the value here, the slope known
         const float paper = antialiased
           ? OctaveRampAntialiased(t * own, c * own, LineOctaveSlope(target, f, next), true)
-          : OctaveThreshold(t * own, c * own, 1.0f / sharpness, false);
+          : OctaveThreshold(t * own, c * own, 1.0f / sharpness);
         ink += 1.0 - paper * OctaveBlack(c);
         continue;
       }
@@ -977,7 +976,7 @@ inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone,
       }
       ink += 1.0 -
         (antialiased ? OctaveRampAntialiased(t, c, w, halftone) * OctaveBlack(c)
-                     : OctaveThreshold(t, c, 1.0f / sharpness, false));
+                     : OctaveThreshold(t, c, 1.0f / sharpness));
     }
   }
   return ink / (static_cast<double>(pixelsX) * pixelsY);
@@ -1056,7 +1055,7 @@ inline double PredictMeanInkTonalArtMap(const std::vector<std::vector<float>>& l
           const float dy = value(m, qx, qy + 1.0f) - t00;
           w = std::sqrt(dx * dx + dy * dy);
         }
-        paper[k] = OctaveThreshold(value(m, cx, cy), a, w, false);
+        paper[k] = OctaveThreshold(value(m, cx, cy), a, w);
       }
       ink += 1.0 - glm::mix(paper[0], paper[1], l.Blend);
     }

@@ -8,6 +8,7 @@
 #include "vtkHatchingCoordinatesFS.h"
 #include "vtkHatchingIllustrationFS.h"
 #include "vtkHatchingInkFS.h"
+#include "vtkHatchingLog2.h"
 #include "vtkHatchingOctaveLevelVS.h"
 #include "vtkHatchingOctavesFS.h"
 #include "vtkHatchingRegionsFS.h"
@@ -219,6 +220,7 @@ std::string vtkHatchingShaderComposer::FragmentDeclarations(const State& state)
   }
   if (UsesOctaveCode(state))
   {
+    dec += std::string(vtkHatchingLog2) + "\n";
     dec += std::string(vtkHatchingOctavesFS) + "\n";
   }
   if (state.TonalArtMap)
@@ -350,7 +352,7 @@ void vtkHatchingShaderComposer::AddOctaveLevelOutputs(const State& state, Output
   const bool curvature = state.Coordinates == vtkHatchingStyle::CurvatureAligned;
   out.VertexDeclarations += "in vec3 hatchFrameSMC;\nin vec3 hatchFrameTMC;\n"
                             "uniform vec3 hatchFrameScale;\nuniform vec2 hatchViewportHalf;\n" +
-    std::string(vtkHatchingOctaveLevelVS) + "\n";
+    std::string(vtkHatchingLog2) + "\n" + std::string(vtkHatchingOctaveLevelVS) + "\n";
   // interpolated linearly on the screen (noperspective): see the snippet
   const std::string value =
     std::string("hatchOctaveLevelsOf(MCDCMatrix, vertexMC, hatchFrameSMC * hatchFrameScale, "

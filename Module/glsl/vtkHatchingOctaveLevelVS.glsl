@@ -16,19 +16,6 @@
 // positions (vtkOpenGLVertexBufferObject's coordinate shift and scale), so the frame is
 // scaled alike. Behind the eye or edge-on the level is held within 60 octaves either way
 // (such a vertex's triangle is clipped or a line of pixels).
-// log2 of q > 0 exact at powers of two and linear in between (hatchOctaveLog2's value;
-// from the float's bits where the composer enabled them)
-float hatchVertexLog2(float q)
-{
-#if __VERSION__ >= 330 || defined(GL_ARB_shader_bit_encoding)
-  int bits = floatBitsToInt(q);
-  return float((bits >> 23) - 127) + (intBitsToFloat((bits & 0x007fffff) | 0x3f800000) - 1.0);
-#else
-  float e = floor(log2(q));
-  return e + (q * exp2(-e) - 1.0);
-#endif
-}
-
 vec2 hatchOctaveLevelsOf(mat4 mcdc, vec4 vertex, vec3 frameS, vec3 frameT, vec4 M,
   float scale, float wanted, vec2 viewportHalf)
 {
@@ -47,11 +34,11 @@ vec2 hatchOctaveLevelsOf(mat4 mcdc, vec4 vertex, vec3 frameS, vec3 frameT, vec4 
   vec2 ay = M.z * rs + M.w * rt;
   vec2 rates = vec2(length(ax), length(ay)) * (scale / max(abs(det), 1e-30));
   vec2 q = wanted / max(rates, vec2(1e-30));
-  vec2 levels = vec2(hatchVertexLog2(q.x), hatchVertexLog2(q.y));
+  vec2 levels = vec2(hatchOctaveLog2(q.x), hatchOctaveLog2(q.y));
   // minus 2 log2 (1 / w), which the fragment shader adds again at its own 1 / w
   // (gl_FragCoord.w, the same logarithm): on a planar facet the screen's change of c is
   // an affine function of the pixel position times w^2, so what is left is smooth on the
   // screen and interpolated linearly there, and a triangle spanning a wide range of
   // depths keeps its strokes' spacing
-  return clamp(levels, -60.0, 60.0) - 2.0 * hatchVertexLog2(1.0 / max(abs(c.w), 1e-30));
+  return clamp(levels, -60.0, 60.0) - 2.0 * hatchOctaveLog2(1.0 / max(abs(c.w), 1e-30));
 }

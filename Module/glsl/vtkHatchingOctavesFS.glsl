@@ -83,21 +83,7 @@ float hatchOctaveRateOf(vec2 dx, vec2 dy, out vec2 extra)
 #endif
 }
 
-// log2 of q > 0 exact at powers of two and linear in between: the float's exponent plus
-// its mantissa. The octave blend is its fraction, continuous and monotonic as the exact
-// logarithm's but without the polynomials llvmpipe evaluates log2 with (the float bits
-// are core in GLSL 3.30, ARB_shader_bit_encoding before it; the composer enables the
-// extension). Twin: vtkHatching::OctaveLog2.
-float hatchOctaveLog2(float q)
-{
-#if __VERSION__ >= 330 || defined(GL_ARB_shader_bit_encoding)
-  int bits = floatBitsToInt(q);
-  return float((bits >> 23) - 127) + (intBitsToFloat((bits & 0x007fffff) | 0x3f800000) - 1.0);
-#else
-  float e = floor(log2(q));
-  return e + (q * exp2(-e) - 1.0);
-#endif
-}
+// hatchOctaveLog2: vtkHatchingLog2.glsl (shared with the vertex shader's level)
 
 // 2^k of an integer k in [-126, 127], exactly (a polynomial on llvmpipe as exp2)
 float hatchOctavePow2(float k)
@@ -196,12 +182,9 @@ float hatchOctaveThresholdWidth(float T, float a, float w)
 #if !defined(HATCH_THRESHOLD_ANTIALIASED)
   w = 1.0 / hatchSharpness;
 #endif
-  float paper = hatchRamp(T, a, w);
-#if defined(HATCH_HALFTONE) && defined(HATCH_THRESHOLD_ANTIALIASED)
-  // a screen finer than a pixel cannot be drawn: its box-filtered tone instead
-  paper = mix(paper, 1.0 - a, smoothstep(0.5, 1.0, w));
-#endif
-  return paper;
+  // (the antialiased octave patterns take hatchOctaveRampAntialiased; this serves the
+  // calibrated threshold and a tonal art map's levels)
+  return hatchRamp(T, a, w);
 #endif
 }
 
