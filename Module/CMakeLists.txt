@@ -46,7 +46,6 @@ set(shader_files
   glsl/vtkHatchingCoordinatesFS.glsl
   glsl/vtkHatchingIllustrationFS.glsl
   glsl/vtkHatchingInkFS.glsl
-  glsl/vtkHatchingLog2.glsl
   glsl/vtkHatchingOctaveLevelVS.glsl
   glsl/vtkHatchingOctavesFS.glsl
   glsl/vtkHatchingToneCurveFS.glsl

@@ -514,7 +514,7 @@ struct Octave
 };
 
 /// log2 of q > 0 exact at powers of two and linear in between, the float's exponent
-/// plus its mantissa (GLSL hatchOctaveLog2).
+/// plus its mantissa (GLSL hatchOctaveSplit).
 inline float OctaveLog2(float q)
 {
   int e = 0;
@@ -848,7 +848,7 @@ inline bool TriangleTCoordMetric(const glm::dvec3 p[3], const glm::dvec2 st[3], 
  * vectors Ts = dP/ds and Tt = dP/dt (st is affine on the triangle, so P = P0 + Ts (s -
  * s0) + Tt (t - t0) over it), from its corners' positions p and coordinates st. The
  * mapper averages them per vertex (weighted by area) for the octave level the vertex
- * shader takes from them (GLSL hatchOctaveLevelsOf: the screen's change of st follows
+ * shader takes from them (GLSL hatchOctaveRatesOf: the screen's change of st follows
  * from the screen images of Ts and Tt, no facet normal needed). Returns false for a
  * triangle whose coordinates do not span two directions (or are not finite).
  */

@@ -658,9 +658,6 @@ void vtkHatchingPolyDataMapper::ReplaceShaderTCoord(
     const vtkHatchingShaderComposer::Outputs out =
       vtkHatchingShaderComposer::VertexOutputs(*this->ShaderState);
     std::string vs = shaders[vtkShader::Vertex]->GetSource();
-    vtkShaderProgram::Substitute(vs, "//VTK::System::Dec",
-      "//VTK::System::Dec\n" + vtkHatchingShaderComposer::VertexExtensions(*this->ShaderState),
-      false);
     vtkShaderProgram::Substitute(
       vs, "//VTK::TCoord::Dec", out.VertexDeclarations + "//VTK::TCoord::Dec");
     vtkShaderProgram::Substitute(

@@ -8,7 +8,6 @@
 #include "vtkHatchingCoordinatesFS.h"
 #include "vtkHatchingIllustrationFS.h"
 #include "vtkHatchingInkFS.h"
-#include "vtkHatchingLog2.h"
 #include "vtkHatchingOctaveLevelVS.h"
 #include "vtkHatchingOctavesFS.h"
 #include "vtkHatchingRegionsFS.h"
@@ -42,6 +41,26 @@ bool vtkHatchingShaderComposer::UsesOctaveCode(const State& state)
 }
 
 //------------------------------------------------------------------------------
+bool vtkHatchingShaderComposer::PatternFromVertices(const State& state)
+{
+  // regions place a pattern of their own per region on the coordinates themselves
+  return !state.Regions &&
+    (state.Coordinates == vtkHatchingStyle::TextureCoordinates ||
+      state.Coordinates == vtkHatchingStyle::CurvatureAligned);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkHatchingShaderComposer::PatternOf(const std::string& coordinates)
+{
+  // the style's pattern transform (vtkHatchingToneFS's hatchPatternVector) in the vertex
+  // shader: affine, so interpolating its result gives what a fragment computes from the
+  // interpolated coordinates, without the per-pixel reads of the flat matrix and offset
+  // and their multiplications (llvmpipe runs them for every pixel)
+  return "vec2(dot(hatchPatternMatrix.xy, " + coordinates + "), dot(hatchPatternMatrix.zw, " +
+    coordinates + ")) + hatchPatternOffset";
+}
+
+//------------------------------------------------------------------------------
 std::string vtkHatchingShaderComposer::ThresholdDefines(const State& state)
 {
   switch (state.Threshold)
@@ -61,9 +80,11 @@ std::string vtkHatchingShaderComposer::CoordinateDefines(const State& state)
   switch (state.Coordinates)
   {
     case vtkHatchingStyle::TextureCoordinates:
-      return "#define HATCH_COORDINATES_TCOORD\n";
+      return std::string("#define HATCH_COORDINATES_TCOORD\n") +
+        (PatternFromVertices(state) ? "#define HATCH_PATTERN_FROM_VERTICES\n" : "");
     case vtkHatchingStyle::CurvatureAligned:
-      return "#define HATCH_COORDINATES_CURVATURE\n";
+      return std::string("#define HATCH_COORDINATES_CURVATURE\n") +
+        (PatternFromVertices(state) ? "#define HATCH_PATTERN_FROM_VERTICES\n" : "");
     case vtkHatchingStyle::ObjectSpace:
       // without VTK's normalMC the shader takes facet normals
       return std::string("#define HATCH_COORDINATES_OBJECT\n") +
@@ -176,7 +197,7 @@ std::string vtkHatchingShaderComposer::EdgeDefines(const State& state)
 //------------------------------------------------------------------------------
 std::string vtkHatchingShaderComposer::FragmentExtensions(const State& state)
 {
-  // The octave level takes log2 and 2^k from a float's bits (hatchOctaveLog2): core in
+  // The octave level takes 2^k and its blend from a float's bits (hatchOctaveSplit): core in
   // GLSL 3.30, an extension of the GLSL 1.50 VTK asks for on desktop GL; a driver
   // without it defines no GL_ARB_shader_bit_encoding and the shader falls back to
   // log2/exp2 ("enable" only warns about an unknown extension)
@@ -185,18 +206,6 @@ std::string vtkHatchingShaderComposer::FragmentExtensions(const State& state)
   return "";
 #else
   return UsesOctaveCode(state) ? "#extension GL_ARB_shader_bit_encoding : enable\n" : "";
-#endif
-}
-
-//------------------------------------------------------------------------------
-std::string vtkHatchingShaderComposer::VertexExtensions(const State& state)
-{
-  // the octave level per vertex takes its logarithms as the fragment shader does
-#ifdef GL_ES_VERSION_3_0
-  (void)state;
-  return "";
-#else
-  return state.OctaveVertexLevel ? "#extension GL_ARB_shader_bit_encoding : enable\n" : "";
 #endif
 }
 
@@ -220,7 +229,6 @@ std::string vtkHatchingShaderComposer::FragmentDeclarations(const State& state)
   }
   if (UsesOctaveCode(state))
   {
-    dec += std::string(vtkHatchingLog2) + "\n";
     dec += std::string(vtkHatchingOctavesFS) + "\n";
   }
   if (state.TonalArtMap)
@@ -300,7 +308,14 @@ void vtkHatchingShaderComposer::AddCoordinateOutputs(const State& state, Outputs
   switch (state.Coordinates)
   {
     case vtkHatchingStyle::TextureCoordinates:
-      AddVarying(out, "vec2", "hatchTCoordMC", "hatchTCoord", "hatchTCoordMC");
+      if (PatternFromVertices(state))
+      {
+        AddVarying(out, "vec2", "hatchTCoordMC", "hatchPatternCoord", PatternOf("hatchTCoordMC"));
+      }
+      else
+      {
+        AddVarying(out, "vec2", "hatchTCoordMC", "hatchTCoord", "hatchTCoordMC");
+      }
       if (state.OctaveAxes)
       {
         // the octaves of each axis follow the coordinates' rates on the surface
@@ -320,7 +335,15 @@ void vtkHatchingShaderComposer::AddCoordinateOutputs(const State& state, Outputs
       break;
     case vtkHatchingStyle::CurvatureAligned:
       // vtkCurvatureStrokeCoordinates's (u, v), used like texture coordinates
-      AddVarying(out, "vec2", "hatchCurvatureMC", "hatchCurvature", "hatchCurvatureMC");
+      if (PatternFromVertices(state))
+      {
+        AddVarying(out, "vec2", "hatchCurvatureMC", "hatchPatternCoord",
+          PatternOf("(hatchCurvatureMC * hatchObjectScale)"));
+      }
+      else
+      {
+        AddVarying(out, "vec2", "hatchCurvatureMC", "hatchCurvature", "hatchCurvatureMC");
+      }
       break;
     case vtkHatchingStyle::ObjectSpace:
       // vertexMC may be shifted and scaled by the VBO for precision: undo it, so the
@@ -352,17 +375,17 @@ void vtkHatchingShaderComposer::AddOctaveLevelOutputs(const State& state, Output
   const bool curvature = state.Coordinates == vtkHatchingStyle::CurvatureAligned;
   out.VertexDeclarations += "in vec3 hatchFrameSMC;\nin vec3 hatchFrameTMC;\n"
                             "uniform vec3 hatchFrameScale;\nuniform vec2 hatchViewportHalf;\n" +
-    std::string(vtkHatchingLog2) + "\n" + std::string(vtkHatchingOctaveLevelVS) + "\n";
+    std::string(vtkHatchingOctaveLevelVS) + "\n";
   // interpolated linearly on the screen (noperspective): see the snippet
   const std::string value =
-    std::string("hatchOctaveLevelsOf(MCDCMatrix, vertexMC, hatchFrameSMC * hatchFrameScale, "
+    std::string("hatchOctaveRatesOf(MCDCMatrix, vertexMC, hatchFrameSMC * hatchFrameScale, "
                 "hatchFrameTMC * hatchFrameScale, hatchPatternMatrix, ") +
     (curvature ? "hatchObjectScale" : "1.0") + ", hatchOctaveRate, hatchViewportHalf)";
-  out.VertexDeclarations += "noperspective out vec2 hatchOctaveLevelsVSOutput;\n";
-  out.VertexImplementation += "hatchOctaveLevelsVSOutput = " + value + ";\n";
-  out.GeometryDeclarations += "noperspective in vec2 hatchOctaveLevelsVSOutput[];\n"
-                              "noperspective out vec2 hatchOctaveLevelsGSOutput;\n";
-  out.GeometryImplementation += "hatchOctaveLevelsGSOutput = hatchOctaveLevelsVSOutput[i];\n";
+  out.VertexDeclarations += "noperspective out vec2 hatchOctaveRatesVSOutput;\n";
+  out.VertexImplementation += "hatchOctaveRatesVSOutput = " + value + ";\n";
+  out.GeometryDeclarations += "noperspective in vec2 hatchOctaveRatesVSOutput[];\n"
+                              "noperspective out vec2 hatchOctaveRatesGSOutput;\n";
+  out.GeometryImplementation += "hatchOctaveRatesGSOutput = hatchOctaveRatesVSOutput[i];\n";
 }
 
 //------------------------------------------------------------------------------

@@ -75,8 +75,6 @@ public:
    * VTK's version line (the //VTK::System::Dec tag, kept).
    */
   static std::string FragmentExtensions(const State& state);
-  /// The same for the vertex shader.
-  static std::string VertexExtensions(const State& state);
   static std::string FragmentImplementation(const State& state);
   /// Statements that go before VTK's lighting code (they set its material).
   static std::string MaterialImplementation(const State& state);
@@ -94,6 +92,10 @@ public:
   /// correction, a lightmap's octave shift).
   static bool UsesOctaveCode(const State& state);
 
+  /// The vertex shader gives the pattern coordinates (mesh and curvature coordinates
+  /// without regions): HATCH_PATTERN_FROM_VERTICES.
+  static bool PatternFromVertices(const State& state);
+
 private:
   // one function per feature: its preprocessor switches
   static std::string ThresholdDefines(const State& state);
@@ -107,6 +109,7 @@ private:
   // one function per feature: what the vertex shader passes on
   static void AddVarying(Outputs& out, const std::string& type, const std::string& attribute,
     const std::string& name, const std::string& value);
+  static std::string PatternOf(const std::string& coordinates);
   static void AddToneOutputs(const State& state, Outputs& out);
   static void AddIllustrationOutputs(const State& state, Outputs& out);
   static void AddCoordinateOutputs(const State& state, Outputs& out);

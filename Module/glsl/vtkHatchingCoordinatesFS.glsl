@@ -14,13 +14,9 @@ vec2 hatchPatternVector(vec2 v)
   return vec2(dot(hatchPatternMatrix.xy, v), dot(hatchPatternMatrix.zw, v));
 }
 
-// Paper amount of the pattern placed at 2D coordinates p (coordinate units).
-float hatchPaperAt(vec2 p, float I)
+// Paper amount of the pattern at pattern coordinates st.
+float hatchPaperOfPattern(vec2 st, float I)
 {
-#if defined(HATCH_REGIONS)
-  return hatchRegionPaperAt(p, I); // a pattern per region instead of the style's
-#endif
-  vec2 st = hatchPatternVector(p) + hatchPatternOffset;
 #if defined(HATCH_TONAL_ART_MAP)
   // a tonal art map: its level chosen by the zoom
   return hatchTonalArtMapPaper(st, I);
@@ -45,7 +41,24 @@ float hatchPaperAt(vec2 p, float I)
 #endif
 }
 
-#if defined(HATCH_COORDINATES_TCOORD)
+// Paper amount of the pattern placed at 2D coordinates p (coordinate units).
+float hatchPaperAt(vec2 p, float I)
+{
+#if defined(HATCH_REGIONS)
+  return hatchRegionPaperAt(p, I); // a pattern per region instead of the style's
+#endif
+  return hatchPaperOfPattern(hatchPatternVector(p) + hatchPatternOffset, I);
+}
+
+#if defined(HATCH_PATTERN_FROM_VERTICES)
+// mesh or curvature coordinates, already in pattern coordinates (the style's transform
+// is affine: the vertex shader applies it, vtkHatchingShaderComposer::PatternOf)
+in vec2 hatchPatternCoordVSOutput;
+float hatchPaperAmount(float I)
+{
+  return hatchPaperOfPattern(hatchPatternCoordVSOutput, I);
+}
+#elif defined(HATCH_COORDINATES_TCOORD)
 // the mesh's own texture coordinates
 in vec2 hatchTCoordVSOutput;
 float hatchPaperAmount(float I)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 //
 // The octave level of scale coherence at a vertex (vertex shader; the fragment shader's
-// hatchOctaveLevel takes it interpolated instead of the pattern coordinates' screen
+// hatchOctaveOfVertices takes it interpolated instead of the pattern coordinates' screen
 // derivatives, see vtkHatchingOctavesFS). The mesh's coordinates c (texture or
 // curvature coordinates) are affine on each triangle, P = P0 + frameS (c.s - c0.s) +
 // frameT (c.t - c0.t); frameS and frameT (dP/ds, dP/dt, averaged per vertex from its
@@ -10,13 +10,20 @@
 // inverse is the screen's change of c: the same quantity dFdx/dFdy measure on a facet,
 // without a facet normal. The pattern coordinates are st = M c scale (M the style's
 // pattern matrix), so d(st)/d(pixels) = M J^-1 scale, whose rows' lengths are the screen
-// frequencies of st.x and st.y. The level of each axis is log2(wanted / seen), as the
-// fragment shader's (hatchOctaveLog2: the same float-bits logarithm, so the blend is the
-// one per pixel paths draw), but for the depth (below); VTK's MCDCMatrix works on the buffer's shifted and scaled
+// frequencies of st.x and st.y. VTK's MCDCMatrix works on the buffer's shifted and scaled
 // positions (vtkOpenGLVertexBufferObject's coordinate shift and scale), so the frame is
-// scaled alike. Behind the eye or edge-on the level is held within 60 octaves either way
-// (such a vertex's triangle is clipped or a line of pixels).
-vec2 hatchOctaveLevelsOf(mat4 mcdc, vec4 vertex, vec3 frameS, vec3 frameT, vec4 M,
+// scaled alike.
+//
+// Returned per axis: the frequency over the wanted one (hatchOctaveRate), over w^2 (w
+// the clip coordinate), which the fragment shader puts back at its own 1 / w
+// (gl_FragCoord.w). On a planar facet the screen's change of c is a function of the pixel
+// position that is affine but for a factor 1 / w^2, so the value returned is the length
+// of an affine vector: interpolated linearly on the screen (noperspective) it is close to
+// exact even where a triangle spans a wide range of depths, and a pixel's level is
+// log2(gl_FragCoord.w^2 / value) without a logarithm per vertex or per pixel. Behind the
+// eye or edge-on the ratio is held within 2^60 either way (such a vertex's triangle is
+// clipped or a line of pixels).
+vec2 hatchOctaveRatesOf(mat4 mcdc, vec4 vertex, vec3 frameS, vec3 frameT, vec4 M,
   float scale, float wanted, vec2 viewportHalf)
 {
   vec4 c = mcdc * vertex;
@@ -33,12 +40,6 @@ vec2 hatchOctaveLevelsOf(mat4 mcdc, vec4 vertex, vec3 frameS, vec3 frameT, vec4 
   vec2 ax = M.x * rs + M.y * rt;
   vec2 ay = M.z * rs + M.w * rt;
   vec2 rates = vec2(length(ax), length(ay)) * (scale / max(abs(det), 1e-30));
-  vec2 q = wanted / max(rates, vec2(1e-30));
-  vec2 levels = vec2(hatchOctaveLog2(q.x), hatchOctaveLog2(q.y));
-  // minus 2 log2 (1 / w), which the fragment shader adds again at its own 1 / w
-  // (gl_FragCoord.w, the same logarithm): on a planar facet the screen's change of c is
-  // an affine function of the pixel position times w^2, so what is left is smooth on the
-  // screen and interpolated linearly there, and a triangle spanning a wide range of
-  // depths keeps its strokes' spacing
-  return clamp(levels, -60.0, 60.0) - 2.0 * hatchOctaveLog2(1.0 / max(abs(c.w), 1e-30));
+  vec2 ratio = clamp(rates / wanted, vec2(exp2(-60.0)), vec2(exp2(60.0)));
+  return min(ratio * (iw * iw), vec2(1e30));
 }

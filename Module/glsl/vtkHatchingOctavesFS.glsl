@@ -45,7 +45,7 @@ in float hatchOctaveAxesVSOutput;
 #if defined(HATCH_OCTAVE_VERTEX_LEVEL)
 // the octave level of st.x and st.y from the vertices plus 2 log2 of the clip w there
 // (vtkHatchingOctaveLevelVS), linear on the screen
-noperspective in vec2 hatchOctaveLevelsVSOutput;
+noperspective in vec2 hatchOctaveRatesVSOutput;
 #endif
 
 // The screen frequency that picks the octave, of pattern coordinates whose screen
@@ -83,65 +83,64 @@ float hatchOctaveRateOf(vec2 dx, vec2 dy, out vec2 extra)
 #endif
 }
 
-// hatchOctaveLog2: vtkHatchingLog2.glsl (shared with the vertex shader's level)
-
-// 2^k of an integer k in [-126, 127], exactly (a polynomial on llvmpipe as exp2)
-float hatchOctavePow2(float k)
-{
-#if __VERSION__ >= 330 || defined(GL_ARB_shader_bit_encoding)
-  return intBitsToFloat((int(k) + 127) << 23);
-#else
-  return exp2(k);
-#endif
-}
-
-// Octave k (x), blend f (y) and the extra octaves (zw) of level L.
-vec4 hatchOctaveSplit(float L, vec2 extra)
+// The octave of level L = log2(q), q > 0 the pattern's scale: 2^k (x) for k = floor(L),
+// the blend f = L - k (y), and the extra octaves (zw). L is taken as q's exponent plus
+// its mantissa (exact at powers of two and linear in between, continuous and monotonic
+// as the exact logarithm; twin vtkHatching::OctaveLog2), so 2^k is q's float with its
+// mantissa cleared and f the mantissa: no logarithm, floor or power per pixel (llvmpipe
+// evaluates log2 and exp2 as polynomials). The float bits are core in GLSL 3.30,
+// ARB_shader_bit_encoding before it (the composer enables the extension).
+vec4 hatchOctaveSplit(float q, vec2 extra)
 {
 #if defined(HATCH_LIGHTMAP)
-  L += hatchDetailShift; // coarser where the lightmap asks less detail
+  q *= exp2(hatchDetailShift); // coarser where the lightmap asks less detail
 #endif
   // (no snap to whole octaves: the picture at f -> 1 of octave k is octave k + 1's at
   // f = 0, so where L rounds either way the picture is the same)
-  float k = floor(L);
-  return vec4(k, L - k, extra);
+#if __VERSION__ >= 330 || defined(GL_ARB_shader_bit_encoding)
+  int bits = floatBitsToInt(q);
+  return vec4(intBitsToFloat(bits & 0x7f800000),
+    intBitsToFloat((bits & 0x007fffff) | 0x3f800000) - 1.0, extra);
+#else
+  float s = exp2(floor(log2(q)));
+  return vec4(s, q / s - 1.0, extra);
+#endif
 }
 
-// Octave k (x), blend f (y) and the extra octaves of each axis (zw) at screen frequency
-// `rate` (hatchOctaveRateOf).
+// The octave (hatchOctaveSplit) at screen frequency `rate` (hatchOctaveRateOf).
 vec4 hatchOctaveLevel(float rate, vec2 extra)
 {
 #if !defined(HATCH_OCTAVE_FIXED)
   // (a huge or zero rate gives an octave far off, never a non-finite one: the rate is
   // at least 1e-12 and hatchOctaveRate about 1/256, and a ratio that underflows to 0 has
-  // k = -127, drawn as the pattern's flat value)
-  return hatchOctaveSplit(hatchOctaveLog2(hatchOctaveRate / max(rate, 1e-12)), extra);
+  // 2^k = 0, drawn as the pattern's flat value)
+  return hatchOctaveSplit(hatchOctaveRate / max(rate, 1e-12), extra);
 #else
-  return hatchOctaveSplit(0.0, extra); // a lightmap without scale coherence: own size
+  return hatchOctaveSplit(1.0, extra); // a lightmap without scale coherence: own size
 #endif
 }
 
 #if defined(HATCH_OCTAVE_VERTEX_LEVEL)
-// The octave from the vertices' levels of st.x and st.y (interpolated over the
-// triangle): the line screen goes by st.y's, a 2D pattern by the finer of the two (the
-// smaller level), the extra octaves of an axis taken off its level as
-// hatchOctaveRateOf multiplies its rate by them.
+// The octave from the vertices' frequencies of st.x and st.y (hatchOctaveRatesOf,
+// interpolated over the triangle): the line screen goes by st.y's, a 2D pattern by the
+// finer of the two (the larger), the extra octaves of an axis multiplying its frequency
+// as in hatchOctaveRateOf. The pattern's scale is gl_FragCoord.w^2 over it.
 vec4 hatchOctaveOfVertices()
 {
-  // (gl_FragCoord.w is 1 / w)
-  vec2 levels = hatchOctaveLevelsVSOutput + 2.0 * hatchOctaveLog2(gl_FragCoord.w);
+  vec2 rates = hatchOctaveRatesVSOutput;
   vec2 extra = vec2(0.0);
 #if defined(HATCH_LINE_SCREEN)
-  float L = levels.y;
+  float rate = rates.y;
 #else
 #if defined(HATCH_OCTAVE_AXES)
   float axes = hatchOctaveAxesVSOutput;
   extra = clamp(floor(vec2(axes, -axes) + 0.5), 0.0, HATCH_OCTAVE_MAX_EXTRA);
-  levels -= extra;
+  rates *= vec2(ivec2(1) << ivec2(extra));
 #endif
-  float L = min(levels.x, levels.y);
+  float rate = max(rates.x, rates.y);
 #endif
-  return hatchOctaveSplit(L, extra);
+  float w = gl_FragCoord.w;
+  return hatchOctaveSplit((w * w) / max(rate, 1e-30), extra);
 }
 #endif
 
@@ -235,9 +234,9 @@ float hatchOctaveThreshold(float T, float a)
 vec2 hatchOctaveScale(vec4 o)
 {
 #if defined(HATCH_OCTAVE_AXES)
-  return hatchOctavePow2(o.x) * vec2(ivec2(1) << ivec2(o.zw));
+  return o.x * vec2(ivec2(1) << ivec2(o.zw));
 #else
-  return vec2(hatchOctavePow2(o.x)); // (no extra octaves)
+  return vec2(o.x); // (no extra octaves)
 #endif
 }
 
@@ -246,7 +245,7 @@ vec2 hatchOctaveScale(vec4 o)
 float hatchOctavePaperAtValid(vec2 st, vec4 o, float c, vec2 valid)
 {
 #if defined(HATCH_LINE_SCREEN)
-  float s = hatchOctavePow2(o.x);
+  float s = o.x;
   float f = o.y;
   // every octave has a line at st.y = 0, so octave k + 1 holds octave k's lines; its
   // triangle wave at twice the frequency is a function of octave k's,
