@@ -73,6 +73,7 @@ set(private_classes
   vtkHatchingAutomaticCoordinates
   vtkHatchingCellAttributes
   vtkHatchingIllustrationTextures
+  vtkHatchingPatternPlacement
   vtkHatchingPointAttributes
   vtkHatchingShaderComposer
   vtkHatchingTextureCache

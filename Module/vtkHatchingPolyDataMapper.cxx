@@ -4,6 +4,7 @@
 #include "vtkHatchingAutomaticCoordinates.h"
 #include "vtkHatchingCellAttributes.h"
 #include "vtkHatchingIllustrationTextures.h"
+#include "vtkHatchingPatternPlacement.h"
 #include "vtkHatchingPointAttributes.h"
 #include "vtkHatchingRegionTable.h"
 #include "vtkHatchingShaderComposer.h"
@@ -126,7 +127,7 @@ vtkHatchingPolyDataMapper::vtkHatchingPolyDataMapper()
   this->Cells->SetOwner(this);
   this->Textures->SetOwner(this);
   this->Points->SetOwner(this);
-  this->Automatic->SetOwner(this);
+  this->Placement->SetOwner(this);
 }
 
 //------------------------------------------------------------------------------
@@ -219,36 +220,20 @@ void vtkHatchingPolyDataMapper::ComputeBounds()
 void vtkHatchingPolyDataMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
 {
   this->CheckInput();
-  this->DrawnInputChosen = false; // a new render: the drawn mesh is chosen again
+  this->Placement->NewRender(); // the drawn mesh is chosen again
   this->Superclass::RenderPiece(ren, act);
 }
 
 //------------------------------------------------------------------------------
 void vtkHatchingPolyDataMapper::UseDrawnInput(vtkRenderer* ren)
 {
-  if (!this->DrawnInputChosen)
+  // Hardware selection draws the input itself, so that point ids are the input's (the
+  // drawn mesh has more points, on its seams); its picture is ids, not strokes.
+  vtkPolyData* drawn = this->Placement->GetDrawnInput(this->GetInput(), this->Style,
+    this->GetRequestedCoordinateMode(), this->Hatching && !ren->GetSelector());
+  if (drawn)
   {
-    this->DrawnInputChosen = true;
-    vtkPolyData* drawn = nullptr;
-    vtkPolyData* input = this->GetInput();
-    vtkDataArray* tcoords = input ? input->GetPointData()->GetTCoords() : nullptr;
-    const bool haveTCoords =
-      tcoords && (tcoords->GetNumberOfComponents() == 2 || tcoords->GetNumberOfComponents() == 3);
-    // Hardware selection draws the input itself, so that point ids are the input's (the
-    // drawn mesh has more points, on its seams); its picture is ids, not strokes.
-    if (input && this->Hatching && !ren->GetSelector() &&
-      this->GetRequestedCoordinateMode() == vtkHatchingStyle::TextureCoordinates && !haveTCoords &&
-      input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0)
-    {
-      drawn = this->Automatic->GetDrawnInput(input, this->Style);
-    }
-    // assigned once: releasing the mesh and taking it again would run VTK's garbage
-    // collector, which allocates, at every frame
-    this->DrawnInput = drawn;
-  }
-  if (this->DrawnInput)
-  {
-    this->CurrentInput = this->DrawnInput;
+    this->CurrentInput = drawn;
   }
 }
 
@@ -273,8 +258,8 @@ vtkUnsignedCharArray* vtkHatchingPolyDataMapper::MapScalars(double alpha)
 vtkUnsignedCharArray* vtkHatchingPolyDataMapper::MapScalars(double alpha, int& cellFlag)
 {
   // vtkMapper maps the pipeline input's scalars; the drawn mesh may have more points
-  vtkDataSet* input = this->DrawnInput && this->CurrentInput == this->DrawnInput
-    ? static_cast<vtkDataSet*>(this->DrawnInput)
+  vtkDataSet* input = this->Placement->IsDrawnInput(this->CurrentInput)
+    ? static_cast<vtkDataSet*>(this->CurrentInput)
     : this->GetInput();
   if (input != this->ColoredInput)
   {
@@ -294,28 +279,14 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
     return 0;
   }
   vtkHatchingStyle* style = this->Style;
-  vtkDataArray* tcoords =
-    this->CurrentInput ? this->CurrentInput->GetPointData()->GetTCoords() : nullptr;
-  const bool haveTCoords =
-    tcoords && (tcoords->GetNumberOfComponents() == 2 || tcoords->GetNumberOfComponents() == 3);
-  this->Coordinates = this->GetRequestedCoordinateMode();
-  if (this->Coordinates == vtkHatchingStyle::TextureCoordinates && !haveTCoords)
-  {
-    // the automatic stroke coordinates, else object space (warned)
-    this->Coordinates = this->DrawnInput && this->CurrentInput == this->DrawnInput
-      ? vtkHatchingStyle::CurvatureAligned
-      : vtkHatchingStyle::ObjectSpace;
-  }
-  if (this->Coordinates == vtkHatchingStyle::CurvatureAligned && !this->GetCurvatureCoordinates())
-  {
-    this->Coordinates = vtkHatchingStyle::ObjectSpace; // warned: triplanar instead
-  }
+  const int coordinates = this->Placement->ResolveCoordinates(
+    this->CurrentInput, style, this->GetRequestedCoordinateMode(), this->Points);
   this->HaveNormals = this->CurrentInput && this->CurrentInput->GetPointData()->GetNormals();
   int key = KeyHatching;
   key |= style->GetMode() == vtkHatchingStyle::StrokeMap ? KeyStrokeMap : 0;
   key |= this->HaveNormals ? KeyNormals : 0;
   key |= style->GetEffectiveThreshold() << KeyThresholdShift;
-  key |= this->Coordinates << KeyCoordinatesShift;
+  key |= coordinates << KeyCoordinatesShift;
   this->Tone = this->GetToneArray() ? style->GetToneSource() : vtkHatchingStyle::ToneFromLight;
   key |= this->Tone << KeyToneShift;
   // per-cell attributes: tone from a cell array, regions
@@ -328,8 +299,8 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
       style->GetScreen() == vtkHatchingStyle::LineScreen
     ? KeyLineScreen
     : 0;
-  key |= this->UseOctaves() ? KeyOctaves : 0;
-  key |= this->UseTonalArtMap() ? KeyTonalArtMap : 0;
+  key |= vtkHatchingPatternPlacement::UseOctaves(style) ? KeyOctaves : 0;
+  key |= vtkHatchingPatternPlacement::UseTonalArtMap(style) ? KeyTonalArtMap : 0;
   key |= style->GetInkFromColor() ? KeyInkFromColor : 0;
   // The colours are uniforms, but for black ink on white paper (the default) the shader
   // writes the paper amount itself (llvmpipe reads two flat colours per pixel quad for
@@ -344,7 +315,8 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
   this->ToneCurveCompiled = this->ToneCurveCompiled || style->GetToneGamma() != 1.0 ||
     style->GetToneCurveSamples() != nullptr;
   key |= this->ToneCurveCompiled ? KeyToneCurve : 0;
-  this->Textures->Resolve(this->CurrentInput, style, haveTCoords);
+  this->Textures->Resolve(
+    this->CurrentInput, style, vtkHatchingPatternPlacement::HasTCoords(this->CurrentInput));
   key |= this->Textures->GetLightmap() == 1 ? KeyLightmapArray : 0;
   key |= this->Textures->GetLightmap() == 2 ? KeyLightmapImage : 0;
   key |= this->Textures->GetPaperImage() ? KeyPaperImage : 0;
@@ -365,23 +337,13 @@ int vtkHatchingPolyDataMapper::GetRequestedCoordinateMode()
 }
 
 //------------------------------------------------------------------------------
-vtkDataArray* vtkHatchingPolyDataMapper::GetCurvatureCoordinates()
-{
-  if (this->DrawnInput && this->CurrentInput == this->DrawnInput)
-  {
-    return this->Automatic->GetCoordinates();
-  }
-  return this->Points->GetCurvatureCoordinates(this->CurrentInput, this->Style,
-    this->GetRequestedCoordinateMode() == vtkHatchingStyle::CurvatureAligned);
-}
-
-//------------------------------------------------------------------------------
 bool vtkHatchingPolyDataMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act)
 {
   const bool rebuild = this->Superclass::GetNeedToRebuildBufferObjects(ren, act);
   return rebuild ||
-    this->Points->NeedsRebuild(this->Style, this->UseOctaveAxes(), this->GetOctaveLevelFrame(),
-      this->Textures->GetLightmap() == 1, this->Tone != vtkHatchingStyle::ToneFromLight) ||
+    this->Points->NeedsRebuild(this->Style, this->Placement->UseOctaveAxes(this->Style),
+      this->GetOctaveLevelFrame(), this->Textures->GetLightmap() == 1,
+      this->Tone != vtkHatchingStyle::ToneFromLight) ||
     this->Cells->NeedsRebuild();
 }
 
@@ -487,7 +449,7 @@ void vtkHatchingPolyDataMapper::ComputeShaderState(vtkRenderer* ren, vtkActor* a
   state.StrokeMap = style->GetMode() == vtkHatchingStyle::StrokeMap;
   state.LineScreen = !state.StrokeMap && style->GetScreen() == vtkHatchingStyle::LineScreen;
   state.Threshold = style->GetEffectiveThreshold();
-  state.Coordinates = this->Coordinates;
+  state.Coordinates = this->Placement->GetCoordinates();
   // VTK's state for this primitive, as its own shader code reads it: lighting code runs
   // for a light complexity above 0 (VTK takes 0 for no lights unless PBR), and the
   // vertex shader declares normalMC when it lights with 3-component point normals
@@ -497,12 +459,12 @@ void vtkHatchingPolyDataMapper::ComputeShaderState(vtkRenderer* ren, vtkActor* a
   const bool pbr = act->GetProperty()->GetInterpolation() == VTK_PBR;
   state.Lit = complexity > 0 && (pbr || lights > 0);
   state.Coverage = (this->ShaderKey & KeyCoverage) != 0;
-  state.NormalMC = this->Coordinates == vtkHatchingStyle::ObjectSpace && this->HaveNormals &&
+  state.NormalMC = state.Coordinates == vtkHatchingStyle::ObjectSpace && this->HaveNormals &&
     complexity > 0 && this->VBOs->GetNumberOfComponents("normalMC") == 3;
-  state.Octaves = this->UseOctaves();
-  state.OctaveAxes = this->UseOctaveAxes();
+  state.Octaves = vtkHatchingPatternPlacement::UseOctaves(style);
+  state.OctaveAxes = this->Placement->UseOctaveAxes(style);
   state.OctaveVertexLevel = this->GetOctaveLevelFrame() != vtkHatchingPointAttributes::NoFrame;
-  state.TonalArtMap = this->UseTonalArtMap();
+  state.TonalArtMap = vtkHatchingPatternPlacement::UseTonalArtMap(style);
   state.Lightmap = this->Textures->GetLightmap();
   state.PaperImage = this->Textures->GetPaperImage();
   state.PaperOnSurface = this->Textures->GetPaperOnSurface();
@@ -557,7 +519,7 @@ void vtkHatchingPolyDataMapper::BuildShaders(
   {
     vtkErrorMacro("The hatching shader failed to compile for these settings (mode "
       << this->Style->GetMode() << ", threshold " << this->Style->GetEffectiveThreshold()
-      << ", coordinates " << this->Coordinates << ", shader key " << this->ShaderKey
+      << ", coordinates " << this->Placement->GetCoordinates() << ", shader key " << this->ShaderKey
       << "); the surface is drawn with VTK's own shading until the settings change.");
     this->FailedShaderKeyTime = this->ShaderKeyTime.GetMTime();
     this->HatchedShaderBuilt = false;
@@ -696,8 +658,11 @@ void vtkHatchingPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* a
     : nullptr;
   // curvature-aligned stroke coordinates whatever the mode (a mode change then needs no
   // rebuild); CurrentInput is the input being built
-  this->Points->Build(this->VBOs, renWin, poly, this->Style, this->UseOctaveAxes(),
-    this->GetOctaveLevelFrame(), this->GetCurvatureCoordinates(), pointTone, lightmap);
+  this->Points->Build(this->VBOs, renWin, poly, this->Style,
+    this->Placement->UseOctaveAxes(this->Style), this->GetOctaveLevelFrame(),
+    this->Placement->GetCurvatureCoordinates(
+      poly, this->Style, this->GetRequestedCoordinateMode(), this->Points),
+    pointTone, lightmap);
   this->Superclass::BuildBufferObjects(ren, act);
   this->Cells->Build(renWin, this->CurrentInput, this->Style,
     this->Cells->GetCellTone() ? this->GetToneArray() : nullptr, this->CellCellMap,
@@ -713,7 +678,7 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
   vtkHatchingUniforms::Draw draw;
   draw.Style = this->Style;
   draw.Renderer = ren;
-  draw.Coordinates = this->Coordinates;
+  draw.Coordinates = this->Placement->GetCoordinates();
   draw.Input = this->CurrentInput;
   draw.Positions = this->VBOs->GetVBO("vertexMC");
   draw.Textures = this->Textures;
@@ -722,51 +687,10 @@ void vtkHatchingPolyDataMapper::SetMapperShaderParameters(
 }
 
 //------------------------------------------------------------------------------
-bool vtkHatchingPolyDataMapper::UseOctaves() const
-{
-  // in screen space the pattern has the wanted size already (octave 0 alone), but the
-  // octave code also corrects the tone of filtered stroke maps; a tonal art map's levels
-  // take the octaves' place
-  return this->Style->GetScaleCoherence() && !this->UseTonalArtMap();
-}
-
-//------------------------------------------------------------------------------
-bool vtkHatchingPolyDataMapper::UseTonalArtMap() const
-{
-  return this->Style->GetMode() == vtkHatchingStyle::StrokeMap && this->Style->GetTonalArtMap();
-}
-
-//------------------------------------------------------------------------------
-bool vtkHatchingPolyDataMapper::UseOctaveAxes() const
-{
-  // per-axis octaves of 2D patterns on the mesh's own texture coordinates, whose
-  // parametrization may be anisotropic; object-space and curvature coordinates are
-  // model lengths along both axes already
-  return this->UseOctaves() && this->Coordinates == vtkHatchingStyle::TextureCoordinates &&
-    !(this->Style->GetMode() == vtkHatchingStyle::Halftone &&
-      this->Style->GetScreen() == vtkHatchingStyle::LineScreen);
-}
-
-//------------------------------------------------------------------------------
 int vtkHatchingPolyDataMapper::GetOctaveLevelFrame()
 {
-  // The octave level from the vertices: the coordinates are the mesh's own (texture or
-  // curvature coordinates, affine on each triangle), so their frame per vertex tells the
-  // screen's change of the pattern there. The level is then interpolated over the
-  // triangles instead of measured per pixel (exact at the vertices; on triangles that
-  // span a wide range of depths the strokes' spacing drifts a little between them).
-  // Regions place their own patterns, and object space chooses its projection per pixel.
-  if (!this->Hatching || !this->UseOctaves() || this->Cells->GetRegions())
-  {
-    return vtkHatchingPointAttributes::NoFrame;
-  }
-  if (this->Coordinates == vtkHatchingStyle::TextureCoordinates)
-  {
-    return vtkHatchingPointAttributes::TCoordFrame;
-  }
-  return this->Coordinates == vtkHatchingStyle::CurvatureAligned
-    ? vtkHatchingPointAttributes::CurvatureFrame
-    : vtkHatchingPointAttributes::NoFrame;
+  return this->Placement->GetOctaveLevelFrame(
+    this->Style, this->Hatching, this->Cells->GetRegions());
 }
 
 //------------------------------------------------------------------------------
@@ -779,9 +703,8 @@ void vtkHatchingPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
   os << indent << "CellBufferUploadCount: " << this->GetCellBufferUploadCount() << "\n";
   os << indent << "ImageUploadCount: " << this->GetImageUploadCount() << "\n";
-  os << indent << "UsedCoordinateMode: " << this->Coordinates << "\n";
-  os << indent << "AutomaticCoordinates:\n";
-  this->Automatic->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "PatternPlacement:\n";
+  this->Placement->PrintSelf(os, indent.GetNextIndent());
   os << indent << "Style:\n";
   this->Style->PrintSelf(os, indent.GetNextIndent());
   os << indent << "RegionTable: " << this->RegionTable.GetPointer() << "\n";
@@ -830,11 +753,17 @@ int vtkHatchingPolyDataMapper::GetCellBufferUploadCount()
 //------------------------------------------------------------------------------
 int vtkHatchingPolyDataMapper::GetAutomaticCoordinatesComputeCount()
 {
-  return this->Automatic->GetComputeCount();
+  return this->Placement->GetAutomaticCoordinates()->GetComputeCount();
 }
 
 //------------------------------------------------------------------------------
 double vtkHatchingPolyDataMapper::GetAutomaticCoordinatesSeconds()
 {
-  return this->Automatic->GetComputeSeconds();
+  return this->Placement->GetAutomaticCoordinates()->GetComputeSeconds();
+}
+
+//------------------------------------------------------------------------------
+int vtkHatchingPolyDataMapper::GetUsedCoordinateMode()
+{
+  return this->Placement->GetCoordinates();
 }

@@ -66,9 +66,9 @@
 class vtkAbstractArray;
 class vtkDataArray;
 class vtkDataSet;
-class vtkHatchingAutomaticCoordinates;
 class vtkHatchingCellAttributes;
 class vtkHatchingIllustrationTextures;
+class vtkHatchingPatternPlacement;
 class vtkHatchingPointAttributes;
 class vtkHatchingRegionTable;
 class vtkHatchingStyle;
@@ -181,7 +181,7 @@ public:
    * with automatic coordinates, or ObjectSpace where the coordinates asked for are
    * missing.
    */
-  int GetUsedCoordinateMode() { return this->Coordinates; }
+  int GetUsedCoordinateMode();
 
   ///@{
   /**
@@ -222,7 +222,7 @@ protected:
   void CheckInput();
 
   /// Makes CurrentInput the mesh this render draws: the input, or the input with
-  /// automatic stroke coordinates (chosen once per render, see above).
+  /// automatic stroke coordinates (chosen once per render by the pattern placement).
   void UseDrawnInput(vtkRenderer* ren);
 
   /// True when the primitive being built is a surface that gets hatched.
@@ -231,23 +231,12 @@ protected:
   /// The point array that sets the tone, or null (with a warning once) when unusable.
   vtkDataArray* GetToneArray();
 
-  /// The point array of curvature-aligned stroke coordinates, or null (with a warning
-  /// once per input or name change) when the input has none.
-  vtkDataArray* GetCurvatureCoordinates();
-
   /// Shader-affecting choices, packed; a change rebuilds the shaders.
   int ComputeShaderKey();
 
-  ///@{
-  /// Scale coherence (octave blending) and the tone curve: whether
-  /// the shader blends octaves, its declarations, its uniforms.
-  bool UseOctaves() const;
-  bool UseTonalArtMap() const;
   /// The coordinates whose frame gives the octave level per vertex
   /// (vtkHatchingPointAttributes::FrameSource), NoFrame where it is taken per pixel.
   int GetOctaveLevelFrame();
-  bool UseOctaveAxes() const;
-  ///@}
 
   bool PaperOnSurfaceBuilt = false; // the shader places the paper by the coordinates
   // the pattern, lightmap and paper textures of the draw
@@ -273,9 +262,6 @@ protected:
   // the tone curve's code is in the shader from the first frame with a gamma or a curve
   // on, and stays (see ComputeShaderKey)
   bool ToneCurveCompiled = false;
-  // coordinates the shader uses (vtkHatchingStyle::CoordinateModeType): the style's,
-  // or object space when it asks for texture coordinates the input does not have
-  int Coordinates = 1;
   bool HaveNormals = false;
   int Tone = 0;               // vtkHatchingStyle::ToneSourceType in use
   bool LightOnlyTone = false; // the lights on a white material set the tone (LightTone)
@@ -288,13 +274,10 @@ protected:
   /// The coordinate mode asked for: the override, else the style's.
   int GetRequestedCoordinateMode();
 
-  // the automatic stroke coordinates, the mesh drawn with them this render (null: the
-  // input), whether this render has chosen, and the input whose scalars were mapped
-  // (compared only)
-  vtkNew<vtkHatchingAutomaticCoordinates> Automatic;
-  vtkSmartPointer<vtkPolyData> DrawnInput;
-  bool DrawnInputChosen = false;
-  const vtkDataSet* ColoredInput = nullptr;
+  // the mesh drawn (the input, or with automatic stroke coordinates), the coordinates
+  // the pattern is placed by and its octave path
+  vtkNew<vtkHatchingPatternPlacement> Placement;
+  const vtkDataSet* ColoredInput = nullptr; // the input whose scalars were mapped (compared)
 
   // the per-point buffers (texture coordinates and their metric, curvature, tone,
   // lightmap)
