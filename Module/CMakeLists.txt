@@ -72,6 +72,7 @@ set(private_classes
   vtkHatchingAutomaticCoordinates
   vtkHatchingCellAttributes
   vtkHatchingIllustrationTextures
+  vtkHatchingPatternPlacement
   vtkHatchingPointAttributes
   vtkHatchingShaderComposer
   vtkHatchingTextureCache
