@@ -83,6 +83,7 @@ int WritePicture(
   }
   Progress(what.str());
   window->Render();
+  scene.ReportCoordinates();
 
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);

@@ -7,7 +7,9 @@
 #include "vtkhatchIsoValue.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetReader.h"
@@ -26,6 +28,7 @@
 #include "vtkTimerLog.h"
 #include "vtkTransform.h"
 #include "vtkTransformFilter.h"
+#include "vtkTriangleFilter.h"
 #include "vtkXMLImageDataReader.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLReader.h"
@@ -389,6 +392,25 @@ int MakeSurface(const Options& o, vtkDataObject* data, vtkMatrix4x4* niftiMatrix
       "no point array '" + o.ToneArray + "' in " + o.Input +
         (names.empty() ? std::string(" (it has no point arrays)")
                        : " (point arrays: " + names + ")"));
+  }
+
+  // A mesh without texture coordinates is drawn along its lines of curvature only when it
+  // is made of triangles (the library keeps other cells, and their ids, in object
+  // space): vtkhatch needs no cell ids, so quads, polygons and strips become triangles
+  vtkDataArray* tcoords = poly->GetPointData()->GetTCoords();
+  const bool textured =
+    tcoords && (tcoords->GetNumberOfComponents() == 2 || tcoords->GetNumberOfComponents() == 3);
+  if (o.Coordinates < 0 && !textured &&
+    (poly->GetNumberOfStrips() > 0 || poly->GetPolys()->IsHomogeneous() != 3))
+  {
+    Progress("triangulating (for strokes along the lines of curvature)");
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputData(poly);
+    triangles->PassVertsOff();
+    triangles->PassLinesOff();
+    errors.Watch(triangles);
+    triangles->Update();
+    poly = triangles->GetOutput();
   }
 
   if (!poly->GetPointData()->GetNormals())

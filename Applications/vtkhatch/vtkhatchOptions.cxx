@@ -36,10 +36,15 @@ Style:
   --style strokemap|halftone   stroke map (default: cross-hatching) or halftone screen
   --screen line|dot|cross      halftone screen (default line; implies --style halftone)
   --coords auto|texture|screen|object
-                               where strokes live: the mesh's texture coordinates,
-                               fixed to the paper, or triplanar in model space (auto,
-                               the default: texture coordinates when the mesh has them,
-                               object space otherwise)
+                               where strokes live. auto (the default): the mesh's
+                               texture coordinates; without them, along its lines of
+                               curvature (stroke coordinates computed once, about a
+                               second at 50,000 points; cells other than triangles
+                               are triangulated for them), or object space where
+                               that does not apply (a sphere or a plane, more than
+                               50,000 points; printed). texture: the mesh's own
+                               (object space without); screen: fixed to the paper;
+                               object: triplanar in model space
   --stroke-scale S             size of strokes and spacing (default 1)
   --angle DEG                  rotation of the pattern (default 0)
   --ink COLOR --paper COLOR    colours: black, white, sepia, cream, navy, #rrggbb or

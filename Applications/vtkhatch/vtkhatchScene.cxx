@@ -7,6 +7,8 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
 #include "vtkLight.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -14,6 +16,8 @@
 #include "vtkRenderPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+
+#include <cstdio>
 
 vtkhatchScene::vtkhatchScene() = default;
 vtkhatchScene::~vtkhatchScene() = default;
@@ -33,12 +37,17 @@ void vtkhatchScene::Build(const vtkhatch::Options& o, vtkPolyData* surface, vtkR
   vtkHatchingStyle* style = this->Mapper->GetStyle();
   style->SetMode(o.Mode);
   style->SetScreen(o.Screen);
-  this->TextureCoordinates = surface->GetPointData()->GetTCoords() != nullptr;
+  // usable texture coordinates as the mapper counts them: 2 or 3 components
+  vtkDataArray* tcoords = surface->GetPointData()->GetTCoords();
+  this->TextureCoordinates =
+    tcoords && (tcoords->GetNumberOfComponents() == 2 || tcoords->GetNumberOfComponents() == 3);
   int coordinates = o.Coordinates;
   if (coordinates < 0)
   {
-    coordinates = this->TextureCoordinates ? vtkHatchingStyle::TextureCoordinates
-                                           : vtkHatchingStyle::ObjectSpace;
+    // the library's default: the mesh's texture coordinates, else stroke coordinates
+    // along the lines of curvature that the mapper computes once, else (its rule) object
+    // space, with the reason reported after the render
+    coordinates = vtkHatchingStyle::TextureCoordinates;
   }
   else if (coordinates == vtkHatchingStyle::TextureCoordinates && !this->TextureCoordinates)
   {
@@ -47,6 +56,9 @@ void vtkhatchScene::Build(const vtkhatch::Options& o, vtkPolyData* surface, vtkR
     coordinates = vtkHatchingStyle::ObjectSpace;
   }
   style->SetCoordinateMode(coordinates);
+  // the mapper's warnings (why a mesh keeps object space) are reported by
+  // ReportCoordinates, in vtkhatch's words, instead of VTK's message dump
+  this->Mapper->AddObserver(vtkCommand::WarningEvent, this->Warnings.Command);
   style->SetStrokeScale(o.StrokeScale);
   style->SetAngle(o.Angle);
   style->SetInkColor(o.Ink[0], o.Ink[1], o.Ink[2]);
@@ -149,4 +161,102 @@ void vtkhatchScene::SetLightFollowsCamera(bool follows)
 vtkPolyData* vtkhatchScene::GetSurface()
 {
   return this->Surface;
+}
+
+std::string vtkhatchScene::CoordinatesName()
+{
+  const int requested = this->Mapper->GetStyle()->GetCoordinateMode();
+  if (requested == vtkHatchingStyle::ScreenSpace)
+  {
+    return "screen";
+  }
+  if (requested == vtkHatchingStyle::ObjectSpace)
+  {
+    return "object";
+  }
+  if (requested == vtkHatchingStyle::TextureCoordinates && this->TextureCoordinates)
+  {
+    return "texture coordinates";
+  }
+  if (!this->Drawn)
+  {
+    return "automatic";
+  }
+  return this->Mapper->GetUsedCoordinateMode() == vtkHatchingStyle::CurvatureAligned
+    ? "curvature (automatic)"
+    : "object (automatic)";
+}
+
+void vtkhatchScene::ReportCoordinates()
+{
+  this->Drawn = true;
+  // the reason the library gives for object space, from its warning: "The input has no
+  // texture coordinates and <reason>: the strokes are placed in object space ..."
+  const std::string lead = "The input has no texture coordinates and ";
+  const std::string tail = ": the strokes are placed in object space";
+  std::string reason;
+  for (const std::string& warning : this->Warnings.Warnings)
+  {
+    const size_t from = warning.find(lead);
+    const size_t to = from == std::string::npos ? from : warning.find(tail, from);
+    if (to != std::string::npos)
+    {
+      reason = warning.substr(from + lead.size(), to - from - lead.size());
+      // the limit by its value: vtkhatch has no option for it
+      const std::string limit = "more points than AutomaticCoordinatesMaximumPoints";
+      const size_t at = reason.find(limit);
+      if (at != std::string::npos)
+      {
+        reason.replace(at, limit.size(),
+          "more than " +
+            std::to_string(this->Mapper->GetStyle()->GetAutomaticCoordinatesMaximumPoints()) +
+            " points, the most for which stroke coordinates along the curvature are computed");
+      }
+    }
+    else
+    {
+      vtkhatch::Progress("warning: " + warning);
+    }
+  }
+  this->Warnings.Warnings.clear();
+  const int requested = this->Mapper->GetStyle()->GetCoordinateMode();
+  const int used = this->Mapper->GetUsedCoordinateMode();
+  const bool automatic =
+    requested == vtkHatchingStyle::TextureCoordinates && !this->TextureCoordinates;
+  if (automatic == this->ReportedAutomatic && used == this->ReportedUsed)
+  {
+    return; // said already (the viewer renders the same choice again)
+  }
+  this->ReportedAutomatic = automatic;
+  this->ReportedUsed = used;
+  std::string said;
+  switch (used)
+  {
+    case vtkHatchingStyle::TextureCoordinates:
+      said = "strokes on the mesh's texture coordinates";
+      break;
+    case vtkHatchingStyle::ScreenSpace:
+      said = "strokes fixed to the paper (screen space)";
+      break;
+    case vtkHatchingStyle::CurvatureAligned:
+    {
+      char seconds[160];
+      std::snprintf(seconds, sizeof(seconds),
+        " (stroke coordinates computed in %.2f s of processor time; --coords object for "
+        "object space)",
+        this->Mapper->GetAutomaticCoordinatesSeconds());
+      said = std::string("strokes along the lines of curvature") + seconds;
+      break;
+    }
+    default:
+      said = "strokes in object space (triplanar)";
+      if (automatic)
+      {
+        said += ": the mesh has no texture coordinates and " +
+          (reason.empty() ? std::string("its stroke coordinates could not be computed") : reason) +
+          "; --coords object chooses object space";
+      }
+      break;
+  }
+  vtkhatch::Progress(said);
 }

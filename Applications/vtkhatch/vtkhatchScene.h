@@ -12,10 +12,13 @@
 #ifndef vtkhatchScene_h
 #define vtkhatchScene_h
 
+#include "vtkhatchErrors.h"
 #include "vtkhatchOptions.h"
 
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
+
+#include <string>
 
 class vtkActor;
 class vtkHatchingPolyDataMapper;
@@ -47,8 +50,19 @@ public:
   void SetLightFollowsCamera(bool follows);
   bool GetLightFollowsCamera() const { return this->LightFollowsCamera; }
 
-  /// whether the surface has texture coordinates (for the coordinate modes)
+  /// whether the surface has (2- or 3-component) texture coordinates
   bool HasTextureCoordinates() const { return this->TextureCoordinates; }
+
+  /// Where the strokes are, for the viewer's overlay: texture coordinates, screen,
+  /// object, or for a mesh without texture coordinates in the default mode "automatic"
+  /// before the first ReportCoordinates, then what the mapper chose (curvature or
+  /// object).
+  std::string CoordinatesName();
+
+  /// After a render: prints (Progress) where the strokes went when that changed, with
+  /// the mapper's reason when a mesh without texture coordinates keeps object space, and
+  /// its other warnings.
+  void ReportCoordinates();
 
   vtkHatchingStyle* GetStyle();
   vtkHatchingPolyDataMapper* GetMapper() { return this->Mapper; }
@@ -65,6 +79,10 @@ private:
   bool Outline = false;
   bool LightFollowsCamera = true;
   bool TextureCoordinates = false;
+  vtkhatch::ErrorCollector Warnings; // the mapper's warnings, until reported
+  bool Drawn = false;                // ReportCoordinates was called
+  bool ReportedAutomatic = false;
+  int ReportedUsed = -1;
 };
 
 #endif

@@ -67,21 +67,6 @@ const char* ScreenName(int screen)
     : screen == vtkHatchingStyle::CrossHatchScreen ? "cross"
                                                    : "line";
 }
-
-const char* CoordinatesName(int coordinates)
-{
-  switch (coordinates)
-  {
-    case vtkHatchingStyle::TextureCoordinates:
-      return "texture coordinates";
-    case vtkHatchingStyle::ScreenSpace:
-      return "screen";
-    case vtkHatchingStyle::ObjectSpace:
-      return "object";
-    default:
-      return "curvature";
-  }
-}
 }
 
 vtkhatchViewer::vtkhatchViewer() = default;
@@ -98,9 +83,9 @@ std::string vtkhatchViewer::Status() const
   {
     s << " (" << ScreenName(style->GetScreen()) << " screen)";
   }
-  s << " on " << CoordinatesName(style->GetCoordinateMode()) << "\nstroke scale "
-    << style->GetStrokeScale() << ", outlines " << (this->Scene->GetOutline() ? "on" : "off")
-    << ", light " << (this->Scene->GetLightFollowsCamera() ? "follows the camera" : "fixed");
+  s << " on " << this->Scene->CoordinatesName() << "\nstroke scale " << style->GetStrokeScale()
+    << ", outlines " << (this->Scene->GetOutline() ? "on" : "off") << ", light "
+    << (this->Scene->GetLightFollowsCamera() ? "follows the camera" : "fixed");
   s.precision(1);
   if (this->FrameSeconds > 0.0)
   {
@@ -147,16 +132,15 @@ void vtkhatchViewer::Apply(vtkhatchViewerAction action)
       break;
     case vtkhatchViewerAction::Coordinates:
     {
-      // texture coordinates only where the mesh has them; curvature needs directions
-      int next = style->GetCoordinateMode();
-      do
-      {
-        next = (next + 1) % 3;
-      } while (
-        next == vtkHatchingStyle::TextureCoordinates && !this->Scene->HasTextureCoordinates());
+      // the mesh's coordinates (for a mesh without texture coordinates: the automatic
+      // choice, along the curvature or object space), screen, object
+      int next = (style->GetCoordinateMode() + 1) % 3;
       style->SetCoordinateMode(next);
-      said << "strokes on " << CoordinatesName(next);
-      break;
+      this->Window->Render();
+      said << "strokes on " << this->Scene->CoordinatesName();
+      Progress(said.str());
+      this->Scene->ReportCoordinates();
+      return;
     }
     case vtkhatchViewerAction::Outline:
       this->Scene->SetOutline(!this->Scene->GetOutline());
@@ -190,6 +174,7 @@ void vtkhatchViewer::Apply(vtkhatchViewerAction action)
   }
   Progress(said.str());
   this->Window->Render();
+  this->Scene->ReportCoordinates();
 }
 
 bool vtkhatchViewer::Screenshot()
@@ -295,6 +280,13 @@ int vtkhatchViewer::Run(const vtkhatch::Options& o, vtkhatchScene& scene, vtkRen
   {
     return Fail(ExitRenderFailed, "rendering failed: " + Describe(renderErrors.Errors));
   }
+  const std::string unknown = this->Scene->CoordinatesName();
+  this->Scene->ReportCoordinates();
+  if (this->Scene->CoordinatesName() != unknown)
+  {
+    window->Render(); // the overlay names what the first frame chose (nothing recomputed)
+  }
+
   if (!o.PlayEvents.empty())
   {
     vtkNew<vtkInteractorEventRecorder> recorder;

@@ -10,7 +10,7 @@ const std::vector<vtkhatchViewerKey>& vtkhatchViewerKeyTable()
     { vtkhatchViewerAction::Mode, { "m" }, "m", "style: stroke map / halftone" },
     { vtkhatchViewerAction::Screen, { "n" }, "n", "halftone screen: line, dot, cross" },
     { vtkhatchViewerAction::Coordinates, { "c" }, "c",
-      "strokes on: texture coords, screen, object" },
+      "strokes on: the mesh's (texture coords or automatic), screen, object" },
     { vtkhatchViewerAction::Outline, { "o" }, "o", "outlines on / off" },
     { vtkhatchViewerAction::Light, { "l" }, "l", "light: follows the camera / fixed" },
     { vtkhatchViewerAction::Coarser, { "plus", "equal", "KP_Add" }, "+", "larger strokes" },

@@ -3,7 +3,8 @@
 # code. The inputs are written at test time (vtkhatchTestData); the Stanford bunny
 # (glmark2-data) and the brain template (mricron-data) are used when installed.
 add_executable(vtkhatchTestData vtkhatchTestData.cxx)
-target_link_libraries(vtkhatchTestData PRIVATE VTK::CommonCore VTK::CommonDataModel
+target_link_libraries(vtkhatchTestData PRIVATE VTK::CommonComputationalGeometry
+  VTK::CommonCore VTK::CommonDataModel
   VTK::CommonExecutionModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
   VTK::CommonTransforms VTK::ImagingCore VTK::ImagingHybrid VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY
   VTK::IOXML)
@@ -114,6 +115,28 @@ vtkhatch_test(default-iso EXIT 0 INK 0.02 0.6 CHECK --min-extent 0.6
 vtkhatch_test(default-iso-outliers EXIT 0 INK 0.05 0.6 CHECK --min-extent 0.6
   MATCH "isosurface at (4[0-9]|[5-9][0-9]|1[0-4][0-9])(\\.[0-9]+)? \\(Otsu.*range -32000 to 32000.*isosurface: [0-9][0-9][0-9][0-9]+ triangles"
   ARGS ${small} "${d}/scan-outliers.nii.gz" @OUT@)
+# a mesh without texture coordinates gets the library's default: strokes along its
+# lines of curvature (stroke coordinates computed once by the mapper), said on stderr.
+# The torus seen along its axis in the line screen: its strokes run around the tube,
+# radially in the picture (vtkhatchInk --min-radial: 0.85 of the one-way windows within
+# 15 degrees; object space, parallel lines, 0.14)
+vtkhatch_test(default-curvature EXIT 0 INK 0.02 0.6 CHECK --min-radial 0.6
+  MATCH "strokes along the lines of curvature \\(stroke coordinates computed in"
+  ARGS ${small} --style halftone "${d}/torus.vtp" @OUT@)
+# the same torus of quads: triangulated for it, the same strokes
+vtkhatch_test(default-curvature-quads EXIT 0 INK 0.02 0.6 CHECK --min-radial 0.6
+  MATCH "triangulating.*strokes along the lines of curvature"
+  ARGS ${small} --style halftone "${d}/torus-quads.vtp" @OUT@)
+# an explicit --coords object still draws object space on the same torus: said, and
+# other strokes than the default's
+vtkhatch_test(coords-object EXIT 0 INK 0.02 0.6 COMPARE restroked
+  MATCH "strokes in object space \\(triplanar\\)[^:]"
+  ARGS ${small} --style halftone --coords object "${d}/torus.vtp" @OUT@
+  WITHOUT ${small} --style halftone "${d}/torus.vtp")
+# a sphere has no lines of curvature: object space, with the library's reason
+vtkhatch_test(default-sphere-object EXIT 0 INK 0.02 0.6
+  MATCH "strokes in object space \\(triplanar\\): the mesh has no texture coordinates and its principal curvatures are nearly equal"
+  ARGS ${small} "${d}/sphere.vtp" @OUT@)
 
 # options: each drawing against the one without the option, for the difference the
 # option must make
@@ -157,10 +180,13 @@ vtkhatch_test(options-outline EXIT 0 INK 0.02 0.6 MATCH "with 3 px outlines" COM
   WITHOUT ${small} "${d}/ball.vtu")
 vtkhatch_test(help EXIT 0 MATCH "usage: vtkhatch.*--iso VALUE.*Exit status" ARGS --help)
 # real data from Debian packages, when installed
+# the bunny (35k points, no texture coordinates) along its lines of curvature; the brain's
+# isosurface (over 50,000 points) in object space, saying why
 vtkhatch_test(bunny EXIT 0 INK 0.02 0.6 REQUIRE /usr/share/glmark2/models/bunny.obj
+  MATCH "strokes along the lines of curvature"
   ARGS ${small} /usr/share/glmark2/models/bunny.obj @OUT@)
 vtkhatch_test(brain EXIT 0 INK 0.02 0.7 REQUIRE /usr/share/mricron/templates/ch2bet.nii.gz
-  MATCH "isosurface at 60"
+  MATCH "isosurface at 60.*strokes in object space \\(triplanar\\): .*more than 50000 points"
   ARGS ${small} --iso 60 /usr/share/mricron/templates/ch2bet.nii.gz @OUT@)
 vtkhatch_test(brain-default-iso EXIT 0 INK 0.02 0.7 CHECK --min-extent 0.6
   REQUIRE /usr/share/mricron/templates/ch2bet.nii.gz MATCH "isosurface at [0-9.]+ \\(Otsu"

@@ -6,10 +6,14 @@
 //
 //   vtkhatchInk <file.png> <width> <height> <min dark share> <max dark share>
 //               [--ink COLOR] [--paper COLOR] [--min-extent F] [--lit-from-upper-left]
+//               [--min-radial F]
 //
 // --min-extent: the dark pixels must span at least that share of the width and height.
 // --lit-from-upper-left: the top third lighter than the bottom one, the left third
 // lighter than the right one (dark shares, by 0.02 or more).
+// --min-radial: at least that share of the windows with strokes running one way have
+// them within 15 degrees of radial (vtkhatchPicture.h: Radial), as on a torus seen
+// along its axis with strokes around its tube.
 // Exit 0 when the picture passes, 1 when it does not, 2 for a bad command line.
 #include "vtkhatchPicture.h"
 
@@ -33,12 +37,13 @@ int main(int argc, char* argv[])
   if (argc < 6)
   {
     std::cerr << "usage: vtkhatchInk <file.png> <width> <height> <min> <max> [--ink C] "
-                 "[--paper C] [--min-extent F] [--lit-from-upper-left]"
+                 "[--paper C] [--min-extent F] [--lit-from-upper-left] [--min-radial F]"
               << std::endl;
     return 2;
   }
   double ink[3] = { 0, 0, 0 }, paper[3] = { 1, 1, 1 };
   double minExtent = 0.0;
+  double minRadial = 0.0;
   bool upperLeft = false;
   for (int i = 6; i < argc; ++i)
   {
@@ -62,6 +67,11 @@ int main(int argc, char* argv[])
     if (arg == "--min-extent")
     {
       minExtent = std::atof(value.c_str());
+      continue;
+    }
+    if (arg == "--min-radial")
+    {
+      minRadial = std::atof(value.c_str());
       continue;
     }
     std::cerr << "vtkhatchInk: bad argument " << arg << " " << value << std::endl;
@@ -110,6 +120,11 @@ int main(int argc, char* argv[])
   if (upperLeft && !(m.Top + 0.02 <= m.Bottom && m.Left + 0.02 <= m.Right))
   {
     failed += " not lit from the upper left (the top and left thirds are not lighter);";
+  }
+  if (m.Radial < minRadial)
+  {
+    failed += " fewer strokes than " + std::to_string(minRadial) +
+      " of the one-way windows run radially (within 15 degrees);";
   }
   if (!failed.empty())
   {

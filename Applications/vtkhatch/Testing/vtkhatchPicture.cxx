@@ -198,6 +198,9 @@ vtkhatchPictureMeasures vtkhatchMeasure(const vtkhatchPicture& picture)
 
   // structure tensor of the ink/paper image in 9x9 windows (central differences)
   double coherent = 0.0, energy = 0.0;
+  double oneWay = 0.0, radial = 0.0;
+  const double centre[2] = { 0.5 * (x0 + x1), 0.5 * (y0 + y1) };
+  const double pi = 3.14159265358979323846;
   const int r = 4;
   for (int cy = r + 1; cy + r + 1 < h; cy += 2 * r + 1)
   {
@@ -215,11 +218,24 @@ vtkhatchPictureMeasures vtkhatchMeasure(const vtkhatchPicture& picture)
           jxy += gx * gy;
         }
       }
-      coherent += std::sqrt((jxx - jyy) * (jxx - jyy) + 4.0 * jxy * jxy);
+      const double spread = std::sqrt((jxx - jyy) * (jxx - jyy) + 4.0 * jxy * jxy);
+      coherent += spread;
       energy += jxx + jyy;
+      if (jxx + jyy > 1.0 && spread > 0.5 * (jxx + jyy))
+      {
+        // the dominant gradient's angle; the stroke runs across it
+        const double gradient = 0.5 * std::atan2(2.0 * jxy, jxx - jyy);
+        const double stroke = gradient + 0.5 * pi;
+        const double out = std::atan2(cy - centre[1], cx - centre[0]);
+        double off = std::fmod(std::fabs(stroke - out), pi); // lines: modulo a half-turn
+        off = std::min(off, pi - off);
+        oneWay += 1.0;
+        radial += off <= 15.0 * pi / 180.0 ? 1.0 : 0.0;
+      }
     }
   }
   m.Coherence = energy > 0 ? coherent / energy : 0.0;
+  m.Radial = oneWay > 0 ? radial / oneWay : 0.0;
   return m;
 }
 
@@ -228,9 +244,9 @@ std::string vtkhatchDescribe(const vtkhatchPictureMeasures& m)
   std::ostringstream s;
   s << "dark share " << m.DarkShare << ", ink " << m.InkShare << ", paper " << m.PaperShare
     << ", grey " << m.GreyShare << " of the non-paper, edges " << m.Edges
-    << " per dark pixel, coherence " << m.Coherence << ", extent " << m.Extent[0] << ".."
-    << m.Extent[1] << " x " << m.Extent[2] << ".." << m.Extent[3] << ", thirds top " << m.Top
-    << " bottom " << m.Bottom << " left " << m.Left << " right " << m.Right << ", ink colour "
-    << m.InkColor[0] << "," << m.InkColor[1] << "," << m.InkColor[2];
+    << " per dark pixel, coherence " << m.Coherence << ", radial " << m.Radial << ", extent "
+    << m.Extent[0] << ".." << m.Extent[1] << " x " << m.Extent[2] << ".." << m.Extent[3]
+    << ", thirds top " << m.Top << " bottom " << m.Bottom << " left " << m.Left << " right "
+    << m.Right << ", ink colour " << m.InkColor[0] << "," << m.InkColor[1] << "," << m.InkColor[2];
   return s.str();
 }

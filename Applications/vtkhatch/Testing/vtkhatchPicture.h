@@ -16,6 +16,11 @@
  *  - Coherence: how much the strokes in a neighbourhood run one way (the structure
  *    tensor of 9x9 windows, weighted by their contrast): 1 for parallel lines, low for
  *    dots or crossing strokes;
+ *  - Radial: of the 9x9 windows whose strokes run one way (window coherence above 0.5),
+ *    the share whose stroke direction (across the dominant gradient) lies within 15
+ *    degrees of the line from the centre of the dark pixels' extent: near 1 for strokes
+ *    drawn around the tube of a torus seen along its axis, about 1/6 for parallel
+ *    strokes;
  *  - the extent of the dark pixels, the dark share of each third of the picture, and the
  *    mean colour of the ink pixels.
  */
@@ -43,6 +48,7 @@ struct vtkhatchPictureMeasures
   double GreyShare = 0.0;  // flat grey, of the pixels that are not paper
   double Edges = 0.0;      // ink/paper changes per dark pixel
   double Coherence = 0.0;
+  double Radial = 0.0;
   double Extent[4] = { 0, 0, 0, 0 }; // dark pixels: x from, x to, y from, y to, in [0, 1]
   double Top = 0.0, Bottom = 0.0, Left = 0.0, Right = 0.0; // dark shares of the thirds
   double InkColor[3] = { 0, 0, 0 };                        // mean colour of the ink pixels

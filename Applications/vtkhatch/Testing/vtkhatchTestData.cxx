@@ -5,24 +5,32 @@
 //   vtkhatchTestData <folder>
 //
 // Surfaces: a sphere (with a point array "Height") as .vtp, legacy .vtk, .ply, .stl,
-// .obj (PLY and STL also as text), an ellipsoid (.vtp); a block of voxels as .vtu; volumes:
-// a sampled sphere distance field as .vti, .nii, .nii.gz and a legacy .vtk image, and a
-// scan-like ball with outlier voxels (scan-outliers.nii.gz). Broken: garbage bytes, an
-// empty file, a text file named .nii, polydata with lines only.
+// .obj (PLY and STL also as text), an ellipsoid (.vtp), a torus (.vtp: ring in the xy
+// plane, no texture coordinates, lines of curvature known; of triangles and of quads); a
+// block of voxels as .vtu; volumes: a sampled sphere distance field as .vti, .nii,
+// .nii.gz and a legacy .vtk image, and a scan-like ball with outlier voxels
+// (scan-outliers.nii.gz). Broken: garbage bytes, an empty file, a text file named .nii,
+// polydata with lines only.
 #include "vtkAppendFilter.h"
 #include "vtkCellData.h"
+#include "vtkCleanPolyData.h"
 #include "vtkDataSetWriter.h"
 #include "vtkDoubleArray.h"
 #include "vtkElevationFilter.h"
 #include "vtkImageData.h"
 #include "vtkImageShiftScale.h"
 #include "vtkLineSource.h"
+#include "vtkMath.h"
 #include "vtkMinimalStandardRandomSequence.h"
 #include "vtkNIFTIImageWriter.h"
 #include "vtkNew.h"
 #include "vtkOBJWriter.h"
 #include "vtkPLYWriter.h"
+#include "vtkParametricFunctionSource.h"
+#include "vtkParametricTorus.h"
+#include "vtkPlaneSource.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataWriter.h"
 #include "vtkSTLWriter.h"
@@ -126,6 +134,58 @@ int main(int argc, char* argv[])
   ellipsoidWriter->SetInputConnection(ellipsoid->GetOutputPort());
   ellipsoidWriter->SetFileName((dir + "ellipsoid.vtp").c_str());
   ok &= Check(ellipsoidWriter->Write() == 1, "ellipsoid.vtp");
+
+  // a torus (ring radius 1, tube 0.4) around the z axis, triangles, seams merged, no
+  // texture coordinates: seen from +z, its lines of maximum curvature (around the tube)
+  // run radially from the centre of the picture
+  vtkNew<vtkParametricTorus> torus;
+  torus->SetRingRadius(1.0);
+  torus->SetCrossSectionRadius(0.4);
+  vtkNew<vtkParametricFunctionSource> torusSource;
+  torusSource->SetParametricFunction(torus);
+  torusSource->SetUResolution(160);
+  torusSource->SetVResolution(64);
+  torusSource->SetScalarModeToNone();
+  torusSource->GenerateTextureCoordinatesOff();
+  torusSource->GenerateNormalsOff();
+  vtkNew<vtkCleanPolyData> torusSeams;
+  torusSeams->SetInputConnection(torusSource->GetOutputPort());
+  torusSeams->SetTolerance(1e-9);
+  torusSeams->ConvertPolysToLinesOff();
+  torusSeams->ConvertLinesToPointsOff();
+  vtkNew<vtkXMLPolyDataWriter> torusWriter;
+  torusWriter->SetInputConnection(torusSeams->GetOutputPort());
+  torusWriter->SetFileName((dir + "torus.vtp").c_str());
+  ok &= Check(torusWriter->Write() == 1, "torus.vtp");
+
+  // the same torus made of quads (a plane's grid wrapped around it, seams merged, its
+  // texture coordinates dropped): vtkhatch triangulates it for the default strokes
+  vtkNew<vtkPlaneSource> sheet;
+  sheet->SetResolution(160, 64);
+  sheet->Update();
+  vtkNew<vtkPolyData> quads;
+  quads->DeepCopy(sheet->GetOutput());
+  quads->GetPointData()->SetTCoords(nullptr);
+  quads->GetPointData()->SetNormals(nullptr);
+  vtkPoints* points = quads->GetPoints();
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p); // x, y in [-0.5, 0.5]: around the ring, around the tube
+    const double ring = 2.0 * vtkMath::Pi() * (p[0] + 0.5);
+    const double tube = 2.0 * vtkMath::Pi() * (p[1] + 0.5);
+    const double r = 1.0 + 0.4 * std::cos(tube);
+    points->SetPoint(i, r * std::cos(ring), r * std::sin(ring), 0.4 * std::sin(tube));
+  }
+  vtkNew<vtkCleanPolyData> quadSeams;
+  quadSeams->SetInputData(quads);
+  quadSeams->SetTolerance(1e-9);
+  quadSeams->ConvertPolysToLinesOff();
+  quadSeams->ConvertLinesToPointsOff();
+  vtkNew<vtkXMLPolyDataWriter> quadWriter;
+  quadWriter->SetInputConnection(quadSeams->GetOutputPort());
+  quadWriter->SetFileName((dir + "torus-quads.vtp").c_str());
+  ok &= Check(quadWriter->Write() == 1, "torus-quads.vtp");
 
   // a volume: signed distance to a sphere of radius 0.7, sampled on 32^3 points
   vtkNew<vtkSphere> ball;
