@@ -5,7 +5,8 @@
 //   vtkHatchingGallery <output folder> [bunny.obj [ch2bet.nii.gz]]
 //
 // Real data from Debian packages, drawn when installed: the Stanford bunny of
-// glmark2-data (/usr/share/glmark2/models/bunny.obj, triplanar strokes) and the
+// glmark2-data (/usr/share/glmark2/models/bunny.obj, the default look of a mesh
+// without texture coordinates: strokes along its lines of curvature) and the
 // brain of mricron-data (/usr/share/mricron/templates/ch2bet.nii.gz, strokes along
 // its principal curvature directions; brain-local-*.png: the same with the earlier,
 // locally smoothed field). A synthetic field (an isosurface of
@@ -231,8 +232,9 @@ int main(int argc, char* argv[])
   subjects.push_back(
     Subject("hills", hillsSource, vtkHatchingStyle::TextureCoordinates, 0.0, -55.0, 1.15));
 
-  // the bunny has neither normals nor texture coordinates: compute normals and place
-  // the strokes in object space (triplanar), which needs no coordinates at all
+  // the bunny has neither normals nor texture coordinates: compute normals and draw it
+  // in the default mode, as a user's mesh is drawn: strokes along its lines of
+  // curvature, from stroke coordinates the mapper computes once (AutomaticCoordinates)
   if (std::ifstream(bunnyPath).good())
   {
     vtkNew<vtkOBJReader> reader;
@@ -240,7 +242,8 @@ int main(int argc, char* argv[])
     vtkNew<vtkPolyDataNormals> normals;
     normals->SetInputConnection(reader->GetOutputPort());
     normals->SplittingOff();
-    subjects.push_back(Subject("bunny", normals, vtkHatchingStyle::ObjectSpace, 0.0, 0.0, 1.4));
+    subjects.push_back(
+      Subject("bunny", normals, vtkHatchingStyle::TextureCoordinates, 0.0, 0.0, 1.4));
   }
   else
   {
