@@ -194,7 +194,7 @@ void vtkhatchScene::ReportCoordinates()
   // texture coordinates and <reason>: the strokes are placed in object space ..."
   const std::string lead = "The input has no texture coordinates and ";
   const std::string tail = ": the strokes are placed in object space";
-  std::string reason;
+  std::string& reason = this->ObjectSpaceReason; // the library says it once per mesh
   for (const std::string& warning : this->Warnings.Warnings)
   {
     const size_t from = warning.find(lead);

@@ -83,6 +83,7 @@ private:
   bool Drawn = false;                // ReportCoordinates was called
   bool ReportedAutomatic = false;
   int ReportedUsed = -1;
+  std::string ObjectSpaceReason; // the mapper's, for a mesh without texture coordinates
 };
 
 #endif
