@@ -74,6 +74,7 @@ set(private_classes
   vtkHatchingIllustrationTextures
   vtkHatchingPatternPlacement
   vtkHatchingPointAttributes
+  vtkHatchingProjectedCoordinates
   vtkHatchingShaderComposer
   vtkHatchingTextureCache
   vtkHatchingUniforms)

@@ -2,6 +2,7 @@
 #include "vtkHatchingAutomaticCoordinates.h"
 
 #include "vtkCurvatureStrokeCoordinates.h"
+#include "vtkHatchingProjectedCoordinates.h"
 #include "vtkHatchingStyle.h"
 #include "vtkPrincipalCurvatureDirections.h"
 
@@ -25,6 +26,7 @@ namespace
 /// The name of the computed coordinates in the drawn mesh (the mapper takes the array
 /// itself, not the style's array name).
 const char* const CoordinatesName = "AutomaticStrokeCoordinates";
+const char* const ProjectedName = "ProjectedStrokeCoordinates";
 
 /// Collects the filters' errors and warnings instead of printing them: the mapper gives
 /// one warning of its own.
@@ -202,7 +204,7 @@ vtkPolyData* vtkHatchingAutomaticCoordinates::GetDrawnInput(
   if (this->Result != Computed)
   {
     this->Report(input);
-    return nullptr;
+    return this->Project(input);
   }
   if (this->Output && this->OutputInput == input && this->OutputTime == time)
   {
@@ -212,7 +214,7 @@ vtkPolyData* vtkHatchingAutomaticCoordinates::GetDrawnInput(
   if (this->FailedInput == input && this->FailedTime == time)
   {
     this->Result = this->FailedResult; // warned when it failed
-    return nullptr;
+    return this->Project(input);
   }
   std::string problem;
   this->Result = this->Compute(input, problem);
@@ -226,7 +228,7 @@ vtkPolyData* vtkHatchingAutomaticCoordinates::GetDrawnInput(
     if (this->Result == Umbilic)
     {
       this->Report(input);
-      return nullptr;
+      return this->Project(input);
     }
     vtkWarningWithObjectMacro(this->Owner ? this->Owner : this,
       "The input has no texture coordinates and its curvature-aligned stroke coordinates "
@@ -237,7 +239,7 @@ vtkPolyData* vtkHatchingAutomaticCoordinates::GetDrawnInput(
            "silence this.");
     this->WarnedInput = input;
     this->WarnedResult = Failed;
-    return nullptr;
+    return this->Project(input);
   }
   this->OutputInput = input;
   this->OutputTime = time;
@@ -248,7 +250,51 @@ vtkPolyData* vtkHatchingAutomaticCoordinates::GetDrawnInput(
 //------------------------------------------------------------------------------
 vtkDataArray* vtkHatchingAutomaticCoordinates::GetCoordinates()
 {
-  return this->Drawn ? this->Drawn->GetPointData()->GetArray(CoordinatesName) : nullptr;
+  return this->Drawn
+    ? this->Drawn->GetPointData()->GetArray(this->IsProjected() ? ProjectedName : CoordinatesName)
+    : nullptr;
+}
+
+//------------------------------------------------------------------------------
+vtkPolyData* vtkHatchingAutomaticCoordinates::Project(vtkPolyData* input)
+{
+  // an animated mesh is projected per pixel (no work per frame on the CPU); with
+  // AutomaticCoordinates off nothing is computed; vertex, line and strip cells would
+  // renumber the cells
+  if (this->Result == Disabled || this->Result == Animated ||
+    input->GetNumberOfVerts() + input->GetNumberOfLines() + input->GetNumberOfStrips() > 0 ||
+    input->GetNumberOfPolys() == 0)
+  {
+    this->Projected = nullptr;
+    this->ProjectedInput = nullptr;
+    return nullptr;
+  }
+  const vtkMTimeType time = input->GetMTime();
+  if (!this->Projected || this->ProjectedInput != input || this->ProjectedTime != time)
+  {
+    this->Output = nullptr; // the curvature coordinates are not drawn
+    this->OutputInput = nullptr;
+    vtkNew<vtkPolyData> source; // the input alone: the filter runs outside its pipeline
+    source->ShallowCopy(input);
+    vtkNew<vtkHatchingProjectedCoordinates> projection;
+    projection->SetOutputArrayName(ProjectedName);
+    projection->SetInputData(source);
+    projection->Update();
+    vtkPolyData* result = projection->GetOutput();
+    if (result->GetNumberOfCells() != input->GetNumberOfCells() ||
+      !result->GetPointData()->GetArray(ProjectedName))
+    {
+      this->Projected = nullptr; // (the filter said why): per pixel
+      this->ProjectedInput = nullptr;
+      return nullptr;
+    }
+    this->Projected = vtkSmartPointer<vtkPolyData>::New();
+    this->Projected->ShallowCopy(result);
+    this->ProjectedInput = input;
+    this->ProjectedTime = time;
+  }
+  this->Drawn = this->Projected;
+  return this->Drawn;
 }
 
 //------------------------------------------------------------------------------
@@ -404,4 +450,5 @@ void vtkHatchingAutomaticCoordinates::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ComputeCount: " << this->ComputeCount << "\n";
   os << indent << "ComputeSeconds: " << this->ComputeSeconds << "\n";
   os << indent << "Output: " << this->Output.GetPointer() << "\n";
+  os << indent << "Projected: " << this->Projected.GetPointer() << "\n";
 }

@@ -27,12 +27,17 @@
  *   computation, at its first render, and none after, until the renders since its last
  *   change leave one change in the last four (the third render without a change, or the
  *   second after a change at every other render), which computes.
- * Otherwise the mapper places the strokes in object space, with one warning saying why;
- * so it does too, after computing, when a filter fails or warns of an inaccurate solve,
- * and when the absolute principal curvatures differ by more than 2 / (bounds' diagonal)
- * (a bend of radius half the diagonal) on less than a tenth of the points (a sphere, a plane:
- * nearly umbilic everywhere, the field is arbitrary and its coordinates draw rings of uneven
- * spacing around its singularities).
+ * Otherwise the strokes are placed in object space, with one warning saying why; so they
+ * are too, after computing, when a filter fails or warns of an inaccurate solve, and when
+ * the absolute principal curvatures differ by more than 2 / (bounds' diagonal) (a bend of
+ * radius half the diagonal) on less than a tenth of the points (a sphere, a plane: nearly
+ * umbilic everywhere, the field is arbitrary and its coordinates draw rings of uneven
+ * spacing around its singularities). Object space for a mesh that holds still (too large,
+ * umbilic, failed, or of polygons other than triangles) is itself precomputed, once per
+ * mesh: vtkHatchingProjectedCoordinates's triplanar coordinates per point, drawn at the
+ * cost of mesh coordinates (IsProjected). The mapper's per-pixel triplanar placement is
+ * left for what changes at every render, what AutomaticCoordinates off leaves alone, and
+ * meshes with vertex, line or strip cells.
  *
  * The drawn mesh is the stroke-coordinate filter's output: the input's points (same ids)
  * followed by duplicates on the seams, all point arrays copied, the input's cells and
@@ -103,6 +108,10 @@ public:
   /// The stroke coordinates of the mesh GetDrawnInput returned (2 components, model units).
   vtkDataArray* GetCoordinates();
 
+  /// Whether the mesh GetDrawnInput returned has object-space (projected) coordinates
+  /// rather than curvature-aligned ones (GetResult then says why).
+  bool IsProjected() const { return this->Drawn && this->Drawn == this->Projected; }
+
   /// The ResultType of the last GetDrawnInput.
   vtkGetMacro(Result, int);
 
@@ -130,6 +139,10 @@ protected:
   /// Warns once per input object and reason.
   void Report(vtkPolyData* input);
 
+  /// The projected mesh of `input` (kept until the input changes), or null where the
+  /// strokes are placed per pixel (Disabled, Animated, cells other than polygons).
+  vtkPolyData* Project(vtkPolyData* input);
+
   vtkObject* Owner = nullptr;
   int Result = Disabled;
   vtkPolyData* Drawn = nullptr; // what the last GetDrawnInput returned
@@ -147,6 +160,10 @@ protected:
 
   // the computed mesh and the input it is for (compared only)
   vtkSmartPointer<vtkPolyData> Output;
+  // the projected mesh and the input it is for (compared only)
+  vtkSmartPointer<vtkPolyData> Projected;
+  const vtkPolyData* ProjectedInput = nullptr;
+  vtkMTimeType ProjectedTime = 0;
   const vtkPolyData* OutputInput = nullptr;
   vtkMTimeType OutputTime = 0;
   // the input the filters failed on, and why

@@ -78,6 +78,15 @@ int vtkHatchingPatternPlacement::ResolveCoordinates(
 }
 
 //------------------------------------------------------------------------------
+int vtkHatchingPatternPlacement::GetUsedCoordinateMode() const
+{
+  return this->Coordinates == vtkHatchingStyle::CurvatureAligned && this->DrawnInput &&
+      this->Automatic->IsProjected()
+    ? vtkHatchingStyle::ObjectSpace
+    : this->Coordinates;
+}
+
+//------------------------------------------------------------------------------
 vtkDataArray* vtkHatchingPatternPlacement::GetCurvatureCoordinates(
   vtkPolyData* current, vtkHatchingStyle* style, int requested, vtkHatchingPointAttributes* points)
 {

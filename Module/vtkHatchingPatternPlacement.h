@@ -70,15 +70,20 @@ public:
   /**
    * Decide the coordinate mode of a draw of `current` (the mesh drawn) and keep it for
    * GetCoordinates(): `requested`; CurvatureAligned for texture coordinates on the mesh
-   * with automatic coordinates; ObjectSpace where the coordinates asked for are missing
-   * (warned once, by the automatic coordinates or by `points`).
+   * with automatic coordinates (curvature-aligned or projected: both drawn as stroke
+   * coordinates); ObjectSpace where the coordinates asked for are missing (warned once,
+   * by the automatic coordinates or by `points`).
    */
   int ResolveCoordinates(vtkPolyData* current, vtkHatchingStyle* style, int requested,
     vtkHatchingPointAttributes* points);
 
-  /// The coordinate mode the last ResolveCoordinates decided (a
+  /// The coordinate mode the last ResolveCoordinates decided, the shader's (a
   /// vtkHatchingStyle::CoordinateModeType).
   vtkGetMacro(Coordinates, int);
+
+  /// The placement the strokes follow: GetCoordinates(), but ObjectSpace for the
+  /// projected (triplanar) coordinates the shader draws as stroke coordinates.
+  int GetUsedCoordinateMode() const;
 
   /**
    * The curvature-aligned stroke coordinates of `current`: the automatic ones on the

@@ -762,5 +762,12 @@ double vtkHatchingPolyDataMapper::GetAutomaticCoordinatesSeconds()
 //------------------------------------------------------------------------------
 int vtkHatchingPolyDataMapper::GetUsedCoordinateMode()
 {
-  return this->Placement->GetCoordinates();
+  return this->Placement->GetUsedCoordinateMode();
+}
+
+//------------------------------------------------------------------------------
+bool vtkHatchingPolyDataMapper::GetUsedProjectedCoordinates()
+{
+  return this->Placement->GetUsedCoordinateMode() == vtkHatchingStyle::ObjectSpace &&
+    this->Placement->GetCoordinates() == vtkHatchingStyle::CurvatureAligned;
 }

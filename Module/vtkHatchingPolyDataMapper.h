@@ -183,6 +183,13 @@ public:
    */
   int GetUsedCoordinateMode();
 
+  /**
+   * Whether the last draw's object-space (triplanar) placement came from coordinates
+   * projected once per mesh (a mesh without texture coordinates that holds still, with
+   * vtkHatchingStyle::AutomaticCoordinates on) rather than chosen per pixel.
+   */
+  bool GetUsedProjectedCoordinates();
+
   ///@{
   /**
    * Computations of automatic stroke coordinates so far (for tests and benchmarks: an

@@ -1,30 +1,33 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The rule of the automatic stroke coordinates (vtkHatchingStyle::AutomaticCoordinates):
 // which meshes without texture coordinates get curvature-aligned coordinates in the
-// default TextureCoordinates mode, read from the mapper's GetUsedCoordinateMode and
-// GetAutomaticCoordinatesComputeCount after each frame (a render, then the capture of
-// the picture, which renders again; 200x200, default style):
+// default TextureCoordinates mode, read from the mapper's GetUsedCoordinateMode,
+// GetUsedProjectedCoordinates and GetAutomaticCoordinatesComputeCount after each frame (a
+// render, then the capture of the picture, which renders again; 200x200, default style).
+// Object space is projected once per mesh ("projected") for a mesh that holds still,
+// chosen per pixel otherwise:
 // - a triangulated cylinder (48 sides, no caps, texture coordinates removed): drawn
 //   curvature-aligned, computed once, without a warning; a second frame computes nothing;
-// - the same cylinder with its quads: object space, nothing computed, a warning naming
-//   the cells other than triangles;
+// - the same cylinder with its quads: object space, projected, nothing computed, a
+//   warning naming the cells other than triangles;
 // - the cylinder with AutomaticCoordinatesMaximumPoints below its point count: object
-//   space, nothing computed, a warning naming the limit;
-// - AutomaticCoordinates off: object space, nothing computed, a warning saying so;
+//   space, projected, nothing computed, a warning naming the limit;
+// - AutomaticCoordinates off: object space per pixel, nothing computed, a warning saying
+//   so;
 // - an input modified before every frame (a transform turned a degree each time, 6
 //   frames, each a render and the capture's second render, as a movie is saved): the
 //   first frame computes and draws curvature-aligned, the next five draw in object
-//   space and compute nothing (one warning saying it changes at every render); the first
+//   space per pixel and compute nothing (one warning saying it changes at every render); the first
 //   frame after it stops computes once more and draws curvature-aligned, the frame after
 //   that computes nothing;
-// - a sphere (vtkSphereSource, all umbilic): computed once, drawn in object space, a
-//   warning that there are no lines of curvature to follow; a second render computes
+// - a sphere (vtkSphereSource, all umbilic): computed once, drawn in object space,
+//   projected, a warning that there are no lines of curvature to follow; a second render computes
 //   nothing;
 // - the cylinder with one point set to NaN (the filters drop its triangles, the drawn
 //   mesh gets them back on the input's points): drawn curvature-aligned, with ink, no
 //   error;
 // - the cylinder with every point at one place (the filters cannot compute): object
-//   space after one computation, not computed again, one warning that the coordinates
+//   space (projected) after one computation, not computed again, one warning that the coordinates
 //   could not be computed, no error;
 // - the cylinder coloured by a point scalar array (the drawn mesh has more points than
 //   the input, on its seam): drawn curvature-aligned, with ink and no error;
@@ -80,6 +83,7 @@ struct Draw
   int Mode;
   int Computed;
   double Ink;
+  bool Projected;
 };
 
 Draw Render(vtkHatchingTest::Scene& scene)
@@ -87,13 +91,14 @@ Draw Render(vtkHatchingTest::Scene& scene)
   scene.Window->Render();
   auto image = vtkHatchingTest::Capture(scene.Window);
   return { scene.Mapper->GetUsedCoordinateMode(),
-    scene.Mapper->GetAutomaticCoordinatesComputeCount(), vtkHatchingTest::MeanInk(image) };
+    scene.Mapper->GetAutomaticCoordinatesComputeCount(), vtkHatchingTest::MeanInk(image),
+    scene.Mapper->GetUsedProjectedCoordinates() };
 }
 
 std::string Describe(const Draw& d)
 {
   return " (mode " + std::to_string(d.Mode) + ", computed " + std::to_string(d.Computed) +
-    ", ink " + Num(d.Ink) + ")";
+    ", ink " + Num(d.Ink) + ", projected " + std::to_string(d.Projected) + ")";
 }
 
 const int Curvature = vtkHatchingStyle::CurvatureAligned;
@@ -140,8 +145,8 @@ int TestHatchingAutomaticCoordinatesRule(int, char*[])
     vtkNew<vtkTest::ErrorObserver> observer;
     auto s = scene(quads, observer);
     const Draw a = Render(s);
-    ok &= Check(a.Mode == Object && a.Computed == 0 && a.Ink > 0.02,
-      "a quad mesh is drawn in object space without computing" + Describe(a));
+    ok &= Check(a.Mode == Object && a.Computed == 0 && a.Ink > 0.02 && a.Projected,
+      "a quad mesh is drawn in projected object space without computing" + Describe(a));
     ok &= Says(observer, false, "cells other than triangles", "the quad mesh's warning");
   }
   // over the point limit
@@ -150,8 +155,9 @@ int TestHatchingAutomaticCoordinatesRule(int, char*[])
     auto s = scene(tris, observer);
     s.Mapper->GetStyle()->SetAutomaticCoordinatesMaximumPoints(tris->GetNumberOfPoints() - 1);
     const Draw a = Render(s);
-    ok &= Check(a.Mode == Object && a.Computed == 0 && a.Ink > 0.02,
-      "a mesh over the point limit is drawn in object space without computing" + Describe(a));
+    ok &= Check(a.Mode == Object && a.Computed == 0 && a.Ink > 0.02 && a.Projected,
+      "a mesh over the point limit is drawn in projected object space without computing" +
+        Describe(a));
     ok &= Says(observer, false, "AutomaticCoordinatesMaximumPoints", "the limit's warning");
   }
   // off
@@ -160,8 +166,8 @@ int TestHatchingAutomaticCoordinatesRule(int, char*[])
     auto s = scene(tris, observer);
     s.Mapper->GetStyle()->AutomaticCoordinatesOff();
     const Draw a = Render(s);
-    ok &= Check(a.Mode == Object && a.Computed == 0,
-      "AutomaticCoordinates off: object space, nothing computed" + Describe(a));
+    ok &= Check(a.Mode == Object && a.Computed == 0 && !a.Projected,
+      "AutomaticCoordinates off: object space per pixel, nothing computed" + Describe(a));
     ok &= Says(observer, false, "AutomaticCoordinates is off", "the switch's warning");
   }
   // animated: modified before every render
@@ -181,9 +187,10 @@ int TestHatchingAutomaticCoordinatesRule(int, char*[])
     {
       turn->RotateZ(1.0);
       const Draw d = Render(s);
-      still &= Check(d.Mode == Object && d.Computed == 1 && d.Ink > 0.02,
+      still &= Check(d.Mode == Object && d.Computed == 1 && d.Ink > 0.02 && !d.Projected,
         "frame " + std::to_string(i + 2) +
-          " of an input changed at every frame: object space, nothing computed" + Describe(d));
+          " of an input changed at every frame: object space per pixel, nothing computed" +
+          Describe(d));
     }
     ok &= still;
     ok &= Says(observer, false, "changes at every render", "the animation's warning");
@@ -204,8 +211,8 @@ int TestHatchingAutomaticCoordinatesRule(int, char*[])
     auto s = scene(ball, observer);
     const Draw a = Render(s);
     const Draw b = Render(s);
-    ok &= Check(a.Mode == Object && a.Computed == 1 && a.Ink > 0.02,
-      "a sphere is drawn in object space after one computation" + Describe(a));
+    ok &= Check(a.Mode == Object && a.Computed == 1 && a.Ink > 0.02 && a.Projected,
+      "a sphere is drawn in projected object space after one computation" + Describe(a));
     ok &= Check(b.Mode == Object && b.Computed == 1,
       "and not computed again in a second frame" + Describe(b));
     ok &= Says(observer, false, "no lines of curvature", "the sphere's warning");
@@ -234,8 +241,9 @@ int TestHatchingAutomaticCoordinatesRule(int, char*[])
     auto s = scene(collapsed, observer);
     const Draw a = Render(s);
     const Draw b = Render(s);
-    ok &= Check(a.Mode == Object && a.Computed == 1 && b.Computed == 1 && !observer->GetError(),
-      "a mesh the filters cannot use: object space, computed once" + Describe(b));
+    ok &= Check(a.Mode == Object && a.Computed == 1 && b.Computed == 1 && b.Projected &&
+        !observer->GetError(),
+      "a mesh the filters cannot use: projected object space, computed once" + Describe(b));
     ok &= Says(observer, false, "could not be computed", "the failure's warning");
   }
   // point scalars: coloured through the drawn mesh's points

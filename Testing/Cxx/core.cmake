@@ -23,5 +23,6 @@ vtkhatching_add_tests(core
   TestHatchingLightTone.cxx,NO_VALID
   TestHatchingTextureSharing.cxx,NO_VALID
   TestHatchingAutomaticCoordinatesRule.cxx,NO_VALID
+  TestHatchingProjectedCoordinates.cxx,NO_VALID
   TestStrokeMapSource.cxx,NO_VALID
   )
