@@ -41,23 +41,18 @@
 #include "vtkCylinderSource.h"
 #include "vtkDataObject.h"
 #include "vtkFloatArray.h"
-#include "vtkHardwareSelector.h"
-#include "vtkIdTypeArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkSelection.h"
-#include "vtkSelectionNode.h"
 #include "vtkSphereSource.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkTransform.h"
 #include "vtkTransformFilter.h"
 #include "vtkTriangleFilter.h"
 
-#include <algorithm>
 #include <iostream>
 #include <limits>
 #include <string>
@@ -65,19 +60,10 @@
 using vtkHatchingTest::Check;
 using vtkHatchingTest::Num;
 using vtkHatchingTest::Says;
+using vtkHatchingTest::WithoutTCoords;
 
 namespace
 {
-/// A mesh as data (its own copy), without texture coordinates.
-vtkSmartPointer<vtkPolyData> WithoutTCoords(vtkAlgorithm* source)
-{
-  source->Update();
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->DeepCopy(vtkPolyData::SafeDownCast(source->GetOutputDataObject(0)));
-  mesh->GetPointData()->SetTCoords(nullptr);
-  return mesh;
-}
-
 struct Draw
 {
   int Mode;
@@ -266,23 +252,9 @@ int TestHatchingAutomaticCoordinatesRule(int, char*[])
       "a mesh coloured by point scalars draws curvature-aligned" + Describe(a));
 
     // hardware selection of points draws the input: ids below its point count
-    vtkNew<vtkHardwareSelector> selector;
-    selector->SetRenderer(s.Renderer);
-    selector->SetArea(0, 0, 199, 199);
-    selector->SetFieldAssociation(vtkDataObject::FIELD_ASSOCIATION_POINTS);
-    vtkSmartPointer<vtkSelection> selection;
-    selection.TakeReference(selector->Select());
     vtkIdType largest = -1;
-    vtkIdType count = 0;
-    for (unsigned int n = 0; selection && n < selection->GetNumberOfNodes(); ++n)
-    {
-      auto* ids = vtkIdTypeArray::SafeDownCast(selection->GetNode(n)->GetSelectionList());
-      for (vtkIdType i = 0; ids && i < ids->GetNumberOfValues(); ++i)
-      {
-        largest = std::max(largest, ids->GetValue(i));
-        ++count;
-      }
-    }
+    const vtkIdType count = vtkHatchingTest::SelectAll(
+      s.Renderer, vtkDataObject::FIELD_ASSOCIATION_POINTS, 200, 200, largest);
     ok &= Check(count > 0 && largest < coloured->GetNumberOfPoints(),
       "point selection returns the input's point ids (" + std::to_string(count) + " ids, largest " +
         std::to_string(largest) + " of " + std::to_string(coloured->GetNumberOfPoints()) + ")");

@@ -22,36 +22,23 @@
 #include "vtkCylinderSource.h"
 #include "vtkDataObject.h"
 #include "vtkFloatArray.h"
-#include "vtkHardwareSelector.h"
-#include "vtkIdTypeArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkSelection.h"
-#include "vtkSelectionNode.h"
 #include "vtkSphereSource.h"
 #include "vtkTestErrorObserver.h"
 
-#include <algorithm>
 #include <iostream>
 #include <string>
 
 using vtkHatchingTest::Check;
 using vtkHatchingTest::Num;
+using vtkHatchingTest::WithoutTCoords;
 
 namespace
 {
-vtkSmartPointer<vtkPolyData> WithoutTCoords(vtkAlgorithm* source)
-{
-  source->Update();
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->DeepCopy(vtkPolyData::SafeDownCast(source->GetOutputDataObject(0)));
-  mesh->GetPointData()->SetTCoords(nullptr);
-  return mesh;
-}
-
 struct Drawn
 {
   int Mode = -1;
@@ -172,23 +159,9 @@ int TestHatchingProjectedCoordinates(int argc, char* argv[])
     s.Mapper->SetInputData(cylinder);
     s.Renderer->ResetCamera();
     s.Window->Render();
-    vtkNew<vtkHardwareSelector> selector;
-    selector->SetRenderer(s.Renderer);
-    selector->SetArea(0, 0, 199, 199);
-    selector->SetFieldAssociation(vtkDataObject::FIELD_ASSOCIATION_CELLS);
-    vtkSmartPointer<vtkSelection> selection;
-    selection.TakeReference(selector->Select());
     vtkIdType largest = -1;
-    vtkIdType count = 0;
-    for (unsigned int n = 0; selection && n < selection->GetNumberOfNodes(); ++n)
-    {
-      auto* ids = vtkIdTypeArray::SafeDownCast(selection->GetNode(n)->GetSelectionList());
-      for (vtkIdType i = 0; ids && i < ids->GetNumberOfValues(); ++i)
-      {
-        largest = std::max(largest, ids->GetValue(i));
-        ++count;
-      }
-    }
+    const vtkIdType count = vtkHatchingTest::SelectAll(
+      s.Renderer, vtkDataObject::FIELD_ASSOCIATION_CELLS, 200, 200, largest);
     ok &= Check(count > 0 && largest < cylinder->GetNumberOfCells(),
       "cell selection returns the input's cell ids (" + std::to_string(count) + " ids, largest " +
         std::to_string(largest) + " of " + std::to_string(cylinder->GetNumberOfCells()) + ")");

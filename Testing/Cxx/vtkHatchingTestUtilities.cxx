@@ -8,7 +8,9 @@
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkFlyingEdges3D.h"
+#include "vtkHardwareSelector.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageShrink3D.h"
 #include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
@@ -19,6 +21,8 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
+#include "vtkSelection.h"
+#include "vtkSelectionNode.h"
 #include "vtkTestUtilities.h"
 #include "vtkTexturedSphereSource.h"
 #include "vtkTransform.h"
@@ -781,4 +785,38 @@ std::string Num(double value)
   s << value;
   return s.str();
 }
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> WithoutTCoords(vtkAlgorithm* source)
+{
+  source->Update();
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->DeepCopy(vtkPolyData::SafeDownCast(source->GetOutputDataObject(0)));
+  mesh->GetPointData()->SetTCoords(nullptr);
+  return mesh;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType SelectAll(
+  vtkRenderer* renderer, int association, int width, int height, vtkIdType& largest)
+{
+  vtkNew<vtkHardwareSelector> selector;
+  selector->SetRenderer(renderer);
+  selector->SetArea(0, 0, width - 1, height - 1);
+  selector->SetFieldAssociation(association);
+  vtkSmartPointer<vtkSelection> selection;
+  selection.TakeReference(selector->Select());
+  largest = -1;
+  vtkIdType count = 0;
+  for (unsigned int n = 0; selection && n < selection->GetNumberOfNodes(); ++n)
+  {
+    auto* ids = vtkIdTypeArray::SafeDownCast(selection->GetNode(n)->GetSelectionList());
+    for (vtkIdType i = 0; ids && i < ids->GetNumberOfValues(); ++i)
+    {
+      largest = std::max(largest, ids->GetValue(i));
+      ++count;
+    }
+  }
+  return count;
+}
+
 }

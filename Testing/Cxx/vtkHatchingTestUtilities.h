@@ -192,6 +192,17 @@ double LineDifference(double a, double b);
 
 /// A number as text, for messages.
 std::string Num(double value);
+
+/// A copy of `source`'s output polydata without texture coordinates (as a scan comes).
+vtkSmartPointer<vtkPolyData> WithoutTCoords(vtkAlgorithm* source);
+
+/**
+ * Hardware selection over the whole `width` x `height` viewport of `renderer`, of points
+ * or cells (vtkDataObject::FIELD_ASSOCIATION_POINTS or _CELLS): the number of ids
+ * returned, the largest in `largest` (-1 for none).
+ */
+vtkIdType SelectAll(
+  vtkRenderer* renderer, int association, int width, int height, vtkIdType& largest);
 }
 
 #endif
