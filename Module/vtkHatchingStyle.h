@@ -178,7 +178,11 @@ public:
    * fails or warns of an inaccurate solve, and when the absolute principal curvatures
    * differ by more than 2 / (bounds' diagonal) on less than a tenth of the points (a
    * sphere, a plane: no lines of curvature to follow). Each fallback gives one warning per mesh
-   * object and reason. Off: object space (triplanar) as before, with a warning.
+   * object and reason. Object space for a mesh of polygons that holds still is itself
+   * projected once per mesh (each polygon along the axis its normal faces most, the
+   * points on the seams duplicated) and drawn as stroke coordinates, at the cost of mesh
+   * coordinates; an animated mesh is placed per pixel. Off: object space (triplanar)
+   * per pixel, as before, with a warning.
    * vtkHatchingCompositePolyDataMapper applies the rule to each block.
    */
   vtkSetMacro(AutomaticCoordinates, bool);

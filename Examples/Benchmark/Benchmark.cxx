@@ -255,7 +255,8 @@ void Usage(const char* program)
     << "                       strokemap-default halftone-default (the scene without\n"
     << "                       its texture coordinates, as a scan or an isosurface\n"
     << "                       comes: the mapper's automatic curvature coordinates,\n"
-    << "                       computed in the first frame, or object space); append\n"
+    << "                       computed in the first frame, or object space, projected\n"
+    << "                       once per mesh); append\n"
     << "                       -calibrated for the Calibrated threshold (no fwidth),\n"
     << "                       -octaves / -nooctaves for ScaleCoherence on / off;\n"
     << "                       probe-procedural probe-r8 probe-r32f: the stock shader\n"
@@ -1142,7 +1143,9 @@ void RunCase(Stage& stage, const std::string& sceneName, vtkIdType triangles,
       const int used = mode.Hatching->GetUsedCoordinateMode();
       std::cout << "mode " << mode.Name << ": "
                 << (used == vtkHatchingStyle::CurvatureAligned ? "automatic curvature-aligned"
-                                                               : "object space")
+                       : mode.Hatching->GetUsedProjectedCoordinates()
+                       ? "projected object-space"
+                       : "per-pixel object-space")
                 << " coordinates (" << mode.Hatching->GetAutomaticCoordinatesComputeCount()
                 << " computed, "
                 << static_cast<long>(1000.0 * mode.Hatching->GetAutomaticCoordinatesSeconds())
