@@ -160,12 +160,12 @@ protected:
 
   // the computed mesh and the input it is for (compared only)
   vtkSmartPointer<vtkPolyData> Output;
+  const vtkPolyData* OutputInput = nullptr;
+  vtkMTimeType OutputTime = 0;
   // the projected mesh and the input it is for (compared only)
   vtkSmartPointer<vtkPolyData> Projected;
   const vtkPolyData* ProjectedInput = nullptr;
   vtkMTimeType ProjectedTime = 0;
-  const vtkPolyData* OutputInput = nullptr;
-  vtkMTimeType OutputTime = 0;
   // the input the filters failed on, and why
   const vtkPolyData* FailedInput = nullptr;
   vtkMTimeType FailedTime = 0;

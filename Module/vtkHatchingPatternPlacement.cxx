@@ -78,12 +78,16 @@ int vtkHatchingPatternPlacement::ResolveCoordinates(
 }
 
 //------------------------------------------------------------------------------
-int vtkHatchingPatternPlacement::GetUsedCoordinateMode() const
+bool vtkHatchingPatternPlacement::IsProjected() const
 {
   return this->Coordinates == vtkHatchingStyle::CurvatureAligned && this->DrawnInput &&
-      this->Automatic->IsProjected()
-    ? vtkHatchingStyle::ObjectSpace
-    : this->Coordinates;
+    this->Automatic->IsProjected();
+}
+
+//------------------------------------------------------------------------------
+int vtkHatchingPatternPlacement::GetUsedCoordinateMode() const
+{
+  return this->IsProjected() ? vtkHatchingStyle::ObjectSpace : this->Coordinates;
 }
 
 //------------------------------------------------------------------------------

@@ -81,8 +81,12 @@ public:
   /// vtkHatchingStyle::CoordinateModeType).
   vtkGetMacro(Coordinates, int);
 
-  /// The placement the strokes follow: GetCoordinates(), but ObjectSpace for the
-  /// projected (triplanar) coordinates the shader draws as stroke coordinates.
+  /// Whether the last ResolveCoordinates drew projected (triplanar) coordinates as
+  /// stroke coordinates (vtkHatchingAutomaticCoordinates::IsProjected).
+  bool IsProjected() const;
+
+  /// The placement the strokes follow: GetCoordinates(), but ObjectSpace for projected
+  /// coordinates.
   int GetUsedCoordinateMode() const;
 
   /**

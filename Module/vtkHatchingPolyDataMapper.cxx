@@ -768,6 +768,5 @@ int vtkHatchingPolyDataMapper::GetUsedCoordinateMode()
 //------------------------------------------------------------------------------
 bool vtkHatchingPolyDataMapper::GetUsedProjectedCoordinates()
 {
-  return this->Placement->GetUsedCoordinateMode() == vtkHatchingStyle::ObjectSpace &&
-    this->Placement->GetCoordinates() == vtkHatchingStyle::CurvatureAligned;
+  return this->Placement->IsProjected();
 }

@@ -80,10 +80,11 @@ int vtkHatchingProjectedCoordinates::RequestData(
     normals = nullptr;
   }
 
-  // the id of point i in the projection along axis a (copy[3 i + a], -1: not used), and
-  // the input point each seam copy repeats
+  // the id of point i in the projection along axis a (copy[3 i + a], -1: not used); the
+  // axis of each output point (an input point no polygon uses: along z) and the input
+  // point each seam copy repeats
   std::vector<vtkIdType> copy(3 * static_cast<std::size_t>(count), -1);
-  std::vector<unsigned char> first(static_cast<std::size_t>(count), 3);
+  std::vector<unsigned char> axes(static_cast<std::size_t>(count), 3);
   std::vector<vtkIdType> sources;
   vtkNew<vtkCellArray> projected;
   projected->AllocateExact(polys->GetNumberOfCells(), polys->GetNumberOfConnectivityIds());
@@ -95,14 +96,14 @@ int vtkHatchingProjectedCoordinates::RequestData(
     const vtkIdType* pts = nullptr;
     cell->GetCurrentCell(size, pts);
     double n[3] = { 0.0, 0.0, 0.0 };
-    bool valid = true;
     for (vtkIdType k = 0; k < size; ++k)
     {
-      valid = valid && pts[k] >= 0 && pts[k] < count;
-    }
-    if (valid && normals)
-    {
-      for (vtkIdType k = 0; k < size; ++k)
+      if (pts[k] < 0 || pts[k] >= count)
+      {
+        vtkErrorMacro("A polygon names a point the input does not have.");
+        return 0;
+      }
+      if (normals)
       {
         double m[3];
         normals->GetTuple(pts[k], m);
@@ -111,14 +112,9 @@ int vtkHatchingProjectedCoordinates::RequestData(
         n[2] += m[2];
       }
     }
-    if (valid && !(n[0] != 0.0 || n[1] != 0.0 || n[2] != 0.0))
+    if (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0)
     {
       vtkPolygon::ComputeNormal(points, static_cast<int>(size), pts, n);
-    }
-    if (!valid)
-    {
-      vtkErrorMacro("A polygon names a point the input does not have.");
-      return 0;
     }
     const int axis = DominantAxis(n);
     ids.resize(static_cast<std::size_t>(size));
@@ -128,15 +124,16 @@ int vtkHatchingProjectedCoordinates::RequestData(
       vtkIdType& id = copy[3 * static_cast<std::size_t>(p) + axis];
       if (id < 0)
       {
-        if (first[p] == 3)
+        if (axes[p] == 3)
         {
-          first[p] = static_cast<unsigned char>(axis);
-          id = p;
+          id = p; // the first projection of this point keeps its id
+          axes[p] = static_cast<unsigned char>(axis);
         }
         else
         {
           id = count + static_cast<vtkIdType>(sources.size());
           sources.push_back(p);
+          axes.push_back(static_cast<unsigned char>(axis));
         }
       }
       ids[k] = id;
@@ -163,19 +160,7 @@ int vtkHatchingProjectedCoordinates::RequestData(
     points->GetPoint(source, x);
     outPoints->SetPoint(i, x);
     outPD->CopyData(inPD, source, i);
-    // the axis of the projection this point is in (a point no polygon uses: along z)
-    int axis = 2;
-    if (i < count)
-    {
-      axis = first[i] < 3 ? first[i] : 2;
-    }
-    else
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        axis = copy[3 * static_cast<std::size_t>(source) + a] == i ? a : axis;
-      }
-    }
+    const int axis = axes[static_cast<std::size_t>(i)] < 3 ? axes[static_cast<std::size_t>(i)] : 2;
     // as hatchProject: x -> (y, z), y -> (z, x), z -> (x, y)
     coordinates->SetTypedComponent(i, 0, x[(axis + 1) % 3]);
     coordinates->SetTypedComponent(i, 1, x[(axis + 2) % 3]);

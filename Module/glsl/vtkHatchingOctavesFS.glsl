@@ -43,8 +43,8 @@ uniform float hatchOctaveTable[HATCH_OCTAVE_ROWS * HATCH_OCTAVE_COLUMNS];
 in float hatchOctaveAxesVSOutput;
 #endif
 #if defined(HATCH_OCTAVE_VERTEX_LEVEL)
-// the octave level of st.x and st.y from the vertices plus 2 log2 of the clip w there
-// (vtkHatchingOctaveLevelVS), linear on the screen
+// the screen frequencies of st.x and st.y over the wanted one at the vertices, over the
+// clip w^2 there (vtkHatchingOctaveLevelVS), linear on the screen
 noperspective in vec2 hatchOctaveRatesVSOutput;
 #endif
 
@@ -102,7 +102,7 @@ vec4 hatchOctaveSplit(float q, vec2 extra)
   return vec4(intBitsToFloat(bits & 0x7f800000),
     intBitsToFloat((bits & 0x007fffff) | 0x3f800000) - 1.0, extra);
 #else
-  float s = exp2(floor(log2(q)));
+  float s = exp2(floor(log2(max(q, 1e-30)))); // (q may underflow to 0, as the bits allow)
   return vec4(s, q / s - 1.0, extra);
 #endif
 }
