@@ -44,6 +44,7 @@ set(classes
 # GLSL snippets live as files and are embedded at build time.
 set(shader_files
   glsl/vtkHatchingCoordinatesFS.glsl
+  glsl/vtkHatchingCrossHatchFS.glsl
   glsl/vtkHatchingIllustrationFS.glsl
   glsl/vtkHatchingInkFS.glsl
   glsl/vtkHatchingOctaveLevelVS.glsl

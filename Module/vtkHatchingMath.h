@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numeric>
 #include <vector>
@@ -788,6 +789,86 @@ inline float LineOctaveSlope(float rate, float f, bool next)
   return rate * (next ? 4.0f : 2.0f) / (1.0f + f);
 }
 
+//------------------------------------------------------------------------------
+// The built-in stroke map, computed (glsl/vtkHatchingCrossHatchFS.glsl)
+
+/// Rows per tile and direction at octave k (GLSL HATCH_CROSS_ROWS).
+constexpr float CrossHatchRows = 28.0f;
+/// 1 / a stroke's length in rows at its birth (HATCH_CROSS_LENGTH).
+constexpr float CrossHatchLength = 0.15f;
+/// Coverage of the first direction's rows before the second's start (HATCH_CROSS_FIRST).
+constexpr float CrossHatchFirst = 0.2f;
+/// The most a stroke is shifted across its row, in rows (HATCH_CROSS_JITTER).
+constexpr float CrossHatchJitter = 0.45f;
+
+/// GLSL fract.
+inline float Fract(float x)
+{
+  return x - std::floor(x);
+}
+
+/**
+ * One direction's distance from ink at its coverage x, in units of its rows' t (GLSL
+ * hatchCrossRow): v across and u along the rows of octave k + 1, blend f (g2 = 2 - f),
+ * h half the ramp's width in t, `salt` the direction's.
+ */
+inline float CrossHatchRow(float v, float u, float f, float g2, float x, float h, float salt)
+{
+  const float i = std::floor(v + 0.5f);
+  std::int32_t lsb = static_cast<std::int32_t>(i) | 0x100000;
+  lsb &= -lsb;
+  const float lsbf = static_cast<float>(lsb);
+  std::int32_t bits = 0;
+  std::memcpy(&bits, &lsbf, sizeof(bits));
+  bits = 0x7f000000 - bits;
+  float inv = 0.0f;
+  std::memcpy(&inv, &bits, sizeof(inv));
+  const float m = i * inv;
+  const float j = std::floor(u * (CrossHatchLength * inv) + m * 0.618034f);
+  const float n = Fract(m * 0.1031f + j * 0.3779f + salt);
+  const float d = v - i + (Fract(n * (n + 33.33f)) - 0.5f) * CrossHatchJitter;
+  const float t = std::abs(2.0f * (d - std::floor(d + 0.5f)));
+  const bool old = lsb != 1;
+  const bool near = old || (2.0f - t) * f < t * g2;
+  const float a = x * (near ? g2 : f);
+  const float e = a < h ? std::sqrt(4.0f * h * a) - h : a;
+  return (old || !near ? t : 2.0f - t) - e;
+}
+
+/**
+ * Paper amount of the computed cross-hatching (GLSL hatchCrossHatchPaper) at pattern
+ * coordinates st whose screen derivatives are dx and dy, octave k (2^k `scale`, blend
+ * f, `extra` octaves per axis) and ink coverage c; the antialiased ramp or the
+ * calibrated one (`sharpness`).
+ */
+inline float CrossHatchPaper(const glm::vec2& st, const glm::vec2& dx, const glm::vec2& dy,
+  float scale, float f, const glm::vec2& extra, float c, bool antialiased, float sharpness)
+{
+  const float F = f;
+  const glm::vec2 S = scale * glm::exp2(extra) * (2.0f * CrossHatchRows * 0.70710678f);
+  const glm::vec2 p = S * st;
+  const float va = p.x + p.y;
+  const float vb = p.y - p.x;
+  const float H = CrossHatchFirst;
+  const float both = 1.0f - std::sqrt(std::max(1.0f - c, 0.0f));
+  const bool second = c > 1.0f - (1.0f - H) * (1.0f - H);
+  const float xa = c < H ? c : (second ? both : H);
+  const float xb = c < H ? 0.0f : (second ? both : 1.0f - (1.0f - c) * (1.0f / (1.0f - H)));
+  const float g2 = 2.0f - F;
+  float wa = 1.0f / sharpness;
+  float wb = wa;
+  if (antialiased)
+  {
+    const glm::vec2 sx = S * dx;
+    const glm::vec2 sy = S * dy;
+    wa = std::max(2.0f * glm::length(glm::vec2(sx.x + sx.y, sy.x + sy.y)), 1e-4f);
+    wb = std::max(2.0f * glm::length(glm::vec2(sx.y - sx.x, sy.y - sy.x)), 1e-4f);
+  }
+  const float d = std::min(CrossHatchRow(va, vb, F, g2, xa, 0.5f * std::min(wa, 1.0f), 0.0f) / wa,
+    CrossHatchRow(vb, -va, F, g2, xb, 0.5f * std::min(wb, 1.0f), 0.5f) / wb);
+  return glm::clamp(0.5f + d, 0.0f, 1.0f) * OctaveBlack(c);
+}
+
 /// Most extra octaves the less compressed axis of a 2D pattern gets.
 constexpr float OctaveMaxExtra = 6.0f;
 
@@ -892,15 +973,16 @@ inline float OctaveAxes(const glm::vec3& H, const glm::vec4& m)
  * pattern coordinates are affine in the pixel centres, st = A (x, y) + b (a quad facing
  * the camera under a parallel projection). `layers` are the pattern's octave layers
  * (OctaveLayers of what the style uploads; null for the line screen, which is
- * computed), `target` the wanted tiles per pixel. Calibrated (`sharpness` c) or
+ * computed; `crossHatch` for the built-in stroke map, CrossHatchPaper), `target` the
+ * wanted tiles per pixel. Calibrated (`sharpness` c) or
  * Antialiased (a sampled pattern's slope from coarse derivatives over 2x2 pixel quads,
  * as the GPU takes them; the line screen's known, LineOctaveSlope).
  */
 inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone, float I,
   bool antialiased, float sharpness, const glm::mat2& A, const glm::vec2& b, float target,
-  int pixelsX, int pixelsY)
+  int pixelsX, int pixelsY, bool crossHatch = false)
 {
-  const bool lineScreen = !layers;
+  const bool lineScreen = !layers && !crossHatch;
   // the line screen by the change across its lines, 2D patterns by the change of each
   // coordinate (the more compressed one; the other axis gets extra octaves)
   const glm::vec2 rates(
@@ -954,6 +1036,14 @@ inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone,
       const float cy = y + 0.5f;
       const float qx = static_cast<float>(x - (x & 1)) + 0.5f;
       const float qy = static_cast<float>(y - (y & 1)) + 0.5f;
+      if (crossHatch)
+      {
+        // the slope from the coordinates' derivatives, the columns of A
+        ink += 1.0 -
+          CrossHatchPaper(A * glm::vec2(cx, cy) + b, A[0], A[1], std::exp2(o.K), f, extra, c,
+            antialiased, sharpness);
+        continue;
+      }
       float own = 1.0f;
       bool next = false;
       const float t = value(cx, cy, &own, &next);

@@ -71,6 +71,8 @@ constexpr int KeyPaperImage = 1 << 28;
 constexpr int KeyCoverage = 1 << 30;
 // black ink on white paper: the colours' mix folded away
 constexpr int KeyBlackOnWhite = 1 << 24;
+// the built-in stroke map (no map set): computed, not sampled
+constexpr int KeyBuiltInStrokeMap = 1 << 25;
 
 // The style draws black ink on white paper (its default colours): the shader may write
 // the paper amount as the colour.
@@ -301,6 +303,9 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
     : 0;
   key |= vtkHatchingPatternPlacement::UseOctaves(style) ? KeyOctaves : 0;
   key |= vtkHatchingPatternPlacement::UseTonalArtMap(style) ? KeyTonalArtMap : 0;
+  key |= style->GetMode() == vtkHatchingStyle::StrokeMap && style->UsesBuiltInStrokeMap()
+    ? KeyBuiltInStrokeMap
+    : 0;
   key |= style->GetInkFromColor() ? KeyInkFromColor : 0;
   // The colours are uniforms, but for black ink on white paper (the default) the shader
   // writes the paper amount itself (llvmpipe reads two flat colours per pixel quad for
@@ -465,6 +470,7 @@ void vtkHatchingPolyDataMapper::ComputeShaderState(vtkRenderer* ren, vtkActor* a
   state.OctaveAxes = this->Placement->UseOctaveAxes(style);
   state.OctaveVertexLevel = this->GetOctaveLevelFrame() != vtkHatchingPointAttributes::NoFrame;
   state.TonalArtMap = vtkHatchingPatternPlacement::UseTonalArtMap(style);
+  state.CrossHatch = !state.TonalArtMap && (this->ShaderKey & KeyBuiltInStrokeMap) != 0;
   state.Lightmap = this->Textures->GetLightmap();
   state.PaperImage = this->Textures->GetPaperImage();
   state.PaperOnSurface = this->Textures->GetPaperOnSurface();

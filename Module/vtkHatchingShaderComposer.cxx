@@ -6,6 +6,7 @@
 
 // shader snippets, embedded at build time from glsl/*.glsl
 #include "vtkHatchingCoordinatesFS.h"
+#include "vtkHatchingCrossHatchFS.h"
 #include "vtkHatchingIllustrationFS.h"
 #include "vtkHatchingInkFS.h"
 #include "vtkHatchingOctaveLevelVS.h"
@@ -25,9 +26,10 @@ bool vtkHatchingShaderState::operator==(const vtkHatchingShaderState& o) const
     this->Threshold == o.Threshold && this->Coordinates == o.Coordinates &&
     this->NormalMC == o.NormalMC && this->Octaves == o.Octaves &&
     this->OctaveAxes == o.OctaveAxes && this->OctaveVertexLevel == o.OctaveVertexLevel &&
-    this->TonalArtMap == o.TonalArtMap && this->Lightmap == o.Lightmap &&
-    this->PaperImage == o.PaperImage && this->PaperOnSurface == o.PaperOnSurface &&
-    this->Tone == o.Tone && this->CellTone == o.CellTone && this->Regions == o.Regions &&
+    this->TonalArtMap == o.TonalArtMap && this->CrossHatch == o.CrossHatch &&
+    this->Lightmap == o.Lightmap && this->PaperImage == o.PaperImage &&
+    this->PaperOnSurface == o.PaperOnSurface && this->Tone == o.Tone &&
+    this->CellTone == o.CellTone && this->Regions == o.Regions &&
     this->RegionScreens == o.RegionScreens && this->RegionMap == o.RegionMap &&
     this->InkFromColor == o.InkFromColor && this->BlackOnWhite == o.BlackOnWhite &&
     this->LightOnly == o.LightOnly && this->ToneCurve == o.ToneCurve && this->Edges == o.Edges &&
@@ -171,7 +173,13 @@ std::string vtkHatchingShaderComposer::OctaveDefines(const State& state)
     // the detail is an octave shift: the octave code at the pattern's own size
     defines += "#define HATCH_OCTAVES\n#define HATCH_OCTAVE_FIXED\n";
   }
-  if (!state.TonalArtMap && (state.Octaves || state.Lightmap != 0) &&
+  if (state.CrossHatch && state.Octaves)
+  {
+    // the built-in stroke map computed: no texture fetch (on llvmpipe a trilinear fetch
+    // costs far more time than its instructions say)
+    defines += "#define HATCH_CROSS_HATCH\n";
+  }
+  else if (!state.TonalArtMap && (state.Octaves || state.Lightmap != 0) &&
     (state.StrokeMap || !state.LineScreen))
   {
     // a sampled pattern: both octaves and their union's tone in one trilinear fetch of
@@ -234,6 +242,10 @@ std::string vtkHatchingShaderComposer::FragmentDeclarations(const State& state)
   if (state.TonalArtMap)
   {
     dec += std::string(vtkHatchingTonalArtMapFS) + "\n";
+  }
+  if (state.CrossHatch && state.Octaves)
+  {
+    dec += std::string(vtkHatchingCrossHatchFS) + "\n";
   }
   dec += std::string(vtkHatchingToneCurveFS) + "\n";
   dec += std::string(vtkHatchingCoordinatesFS) + "\n";

@@ -348,6 +348,17 @@ vtkImageData* vtkHatchingStyle::GetStrokeMapImage()
 }
 
 //------------------------------------------------------------------------------
+bool vtkHatchingStyle::UsesBuiltInStrokeMap()
+{
+  if (!this->StrokeMapData && !this->StrokeMapConnection)
+  {
+    return true;
+  }
+  vtkImageData* image = this->GetStrokeMapImage();
+  return this->GetUsableStrokeMap(image) != image;
+}
+
+//------------------------------------------------------------------------------
 vtkMTimeType vtkHatchingStyle::GetPatternMTime()
 {
   if (this->Mode == Halftone)
@@ -406,7 +417,7 @@ vtkImageData* vtkHatchingStyle::GetUsableStrokeMap(vtkImageData* image)
   if (problem != this->ReportedStrokeMapProblem || image != this->ReportedStrokeMap ||
     imageTime != this->ReportedStrokeMapTime)
   {
-    vtkErrorMacro("The stroke map " << problem << "; using the default stroke map instead.");
+    vtkErrorMacro("The stroke map " << problem << "; using the built-in stroke map instead.");
     this->ReportedStrokeMapProblem = problem;
     this->ReportedStrokeMap = image;
     this->ReportedStrokeMapTime = imageTime;

@@ -363,12 +363,22 @@ public:
    * The stroke map for the StrokeMap mode: a one-component image (any scalar type;
    * unsigned char maps 0..255 to 0..1, float and double are taken as 0..1), as made
    * by vtkStrokeMapSource. Either the data itself or a pipeline connection, which is
-   * updated when the mapper renders. Setting one clears the other. With neither, a
-   * default vtkStrokeMapSource is used.
+   * updated when the mapper renders. Setting one clears the other. With neither, the
+   * built-in cross-hatching is drawn: computed per pixel where scale coherence is on
+   * (strokes in two directions, nested across octaves, no texture: on a software
+   * rasterizer a texture fetch costs more than the rest of the pattern), and sampled
+   * from a default vtkStrokeMapSource otherwise (and for regions).
    */
   void SetStrokeMapData(vtkImageData* image);
   void SetStrokeMapConnection(vtkAlgorithmOutput* output);
   ///@}
+
+  /**
+   * Whether the StrokeMap mode draws the built-in cross-hatching: no stroke map data or
+   * connection is set, or the one set is unusable (reported as an error). Updates a
+   * connection's pipeline.
+   */
+  bool UsesBuiltInStrokeMap();
 
   ///@{
   /**

@@ -240,6 +240,10 @@ vec2 hatchOctaveScale(vec4 o)
 #endif
 }
 
+#if defined(HATCH_CROSS_HATCH)
+float hatchCrossHatchPaper(vec2 st, vec4 o, float c, vec2 valid); // vtkHatchingCrossHatchFS.glsl
+#endif
+
 // paper amount of the octave-blended pattern at st, with octave o (hatchOctaveOf) and the
 // ink coverage c = 1 - I; `valid` as in hatchOctaveSlope
 float hatchOctavePaperAtValid(vec2 st, vec4 o, float c, vec2 valid)
@@ -295,6 +299,9 @@ float hatchOctavePaperAtValid(vec2 st, vec4 o, float c, vec2 valid)
 #else
   return hatchOctaveThresholdWidth(u, c, hatchOctaveSlope(u, valid));
 #endif
+#elif defined(HATCH_CROSS_HATCH)
+  // the built-in stroke map, computed
+  return hatchCrossHatchPaper(st, o, c, valid);
 #else
   return 1.0; // a tonal art map: its levels take the octaves' place (not called)
 #endif

@@ -10,6 +10,9 @@
 // tell the octave path from the plain one (at least one case 0.03 apart). Then the same
 // on anisotropic coordinates (the quad 4x wider along x, so s changes 4x slower than
 // t on the surface): 2D patterns get two extra octaves along s, which the mirror must predict too.
+// The stroke map both ways: the built-in one (no map set; computed per pixel, mirrored
+// by CrossHatchValue), whose mirrored ink must also be within 0.05 of 1 - I, and a set
+// map (vtkStrokeMapSource's layers, sampled from the octave layers).
 #include "vtkHatchingMath.h"
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
@@ -21,6 +24,7 @@
 #include "vtkPointData.h"
 #include "vtkProperty.h"
 #include "vtkStripper.h"
+#include "vtkStrokeMapSource.h"
 #include "vtkTriangleFilter.h"
 
 #include <cmath>
@@ -45,19 +49,27 @@ int TestCoherenceMirror(int, char*[])
     int Mode;
     int Screen;
     int Threshold;
+    bool Sampled; ///< a stroke map set (vtkStrokeMapSource), else the built-in one
   };
   const Case cases[] = {
     { "line screen, antialiased", vtkHatchingStyle::Halftone, vtkHatchingStyle::LineScreen,
-      vtkHatchingStyle::Antialiased },
+      vtkHatchingStyle::Antialiased, false },
     { "line screen, calibrated", vtkHatchingStyle::Halftone, vtkHatchingStyle::LineScreen,
-      vtkHatchingStyle::Calibrated },
+      vtkHatchingStyle::Calibrated, false },
     { "dot screen, antialiased", vtkHatchingStyle::Halftone, vtkHatchingStyle::DotScreen,
-      vtkHatchingStyle::Antialiased },
+      vtkHatchingStyle::Antialiased, false },
     { "cross-hatch screen, calibrated", vtkHatchingStyle::Halftone,
-      vtkHatchingStyle::CrossHatchScreen, vtkHatchingStyle::Calibrated },
-    { "stroke map, antialiased", vtkHatchingStyle::StrokeMap, 0, vtkHatchingStyle::Antialiased },
-    { "stroke map, calibrated", vtkHatchingStyle::StrokeMap, 0, vtkHatchingStyle::Calibrated },
+      vtkHatchingStyle::CrossHatchScreen, vtkHatchingStyle::Calibrated, false },
+    { "built-in stroke map, antialiased", vtkHatchingStyle::StrokeMap, 0,
+      vtkHatchingStyle::Antialiased, false },
+    { "built-in stroke map, calibrated", vtkHatchingStyle::StrokeMap, 0,
+      vtkHatchingStyle::Calibrated, false },
+    { "sampled stroke map, antialiased", vtkHatchingStyle::StrokeMap, 0,
+      vtkHatchingStyle::Antialiased, true },
+    { "sampled stroke map, calibrated", vtkHatchingStyle::StrokeMap, 0,
+      vtkHatchingStyle::Calibrated, true },
   };
+  vtkNew<vtkStrokeMapSource> sampled; // the default layers, sampled from a texture
 
   bool ok = true;
   bool apart = false;
@@ -72,6 +84,15 @@ int TestCoherenceMirror(int, char*[])
       style->SetMode(c.Mode);
       style->SetScreen(c.Screen);
       style->SetThreshold(c.Threshold);
+      if (c.Sampled)
+      {
+        style->SetStrokeMapConnection(sampled->GetOutputPort());
+      }
+      else
+      {
+        style->SetStrokeMapConnection(nullptr);
+      }
+      const bool crossHatch = c.Mode == vtkHatchingStyle::StrokeMap && !c.Sampled;
       std::vector<float> texels;
       int w = 0;
       int h = 0;
@@ -93,6 +114,7 @@ int TestCoherenceMirror(int, char*[])
       const float target = static_cast<float>(1.0 / (style->GetStrokeScale() * tile[0]));
 
       double maxError = 0.0;
+      double toneError = 0.0;
       for (double parallelScale : { 0.4, 0.13 })
       {
         vtkHatchingTest::LookAtQuad(scene.Renderer, parallelScale);
@@ -117,7 +139,13 @@ int TestCoherenceMirror(int, char*[])
           const double gpu = vtkHatchingTest::MeanInk(vtkHatchingTest::Capture(scene.Window));
           const double cpu = vtkHatching::PredictMeanInkOctaves(line ? nullptr : &layers, halftone,
             I, c.Threshold == vtkHatchingStyle::Antialiased,
-            static_cast<float>(style->GetSharpness()), A, b, target, size, size);
+            static_cast<float>(style->GetSharpness()), A, b, target, size, size, crossHatch);
+          if (crossHatch)
+          {
+            // the built-in map's tone is exact by construction: 1 - I, less what the
+            // ramp's white end and the 2x2 quads take
+            toneError = std::max(toneError, std::abs(cpu - (1.0 - I)));
+          }
           maxError = std::max(maxError, std::abs(gpu - cpu));
           if (std::abs(gpu - cpu) > 0.02)
           {
@@ -139,6 +167,13 @@ int TestCoherenceMirror(int, char*[])
       what << c.Name << ", coordinates stretched " << stretch
            << "x: GPU ink within 0.02 of the octave mirror (max difference " << maxError << ")";
       ok &= Check(maxError < 0.02, what.str());
+      if (crossHatch)
+      {
+        std::ostringstream tone;
+        tone << c.Name << ", coordinates stretched " << stretch
+             << "x: the mirror's ink within 0.05 of 1 - I (max difference " << toneError << ")";
+        ok &= Check(toneError < 0.05, tone.str());
+      }
     }
   }
   // The per-vertex metric from every kind of cell and point type: the stretched quad as

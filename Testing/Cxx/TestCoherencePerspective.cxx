@@ -9,11 +9,13 @@
 // with the line screen and with the stroke map, scale coherence on. For each, the
 // picture is cut into 8 bands of rows from the near edge to the far one, and in each the
 // ink/paper transitions along the columns (twice the strokes crossed) are counted:
-// - in every band with enough of the plane in it, the coarse plane's count is within
+// - in every band mostly covered by the plane (half its pixels, the plane drawn black),
+//   the coarse plane's count is within
 //   15% of the fine one's (the spacing the level gives between far-apart vertices; a
 //   level interpolated in perspective without the depth taken out drifts by about a
 //   third of an octave in the middle);
-// - the fine plane's count per row stays within a factor 2.2 across the bands (the
+// - the fine plane's count per row of the plane (the band's transitions over its share
+//   covered) stays within a factor 2.2 across those bands (the
 //   spacing stays about constant on screen while the plane recedes 8 times: octaves).
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
@@ -28,7 +30,6 @@
 #include "vtkRenderer.h"
 #include "vtkUnsignedCharArray.h"
 
-#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -77,7 +78,7 @@ void BandTransitions(vtkImageData* image, std::vector<double>& perRow, std::vect
 }
 
 vtkSmartPointer<vtkImageData> Draw(
-  int resolution, int mode, int argc, char* argv[], const std::string& name)
+  int resolution, int mode, int argc, char* argv[], const std::string& name, double I = 0.6)
 {
   vtkNew<vtkPlaneSource> plane;
   plane->SetOrigin(-1.0, 0.0, 0.0);
@@ -86,7 +87,6 @@ vtkSmartPointer<vtkImageData> Draw(
   plane->SetResolution(resolution, resolution);
   vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(plane->GetOutputPort(), 256, 256);
   scene.Actor->GetProperty()->LightingOff();
-  const double I = 0.6;
   scene.Actor->GetProperty()->SetColor(I, I, I);
   vtkHatchingStyle* style = scene.Mapper->GetStyle();
   style->SetMode(mode);
@@ -101,7 +101,10 @@ vtkSmartPointer<vtkImageData> Draw(
   scene.Renderer->ResetCameraClippingRange();
   scene.Window->Render();
   auto image = vtkHatchingTest::Capture(scene.Window);
-  vtkHatchingTest::Save(image, argc, argv, name);
+  if (!name.empty())
+  {
+    vtkHatchingTest::Save(image, argc, argv, name);
+  }
   return image;
 }
 }
@@ -127,6 +130,10 @@ int TestCoherencePerspective(int argc, char* argv[])
     std::vector<double> fineCover;
     BandTransitions(coarse, coarseRows, coarseCover);
     BandTransitions(fine, fineRows, fineCover);
+    // where the plane is: drawn black (I = 0), all ink
+    std::vector<double> maskRows;
+    std::vector<double> plane;
+    BandTransitions(Draw(64, c.Mode, argc, argv, "", 0.0), maskRows, plane);
     double worst = 1.0;
     double low = 1e30;
     double high = 0.0;
@@ -135,15 +142,16 @@ int TestCoherencePerspective(int argc, char* argv[])
     {
       std::cout << "  " << c.Name << ", band " << b << ": transitions per pixel row coarse "
                 << coarseRows[b] << ", fine " << fineRows[b] << " (ink " << fineCover[b] << ")\n";
-      if (fineCover[b] < 0.15 || fineRows[b] <= 0.0)
+      if (plane[b] < 0.5 || fineRows[b] <= 0.0)
       {
         continue; // the band is mostly background
       }
       ++used;
       const double ratio = coarseRows[b] / fineRows[b];
       worst = std::abs(ratio - 1.0) > std::abs(worst - 1.0) ? ratio : worst;
-      low = std::min(low, fineRows[b]);
-      high = std::max(high, fineRows[b]);
+      // per row of the plane (a band's rows without it would count as rows without strokes)
+      low = std::min(low, fineRows[b] / plane[b]);
+      high = std::max(high, fineRows[b] / plane[b]);
     }
     std::ostringstream a;
     a << c.Name << ": the two-triangle plane's stroke count within 15% of the 64 x 64 plane's in "

@@ -99,7 +99,7 @@ int TestHatchingBadInput(int, char*[])
     const std::string pipeline = readerErrors->GetErrorMessage();
     const std::string style = observer->GetErrorMessage();
     const bool sourceFellBack = pipeline.find("Using procedural layers") != std::string::npos;
-    const bool styleFellBack = style.find("using the default stroke map") != std::string::npos;
+    const bool styleFellBack = style.find("using the built-in stroke map") != std::string::npos;
     readerErrors->Clear();
     observer->Clear();
     ok &= Check(pipeline.find("/nonexistent/layer0.png") != std::string::npos,

@@ -2,8 +2,8 @@
 // Object-space (triplanar) coordinates on surfaces without texture coordinates: a
 // sphere and, behind it, an isosurface of VTK's wavelet source, under a key light.
 // No warning about texture coordinates is given, and the blend zones between the three
-// projections keep the tone: on the unlit sphere, every 16x16 pixel patch has the ink
-// of its grey level (no seam).
+// projections keep the tone: on the unlit sphere, every 32x32 pixel patch over its
+// middle has the ink of its grey level within 0.15 (no seam).
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTestUtilities.h"
@@ -55,23 +55,26 @@ int TestHatchingTriplanar(int argc, char* argv[])
   auto flat = vtkHatchingTest::Capture(scene.Window);
   double lowest = 1.0;
   double highest = 0.0;
-  for (int y = 62; y + 16 <= 238; y += 16)
+  // (patches of 32 pixels: at this stroke scale the built-in map's rows of one direction
+  // lie up to 15 pixels apart, so a smaller patch holds a stroke or none)
+  const int patch = 32;
+  for (int y = 54; y + patch <= 246; y += patch)
   {
-    for (int x = 62; x + 16 <= 238; x += 16)
+    for (int x = 54; x + patch <= 246; x += patch)
     {
-      const int cx = x + 8 - 150;
-      const int cy = y + 8 - 150;
+      const int cx = x + patch / 2 - 150;
+      const int cy = y + patch / 2 - 150;
       if (cx * cx + cy * cy > 84 * 84)
       {
         continue; // keep to the middle of the sphere
       }
-      const double ink = vtkHatchingTest::MeanInk(flat, x, x + 16, y, y + 16);
+      const double ink = vtkHatchingTest::MeanInk(flat, x, x + patch, y, y + patch);
       lowest = std::min(lowest, ink);
       highest = std::max(highest, ink);
     }
   }
   std::ostringstream seam;
-  seam << "grey 0.5: ink of every 16x16 patch in [" << lowest << ", " << highest
+  seam << "grey 0.5: ink of every 32x32 patch in [" << lowest << ", " << highest
        << "], within 0.5 +- 0.15 (blend zones keep the tone)";
   bool ok = vtkHatchingTest::Check(lowest > 0.35 && highest < 0.65, seam.str());
   scene.Actor->GetProperty()->LightingOn();

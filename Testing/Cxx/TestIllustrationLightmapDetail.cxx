@@ -10,8 +10,12 @@
 //   table) reproduces better than the plain filtered map (0.865 at I = 0.2), and 0.08
 //   of the plain map;
 // - the number of strokes crossed along the middle column and row (ink runs) at d = 0
-//   is at most 0.65 of that at d = 1 (one octave coarser: half as many strokes), and at
-//   d = 1 on the line screen it is that of the picture without a lightmap within 15%.
+//   is at most 0.65 of that at d = 1 on the line screen (one octave coarser: half as
+//   many strokes), and at d = 1 it is that of the picture without a lightmap within
+//   15%; on the stroke map (the built-in one, computed: its crossing strokes merge into
+//   one run where they lie under a pixel apart) d = 0 draws what the map draws at twice
+//   the stroke scale without a lightmap (under 1% of the pixels differ by more than
+//   a quarter);
 // The same with scale coherence, object space and edges (a geometry shader).
 // A lightmap image (constant d = 0, and a ramp along u, placed by the texture
 // coordinates) draws what the point array does. Changing LightmapOctaves changes uniforms only (no
@@ -35,8 +39,10 @@
 #include "vtkTexture.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <vector>
 
 using vtkHatchingTest::Check;
 using vtkHatchingTest::Num;
@@ -64,6 +70,20 @@ int CountStrokes(vtkImageData* image)
     }
   }
   return runs;
+}
+
+// share of the pixels whose green differs by more than 64
+double DifferingShare(vtkImageData* a, vtkImageData* b)
+{
+  auto* pa = vtkUnsignedCharArray::SafeDownCast(a->GetPointData()->GetScalars());
+  auto* pb = vtkUnsignedCharArray::SafeDownCast(b->GetPointData()->GetScalars());
+  const vtkIdType n = std::min(pa->GetNumberOfTuples(), pb->GetNumberOfTuples());
+  long differ = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    differ += std::abs(static_cast<int>(pa->GetValue(3 * i + 1)) - pb->GetValue(3 * i + 1)) > 64;
+  }
+  return n > 0 ? static_cast<double>(differ) / n : 1.0;
 }
 
 void SetDetail(vtkPolyData* quad, double d)
@@ -122,6 +142,7 @@ int TestIllustrationLightmapDetail(int argc, char* argv[])
       const int strokes0 = CountStrokes(plain);
       style->SetLightmapArrayName("detail");
       int strokes[3] = { 0, 0, 0 };
+      double coarser = 1.0; // share of pixels that differ from the map one octave coarser
       for (int k = 0; k < 3; ++k)
       {
         const double d = 0.5 * k;
@@ -130,6 +151,16 @@ int TestIllustrationLightmapDetail(int argc, char* argv[])
         auto image = vtkHatchingTest::Capture(scene.Window);
         const double ink = vtkHatchingTest::MeanInk(image);
         strokes[k] = CountStrokes(image);
+        if (mode == 1 && k == 0)
+        {
+          // the built-in map one octave coarser: the same style at twice the stroke scale
+          style->SetLightmapArrayName(nullptr);
+          style->SetStrokeScale(2.0 * style->GetStrokeScale());
+          scene.Window->Render();
+          coarser = DifferingShare(image, vtkHatchingTest::Capture(scene.Window));
+          style->SetStrokeScale(0.5 * style->GetStrokeScale());
+          style->SetLightmapArrayName("detail");
+        }
         std::cout << name << " I " << I << " d " << d << ": ink " << ink << " (no lightmap " << ink0
                   << "), strokes " << strokes[k] << " (no lightmap " << strokes0 << ")\n";
         if (mode == 0)
@@ -147,9 +178,19 @@ int TestIllustrationLightmapDetail(int argc, char* argv[])
               " within 0.05 of 1 - I (and 0.08 of the plain map's " + Num(ink0) + ")");
         }
       }
-      ok &= Check(strokes[0] <= 0.65 * strokes[2],
-        name + ", I " + Num(I) + ": fewer strokes at d = 0 (" + Num(strokes[0]) +
-          ") than at d = 1 (" + Num(strokes[2]) + ")");
+      if (mode == 0)
+      {
+        ok &= Check(strokes[0] <= 0.65 * strokes[2],
+          name + ", I " + Num(I) + ": fewer strokes at d = 0 (" + Num(strokes[0]) +
+            ") than at d = 1 (" + Num(strokes[2]) + ")");
+      }
+      else
+      {
+        ok &= Check(coarser < 0.01,
+          name + ", I " + Num(I) + ": d = 0 draws the map one octave coarser (" +
+            Num(100.0 * coarser) +
+            "% of the pixels differ from the map at twice the stroke scale)");
+      }
       ok &= Check(mode == 1 || std::abs(strokes[2] - strokes0) <= 0.15 * strokes0,
         name + ", I " + Num(I) + ": d = 1 draws as many strokes (" + Num(strokes[2]) +
           ") as no lightmap (" + Num(strokes0) + ")");

@@ -4,7 +4,7 @@
 // while it alternates between them); a window destroyed (and its context finalized)
 // and created again; the stroke map changed between frames (one upload per change);
 // offscreen and onscreen switches. Each step compares the picture with the first one,
-// byte for byte.
+// byte for byte. The stroke map is a set one (vtkStrokeMapSource), which is uploaded.
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTestGL.h"
@@ -68,6 +68,10 @@ int TestReliabilityLifecycle(int, char*[])
 
   vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(sphere->GetOutputPort(), 200, 200);
   vtkHatchingPolyDataMapper* mapper = scene.Mapper;
+  // a stroke map set, so there is a texture to release and upload again (the built-in
+  // one is computed)
+  vtkNew<vtkStrokeMapSource> map;
+  mapper->GetStyle()->SetStrokeMapConnection(map->GetOutputPort());
   mapper->AddObserver(vtkCommand::ErrorEvent, observer);
   mapper->AddObserver(vtkCommand::WarningEvent, observer);
   scene.Window->Render();

@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: BSD-3-Clause
+//
+// The built-in stroke map, computed per pixel: cross-hatching of jittered strokes in two
+// directions, nested across octaves, whose tone is exact by construction. It takes the
+// place of a sampled stroke map's octave layers (vtkHatchingOctavesFS) where no map is
+// set: llvmpipe spends far more time on a trilinear fetch than its instruction count
+// says (Documentation/speed.md), and this costs arithmetic alone.
+//
+// Rows. Each direction has rows of strokes at integer v (v across them, u along them),
+// counted at octave k + 1 (twice octave k's rows). A row i = m 2^e (m odd) was born e
+// octaves coarser as row m there; its strokes are the ones it had at birth: segments
+// 1/HATCH_CROSS_LENGTH of its birth rows long, each shifted across the row by a hash of
+// (m, segment). So every octave holds the strokes of the coarser ones (Praun's nesting)
+// and the picture at f -> 1 of octave k is that at f = 0 of octave k + 1: no popping
+// (older rows have longer strokes: birth lengths double per octave).
+//
+// Tone. t is the distance from the stroke's centre line, wrapped within the row's cell
+// (0 on it, 1 half a row away), so over a row t is uniform whatever the shift. Octave
+// k's rows (even i) ink where t < 2 g x, g = 1 - f/2, the new rows where t < f x or
+// where their old neighbours reach (2 - t < 2 g x): as the line screen's octaves
+// (vtkHatchingOctavesFS), that union inks x of the rows. The two directions cross, so
+// their ink is independent over the surface: paper (1 - x_a)(1 - x_b). Direction a alone
+// grows to HATCH_CROSS_FIRST, then b to the same, then both together to black, which
+// gives x_a and x_b for c = 1 - I; a pixel is ink where either direction is (the nearer
+// one's distance from ink, in pixels, through one ramp), and the tone is 1 - I
+// (TestCoherenceMirror checks it against the CPU twin).
+//
+// The ramp is a pixel wide: t's change across the pixel from the screen derivatives of
+// the pattern coordinates (continuous; the octave's scale is applied after), so
+// stretched and grazing views stay sharp along either direction.
+// The CPU twin is vtkHatching::CrossHatchPaper (vtkHatchingMath.h): keep both identical.
+
+#define HATCH_CROSS_ROWS 28.0   // rows per tile and direction at octave k
+#define HATCH_CROSS_LENGTH 0.15 // a stroke's length, in rows at its birth, is 1 / this
+#define HATCH_CROSS_FIRST 0.2   // coverage of direction a's rows before b's start
+#define HATCH_CROSS_JITTER 0.45 // the most a stroke is shifted across its row, in rows
+
+// One direction's distance from ink at its coverage x, in units of its rows' t (0 on a
+// stroke's centre line, 1 half a row away), for v across and u along the rows of
+// octave k + 1, blend f (g2 = 2 - f), h half the ramp's width in t (at most 1/2);
+// `salt` tells the directions' hashes apart.
+float hatchCrossRow(float v, float u, float f, float g2, float x, float h, float salt)
+{
+  float i = floor(v + 0.5);
+  // 2^e, the lowest set bit of i (row 0 taken as born 20 octaves coarser), and 2^-e
+  // from its float's exponent
+  int lsb = int(i) | 0x100000;
+  lsb &= -lsb;
+#if __VERSION__ >= 330 || defined(GL_ARB_shader_bit_encoding)
+  float inv = intBitsToFloat(0x7f000000 - floatBitsToInt(float(lsb)));
+#else
+  float inv = 1.0 / float(lsb);
+#endif
+  float m = i * inv;
+  // the stroke: its segment along the row at birth, rows' segments staggered by m
+  float j = floor(u * (HATCH_CROSS_LENGTH * inv) + m * 0.618034);
+  // a float hash of (m, j): after Hoskins' "hash without sine", one round
+  float n = fract(m * 0.1031 + j * 0.3779 + salt);
+  float d = v - i + (fract(n * (n + 33.33)) - 0.5) * HATCH_CROSS_JITTER;
+  float t = abs(2.0 * (d - floor(d + 0.5)));
+  // an old row inks t < 2 g x, a new one t < f x, or 2 - t < 2 g x where its old
+  // neighbours reach it first (U = min(t / f, (2 - t) / 2g) below x)
+  bool old = lsb != 1;
+  bool near = old || (2.0 - t) * f < t * g2;
+  float a = x * (near ? g2 : f);
+  // the antialiased ramp's white end (hatchOctaveRampAntialiased): a stroke fading in
+  // starts from nothing
+  float e = a < h ? sqrt(4.0 * h * a) - h : a;
+  return (old || !near ? t : 2.0 - t) - e;
+}
+
+// paper amount of the computed cross-hatching at pattern coordinates st (one unit a
+// tile), octave o (hatchOctaveOf), ink coverage c = 1 - I
+float hatchCrossHatchPaper(vec2 st, vec4 o, float c, vec2 valid)
+{
+  // the rows of octave k + 1 at +-45 degrees
+  vec2 S = hatchOctaveScale(o) * (2.0 * HATCH_CROSS_ROWS * 0.70710678);
+  vec2 p = S * st;
+  float va = p.x + p.y;
+  float vb = p.y - p.x;
+  float f = o.y;
+  // each direction's coverage: a alone up to H, then b up to H, then both, each at
+  // 1 - sqrt(1 - c) (their ink is independent: paper (1 - xa)(1 - xb) = 1 - c)
+  const float H = HATCH_CROSS_FIRST;
+  float both = 1.0 - sqrt(max(1.0 - c, 0.0));
+  bool second = c > 1.0 - (1.0 - H) * (1.0 - H);
+  float xa = c < H ? c : (second ? both : H);
+  float xb = c < H ? 0.0 : (second ? both : 1.0 - (1.0 - c) * (1.0 / (1.0 - H)));
+  float g2 = 2.0 - f;
+#if defined(HATCH_THRESHOLD_ANTIALIASED)
+  // the ramp a pixel wide: t's change across the pixel (2 per row), from the screen
+  // derivatives of the continuous coordinates (st; the octave's scale S steps where
+  // the level does); `valid` drops a direction whose neighbour sampled another
+  // projection
+  vec2 dx = S * dFdx(st) * valid.x;
+  vec2 dy = S * dFdy(st) * valid.y;
+  float wa = max(2.0 * length(vec2(dx.x + dx.y, dy.x + dy.y)), 1e-4);
+  float wb = max(2.0 * length(vec2(dx.y - dx.x, dy.y - dy.x)), 1e-4);
+#else
+  float wa = 1.0 / hatchSharpness; // the calibrated ramp, 1/c wide
+  float wb = wa;
+#endif
+  // ink where either direction inks: the nearer one's distance, in pixels
+  float d = min(hatchCrossRow(va, vb, f, g2, xa, 0.5 * min(wa, 1.0), 0.0) / wa,
+    hatchCrossRow(vb, -va, f, g2, xb, 0.5 * min(wb, 1.0), 0.5) / wb);
+  return clamp(0.5 + d, 0.0, 1.0) * hatchOctaveBlack(c);
+}
