@@ -232,6 +232,7 @@ struct Options
   std::string Details = "benchmark-details.csv";
   std::string StrokeMapCsv = "strokemap.csv";
   std::string SnapshotDir;
+  Size SnapshotSize{ 640, 360 };
   std::string Bunny = "/usr/share/glmark2/models/bunny.obj";
   std::string Brain = "/usr/share/mricron/templates/ch2bet.nii.gz";
   vtkIdType MaxCurvatureTriangles = 200000; // -curvature modes skipped on larger scenes
@@ -279,6 +280,7 @@ void Usage(const char* program)
     << "  --brain-iso V        its isosurface value (default 60)\n"
     << "  --max-curvature N    skip -curvature modes on scenes of more triangles (200000)\n"
     << "  --snapshot DIR       only render each mode once per scene and write PNGs\n"
+    << "                       (640x360, or the first of --sizes when given)\n"
     << "  --shader-dir DIR     write each mode's vertex and fragment shaders to\n"
     << "                       DIR/<mode>.{vert,frag}.dump; use DIR/<mode>.vert or .frag\n"
     << "                       instead where they exist (a mode name\n"
@@ -357,6 +359,10 @@ bool ParseOptions(int argc, char* argv[], Options& options)
       if (!sizes(options.Sizes))
       {
         return false;
+      }
+      if (!options.Sizes.empty())
+      {
+        options.SnapshotSize = options.Sizes.front();
       }
     }
     else if (arg == "--unchanged-sizes")
@@ -1074,7 +1080,7 @@ int Snapshots(const Options& options)
         return 1;
       }
       Stage stage;
-      stage.Window->SetSize(640, 360);
+      stage.Window->SetSize(options.SnapshotSize.Width, options.SnapshotSize.Height);
       stage.Actor->SetMapper(mode.Mapper);
       stage.FrameScene();
       stage.Window->Render();
@@ -1143,9 +1149,8 @@ void RunCase(Stage& stage, const std::string& sceneName, vtkIdType triangles,
       const int used = mode.Hatching->GetUsedCoordinateMode();
       std::cout << "mode " << mode.Name << ": "
                 << (used == vtkHatchingStyle::CurvatureAligned ? "automatic curvature-aligned"
-                       : mode.Hatching->GetUsedProjectedCoordinates()
-                       ? "projected object-space"
-                       : "per-pixel object-space")
+                       : mode.Hatching->GetUsedProjectedCoordinates() ? "projected object-space"
+                                                                      : "per-pixel object-space")
                 << " coordinates (" << mode.Hatching->GetAutomaticCoordinatesComputeCount()
                 << " computed, "
                 << static_cast<long>(1000.0 * mode.Hatching->GetAutomaticCoordinatesSeconds())
