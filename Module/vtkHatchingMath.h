@@ -855,17 +855,21 @@ inline float CrossHatchPaper(const glm::vec2& st, const glm::vec2& dx, const glm
   const float xa = c < H ? c : (second ? both : H);
   const float xb = c < H ? 0.0f : (second ? both : 1.0f - (1.0f - c) * (1.0f / (1.0f - H)));
   const float g2 = 2.0f - F;
-  float wa = 1.0f / sharpness;
-  float wb = wa;
+  glm::vec2 w(1.0f / sharpness);
+  glm::vec2 iw(sharpness);
   if (antialiased)
   {
     const glm::vec2 sx = S * dx;
     const glm::vec2 sy = S * dy;
-    wa = std::max(2.0f * glm::length(glm::vec2(sx.x + sx.y, sy.x + sy.y)), 1e-4f);
-    wb = std::max(2.0f * glm::length(glm::vec2(sx.y - sx.x, sy.y - sy.x)), 1e-4f);
+    const glm::vec2 ga(sx.x + sx.y, sy.x + sy.y);
+    const glm::vec2 gb(sx.y - sx.x, sy.y - sy.x);
+    const glm::vec2 q = glm::max(glm::vec2(glm::dot(ga, ga), glm::dot(gb, gb)), 2.5e-9f);
+    iw = 0.5f / glm::sqrt(q);
+    w = 4.0f * q * iw;
   }
-  const float d = std::min(CrossHatchRow(va, vb, F, g2, xa, 0.5f * std::min(wa, 1.0f), 0.0f) / wa,
-    CrossHatchRow(vb, -va, F, g2, xb, 0.5f * std::min(wb, 1.0f), 0.5f) / wb);
+  const glm::vec2 h = 0.5f * glm::min(w, 1.0f);
+  const float d = std::min(CrossHatchRow(va, vb, F, g2, xa, h.x, 0.0f) * iw.x,
+    CrossHatchRow(vb, -va, F, g2, xb, h.y, 0.5f) * iw.y);
   return glm::clamp(0.5f + d, 0.0f, 1.0f) * OctaveBlack(c);
 }
 

@@ -91,17 +91,22 @@ float hatchCrossHatchPaper(vec2 st, vec4 o, float c, vec2 valid)
   // the ramp a pixel wide: t's change across the pixel (2 per row), from the screen
   // derivatives of the continuous coordinates (st; the octave's scale S steps where
   // the level does); `valid` drops a direction whose neighbour sampled another
-  // projection
+  // projection. Its inverse from inversesqrt, the width as 4 q / (2 sqrt q): no square
+  // root, no division (each costs llvmpipe more time than its count)
   vec2 dx = S * dFdx(st) * valid.x;
   vec2 dy = S * dFdy(st) * valid.y;
-  float wa = max(2.0 * length(vec2(dx.x + dx.y, dy.x + dy.y)), 1e-4);
-  float wb = max(2.0 * length(vec2(dx.y - dx.x, dy.y - dy.x)), 1e-4);
+  vec2 ga = vec2(dx.x + dx.y, dy.x + dy.y);
+  vec2 gb = vec2(dx.y - dx.x, dy.y - dy.x);
+  vec2 q = max(vec2(dot(ga, ga), dot(gb, gb)), 2.5e-9);
+  vec2 iw = 0.5 * inversesqrt(q);
+  vec2 w = 4.0 * q * iw;
 #else
-  float wa = 1.0 / hatchSharpness; // the calibrated ramp, 1/c wide
-  float wb = wa;
+  vec2 w = vec2(1.0 / hatchSharpness); // the calibrated ramp, 1/c wide
+  vec2 iw = vec2(hatchSharpness);
 #endif
   // ink where either direction inks: the nearer one's distance, in pixels
-  float d = min(hatchCrossRow(va, vb, f, g2, xa, 0.5 * min(wa, 1.0), 0.0) / wa,
-    hatchCrossRow(vb, -va, f, g2, xb, 0.5 * min(wb, 1.0), 0.5) / wb);
+  vec2 h = 0.5 * min(w, 1.0);
+  float d = min(hatchCrossRow(va, vb, f, g2, xa, h.x, 0.0) * iw.x,
+    hatchCrossRow(vb, -va, f, g2, xb, h.y, 0.5) * iw.y);
   return clamp(0.5 + d, 0.0, 1.0) * hatchOctaveBlack(c);
 }
