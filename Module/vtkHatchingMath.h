@@ -759,17 +759,30 @@ inline float OctaveThreshold(float T, float a, float w)
 
 /**
  * Paper amount of an octave value T at ink coverage a under the antialiased threshold
- * (GLSL hatchOctaveRampAntialiased): a ramp w wide, its centre moved where the stroke is
- * thinner than the ramp so that a stroke fading in starts from nothing; a halftone
- * screen (`fade`) fades to its flat tone where w passes 1/2. Towards black OctaveBlack.
+ * (GLSL hatchOctaveRampInverseWidth), iw the inverse of the ramp's width w in T (T's
+ * change across a pixel, at most 1), v = a iw the stroke's reach from its line's centre
+ * in pixels. At least a pixel wide (v >= 1/2) the ramp a pixel wide centred on T = a,
+ * ink clamp(1/2 + v - T iw); thinner, the same slope moved towards T = 0 until the mean
+ * is a again, ink clamp(sqrt(2 v) - T iw): over a uniform T both ink a on average, and
+ * a = 0 is paper at every T. A halftone screen (`fade`) fades to its flat tone as iw
+ * falls from 2 to 1 (a period of four to two pixels). Towards black OctaveBlack.
+ */
+inline float OctaveRampInverseWidth(float T, float a, float iw, bool fade)
+{
+  const float v = a * iw;
+  const float ink = glm::clamp((v < 0.5f ? std::sqrt(2.0f * v) : 0.5f + v) - T * iw, 0.0f, 1.0f);
+  const float paper = 1.0f - ink;
+  return fade ? glm::mix(paper, 1.0f - a, glm::clamp(2.0f - iw, 0.0f, 1.0f)) : paper;
+}
+
+/**
+ * The same with the ramp's width w (GLSL hatchOctaveRampAntialiased), taken as at most
+ * 1: a value that runs through all of T within a pixel keeps its box-filtered tone under
+ * a ramp T's whole range wide.
  */
 inline float OctaveRampAntialiased(float T, float a, float w, bool fade)
 {
-  w = std::max(w, 1e-4f);
-  const float h = 0.5f * std::min(w, 1.0f);
-  const float e = a < h ? std::sqrt(4.0f * h * a) - h : a;
-  const float paper = glm::clamp(0.5f + (T - e) / w, 0.0f, 1.0f);
-  return fade ? glm::mix(paper, 1.0f - a, glm::clamp(2.0f * w - 1.0f, 0.0f, 1.0f)) : paper;
+  return OctaveRampInverseWidth(T, a, 1.0f / glm::clamp(w, 1e-4f, 1.0f), fade);
 }
 
 /// Towards black all ink (GLSL hatchOctaveBlack): the factor of the paper at coverage c.
@@ -779,13 +792,14 @@ inline float OctaveBlack(float c)
 }
 
 /**
- * The line screen octave's change across a pixel at blend f for the wanted `rate`
- * (tiles per pixel): 2 rate 2^-f, 2^-f being 1 / (1 + f) for OctaveLog2; twice that for
- * octave k + 1 (`next`).
+ * The inverse of the line screen octave's change across a pixel at blend f for the
+ * wanted `rate` (tiles per pixel; GLSL hatchOctavePaperAtValid): the change is
+ * 2 rate 2^-f, 2^-f being 1 / (1 + f) for OctaveLog2, twice that for octave k + 1
+ * (`next`); its inverse (1 + f) (1 / (2 rate)) (1 or 1/2), no division per pixel.
  */
-inline float LineOctaveSlope(float rate, float f, bool next)
+inline float LineOctaveInverseSlope(float rate, float f, bool next)
 {
-  return rate * (next ? 4.0f : 2.0f) / (1.0f + f);
+  return (1.0f + f) * (0.5f / rate) * (next ? 0.5f : 1.0f);
 }
 
 /// Most extra octaves the less compressed axis of a 2D pattern gets.
@@ -894,7 +908,7 @@ inline float OctaveAxes(const glm::vec3& H, const glm::vec4& m)
  * (OctaveLayers of what the style uploads; null for the line screen, which is
  * computed), `target` the wanted tiles per pixel. Calibrated (`sharpness` c) or
  * Antialiased (a sampled pattern's slope from coarse derivatives over 2x2 pixel quads,
- * as the GPU takes them; the line screen's known, LineOctaveSlope).
+ * as the GPU takes them; the line screen's known, LineOctaveInverseSlope).
  */
 inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone, float I,
   bool antialiased, float sharpness, const glm::mat2& A, const glm::vec2& b, float target,
@@ -961,7 +975,7 @@ inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone,
       {
         // in the units of the octave that sets the value here, the slope known
         const float paper = antialiased
-          ? OctaveRampAntialiased(t * own, c * own, LineOctaveSlope(target, f, next), true)
+          ? OctaveRampInverseWidth(t * own, c * own, LineOctaveInverseSlope(target, f, next), true)
           : OctaveThreshold(t * own, c * own, 1.0f / sharpness);
         ink += 1.0 - paper * OctaveBlack(c);
         continue;

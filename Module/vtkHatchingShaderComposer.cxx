@@ -406,16 +406,26 @@ void vtkHatchingShaderComposer::AddConstants(const State& state, Outputs& out)
     constants.emplace_back("float", "hatchOctaveRate");
     constants.emplace_back("float", "hatchOctaveShare");
   }
+  auto passOn = [&out](const std::string& type, const std::string& name, const std::string& value)
+  {
+    out.VertexDeclarations += "flat out " + type + " " + name + "VSOutput;\n";
+    out.VertexImplementation += name + "VSOutput = " + value + ";\n";
+    out.GeometryDeclarations +=
+      "flat in " + type + " " + name + "VSOutput[];\nflat out " + type + " " + name + "GSOutput;\n";
+    out.GeometryImplementation += name + "GSOutput = " + name + "VSOutput[i];\n";
+  };
   for (const auto& constant : constants)
   {
     const std::string type = constant.first;
     const std::string name = constant.second;
-    out.VertexDeclarations +=
-      "uniform " + type + " " + name + ";\nflat out " + type + " " + name + "VSOutput;\n";
-    out.VertexImplementation += name + "VSOutput = " + name + ";\n";
-    out.GeometryDeclarations +=
-      "flat in " + type + " " + name + "VSOutput[];\nflat out " + type + " " + name + "GSOutput;\n";
-    out.GeometryImplementation += name + "GSOutput = " + name + "VSOutput[i];\n";
+    out.VertexDeclarations += "uniform " + type + " " + name + ";\n";
+    passOn(type, name, name);
+  }
+  if (UsesOctaveCode(state))
+  {
+    // the line screen's ramp takes the inverse of its slope: computed once per vertex,
+    // not divided per pixel (a division costs llvmpipe far more time than its count)
+    passOn("float", "hatchOctaveHalfTile", "0.5 / hatchOctaveRate");
   }
 }
 

@@ -30,6 +30,7 @@ flat in float hatchOctaveRateVSOutput;  // wanted pattern tiles per pixel
 #define hatchOctaveRate hatchOctaveRateVSOutput
 flat in float hatchOctaveShareVSOutput; // share of octave k + 1's strokes that octave k has
 #define hatchOctaveShare hatchOctaveShareVSOutput
+flat in float hatchOctaveHalfTileVSOutput; // 1 / (2 hatchOctaveRate), the vertex shader's
 #if defined(HATCH_OCTAVE_LAYERS)
 // the octave layers (vtkHatching::OctaveLayers): layer j, at blend f = j / (rows - 1),
 // the union of octaves k and k + 1 as one value whose threshold at c inks c
@@ -187,23 +188,43 @@ float hatchOctaveThresholdWidth(float T, float a, float w)
 #endif
 }
 
-// Paper amount of an octave value T at ink coverage a under the antialiased threshold:
-// a ramp a pixel wide (w, T's change across the pixel), its centre moved where the
-// stroke is thinner than the ramp so that the pixels' mean is the coverage and a stroke
-// fading in starts from nothing (hatchRamp's end towards white; towards black
-// hatchOctaveBlack inks all, at a quarter of the cost of the other end's correction).
-// A halftone screen finer than two pixels fades to its box-filtered tone.
+// Paper amount of an octave value T at ink coverage a under the antialiased threshold,
+// iw the inverse of the ramp's width in T (1 / w, w being T's change across a pixel, at
+// most 1). The stroke (T < a) reaches v = a / w pixels from its line's centre (T = 0).
+// At least a pixel wide (v >= 1/2) it is the hard threshold under a ramp a pixel wide
+// centred on T = a: ink = clamp(1/2 + v - T iw), whose mean over a uniform T is a.
+// Thinner, the ramp keeps its slope and its centre moves towards T = 0 until the mean
+// is a again: ink = clamp(sqrt(2 v) - T iw), from sqrt(2 v) at T = 0 down to none at
+// T = sqrt(2 v) w, a mean of v w = a. So a stroke fading in (a -> 0) starts from
+// nothing, white (a = 0) is paper at every T, and a sub-pixel stroke is a line of peak
+// ink sqrt(2 v), visible (above 1/2) once it is a quarter of a pixel wide: the new
+// octave's strokes show while they fade in (the zoom and perspective tests count them). The two meet with their slopes at v = 1/2. In units of
+// iw the ramp needs no division: the known slope of the line screen (its inverse is a
+// multiplication) costs none, and llvmpipe's divisions cost far more time than their
+// instruction count. A ramp of the same mean whose peak were its width (2 v, a faint
+// pixel-wide line, no square root) would show the fading-in strokes too late for those
+// tests; one narrowed to 2 a (peak 1) would take a division by a and alias. A halftone
+// screen whose period is under four pixels (iw below 2) fades to its box-filtered
+// tone, all of it at two pixels (iw = 1); towards black hatchOctaveBlack inks all.
+// Twin: vtkHatching::OctaveRampInverseWidth.
+float hatchOctaveRampInverseWidth(float T, float a, float iw)
+{
+  float v = a * iw;
+  float paper = 1.0 - clamp((v < 0.5 ? sqrt(2.0 * v) : 0.5 + v) - T * iw, 0.0, 1.0);
+#if defined(HATCH_HALFTONE)
+  paper = mix(paper, 1.0 - a, clamp(2.0 - iw, 0.0, 1.0));
+#endif
+  return paper;
+}
+
+// The same with the ramp's width w (T's change across a pixel, hatchOctaveSlope), taken
+// as at most 1: a value that runs through all of T within a pixel is the box-filtered
+// tone, which a ramp T's whole range wide keeps (a wider one would not: it would reach
+// past T = 1).
 // Twin: vtkHatching::OctaveRampAntialiased.
 float hatchOctaveRampAntialiased(float T, float a, float w)
 {
-  w = max(w, 1e-4);
-  float h = 0.5 * min(w, 1.0);
-  float e = a < h ? sqrt(4.0 * h * a) - h : a;
-  float paper = clamp(0.5 + (T - e) / w, 0.0, 1.0);
-#if defined(HATCH_HALFTONE)
-  paper = mix(paper, 1.0 - a, clamp(2.0 * w - 1.0, 0.0, 1.0));
-#endif
-  return paper;
+  return hatchOctaveRampInverseWidth(T, a, 1.0 / clamp(w, 1e-4, 1.0));
 }
 
 // towards black all ink: at coverage c near 1 a ramp a pixel wide leaves paper at the top
@@ -262,22 +283,31 @@ float hatchOctavePaperAtValid(vec2 st, vec4 o, float c, vec2 valid)
   bool next = tk1 * g < tk * f;
   float T = next ? tk1 : tk;
   float a = c * (next ? f : g);
-#if defined(HATCH_OCTAVE_FIXED)
-  float w = hatchOctaveSlope(T, valid);
-#else
+#if defined(HATCH_THRESHOLD_ANTIALIASED) && !defined(HATCH_OCTAVE_FIXED)
   // the octave's change across a pixel, known: its triangle wave changes by 2 per period,
   // 2^k periods per unit of st.y, which changes by hatchOctaveRate 2^-L per pixel, so
   // 2 hatchOctaveRate 2^-f (2^-f is 1 / (1 + f) for the float-bits logarithm), twice
-  // that for octave k + 1; no derivatives, and none across projections
-  float w = hatchOctaveRate * (next ? 4.0 : 2.0) / (1.0 + f);
+  // that for octave k + 1; no derivatives, and none across projections. The ramp takes
+  // its inverse (twin vtkHatching::LineOctaveInverseSlope)
+  float iw = (1.0 + f) * hatchOctaveHalfTileVSOutput * (next ? 0.5 : 1.0);
 #if defined(HATCH_LIGHTMAP)
-  w *= exp2(hatchDetailShift); // coarser lines: the level moved by the shift
+  iw *= exp2(-hatchDetailShift); // coarser lines: the level moved by the shift
+#endif
+  return hatchOctaveRampInverseWidth(T, a, iw) * hatchOctaveBlack(c);
+#else
+#if defined(HATCH_OCTAVE_FIXED)
+  float w = hatchOctaveSlope(T, valid);
+#else
+  float w = hatchOctaveRate * (next ? 4.0 : 2.0) / (1.0 + f); // as above
+#if defined(HATCH_LIGHTMAP)
+  w *= exp2(hatchDetailShift);
 #endif
 #endif
 #if defined(HATCH_THRESHOLD_ANTIALIASED)
   return hatchOctaveRampAntialiased(T, a, w) * hatchOctaveBlack(c);
 #else
   return hatchOctaveThresholdWidth(T, a, w) * hatchOctaveBlack(c);
+#endif
 #endif
 #elif defined(HATCH_OCTAVE_LAYERS)
   // A sampled pattern (stroke map, dot or cross-hatch screen): both octaves and their
