@@ -195,17 +195,18 @@ float hatchOctaveThresholdWidth(float T, float a, float w)
 // centred on T = a: ink = clamp(1/2 + v - T iw), whose mean over a uniform T is a.
 // Thinner, the ramp keeps its slope and its centre moves towards T = 0 until the mean
 // is a again: ink = clamp(sqrt(2 v) - T iw), from sqrt(2 v) at T = 0 down to none at
-// T = sqrt(2 v) w, a mean of v w = a. So a stroke fading in (a -> 0) starts from
-// nothing, white (a = 0) is paper at every T, and a sub-pixel stroke is a line of peak
-// ink sqrt(2 v), visible (above 1/2) once it is a quarter of a pixel wide: the new
-// octave's strokes show while they fade in (the zoom and perspective tests count them). The two meet with their slopes at v = 1/2. In units of
-// iw the ramp needs no division: the known slope of the line screen (its inverse is a
-// multiplication) costs none, and llvmpipe's divisions cost far more time than their
-// instruction count. A ramp of the same mean whose peak were its width (2 v, a faint
-// pixel-wide line, no square root) would show the fading-in strokes too late for those
-// tests; one narrowed to 2 a (peak 1) would take a division by a and alias. A halftone
-// screen whose period is under four pixels (iw below 2) fades to its box-filtered
-// tone, all of it at two pixels (iw = 1); towards black hatchOctaveBlack inks all.
+// T = sqrt(2 v) w, a mean of v w = a (the two meet, slopes too, at v = 1/2). So a
+// stroke fading in (a -> 0) starts from nothing, white (a = 0) is paper at every T, and
+// a sub-pixel stroke is a line of peak ink sqrt(2 v), visible (above 1/2) once it is a
+// quarter of a pixel wide: the new octave's strokes show while they fade in (the zoom
+// and perspective tests count them). In units of iw the ramp needs no division, so on
+// the line screen, whose slope is known (its inverse a multiplication), it divides
+// nothing: llvmpipe's divisions cost far more time than their instruction count. A
+// ramp of the same mean whose peak were its width (2 v, a faint pixel-wide line, no
+// square root) shows the fading-in strokes too late for those tests; one narrowed to
+// 2 a (peak 1) would take a division by a, and alias. A halftone screen whose period is
+// under four pixels (iw below 2) fades to its box-filtered tone, all of it at two
+// pixels (iw = 1); towards black hatchOctaveBlack inks all.
 // Twin: vtkHatching::OctaveRampInverseWidth.
 float hatchOctaveRampInverseWidth(float T, float a, float iw)
 {
