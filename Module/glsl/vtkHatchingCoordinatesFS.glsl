@@ -107,18 +107,17 @@ float hatchPaperAmount(float I)
   // Scale coherence: the octave of the projection drawn, from the position's screen
   // derivatives projected along its axis (a projected coordinate jumps where the
   // projection changes within a pixel quad, the position's derivative does not)
-  vec3 dpx = dFdx(p);
-  vec3 dpy = dFdy(p);
+  vec2 gx = hatchPatternVector(hatchProject(dFdx(p), axis));
+  vec2 gy = hatchPatternVector(hatchProject(dFdy(p), axis));
   vec2 extra;
-  float rate = hatchOctaveRateOf(hatchPatternVector(hatchProject(dpx, axis)),
-    hatchPatternVector(hatchProject(dpy, axis)), extra);
+  float rate = hatchOctaveRateOf(gx, gy, extra);
   vec4 o = hatchOctaveLevel(rate, extra);
-  // a neighbour in the pixel quad that draws another projection gives no slope
-  // (hatchOctaveSlope; another octave is continuous with this one: f -> 1 of octave k is
-  // octave k + 1 at f = 0)
+  // a neighbour in the pixel quad that draws another projection gives no slope of a
+  // sampled value (hatchOctaveSlope; another octave is continuous with this one: f -> 1
+  // of octave k is octave k + 1 at f = 0); a computed pattern takes gx and gy
   vec2 valid = vec2(equal(vec2(dFdx(axis), dFdy(axis)), vec2(0.0)));
-  return hatchOctavePaperAtValid(
-    hatchPatternVector(hatchProject(p, axis)) + hatchPatternOffset, o, 1.0 - I, valid);
+  return hatchOctavePaperAtGrad(
+    hatchPatternVector(hatchProject(p, axis)) + hatchPatternOffset, gx, gy, o, 1.0 - I, valid);
 #else
   // na: the largest component, nb: the middle one
   float na = max(n.x, max(n.y, n.z));

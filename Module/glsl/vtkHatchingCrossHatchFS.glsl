@@ -70,8 +70,9 @@ float hatchCrossRow(float v, float u, float f, float g2, float x, float h, float
 }
 
 // paper amount of the computed cross-hatching at pattern coordinates st (one unit a
-// tile), octave o (hatchOctaveOf), ink coverage c = 1 - I
-float hatchCrossHatchPaper(vec2 st, vec4 o, float c, vec2 valid)
+// tile) whose screen derivatives are gx and gy, octave o (hatchOctaveOf), ink coverage
+// c = 1 - I
+float hatchCrossHatchPaperGrad(vec2 st, vec2 gx, vec2 gy, vec4 o, float c)
 {
   // the rows of octave k + 1 at +-45 degrees
   vec2 S = hatchOctaveScale(o) * (2.0 * HATCH_CROSS_ROWS * 0.70710678);
@@ -89,12 +90,11 @@ float hatchCrossHatchPaper(vec2 st, vec4 o, float c, vec2 valid)
   float g2 = 2.0 - f;
 #if defined(HATCH_THRESHOLD_ANTIALIASED)
   // the ramp a pixel wide: t's change across the pixel (2 per row), from the screen
-  // derivatives of the continuous coordinates (st; the octave's scale S steps where
-  // the level does); `valid` drops a direction whose neighbour sampled another
-  // projection. Its inverse from inversesqrt, the width as 4 q / (2 sqrt q): no square
-  // root, no division (each costs llvmpipe more time than its count)
-  vec2 dx = S * dFdx(st) * valid.x;
-  vec2 dy = S * dFdy(st) * valid.y;
+  // derivatives gx, gy of the continuous coordinates (st; the octave's scale S steps
+  // where the level does). Its inverse from inversesqrt, the width as 4 q / (2 sqrt q):
+  // no square root, no division (each costs llvmpipe more time than its count)
+  vec2 dx = S * gx;
+  vec2 dy = S * gy;
   vec2 ga = vec2(dx.x + dx.y, dy.x + dy.y);
   vec2 gb = vec2(dx.y - dx.x, dy.y - dy.x);
   vec2 q = max(vec2(dot(ga, ga), dot(gb, gb)), 2.5e-9);
@@ -109,4 +109,11 @@ float hatchCrossHatchPaper(vec2 st, vec4 o, float c, vec2 valid)
   float d = min(hatchCrossRow(va, vb, f, g2, xa, h.x, 0.0) * iw.x,
     hatchCrossRow(vb, -va, f, g2, xb, h.y, 0.5) * iw.y);
   return clamp(0.5 + d, 0.0, 1.0) * hatchOctaveBlack(c);
+}
+
+// the same from st's own screen derivatives; `valid` drops a direction whose neighbour
+// in the pixel quad sampled another projection (its difference is no slope)
+float hatchCrossHatchPaper(vec2 st, vec4 o, float c, vec2 valid)
+{
+  return hatchCrossHatchPaperGrad(st, dFdx(st) * valid.x, dFdy(st) * valid.y, o, c);
 }

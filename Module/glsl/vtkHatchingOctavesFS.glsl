@@ -264,6 +264,7 @@ vec2 hatchOctaveScale(vec4 o)
 
 #if defined(HATCH_CROSS_HATCH)
 float hatchCrossHatchPaper(vec2 st, vec4 o, float c, vec2 valid); // vtkHatchingCrossHatchFS.glsl
+float hatchCrossHatchPaperGrad(vec2 st, vec2 gx, vec2 gy, vec4 o, float c);
 #endif
 
 // paper amount of the octave-blended pattern at st, with octave o (hatchOctaveOf) and the
@@ -335,6 +336,17 @@ float hatchOctavePaperAtValid(vec2 st, vec4 o, float c, vec2 valid)
   return hatchCrossHatchPaper(st, o, c, valid);
 #else
   return 1.0; // a tonal art map: its levels take the octaves' place (not called)
+#endif
+}
+
+// the same where the caller knows st's screen derivatives gx, gy without its jumps (the
+// object-space projection from the position's); the other patterns take `valid`
+float hatchOctavePaperAtGrad(vec2 st, vec2 gx, vec2 gy, vec4 o, float c, vec2 valid)
+{
+#if defined(HATCH_CROSS_HATCH)
+  return hatchCrossHatchPaperGrad(st, gx, gy, o, c);
+#else
+  return hatchOctavePaperAtValid(st, o, c, valid);
 #endif
 }
 
