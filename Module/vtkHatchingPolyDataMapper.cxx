@@ -71,7 +71,7 @@ constexpr int KeyPaperImage = 1 << 28;
 constexpr int KeyCoverage = 1 << 30;
 // black ink on white paper: the colours' mix folded away
 constexpr int KeyBlackOnWhite = 1 << 24;
-// the built-in stroke map (no map set): computed, not sampled
+// the built-in stroke map (no map set) with scale coherence: computed, not sampled
 constexpr int KeyBuiltInStrokeMap = 1 << 25;
 
 // The style draws black ink on white paper (its default colours): the shader may write
@@ -303,7 +303,9 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
     : 0;
   key |= vtkHatchingPatternPlacement::UseOctaves(style) ? KeyOctaves : 0;
   key |= vtkHatchingPatternPlacement::UseTonalArtMap(style) ? KeyTonalArtMap : 0;
-  key |= style->GetMode() == vtkHatchingStyle::StrokeMap && style->UsesBuiltInStrokeMap()
+  // the built-in stroke map is computed where the octave code draws it (scale coherence)
+  key |= style->GetMode() == vtkHatchingStyle::StrokeMap &&
+      vtkHatchingPatternPlacement::UseOctaves(style) && style->UsesBuiltInStrokeMap()
     ? KeyBuiltInStrokeMap
     : 0;
   key |= style->GetInkFromColor() ? KeyInkFromColor : 0;
@@ -470,7 +472,7 @@ void vtkHatchingPolyDataMapper::ComputeShaderState(vtkRenderer* ren, vtkActor* a
   state.OctaveAxes = this->Placement->UseOctaveAxes(style);
   state.OctaveVertexLevel = this->GetOctaveLevelFrame() != vtkHatchingPointAttributes::NoFrame;
   state.TonalArtMap = vtkHatchingPatternPlacement::UseTonalArtMap(style);
-  state.CrossHatch = !state.TonalArtMap && (this->ShaderKey & KeyBuiltInStrokeMap) != 0;
+  state.CrossHatch = (this->ShaderKey & KeyBuiltInStrokeMap) != 0;
   state.Lightmap = this->Textures->GetLightmap();
   state.PaperImage = this->Textures->GetPaperImage();
   state.PaperOnSurface = this->Textures->GetPaperOnSurface();

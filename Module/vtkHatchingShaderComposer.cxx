@@ -173,7 +173,7 @@ std::string vtkHatchingShaderComposer::OctaveDefines(const State& state)
     // the detail is an octave shift: the octave code at the pattern's own size
     defines += "#define HATCH_OCTAVES\n#define HATCH_OCTAVE_FIXED\n";
   }
-  if (state.CrossHatch && state.Octaves)
+  if (state.CrossHatch)
   {
     // the built-in stroke map computed: no texture fetch (on llvmpipe a trilinear fetch
     // costs far more time than its instructions say)
@@ -243,7 +243,7 @@ std::string vtkHatchingShaderComposer::FragmentDeclarations(const State& state)
   {
     dec += std::string(vtkHatchingTonalArtMapFS) + "\n";
   }
-  if (state.CrossHatch && state.Octaves)
+  if (state.CrossHatch)
   {
     dec += std::string(vtkHatchingCrossHatchFS) + "\n";
   }

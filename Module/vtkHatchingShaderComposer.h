@@ -35,7 +35,7 @@ struct vtkHatchingShaderState
   bool OctaveAxes = false;        ///< per-axis octaves on the mesh's texture coordinates
   bool OctaveVertexLevel = false; ///< the octave level from the coordinates' frame per vertex
   bool TonalArtMap = false;
-  bool CrossHatch = false;     ///< the built-in stroke map, computed (no map set)
+  bool CrossHatch = false;     ///< the built-in stroke map computed (no map set, octaves)
   int Lightmap = 0;            ///< 0 none, 1 point array, 2 image on the texture coordinates
   bool PaperImage = false;     ///< a paper image
   bool PaperOnSurface = false; ///< placed by the texture coordinates
