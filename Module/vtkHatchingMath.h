@@ -768,10 +768,16 @@ inline float OctaveThreshold(float T, float a, float w)
  * a = 0 is paper at every T. A halftone screen (`fade`) fades to its flat tone as iw
  * falls from 2 to 1 (a period of four to two pixels). Towards black OctaveBlack.
  */
+/// The ink at T = 0 of a stroke reaching v pixels from its line's centre (GLSL
+/// hatchOctaveReach): sqrt(2 v) below half a pixel, 1/2 + v above.
+inline float OctaveReach(float v)
+{
+  return v < 0.5f ? std::sqrt(2.0f * v) : 0.5f + v;
+}
+
 inline float OctaveRampInverseWidth(float T, float a, float iw, bool fade)
 {
-  const float v = a * iw;
-  const float ink = glm::clamp((v < 0.5f ? std::sqrt(2.0f * v) : 0.5f + v) - T * iw, 0.0f, 1.0f);
+  const float ink = glm::clamp(OctaveReach(a * iw) - T * iw, 0.0f, 1.0f);
   const float paper = 1.0f - ink;
   return fade ? glm::mix(paper, 1.0f - a, glm::clamp(2.0f - iw, 0.0f, 1.0f)) : paper;
 }
@@ -822,11 +828,11 @@ inline float Fract(float x)
 }
 
 /**
- * One direction's distance from ink at its coverage x, in units of its rows' t (GLSL
- * hatchCrossRow): v across and u along the rows of octave k + 1, blend f (g2 = 2 - f),
- * h half the ramp's width in t, `salt` the direction's.
+ * One direction's ink at its coverage x before the clamp (GLSL hatchCrossRow): v across
+ * and u along the rows of octave k + 1, blend f (g2 = 2 - f), iw the inverse of its
+ * rows' t's change across a pixel, `salt` the direction's.
  */
-inline float CrossHatchRow(float v, float u, float f, float g2, float x, float h, float salt)
+inline float CrossHatchRow(float v, float u, float f, float g2, float x, float iw, float salt)
 {
   const float i = std::floor(v + 0.5f);
   std::int32_t lsb = static_cast<std::int32_t>(i) | 0x100000;
@@ -845,8 +851,7 @@ inline float CrossHatchRow(float v, float u, float f, float g2, float x, float h
   const bool old = lsb != 1;
   const bool near = old || (2.0f - t) * f < t * g2;
   const float a = x * (near ? g2 : f);
-  const float e = a < h ? std::sqrt(4.0f * h * a) - h : a;
-  return (old || !near ? t : 2.0f - t) - e;
+  return OctaveReach(a * iw) - (old || !near ? t : 2.0f - t) * iw;
 }
 
 /**
@@ -858,7 +863,6 @@ inline float CrossHatchRow(float v, float u, float f, float g2, float x, float h
 inline float CrossHatchPaper(const glm::vec2& st, const glm::vec2& dx, const glm::vec2& dy,
   float scale, float f, const glm::vec2& extra, float c, bool antialiased, float sharpness)
 {
-  const float F = f;
   const glm::vec2 S = scale * glm::exp2(extra) * (2.0f * CrossHatchRows * 0.70710678f);
   const glm::vec2 p = S * st;
   const float va = p.x + p.y;
@@ -868,8 +872,7 @@ inline float CrossHatchPaper(const glm::vec2& st, const glm::vec2& dx, const glm
   const bool second = c > 1.0f - (1.0f - H) * (1.0f - H);
   const float xa = c < H ? c : (second ? both : H);
   const float xb = c < H ? 0.0f : (second ? both : 1.0f - (1.0f - c) * (1.0f / (1.0f - H)));
-  const float g2 = 2.0f - F;
-  glm::vec2 w(1.0f / sharpness);
+  const float g2 = 2.0f - f;
   glm::vec2 iw(sharpness);
   if (antialiased)
   {
@@ -878,13 +881,11 @@ inline float CrossHatchPaper(const glm::vec2& st, const glm::vec2& dx, const glm
     const glm::vec2 ga(sx.x + sx.y, sy.x + sy.y);
     const glm::vec2 gb(sx.y - sx.x, sy.y - sy.x);
     const glm::vec2 q = glm::max(glm::vec2(glm::dot(ga, ga), glm::dot(gb, gb)), 2.5e-9f);
-    iw = 0.5f / glm::sqrt(q);
-    w = 4.0f * q * iw;
+    iw = glm::max(0.5f / glm::sqrt(q), 1.0f);
   }
-  const glm::vec2 h = 0.5f * glm::min(w, 1.0f);
-  const float d = std::min(CrossHatchRow(va, vb, F, g2, xa, h.x, 0.0f) * iw.x,
-    CrossHatchRow(vb, -va, F, g2, xb, h.y, 0.5f) * iw.y);
-  return glm::clamp(0.5f + d, 0.0f, 1.0f) * OctaveBlack(c);
+  const float ink = std::max(
+    CrossHatchRow(va, vb, f, g2, xa, iw.x, 0.0f), CrossHatchRow(vb, -va, f, g2, xb, iw.y, 0.5f));
+  return (1.0f - glm::clamp(ink, 0.0f, 1.0f)) * OctaveBlack(c);
 }
 
 /// Most extra octaves the less compressed axis of a 2D pattern gets.

@@ -21,9 +21,9 @@
 // (vtkHatchingOctavesFS), that union inks x of the rows. The two directions cross, so
 // their ink is independent over the surface: paper (1 - x_a)(1 - x_b). Direction a alone
 // grows to HATCH_CROSS_FIRST, then b to the same, then both together to black, which
-// gives x_a and x_b for c = 1 - I; a pixel is ink where either direction is (the nearer
-// one's distance from ink, in pixels, through one ramp), and the tone is 1 - I
-// (TestCoherenceMirror checks it against the CPU twin).
+// gives x_a and x_b for c = 1 - I; a pixel is ink where either direction is (the
+// inkier of the two, each under the octave ramp's shape, hatchOctaveReach), and the
+// tone is 1 - I (TestCoherenceMirror checks it against the CPU twin).
 //
 // The ramp is a pixel wide: t's change across the pixel from the screen derivatives of
 // the pattern coordinates (continuous; the octave's scale is applied after), so
@@ -35,11 +35,11 @@
 #define HATCH_CROSS_FIRST 0.2   // coverage of direction a's rows before b's start
 #define HATCH_CROSS_JITTER 0.45 // the most a stroke is shifted across its row, in rows
 
-// One direction's distance from ink at its coverage x, in units of its rows' t (0 on a
-// stroke's centre line, 1 half a row away), for v across and u along the rows of
-// octave k + 1, blend f (g2 = 2 - f), h half the ramp's width in t (at most 1/2);
+// One direction's ink at its coverage x before the clamp to [0, 1], by its rows' t (0 on
+// a stroke's centre line, 1 half a row away) and iw, the inverse of t's change across a
+// pixel, for v across and u along the rows of octave k + 1, blend f (g2 = 2 - f);
 // `salt` tells the directions' hashes apart.
-float hatchCrossRow(float v, float u, float f, float g2, float x, float h, float salt)
+float hatchCrossRow(float v, float u, float f, float g2, float x, float iw, float salt)
 {
   float i = floor(v + 0.5);
   // 2^e, the lowest set bit of i (row 0 taken as born 20 octaves coarser), and 2^-e
@@ -63,10 +63,9 @@ float hatchCrossRow(float v, float u, float f, float g2, float x, float h, float
   bool old = lsb != 1;
   bool near = old || (2.0 - t) * f < t * g2;
   float a = x * (near ? g2 : f);
-  // the antialiased ramp's white end (hatchOctaveRampAntialiased): a stroke fading in
-  // starts from nothing
-  float e = a < h ? sqrt(4.0 * h * a) - h : a;
-  return (old || !near ? t : 2.0 - t) - e;
+  // the ink before its clamp, as the octave ramp's (hatchOctaveRampInverseWidth: a
+  // stroke fading in starts from nothing)
+  return hatchOctaveReach(a * iw) - (old || !near ? t : 2.0 - t) * iw;
 }
 
 // paper amount of the computed cross-hatching at pattern coordinates st (one unit a
@@ -91,24 +90,21 @@ float hatchCrossHatchPaperGrad(vec2 st, vec2 gx, vec2 gy, vec4 o, float c)
 #if defined(HATCH_THRESHOLD_ANTIALIASED)
   // the ramp a pixel wide: t's change across the pixel (2 per row), from the screen
   // derivatives gx, gy of the continuous coordinates (st; the octave's scale S steps
-  // where the level does). Its inverse from inversesqrt, the width as 4 q / (2 sqrt q):
-  // no square root, no division (each costs llvmpipe more time than its count)
+  // where the level does), its inverse from inversesqrt: no square root, no division
+  // (each costs llvmpipe more time than its count)
   vec2 dx = S * gx;
   vec2 dy = S * gy;
   vec2 ga = vec2(dx.x + dx.y, dy.x + dy.y);
   vec2 gb = vec2(dx.y - dx.x, dy.y - dy.x);
-  vec2 q = max(vec2(dot(ga, ga), dot(gb, gb)), 2.5e-9);
-  vec2 iw = 0.5 * inversesqrt(q);
-  vec2 w = 4.0 * q * iw;
+  // (a ramp at most t's whole range wide, as the octave ramp's)
+  vec2 iw = max(0.5 * inversesqrt(max(vec2(dot(ga, ga), dot(gb, gb)), 2.5e-9)), 1.0);
 #else
-  vec2 w = vec2(1.0 / hatchSharpness); // the calibrated ramp, 1/c wide
-  vec2 iw = vec2(hatchSharpness);
+  vec2 iw = vec2(hatchSharpness); // the calibrated ramp, 1/c wide
 #endif
-  // ink where either direction inks: the nearer one's distance, in pixels
-  vec2 h = 0.5 * min(w, 1.0);
-  float d = min(hatchCrossRow(va, vb, f, g2, xa, h.x, 0.0) * iw.x,
-    hatchCrossRow(vb, -va, f, g2, xb, h.y, 0.5) * iw.y);
-  return clamp(0.5 + d, 0.0, 1.0) * hatchOctaveBlack(c);
+  // ink where either direction inks
+  float ink = max(hatchCrossRow(va, vb, f, g2, xa, iw.x, 0.0),
+    hatchCrossRow(vb, -va, f, g2, xb, iw.y, 0.5));
+  return (1.0 - clamp(ink, 0.0, 1.0)) * hatchOctaveBlack(c);
 }
 
 // the same from st's own screen derivatives; `valid` drops a direction whose neighbour

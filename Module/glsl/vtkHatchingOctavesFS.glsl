@@ -208,10 +208,15 @@ float hatchOctaveThresholdWidth(float T, float a, float w)
 // under four pixels (iw below 2) fades to its box-filtered tone, all of it at two
 // pixels (iw = 1); towards black hatchOctaveBlack inks all.
 // Twin: vtkHatching::OctaveRampInverseWidth.
+// the ink at T = 0 (P above) of a stroke reaching v pixels from its line's centre
+float hatchOctaveReach(float v)
+{
+  return v < 0.5 ? sqrt(2.0 * v) : 0.5 + v;
+}
+
 float hatchOctaveRampInverseWidth(float T, float a, float iw)
 {
-  float v = a * iw;
-  float paper = 1.0 - clamp((v < 0.5 ? sqrt(2.0 * v) : 0.5 + v) - T * iw, 0.0, 1.0);
+  float paper = 1.0 - clamp(hatchOctaveReach(a * iw) - T * iw, 0.0, 1.0);
 #if defined(HATCH_HALFTONE)
   paper = mix(paper, 1.0 - a, clamp(2.0 - iw, 0.0, 1.0));
 #endif
