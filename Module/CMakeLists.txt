@@ -45,6 +45,7 @@ set(classes
 set(shader_files
   glsl/vtkHatchingCoordinatesFS.glsl
   glsl/vtkHatchingCrossHatchFS.glsl
+  glsl/vtkHatchingCrossWidthsVS.glsl
   glsl/vtkHatchingIllustrationFS.glsl
   glsl/vtkHatchingInkFS.glsl
   glsl/vtkHatchingOctaveLevelVS.glsl

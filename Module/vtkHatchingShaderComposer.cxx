@@ -7,6 +7,7 @@
 // shader snippets, embedded at build time from glsl/*.glsl
 #include "vtkHatchingCoordinatesFS.h"
 #include "vtkHatchingCrossHatchFS.h"
+#include "vtkHatchingCrossWidthsVS.h"
 #include "vtkHatchingIllustrationFS.h"
 #include "vtkHatchingInkFS.h"
 #include "vtkHatchingOctaveLevelVS.h"
@@ -49,6 +50,15 @@ bool vtkHatchingShaderComposer::PatternFromVertices(const State& state)
   return !state.Regions &&
     (state.Coordinates == vtkHatchingStyle::TextureCoordinates ||
       state.Coordinates == vtkHatchingStyle::CurvatureAligned);
+}
+
+//------------------------------------------------------------------------------
+bool vtkHatchingShaderComposer::CrossWidthsFromVertices(const State& state)
+{
+  // the vertex frame knows the screen's change of both row directions where the octave
+  // level comes from it and one scale holds for both axes (no per-axis octaves)
+  return state.CrossHatch && state.OctaveVertexLevel && !state.OctaveAxes &&
+    state.Threshold == vtkHatchingStyle::Antialiased;
 }
 
 //------------------------------------------------------------------------------
@@ -178,6 +188,7 @@ std::string vtkHatchingShaderComposer::OctaveDefines(const State& state)
     // the built-in stroke map computed: no texture fetch (on llvmpipe a trilinear fetch
     // costs far more time than its instructions say)
     defines += "#define HATCH_CROSS_HATCH\n";
+    defines += CrossWidthsFromVertices(state) ? "#define HATCH_CROSS_VERTEX_WIDTHS\n" : "";
   }
   else if (!state.TonalArtMap && (state.Octaves || state.Lightmap != 0) &&
     (state.StrokeMap || !state.LineScreen))
@@ -398,6 +409,20 @@ void vtkHatchingShaderComposer::AddOctaveLevelOutputs(const State& state, Output
   out.GeometryDeclarations += "noperspective in vec2 hatchOctaveRatesVSOutput[];\n"
                               "noperspective out vec2 hatchOctaveRatesGSOutput;\n";
   out.GeometryImplementation += "hatchOctaveRatesGSOutput = hatchOctaveRatesVSOutput[i];\n";
+  if (CrossWidthsFromVertices(state))
+  {
+    // the cross-hatching's ramp widths from the same frame (vtkHatchingCrossWidthsVS.glsl),
+    // interpolated as the rates are
+    out.VertexDeclarations += std::string(vtkHatchingCrossWidthsVS) +
+      "\nnoperspective out vec2 hatchCrossWidthsVSOutput;\n";
+    out.VertexImplementation +=
+      std::string("hatchCrossWidthsVSOutput = hatchCrossWidthsOf(MCDCMatrix, vertexMC, "
+                  "hatchFrameSMC * hatchFrameScale, hatchFrameTMC * hatchFrameScale, "
+                  "hatchPatternMatrix, hatchOctaveRate, hatchViewportHalf);\n");
+    out.GeometryDeclarations += "noperspective in vec2 hatchCrossWidthsVSOutput[];\n"
+                                "noperspective out vec2 hatchCrossWidthsGSOutput;\n";
+    out.GeometryImplementation += "hatchCrossWidthsGSOutput = hatchCrossWidthsVSOutput[i];\n";
+  }
 }
 
 //------------------------------------------------------------------------------

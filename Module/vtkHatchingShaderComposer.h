@@ -97,6 +97,11 @@ public:
   /// without regions): HATCH_PATTERN_FROM_VERTICES.
   static bool PatternFromVertices(const State& state);
 
+  /// The vertex shader gives the built-in cross-hatching's ramp widths (the octave level
+  /// from the vertices, one scale for both axes, the antialiased ramp):
+  /// HATCH_CROSS_VERTEX_WIDTHS.
+  static bool CrossWidthsFromVertices(const State& state);
+
 private:
   // one function per feature: its preprocessor switches
   static std::string ThresholdDefines(const State& state);

@@ -68,14 +68,19 @@ float hatchCrossRow(float v, float u, float f, float g2, float x, float iw, floa
   return hatchOctaveReach(a * iw) - (old || !near ? t : 2.0 - t) * iw;
 }
 
+#if defined(HATCH_CROSS_VERTEX_WIDTHS)
+// the ramps' widths from the vertices' frame (vtkHatchingCrossWidthsVS), to be scaled by
+// (1 + f) / C
+noperspective in vec2 hatchCrossWidthsVSOutput;
+#endif
+
 // paper amount of the computed cross-hatching at pattern coordinates st (one unit a
-// tile) whose screen derivatives are gx and gy, octave o (hatchOctaveOf), ink coverage
-// c = 1 - I
-float hatchCrossHatchPaperGrad(vec2 st, vec2 gx, vec2 gy, vec4 o, float c)
+// tile), octave o (hatchOctaveOf), ink coverage c = 1 - I, iw the inverse of each
+// direction's t's change across a pixel
+float hatchCrossHatchPaperWidths(vec2 st, vec2 iw, vec4 o, float c)
 {
   // the rows of octave k + 1 at +-45 degrees
-  vec2 S = hatchOctaveScale(o) * (2.0 * HATCH_CROSS_ROWS * 0.70710678);
-  vec2 p = S * st;
+  vec2 p = hatchOctaveScale(o) * (2.0 * HATCH_CROSS_ROWS * 0.70710678) * st;
   float va = p.x + p.y;
   float vb = p.y - p.x;
   float f = o.y;
@@ -87,11 +92,21 @@ float hatchCrossHatchPaperGrad(vec2 st, vec2 gx, vec2 gy, vec4 o, float c)
   float xa = c < H ? c : (second ? both : H);
   float xb = c < H ? 0.0 : (second ? both : 1.0 - (1.0 - c) * (1.0 / (1.0 - H)));
   float g2 = 2.0 - f;
+  // ink where either direction inks
+  float ink = max(hatchCrossRow(va, vb, f, g2, xa, iw.x, 0.0),
+    hatchCrossRow(vb, -va, f, g2, xb, iw.y, 0.5));
+  return (1.0 - clamp(ink, 0.0, 1.0)) * hatchOctaveBlack(c);
+}
+
+// the same at pattern coordinates whose screen derivatives are gx and gy
+float hatchCrossHatchPaperGrad(vec2 st, vec2 gx, vec2 gy, vec4 o, float c)
+{
 #if defined(HATCH_THRESHOLD_ANTIALIASED)
   // the ramp a pixel wide: t's change across the pixel (2 per row), from the screen
   // derivatives gx, gy of the continuous coordinates (st; the octave's scale S steps
   // where the level does), its inverse from inversesqrt: no square root, no division
   // (each costs llvmpipe more time than its count)
+  vec2 S = hatchOctaveScale(o) * (2.0 * HATCH_CROSS_ROWS * 0.70710678);
   vec2 dx = S * gx;
   vec2 dy = S * gy;
   vec2 ga = vec2(dx.x + dx.y, dy.x + dy.y);
@@ -101,15 +116,23 @@ float hatchCrossHatchPaperGrad(vec2 st, vec2 gx, vec2 gy, vec4 o, float c)
 #else
   vec2 iw = vec2(hatchSharpness); // the calibrated ramp, 1/c wide
 #endif
-  // ink where either direction inks
-  float ink = max(hatchCrossRow(va, vb, f, g2, xa, iw.x, 0.0),
-    hatchCrossRow(vb, -va, f, g2, xb, iw.y, 0.5));
-  return (1.0 - clamp(ink, 0.0, 1.0)) * hatchOctaveBlack(c);
+  return hatchCrossHatchPaperWidths(st, iw, o, c);
 }
 
 // the same from st's own screen derivatives; `valid` drops a direction whose neighbour
 // in the pixel quad sampled another projection (its difference is no slope)
 float hatchCrossHatchPaper(vec2 st, vec4 o, float c, vec2 valid)
 {
+#if defined(HATCH_CROSS_VERTEX_WIDTHS)
+  // the widths the vertices' frame gives (as the octave level): 2 2^k C |grad| per
+  // direction is (2 wanted |grad(st.x +- st.y)| / max |grad st|) C / (1 + f), no
+  // derivatives per pixel (about a tenth of the pattern's work)
+  float scale = (1.0 + o.y) * (0.5 / (HATCH_CROSS_ROWS * 0.70710678));
+#if defined(HATCH_LIGHTMAP)
+  scale *= exp2(-hatchDetailShift); // coarser strokes: the level moved by the shift
+#endif
+  return hatchCrossHatchPaperWidths(st, max(hatchCrossWidthsVSOutput * scale, 1.0), o, c);
+#else
   return hatchCrossHatchPaperGrad(st, dFdx(st) * valid.x, dFdy(st) * valid.y, o, c);
+#endif
 }

@@ -23,13 +23,15 @@
 // log2(gl_FragCoord.w^2 / value) without a logarithm per vertex or per pixel. Behind the
 // eye or edge-on the ratio is held within 2^60 either way (such a vertex's triangle is
 // clipped or a line of pixels).
-vec2 hatchOctaveRatesOf(mat4 mcdc, vec4 vertex, vec3 frameS, vec3 frameT, vec4 M,
-  float scale, float wanted, vec2 viewportHalf)
+// The screen's change of the pattern coordinates st at a vertex, as the rows of
+// d(st)/d(pixels) times det J (ax for st.x, ay for st.y), and |det J| (see above).
+float hatchPatternGradientsOf(mat4 mcdc, vec4 vertex, vec3 frameS, vec3 frameT, vec4 M,
+  vec2 viewportHalf, out vec2 ax, out vec2 ay, out float iw)
 {
   vec4 c = mcdc * vertex;
   vec4 cs = mcdc * vec4(frameS, 0.0);
   vec4 ct = mcdc * vec4(frameT, 0.0);
-  float iw = 1.0 / (abs(c.w) > 1e-30 ? c.w : 1e-30);
+  iw = 1.0 / (abs(c.w) > 1e-30 ? c.w : 1e-30);
   // the pixels' change per unit of s and of t: d(ndc)/dx = (dclip.xy - ndc dclip.w) / w
   vec2 js = (cs.xy - c.xy * (cs.w * iw)) * iw * viewportHalf;
   vec2 jt = (ct.xy - c.xy * (ct.w * iw)) * iw * viewportHalf;
@@ -37,9 +39,18 @@ vec2 hatchOctaveRatesOf(mat4 mcdc, vec4 vertex, vec3 frameS, vec3 frameT, vec4 M
   // rows of J^-1 times det: dc.s / d(pixels) and dc.t / d(pixels)
   vec2 rs = vec2(jt.y, -jt.x);
   vec2 rt = vec2(-js.y, js.x);
-  vec2 ax = M.x * rs + M.y * rt;
-  vec2 ay = M.z * rs + M.w * rt;
-  vec2 rates = vec2(length(ax), length(ay)) * (scale / max(abs(det), 1e-30));
+  ax = M.x * rs + M.y * rt;
+  ay = M.z * rs + M.w * rt;
+  return max(abs(det), 1e-30);
+}
+
+vec2 hatchOctaveRatesOf(mat4 mcdc, vec4 vertex, vec3 frameS, vec3 frameT, vec4 M,
+  float scale, float wanted, vec2 viewportHalf)
+{
+  vec2 ax, ay;
+  float iw;
+  float det = hatchPatternGradientsOf(mcdc, vertex, frameS, frameT, M, viewportHalf, ax, ay, iw);
+  vec2 rates = vec2(length(ax), length(ay)) * (scale / det);
   vec2 ratio = clamp(rates / wanted, vec2(exp2(-60.0)), vec2(exp2(60.0)));
   return min(ratio * (iw * iw), vec2(1e30));
 }
