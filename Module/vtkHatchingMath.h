@@ -834,7 +834,8 @@ inline float Fract(float x)
  */
 inline float CrossHatchRow(float v, float u, float f, float g2, float x, float iw, float salt)
 {
-  const float i = std::floor(v + 0.5f);
+  const float h = v + 0.5f;
+  const float i = std::floor(h);
   std::int32_t lsb = static_cast<std::int32_t>(i) | 0x100000;
   lsb &= -lsb;
   const float lsbf = static_cast<float>(lsb);
@@ -845,13 +846,12 @@ inline float CrossHatchRow(float v, float u, float f, float g2, float x, float i
   std::memcpy(&inv, &bits, sizeof(inv));
   const float m = i * inv;
   const float j = std::floor(u * (CrossHatchLength * inv) + m * 0.618034f);
-  const float n = Fract(m * 0.1031f + j * 0.3779f + salt);
-  const float d = v - i + (Fract(n * (n + 33.33f)) - 0.5f) * CrossHatchJitter;
-  const float t = std::abs(2.0f * (d - std::floor(d + 0.5f)));
+  const float n = Fract(j * 0.7548776662f + m * 0.2849201455f + salt);
+  const float t = std::abs(2.0f * Fract((h - i) + (n - 0.5f) * CrossHatchJitter) - 1.0f);
   const bool old = lsb != 1;
-  const bool near = old || (2.0f - t) * f < t * g2;
-  const float a = x * (near ? g2 : f);
-  return OctaveReach(a * iw) - (old || !near ? t : 2.0f - t) * iw;
+  const bool spill = !old && t > f;
+  const float a = x * (old || spill ? g2 : f);
+  return OctaveReach(a * iw) - (spill ? 2.0f - t : t) * iw;
 }
 
 /**

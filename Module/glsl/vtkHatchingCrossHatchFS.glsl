@@ -41,7 +41,8 @@
 // `salt` tells the directions' hashes apart.
 float hatchCrossRow(float v, float u, float f, float g2, float x, float iw, float salt)
 {
-  float i = floor(v + 0.5);
+  float h = v + 0.5;
+  float i = floor(h);
   // 2^e, the lowest set bit of i (row 0 taken as born 20 octaves coarser), and 2^-e
   // from its float's exponent
   int lsb = int(i) | 0x100000;
@@ -54,18 +55,23 @@ float hatchCrossRow(float v, float u, float f, float g2, float x, float iw, floa
   float m = i * inv;
   // the stroke: its segment along the row at birth, rows' segments staggered by m
   float j = floor(u * (HATCH_CROSS_LENGTH * inv) + m * 0.618034);
-  // a float hash of (m, j): after Hoskins' "hash without sine", one round
-  float n = fract(m * 0.1031 + j * 0.3779 + salt);
-  float d = v - i + (fract(n * (n + 33.33)) - 0.5) * HATCH_CROSS_JITTER;
-  float t = abs(2.0 * (d - floor(d + 0.5)));
+  // its shift across the row: (j, m / 2) on Roberts' R2 lattice (the plastic number's
+  // powers), which spreads neighbouring strokes' shifts evenly in one fract; a second,
+  // nonlinear round of hashing lengthened the pixel's dependency chain by a tenth of the
+  // pattern's time on llvmpipe and drew no visible difference (Documentation/speed.md)
+  float n = fract(j * 0.7548776662 + m * 0.2849201455 + salt);
+  // t from the wrapped distance d + 1/2 = (h - i) + shift (0 on the centre line, 1 half a
+  // row away)
+  float t = abs(2.0 * fract((h - i) + (n - 0.5) * HATCH_CROSS_JITTER) - 1.0);
   // an old row inks t < 2 g x, a new one t < f x, or 2 - t < 2 g x where its old
-  // neighbours reach it first (U = min(t / f, (2 - t) / 2g) below x)
+  // neighbours reach it first: U = min(t / f, (2 - t) / 2g) is the second where
+  // (2 - t) f < t (2 - f), that is where t > f
   bool old = lsb != 1;
-  bool near = old || (2.0 - t) * f < t * g2;
-  float a = x * (near ? g2 : f);
+  bool spill = !old && t > f;
+  float a = x * (old || spill ? g2 : f);
   // the ink before its clamp, as the octave ramp's (hatchOctaveRampInverseWidth: a
   // stroke fading in starts from nothing)
-  return hatchOctaveReach(a * iw) - (old || !near ? t : 2.0 - t) * iw;
+  return hatchOctaveReach(a * iw) - (spill ? 2.0 - t : t) * iw;
 }
 
 #if defined(HATCH_CROSS_VERTEX_WIDTHS)
