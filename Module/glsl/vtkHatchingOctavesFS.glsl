@@ -283,29 +283,35 @@ float hatchOctavePaperAtValid(vec2 st, vec4 o, float c, vec2 valid)
   // triangle wave at twice the frequency is a function of octave k's,
   // |2 fract(2 x + 1/2) - 1| = 1 - |1 - 2 |2 fract(x + 1/2) - 1||
   float tk = abs(2.0 * fract(s * st.y + 0.5) - 1.0);
-  float tk1 = 1.0 - abs(1.0 - 2.0 * tk);
   // ink where octave k is below g c (g = 1 - f/2, its share) or octave k + 1 below f c:
   // where their union value min(tk / g, tk1 / f), uniform as tk is (the union inks
   // exactly c), is below c. Thresholded in the units of the octave that sets that value
   // here (compared without dividing): its own triangle wave at its own coverage, so the
   // ramp is that octave's, a pixel wide (in the union value's units the fading-in
-  // octave's ramp would be 1 / f times wider)
-  float g = 1.0 - f * (1.0 - hatchOctaveShare);
-  bool next = tk1 * g < tk * f;
-  float T = next ? tk1 : tk;
-  float a = c * (next ? f : g);
+  // octave's ramp would be 1 / f times wider). With octave k's share 1/2 octave k + 1
+  // sets it where tk1 g < tk f, which is where tk > g (for tk <= 1/2 never, as
+  // tk1 = 2 tk; above, tk1 = 2 - 2 tk): one comparison, no products
+  float g = 1.0 - 0.5 * f;
+  bool next = tk > g;
 #if defined(HATCH_THRESHOLD_ANTIALIASED) && !defined(HATCH_OCTAVE_FIXED)
   // the octave's change across a pixel, known: its triangle wave changes by 2 per period,
   // 2^k periods per unit of st.y, which changes by hatchOctaveRate 2^-L per pixel, so
   // 2 hatchOctaveRate 2^-f (2^-f is 1 / (1 + f) for the float-bits logarithm), twice
   // that for octave k + 1; no derivatives, and none across projections. The ramp takes
-  // its inverse (twin vtkHatching::LineOctaveInverseSlope)
-  float iw = (1.0 + f) * hatchOctaveHalfTileVSOutput * (next ? 0.5 : 1.0);
+  // its inverse (twin vtkHatching::LineOctaveInverseSlope). Octave k + 1 is taken at half
+  // its units (wave 1 - tk, coverage c f / 2), where its ramp's inverse width is octave
+  // k's: the same ramp, fewer operations on each pixel's dependency chain
+  float T = next ? 1.0 - tk : tk;
+  float a = c * (next ? 0.5 * f : g);
+  float iw = (1.0 + f) * hatchOctaveHalfTileVSOutput;
 #if defined(HATCH_LIGHTMAP)
   iw *= exp2(-hatchDetailShift); // coarser lines: the level moved by the shift
 #endif
   return hatchOctaveRampInverseWidth(T, a, iw) * hatchOctaveBlack(c);
 #else
+  float tk1 = 1.0 - abs(1.0 - 2.0 * tk);
+  float T = next ? tk1 : tk;
+  float a = c * (next ? f : g);
 #if defined(HATCH_OCTAVE_FIXED)
   float w = hatchOctaveSlope(T, valid);
 #else
