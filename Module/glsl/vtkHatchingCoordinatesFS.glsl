@@ -109,9 +109,7 @@ float hatchPaperAmount(float I)
   // projection changes within a pixel quad, the position's derivative does not)
   vec2 gx = hatchPatternVector(hatchProject(dFdx(p), axis));
   vec2 gy = hatchPatternVector(hatchProject(dFdy(p), axis));
-  vec2 extra;
-  float rate = hatchOctaveRateOf(gx, gy, extra);
-  vec4 o = hatchOctaveLevel(rate, extra);
+  vec4 o = hatchOctaveOf(gx, gy);
   // a neighbour in the pixel quad that draws another projection gives no slope of a
   // sampled value (hatchOctaveSlope; another octave is continuous with this one: f -> 1
   // of octave k is octave k + 1 at f = 0); a computed pattern takes gx and gy

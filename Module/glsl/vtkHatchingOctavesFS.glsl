@@ -63,24 +63,27 @@ noperspective in vec2 hatchOctaveRatesVSOutput;
 // view, so these still only blend octaves; it steps on fixed lines of the surface (where
 // the interpolated ratio crosses a half octave), where the finer side holds every stroke
 // of the coarser one (integer multiples of a tile tile the same).
-float hatchOctaveRateOf(vec2 dx, vec2 dy, out vec2 extra)
+// Returned as its inverse, from the squared lengths by inversesqrt: no square root per
+// axis and no division per pixel (each costs llvmpipe more time than its count).
+float hatchOctaveInverseRateOf(vec2 dx, vec2 dy, out vec2 extra)
 {
   extra = vec2(0.0);
 #if defined(HATCH_LINE_SCREEN)
-  return length(vec2(dx.y, dy.y));
+  return inversesqrt(max(dx.y * dx.y + dy.y * dy.y, 1e-24));
 #else
 #if defined(HATCH_OCTAVE_AXES)
   // the axis whose coordinate changes more slowly along the surface gets the rounded
   // log2 of the ratio as extra octaves (the other none)
   float axes = hatchOctaveAxesVSOutput;
   extra = clamp(floor(vec2(axes, -axes) + 0.5), 0.0, HATCH_OCTAVE_MAX_EXTRA);
-  // the screen frequencies of both axes, extra octaves included (2^n of an integer n in
-  // [0, 6] by a shift: exp2 is a polynomial on llvmpipe): the octave follows the higher
-  vec2 rates = sqrt(dx * dx + dy * dy) * vec2(ivec2(1) << ivec2(extra));
+  // the screen frequencies of both axes squared, extra octaves included (4^n of an
+  // integer n in [0, 6] by a shift: exp2 is a polynomial on llvmpipe): the octave
+  // follows the higher
+  vec2 squared = (dx * dx + dy * dy) * vec2(ivec2(1) << ivec2(2.0 * extra));
 #else
-  vec2 rates = sqrt(dx * dx + dy * dy);
+  vec2 squared = dx * dx + dy * dy;
 #endif
-  return max(rates.x, rates.y);
+  return inversesqrt(max(max(squared.x, squared.y), 1e-24));
 #endif
 }
 
@@ -108,24 +111,11 @@ vec4 hatchOctaveSplit(float q, vec2 extra)
 #endif
 }
 
-// The octave (hatchOctaveSplit) at screen frequency `rate` (hatchOctaveRateOf).
-vec4 hatchOctaveLevel(float rate, vec2 extra)
-{
-#if !defined(HATCH_OCTAVE_FIXED)
-  // (a huge or zero rate gives an octave far off, never a non-finite one: the rate is
-  // at least 1e-12 and hatchOctaveRate about 1/256, and a ratio that underflows to 0 has
-  // 2^k = 0, drawn as the pattern's flat value)
-  return hatchOctaveSplit(hatchOctaveRate / max(rate, 1e-12), extra);
-#else
-  return hatchOctaveSplit(1.0, extra); // a lightmap without scale coherence: own size
-#endif
-}
-
 #if defined(HATCH_OCTAVE_VERTEX_LEVEL)
 // The octave from the vertices' frequencies of st.x and st.y (hatchOctaveRatesOf,
 // interpolated over the triangle): the line screen goes by st.y's, a 2D pattern by the
 // finer of the two (the larger), the extra octaves of an axis multiplying its frequency
-// as in hatchOctaveRateOf. The pattern's scale is gl_FragCoord.w^2 over it.
+// as in hatchOctaveInverseRateOf. The pattern's scale is gl_FragCoord.w^2 over it.
 vec4 hatchOctaveOfVertices()
 {
   vec2 rates = hatchOctaveRatesVSOutput;
@@ -149,8 +139,15 @@ vec4 hatchOctaveOfVertices()
 vec4 hatchOctaveOf(vec2 dx, vec2 dy)
 {
   vec2 extra;
-  float rate = hatchOctaveRateOf(dx, dy, extra);
-  return hatchOctaveLevel(rate, extra);
+  float inverseRate = hatchOctaveInverseRateOf(dx, dy, extra);
+#if !defined(HATCH_OCTAVE_FIXED)
+  // (a huge or zero rate gives an octave far off, never a non-finite one: the squared
+  // rate is at least 1e-24 and hatchOctaveRate about 1/256, and a ratio that underflows
+  // to 0 has 2^k = 0, drawn as the pattern's flat value)
+  return hatchOctaveSplit(hatchOctaveRate * inverseRate, extra);
+#else
+  return hatchOctaveSplit(1.0, extra); // a lightmap without scale coherence: own size
+#endif
 }
 
 // g of the union at coverage c and blend f (bilinear in the table)
