@@ -869,9 +869,8 @@ inline float CrossHatchPaper(const glm::vec2& st, const glm::vec2& dx, const glm
   const float vb = p.y - p.x;
   const float H = CrossHatchFirst;
   const float both = 1.0f - std::sqrt(std::max(1.0f - c, 0.0f));
-  const bool second = c > 1.0f - (1.0f - H) * (1.0f - H);
-  const float xa = c < H ? c : (second ? both : H);
-  const float xb = c < H ? 0.0f : (second ? both : 1.0f - (1.0f - c) * (1.0f / (1.0f - H)));
+  const float xa = std::min(c, std::max(H, both));
+  const float xb = std::max(std::min((c - H) * (1.0f / (1.0f - H)), both), 0.0f);
   const float g2 = 2.0f - f;
   glm::vec2 iw(sharpness);
   if (antialiased)

@@ -91,12 +91,14 @@ float hatchCrossHatchPaperWidths(vec2 st, vec2 iw, vec4 o, float c)
   float vb = p.y - p.x;
   float f = o.y;
   // each direction's coverage: a alone up to H, then b up to H, then both, each at
-  // 1 - sqrt(1 - c) (their ink is independent: paper (1 - xa)(1 - xb) = 1 - c)
+  // 1 - sqrt(1 - c) (their ink is independent: paper (1 - xa)(1 - xb) = 1 - c). As
+  // minima and maxima, no comparisons: `both` is at most c, below H until
+  // c2 = 1 - (1 - H)^2 and above it after; convex, it lies below b's line
+  // (c - H) / (1 - H) between c2 and 1, where the two meet, and above it before c2
   const float H = HATCH_CROSS_FIRST;
   float both = 1.0 - sqrt(max(1.0 - c, 0.0));
-  bool second = c > 1.0 - (1.0 - H) * (1.0 - H);
-  float xa = c < H ? c : (second ? both : H);
-  float xb = c < H ? 0.0 : (second ? both : 1.0 - (1.0 - c) * (1.0 / (1.0 - H)));
+  float xa = min(c, max(H, both));
+  float xb = max(min((c - H) * (1.0 / (1.0 - H)), both), 0.0);
   float g2 = 2.0 - f;
   // ink where either direction inks
   float ink = max(hatchCrossRow(va, vb, f, g2, xa, iw.x, 0.0),
