@@ -136,8 +136,8 @@ int WritePicture(
     timer->StopTimer();
     char summary[200];
     std::snprintf(summary, sizeof(summary),
-      "wrote %s (%dx%d, %lld stroke outlines%s, %.1f%% ink, %.2f s)", o.Output.c_str(),
-      o.Size[0], o.Size[1], static_cast<long long>(exporter->GetNumberOfPaths()),
+      "wrote %s (%dx%d, %lld stroke outlines%s, %.1f%% ink, %.2f s)", o.Output.c_str(), o.Size[0],
+      o.Size[1], static_cast<long long>(exporter->GetNumberOfPaths()),
       exporter->GetStrokesAsRaster() ? " embedded as a raster" : "", 100.0 * ink,
       timer->GetElapsedTime());
     Progress(summary);

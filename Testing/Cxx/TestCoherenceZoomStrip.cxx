@@ -121,9 +121,9 @@ int TestCoherenceZoomStrip(int argc, char* argv[])
       ink[col] = vtkHatchingTest::MeanInk(image, x0, x0 + n, y0, y0 + n);
     }
     std::ostringstream what;
-    what << (row ? "stroke map" : "line screen") << ": strokes crossed per row at 1x, 4x, 16x: "
-         << t[0] / 2 << ", " << t[1] / 2 << ", " << t[2] / 2 << "; ink " << ink[0] << ", "
-         << ink[1] << ", " << ink[2];
+    what << (row ? "stroke map" : "line screen")
+         << ": strokes crossed per row at 1x, 4x, 16x: " << t[0] / 2 << ", " << t[1] / 2 << ", "
+         << t[2] / 2 << "; ink " << ink[0] << ", " << ink[1] << ", " << ink[2];
     bool same = true;
     for (int col = 1; col < 3; ++col)
     {

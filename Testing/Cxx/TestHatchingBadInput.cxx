@@ -106,7 +106,10 @@ int TestHatchingBadInput(int, char*[])
       "missing layer file: the reader names the file");
     ok &= Check(sourceFellBack || styleFellBack,
       std::string("missing layer file: the fallback is reported (") +
-        (sourceFellBack ? "procedural layers" : styleFellBack ? "default map" : "none") + ")");
+        (sourceFellBack     ? "procedural layers"
+            : styleFellBack ? "default map"
+                            : "none") +
+        ")");
     ok &= DrawsHatching(scene, "missing layer file");
   }
 
