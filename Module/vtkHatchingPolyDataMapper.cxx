@@ -73,6 +73,8 @@ constexpr int KeyCoverage = 1 << 30;
 constexpr int KeyBlackOnWhite = 1 << 24;
 // the built-in stroke map (no map set) with scale coherence: computed, not sampled
 constexpr int KeyBuiltInStrokeMap = 1 << 25;
+// ... drawn along the axes of curvature coordinates (not projected object space)
+constexpr int KeyCrossAligned = 1 << 11;
 
 // The style draws black ink on white paper (its default colours): the shader may write
 // the paper amount as the colour.
@@ -308,6 +310,12 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
       vtkHatchingPatternPlacement::UseOctaves(style) && style->UsesBuiltInStrokeMap()
     ? KeyBuiltInStrokeMap
     : 0;
+  // on the curvature coordinates (given or automatic) its rows follow the field and
+  // cross it; projected object space keeps the diagonal rows of the other placements
+  key |= (key & KeyBuiltInStrokeMap) != 0 && coordinates == vtkHatchingStyle::CurvatureAligned &&
+      !this->Placement->IsProjected()
+    ? KeyCrossAligned
+    : 0;
   key |= style->GetInkFromColor() ? KeyInkFromColor : 0;
   // The colours are uniforms, but for black ink on white paper (the default) the shader
   // writes the paper amount itself (llvmpipe reads two flat colours per pixel quad for
@@ -473,6 +481,7 @@ void vtkHatchingPolyDataMapper::ComputeShaderState(vtkRenderer* ren, vtkActor* a
   state.OctaveVertexLevel = this->GetOctaveLevelFrame() != vtkHatchingPointAttributes::NoFrame;
   state.TonalArtMap = vtkHatchingPatternPlacement::UseTonalArtMap(style);
   state.CrossHatch = (this->ShaderKey & KeyBuiltInStrokeMap) != 0;
+  state.CrossAligned = (this->ShaderKey & KeyCrossAligned) != 0 && state.OctaveVertexLevel;
   state.Lightmap = this->Textures->GetLightmap();
   state.PaperImage = this->Textures->GetPaperImage();
   state.PaperOnSurface = this->Textures->GetPaperOnSurface();

@@ -28,9 +28,9 @@ bool vtkHatchingShaderState::operator==(const vtkHatchingShaderState& o) const
     this->NormalMC == o.NormalMC && this->Octaves == o.Octaves &&
     this->OctaveAxes == o.OctaveAxes && this->OctaveVertexLevel == o.OctaveVertexLevel &&
     this->TonalArtMap == o.TonalArtMap && this->CrossHatch == o.CrossHatch &&
-    this->Lightmap == o.Lightmap && this->PaperImage == o.PaperImage &&
-    this->PaperOnSurface == o.PaperOnSurface && this->Tone == o.Tone &&
-    this->CellTone == o.CellTone && this->Regions == o.Regions &&
+    this->CrossAligned == o.CrossAligned && this->Lightmap == o.Lightmap &&
+    this->PaperImage == o.PaperImage && this->PaperOnSurface == o.PaperOnSurface &&
+    this->Tone == o.Tone && this->CellTone == o.CellTone && this->Regions == o.Regions &&
     this->RegionScreens == o.RegionScreens && this->RegionMap == o.RegionMap &&
     this->InkFromColor == o.InkFromColor && this->BlackOnWhite == o.BlackOnWhite &&
     this->LightOnly == o.LightOnly && this->ToneCurve == o.ToneCurve && this->Edges == o.Edges &&
@@ -57,7 +57,7 @@ bool vtkHatchingShaderComposer::CrossWidthsFromVertices(const State& state)
 {
   // the vertex frame knows the screen's change of both row directions where the octave
   // level comes from it and one scale holds for both axes (no per-axis octaves)
-  return state.CrossHatch && state.OctaveVertexLevel && !state.OctaveAxes &&
+  return state.CrossHatch && !state.CrossAligned && state.OctaveVertexLevel && !state.OctaveAxes &&
     state.Threshold == vtkHatchingStyle::Antialiased;
 }
 
@@ -189,6 +189,9 @@ std::string vtkHatchingShaderComposer::OctaveDefines(const State& state)
     // costs far more time than its instructions say)
     defines += "#define HATCH_CROSS_HATCH\n";
     defines += CrossWidthsFromVertices(state) ? "#define HATCH_CROSS_VERTEX_WIDTHS\n" : "";
+    // on curvature coordinates the rows follow their axes, each at its axis's octave
+    // (the vertices' rates): strokes along the lines of curvature and across them
+    defines += state.CrossAligned ? "#define HATCH_CROSS_ALIGNED\n" : "";
   }
   else if (!state.TonalArtMap && (state.Octaves || state.Lightmap != 0) &&
     (state.StrokeMap || !state.LineScreen))

@@ -36,6 +36,7 @@ struct vtkHatchingShaderState
   bool OctaveVertexLevel = false; ///< the octave level from the coordinates' frame per vertex
   bool TonalArtMap = false;
   bool CrossHatch = false;     ///< the built-in stroke map computed (no map set, octaves)
+  bool CrossAligned = false;   ///< ... along the curvature coordinates' axes (not projected)
   int Lightmap = 0;            ///< 0 none, 1 point array, 2 image on the texture coordinates
   bool PaperImage = false;     ///< a paper image
   bool PaperOnSurface = false; ///< placed by the texture coordinates

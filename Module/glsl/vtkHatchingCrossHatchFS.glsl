@@ -144,3 +144,43 @@ float hatchCrossHatchPaper(vec2 st, vec4 o, float c, vec2 valid)
   return hatchCrossHatchPaperGrad(st, dFdx(st) * valid.x, dFdy(st) * valid.y, o, c);
 #endif
 }
+
+#if defined(HATCH_CROSS_ALIGNED)
+// Along the coordinates' axes (curvature coordinates: strokes along the field and across
+// it, as an illustrator follows the lines of curvature), each direction at the octave of
+// the axis its rows cross: direction a's rows lie at constant st.y (strokes along st.x,
+// drawn first), b's at constant st.x. At +-45 degrees both directions mix both axes and
+// share the finer one's octave; here each is one axis's, so where the coordinates are
+// stretched one way (a field that is not a gradient varies its spacing) each direction
+// keeps its own spacing on screen, as two line screens would, instead of one drawing
+// rows too far apart. Its level and ramp come from the vertices' frequency of its axis
+// (hatchOctaveRatesOf) like the line screen's: the rows of octave k + 1 change by
+// 4 HATCH_CROSS_ROWS 2^k per unit, their t by twice that, so the ramp's inverse width
+// is (1 + f) hatchOctaveHalfTile / (2 HATCH_CROSS_ROWS), no derivatives.
+float hatchCrossHatchPaperAligned(vec2 st, float c)
+{
+  vec2 rates = hatchOctaveRatesVSOutput;
+  float w2 = gl_FragCoord.w * gl_FragCoord.w;
+  vec4 oa = hatchOctaveSplit(w2 / max(rates.y, 1e-30), vec2(0.0));
+  vec4 ob = hatchOctaveSplit(w2 / max(rates.x, 1e-30), vec2(0.0));
+  vec2 pa = (oa.x * (2.0 * HATCH_CROSS_ROWS)) * st;
+  vec2 pb = (ob.x * (2.0 * HATCH_CROSS_ROWS)) * st;
+  // each direction's coverage as in hatchCrossHatchPaperWidths
+  const float H = HATCH_CROSS_FIRST;
+  float both = 1.0 - sqrt(max(1.0 - c, 0.0));
+  float xa = min(c, max(H, both));
+  float xb = max(min((c - H) * (1.0 / (1.0 - H)), both), 0.0);
+#if defined(HATCH_THRESHOLD_ANTIALIASED)
+  vec2 iw = vec2(1.0 + oa.y, 1.0 + ob.y) * (hatchOctaveHalfTileVSOutput * (0.5 / HATCH_CROSS_ROWS));
+#if defined(HATCH_LIGHTMAP)
+  iw *= exp2(-hatchDetailShift); // coarser strokes: the level moved by the shift
+#endif
+  iw = max(iw, 1.0);
+#else
+  vec2 iw = vec2(hatchSharpness); // the calibrated ramp, 1/c wide
+#endif
+  float ink = max(hatchCrossRow(pa.y, pa.x, oa.y, 2.0 - oa.y, xa, iw.x, 0.0),
+    hatchCrossRow(pb.x, -pb.y, ob.y, 2.0 - ob.y, xb, iw.y, 0.5));
+  return (1.0 - clamp(ink, 0.0, 1.0)) * hatchOctaveBlack(c);
+}
+#endif

@@ -267,6 +267,9 @@ vec2 hatchOctaveScale(vec4 o)
 #if defined(HATCH_CROSS_HATCH)
 float hatchCrossHatchPaper(vec2 st, vec4 o, float c, vec2 valid); // vtkHatchingCrossHatchFS.glsl
 float hatchCrossHatchPaperGrad(vec2 st, vec2 gx, vec2 gy, vec4 o, float c);
+#if defined(HATCH_CROSS_ALIGNED)
+float hatchCrossHatchPaperAligned(vec2 st, float c);
+#endif
 #endif
 
 // paper amount of the octave-blended pattern at st, with octave o (hatchOctaveOf) and the
@@ -366,10 +369,14 @@ float hatchOctavePaperAt(vec2 st, vec4 o, float c)
 // paper amount of the octave-blended pattern at st for intensity I
 float hatchOctavePaper(vec2 st, float I)
 {
+#if defined(HATCH_CROSS_ALIGNED)
+  return hatchCrossHatchPaperAligned(st, 1.0 - I); // each direction at its own octave
+#else
 #if defined(HATCH_OCTAVE_VERTEX_LEVEL)
   vec4 o = hatchOctaveOfVertices();
 #else
   vec4 o = hatchOctaveOf(dFdx(st), dFdy(st));
 #endif
   return hatchOctavePaperAt(st, o, 1.0 - I);
+#endif
 }

@@ -12,16 +12,21 @@
 // t on the surface): 2D patterns get two extra octaves along s, which the mirror must predict too.
 // The stroke map both ways: the built-in one (no map set; computed per pixel, mirrored
 // by CrossHatchValue), whose mirrored ink must also be within 0.05 of 1 - I, and a set
-// map (vtkStrokeMapSource's layers, sampled from the octave layers).
+// map (vtkStrokeMapSource's layers, sampled from the octave layers). Then the built-in
+// map on curvature coordinates (the quad's coordinates as vtkCurvatureStrokeCoordinates'
+// array: rows along their axes, each direction at its own axis's octave), square and 4x
+// wider, two zooms, I = 0.2 ... 0.8: the GPU's mean ink within 0.05 of 1 - I.
 #include "vtkHatchingMath.h"
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTestUtilities.h"
 
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkStripper.h"
 #include "vtkStrokeMapSource.h"
@@ -247,6 +252,52 @@ int TestCoherenceMirror(int, char*[])
     ok &= Check(!vtkHatching::TriangleTCoordMetric(flat, st, H) &&
         !vtkHatching::TriangleTCoordMetric(p, same, H),
       "a triangle without area, or whose coordinates do not change, has no measure");
+  }
+  // The built-in map on curvature coordinates (rows along their axes, each direction at
+  // its own axis's octave): the quad's coordinates given as the curvature array, square
+  // and 4x wider, two zooms: the GPU's mean ink within 0.05 of 1 - I.
+  {
+    style->SetStrokeMapConnection(nullptr);
+    style->SetModeToStrokeMap();
+    style->SetThreshold(vtkHatchingStyle::Antialiased);
+    style->SetAngle(0.0);
+    style->SetCoordinateModeToCurvatureAligned();
+    for (const double stretch : { 1.0, 4.0 })
+    {
+      plane->SetOrigin(-0.5 * stretch, -0.5, 0.0);
+      plane->SetPoint1(0.5 * stretch, -0.5, 0.0);
+      plane->SetPoint2(-0.5 * stretch, 0.5, 0.0);
+      plane->Update();
+      vtkNew<vtkPolyData> quad;
+      quad->DeepCopy(plane->GetOutput());
+      vtkNew<vtkFloatArray> coordinates;
+      coordinates->DeepCopy(quad->GetPointData()->GetTCoords());
+      coordinates->SetName("CurvatureStrokeCoordinates");
+      quad->GetPointData()->SetTCoords(nullptr);
+      quad->GetPointData()->AddArray(coordinates);
+      scene.Mapper->SetInputData(quad);
+      double toneError = 0.0;
+      for (double parallelScale : { 0.4, 0.13 })
+      {
+        vtkHatchingTest::LookAtQuad(scene.Renderer, parallelScale);
+        for (int i = 2; i <= 8; i += 2)
+        {
+          const double I = i / 10.0;
+          scene.Actor->GetProperty()->SetColor(I, I, I);
+          scene.Window->Render();
+          const double gpu = vtkHatchingTest::MeanInk(vtkHatchingTest::Capture(scene.Window));
+          toneError = std::max(toneError, std::abs(gpu - (1.0 - I)));
+        }
+      }
+      std::ostringstream tone;
+      tone << "built-in stroke map on curvature coordinates, stretched " << stretch
+           << "x: GPU ink within 0.05 of 1 - I (max difference " << toneError << ")";
+      ok &= Check(toneError < 0.05 &&
+          scene.Mapper->GetUsedCoordinateMode() == vtkHatchingStyle::CurvatureAligned,
+        tone.str());
+    }
+    style->SetCoordinateModeToTextureCoordinates();
+    scene.Mapper->SetInputConnection(plane->GetOutputPort());
   }
   ok &= Check(apart, "the octave mirror differs from the plain one somewhere by > 0.03");
   return ok ? 0 : 1;

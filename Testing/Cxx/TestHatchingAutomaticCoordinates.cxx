@@ -11,14 +11,15 @@
 //   again, builds no shader, uploads no pattern and no cell buffer, and draws the same
 //   picture;
 // - with the line screen at Angle 0 (unlit grey 0.5, StrokeScale 0.75: its strokes run
-//   along u, the stroke field, where the default map's layers lie at +-45 degrees to u
-//   and v): the same coordinates (nothing computed), and per pixel, as in
+//   along u, the stroke field): the same coordinates (nothing computed), and per pixel, as in
 //   TestCurvatureStrokeCoordinatesPicture, the drawn stroke direction (the structure
 //   tensor of the luminance, Scharr gradients, Gaussian of sigma 3 pixels, the stroke
 //   across its dominant gradient) against the torus's line of maximum curvature through
 //   the surface point under the pixel (around the tube), projected to the screen: at
 //   least 90% of more than 20,000 surface pixels at least 9 pixels from the silhouette
 //   are within 5 degrees;
+// - with the default stroke map at unlit grey 0.85 (its first direction alone, whose rows
+//   follow u on curvature coordinates): the same measure, the same bound;
 // - with AutomaticCoordinates off the mapper draws in object space and the same measure
 //   fails: under 90% within 5 degrees (the measure can fail);
 // - on again: the coordinates kept from the first frame are drawn (nothing computed),
@@ -252,6 +253,20 @@ int TestHatchingAutomaticCoordinates(int argc, char* argv[])
   ok &= Check(on.Pixels > 20000 && on.Within >= Share,
     "strokes along the lines of curvature: " + Describe(on) + " (at least " + Num(100.0 * Share) +
       "% of more than 20000)");
+
+  // the default stroke map in a light tone (unlit grey 0.85: its first direction alone,
+  // whose rows lie along u on curvature coordinates): along the lines of curvature too
+  style->SetModeToStrokeMap();
+  scene.Actor->GetProperty()->SetColor(0.85, 0.85, 0.85);
+  vtkSmartPointer<vtkImageData> strokes;
+  const Measure map =
+    MeasurePicture(scene, argc, argv, "TestHatchingAutomaticCoordinates-strokemap", strokes);
+  std::cout << "default stroke map: " << Describe(map) << "\n";
+  ok &= Check(map.Pixels > 20000 && map.Within >= Share,
+    "the default stroke map's first strokes along the lines of curvature: " + Describe(map) +
+      " (at least " + Num(100.0 * Share) + "% of more than 20000)");
+  style->SetModeToHalftone();
+  scene.Actor->GetProperty()->SetColor(0.5, 0.5, 0.5);
 
   // off: object space, and the measure fails
   style->AutomaticCoordinatesOff();

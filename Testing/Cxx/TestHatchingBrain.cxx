@@ -190,7 +190,6 @@ int TestHatchingBrain(int argc, char* argv[])
   vtkHatchingStyle* style = scene.Mapper->GetStyle();
   style->SetCoordinateModeToCurvatureAligned();
   scene.Mapper->SetInputConnection(strokes->GetOutputPort());
-  style->SetAngle(45.0); // the default map's +-45 degree layers onto the two directions
   style->SetStrokeScale(1.5);
   scene.Actor->GetProperty()->SetAmbient(0.3); // lift the deep folds a little
   scene.Actor->GetProperty()->SetDiffuse(0.8);

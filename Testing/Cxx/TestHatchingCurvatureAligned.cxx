@@ -256,8 +256,6 @@ int TestHatchingCurvatureAligned(int argc, char* argv[])
   scene.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
   scene.Mapper->GetStyle()->SetCoordinateModeToCurvatureAligned();
   scene.Mapper->GetStyle()->SetStrokeScale(2.0);
-  // the default map's layers lie at +-45 degrees: turn them onto the two directions
-  scene.Mapper->GetStyle()->SetAngle(45.0);
   scene.Actor->GetProperty()->SetSpecular(0.3);
   scene.Actor->GetProperty()->SetSpecularPower(30.0);
   scene.Renderer->GetActiveCamera()->Elevation(-55.0);

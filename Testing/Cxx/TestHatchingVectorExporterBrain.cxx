@@ -54,7 +54,6 @@ int TestHatchingVectorExporterBrain(int argc, char* argv[])
   vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(nullptr, 800, 800);
   vtkHatchingStyle* style = scene.Mapper->GetStyle();
   style->SetCoordinateModeToCurvatureAligned();
-  style->SetAngle(45.0);
   scene.Mapper->SetInputConnection(strokes->GetOutputPort());
   scene.Actor->GetProperty()->SetAmbient(0.3);
   scene.Actor->GetProperty()->SetDiffuse(0.8);

@@ -71,7 +71,7 @@ struct Subject
   double Azimuth;
   double Elevation;
   double Zoom;
-  double Angle = 0.0;       // of the pattern; 45 puts the default map's layers on u, v
+  double Angle = 0.0;       // of the pattern (on curvature coordinates 0 follows u and v)
   double StrokeScale = 1.0; // of the pattern
   // tone from data, with a legend
   std::string ToneArray;
@@ -85,10 +85,9 @@ struct Subject
 
 /**
  * The period vtkCurvatureStrokeCoordinates makes its seams' jumps whole multiples of,
- * for the line screen drawn at the pattern Angle 45 (as the curvature-aligned subjects
- * are): the screen's tile (8 units of the mapper's default ObjectUnit, 1/512 of the
- * bounds' diagonal, at StrokeScale 1) times sqrt(2), whose multiples along u and v are
- * whole tiles of the rotated screen.
+ * for the line screen drawn at the pattern Angle 0 (as the curvature-aligned subjects
+ * are): the screen's tile, 8 units of the mapper's default ObjectUnit (1/512 of the
+ * bounds' diagonal) at StrokeScale 1.
  */
 double SeamPeriod(vtkAlgorithm* surface)
 {
@@ -98,7 +97,7 @@ double SeamPeriod(vtkAlgorithm* surface)
   const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
     (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
     (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
-  return std::sqrt(2.0) * 8.0 * diagonal / 512.0;
+  return 8.0 * diagonal / 512.0;
 }
 
 void Render(const Subject& subject, bool strokeMap, const std::string& folder)
@@ -188,11 +187,12 @@ void Render(const Subject& subject, bool strokeMap, const std::string& folder)
 
 int main(int argc, char* argv[])
 {
-  if (argc < 2)
+  // (an option is no folder: --help would otherwise create one named so)
+  if (argc < 2 || argv[1][0] == '-')
   {
     std::cerr << "usage: " << argv[0] << " <output folder> [bunny.obj [ch2bet.nii.gz]]"
               << std::endl;
-    return 2;
+    return argc < 2 || std::string(argv[1]) != "--help" ? 2 : 0;
   }
   const std::string folder = argv[1];
   if (!vtkDirectory::MakeDirectory(folder.c_str()))
@@ -301,7 +301,6 @@ int main(int argc, char* argv[])
       strokes->Update();
       Subject brain(earlier ? "brain-local" : "brain", strokes, vtkHatchingStyle::CurvatureAligned,
         0.0, 0.0, 1.45);
-      brain.Angle = 45.0;
       brain.StrokeScale = 1.0;
       brain.ViewFrom[0] = -1.0; // seen from the left, superior up
       brain.ViewUp[1] = 0.0;
@@ -354,7 +353,6 @@ int main(int argc, char* argv[])
     subjects.push_back(
       Subject("iso-object", isoNormals, vtkHatchingStyle::ObjectSpace, 30.0, 20.0, 1.2));
     Subject aligned("iso-curvature", strokes, vtkHatchingStyle::CurvatureAligned, 30.0, 20.0, 1.2);
-    aligned.Angle = 45.0;
     subjects.push_back(aligned);
 
     Subject wave("field", field, vtkHatchingStyle::ObjectSpace, 30.0, 20.0, 1.2);
