@@ -170,6 +170,42 @@ int vtkHatchingAutomaticCoordinates::Eligibility(vtkPolyData* input, vtkHatching
 }
 
 //------------------------------------------------------------------------------
+bool vtkHatchingAutomaticCoordinates::RecordRender(vtkPolyData* input)
+{
+  const vtkMTimeType time = input->GetMTime();
+  const bool changed = input != this->SeenInput || time != this->SeenTime;
+  this->ChangeHistory = ((this->ChangeHistory << 1) | (changed ? 1u : 0u)) & 0xFu;
+  int changes = 0;
+  for (unsigned int bits = this->ChangeHistory; bits; bits >>= 1)
+  {
+    changes += static_cast<int>(bits & 1u);
+  }
+  this->SeenInput = input;
+  this->SeenTime = time;
+  return changes >= 2;
+}
+
+//------------------------------------------------------------------------------
+vtkPolyData* vtkHatchingAutomaticCoordinates::GetProjectedInput(
+  vtkPolyData* input, vtkHatchingStyle* style)
+{
+  this->Drawn = nullptr;
+  if (!input || !style)
+  {
+    this->Result = NotTriangles;
+    return nullptr;
+  }
+  const bool animated = this->RecordRender(input);
+  this->Result = !style->GetAutomaticCoordinates() ? Disabled
+    : animated                                     ? Animated
+    : input->GetNumberOfVerts() + input->GetNumberOfLines() + input->GetNumberOfStrips() > 0 ||
+      input->GetNumberOfPolys() == 0
+    ? NotTriangles
+    : ObjectSpaceAsked;
+  return this->Project(input);
+}
+
+//------------------------------------------------------------------------------
 vtkPolyData* vtkHatchingAutomaticCoordinates::GetDrawnInput(
   vtkPolyData* input, vtkHatchingStyle* style)
 {
@@ -181,17 +217,8 @@ vtkPolyData* vtkHatchingAutomaticCoordinates::GetDrawnInput(
   }
   // the history, whatever the answer, so that turning the setting on during an
   // animation does not compute at once
+  const bool animated = this->RecordRender(input);
   const vtkMTimeType time = input->GetMTime();
-  const bool changed = input != this->SeenInput || time != this->SeenTime;
-  this->ChangeHistory = ((this->ChangeHistory << 1) | (changed ? 1u : 0u)) & 0xFu;
-  int changes = 0;
-  for (unsigned int bits = this->ChangeHistory; bits; bits >>= 1)
-  {
-    changes += static_cast<int>(bits & 1u);
-  }
-  const bool animated = changes >= 2;
-  this->SeenInput = input;
-  this->SeenTime = time;
 
   this->Result = Eligibility(input, style);
   if (this->Result == Computed && animated)
@@ -272,8 +299,11 @@ vtkPolyData* vtkHatchingAutomaticCoordinates::Project(vtkPolyData* input)
   const vtkMTimeType time = input->GetMTime();
   if (!this->Projected || this->ProjectedInput != input || this->ProjectedTime != time)
   {
-    this->Output = nullptr; // the curvature coordinates are not drawn
-    this->OutputInput = nullptr;
+    if (this->Result != ObjectSpaceAsked)
+    {
+      this->Output = nullptr; // the curvature coordinates are not drawn
+      this->OutputInput = nullptr;
+    }
     vtkNew<vtkPolyData> source; // the input alone: the filter runs outside its pipeline
     source->ShallowCopy(input);
     vtkNew<vtkHatchingProjectedCoordinates> projection;

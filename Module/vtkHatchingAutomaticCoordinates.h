@@ -35,9 +35,10 @@
  * spacing around its singularities). Object space for a mesh that holds still (too large,
  * umbilic, failed, or of polygons other than triangles) is itself precomputed, once per
  * mesh: vtkHatchingProjectedCoordinates's triplanar coordinates per point, drawn at the
- * cost of mesh coordinates (IsProjected). The mapper's per-pixel triplanar placement is
- * left for what changes at every render, what AutomaticCoordinates off leaves alone, and
- * meshes with vertex, line or strip cells.
+ * cost of mesh coordinates (IsProjected). The same projection, under the same rule,
+ * draws the object space a style asks for (GetProjectedInput). The mapper's per-pixel
+ * triplanar placement is left for what changes at every render, what
+ * AutomaticCoordinates off leaves alone, and meshes with vertex, line or strip cells.
  *
  * The drawn mesh is the stroke-coordinate filter's output: the input's points (same ids)
  * followed by duplicates on the seams, all point arrays copied, the input's cells and
@@ -90,7 +91,9 @@ public:
     Failed = 5,
     /// the principal curvatures are nearly equal almost everywhere (a sphere, a plane):
     /// no lines of curvature to follow
-    Umbilic = 6
+    Umbilic = 6,
+    /// object space was asked for (GetProjectedInput): projected, nothing computed
+    ObjectSpaceAsked = 7
   };
 
   /// The share of points whose principal curvatures' absolute values must differ by more
@@ -104,6 +107,18 @@ public:
    * once per render: each call is a render of the input's history.
    */
   vtkPolyData* GetDrawnInput(vtkPolyData* input, vtkHatchingStyle* style);
+
+  /**
+   * The mesh to draw in place of `input` when the style asks for object space
+   * (vtkHatchingStyle::ObjectSpace): `input` with triplanar coordinates projected once
+   * per mesh (in GetCoordinates(), IsProjected() true), under the rule of GetDrawnInput's
+   * fallback, or null to place the strokes per pixel: AutomaticCoordinates off
+   * (Disabled), an animated input (Animated: the same history as GetDrawnInput, which
+   * this call extends by a render), an input with vertex, line or strip cells or without
+   * polygons (NotTriangles). No warning: the placement is the one asked for. Called once
+   * per render instead of GetDrawnInput.
+   */
+  vtkPolyData* GetProjectedInput(vtkPolyData* input, vtkHatchingStyle* style);
 
   /// The stroke coordinates of the mesh GetDrawnInput returned (2 components, model units).
   vtkDataArray* GetCoordinates();
@@ -136,11 +151,17 @@ protected:
   /// or Umbilic).
   int Compute(vtkPolyData* input, std::string& problem);
 
+  /// Extends the input's history by this render; whether the input is animated (it
+  /// changed at two or more of the last four renders, this one included).
+  bool RecordRender(vtkPolyData* input);
+
   /// Warns once per input object and reason.
   void Report(vtkPolyData* input);
 
   /// The projected mesh of `input` (kept until the input changes), or null where the
-  /// strokes are placed per pixel (Disabled, Animated, cells other than polygons).
+  /// strokes are placed per pixel (Disabled, Animated, cells other than polygons). The
+  /// curvature coordinates are freed unless object space was asked for (the style may
+  /// switch back to them).
   vtkPolyData* Project(vtkPolyData* input);
 
   vtkObject* Owner = nullptr;

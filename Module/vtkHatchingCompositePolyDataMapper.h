@@ -18,7 +18,9 @@
  * coordinates gets its own curvature-aligned stroke coordinates, computed once (a block
  * of triangles only, within the point limit, not animated), and the others object
  * space. The limit is per block: a dataset of many small blocks computes each of them
- * at its first render.
+ * at its first render. Object space (asked for, or for such a block) is projected once
+ * per block for a block of polygons that holds still, per pixel for the others (the
+ * same rule, block by block).
  *
  * Cost: one draw per block (no batching into one buffer as VTK's composite mappers do),
  * so meshes of thousands of tiny blocks draw slower than with VTK's mappers; blocks are

@@ -40,10 +40,17 @@ vtkPolyData* vtkHatchingPatternPlacement::GetDrawnInput(
   {
     this->DrawnChosen = true;
     vtkPolyData* drawn = nullptr;
-    if (input && hatched && requested == vtkHatchingStyle::TextureCoordinates &&
-      !HasTCoords(input) && input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0)
+    if (input && hatched && input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0)
     {
-      drawn = this->Automatic->GetDrawnInput(input, style);
+      if (requested == vtkHatchingStyle::TextureCoordinates && !HasTCoords(input))
+      {
+        drawn = this->Automatic->GetDrawnInput(input, style);
+      }
+      else if (requested == vtkHatchingStyle::ObjectSpace)
+      {
+        // the triplanar placement projected once per mesh, under the same rule
+        drawn = this->Automatic->GetProjectedInput(input, style);
+      }
     }
     // assigned once: releasing the mesh and taking it again would run VTK's garbage
     // collector, which allocates, at every frame
@@ -63,6 +70,11 @@ int vtkHatchingPatternPlacement::ResolveCoordinates(
   vtkPolyData* current, vtkHatchingStyle* style, int requested, vtkHatchingPointAttributes* points)
 {
   this->Coordinates = requested;
+  if (this->Coordinates == vtkHatchingStyle::ObjectSpace && this->IsDrawnInput(current))
+  {
+    // object space projected once per mesh: drawn as stroke coordinates
+    this->Coordinates = vtkHatchingStyle::CurvatureAligned;
+  }
   if (this->Coordinates == vtkHatchingStyle::TextureCoordinates && !HasTCoords(current))
   {
     // the automatic stroke coordinates, else object space (warned)

@@ -55,12 +55,15 @@ public:
    * `hatched` (hatching on and not a hardware selection, whose picture is ids), the
    * `requested` coordinate mode is TextureCoordinates, and the input has surface cells
    * but no usable texture coordinates (and the automatic coordinates' rule allows it);
-   * later calls of the render give the same mesh.
+   * or, the draw `hatched` and `requested` ObjectSpace, the input with its triplanar
+   * coordinates projected once per mesh under the same rule (a mesh of polygons that
+   * holds still, AutomaticCoordinates on); later calls of the render give the same mesh.
    */
   vtkPolyData* GetDrawnInput(
     vtkPolyData* input, vtkHatchingStyle* style, int requested, bool hatched);
 
-  /// Whether `current` is the mesh with automatic coordinates this render draws.
+  /// Whether `current` is the mesh with automatic (curvature-aligned or projected)
+  /// coordinates this render draws.
   bool IsDrawnInput(const vtkPolyData* current) const;
 
   /// Whether `input` has texture coordinates the pattern can be placed by (2 or 3
@@ -69,10 +72,10 @@ public:
 
   /**
    * Decide the coordinate mode of a draw of `current` (the mesh drawn) and keep it for
-   * GetCoordinates(): `requested`; CurvatureAligned for texture coordinates on the mesh
-   * with automatic coordinates (curvature-aligned or projected: both drawn as stroke
-   * coordinates); ObjectSpace where the coordinates asked for are missing (warned once,
-   * by the automatic coordinates or by `points`).
+   * GetCoordinates(): `requested`; CurvatureAligned for texture coordinates or object
+   * space on the mesh with automatic coordinates (curvature-aligned or projected: both
+   * drawn as stroke coordinates); ObjectSpace where the coordinates asked for are
+   * missing (warned once, by the automatic coordinates or by `points`).
    */
   int ResolveCoordinates(vtkPolyData* current, vtkHatchingStyle* style, int requested,
     vtkHatchingPointAttributes* points);

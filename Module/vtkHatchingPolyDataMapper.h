@@ -35,7 +35,9 @@
  * sets a direction (not a sphere or a plane). Otherwise, or when the computation fails, the strokes
  * are placed in object space (triplanar), with one warning per mesh and reason: they stay on the
  * surface, with an even density, and need no preprocessing. GetUsedCoordinateMode tells what the
- * last draw used. Hardware selection draws the input itself (its point ids).
+ * last draw used. Object space, asked for or as the fallback, is projected once per mesh for
+ * a mesh of polygons that holds still (GetUsedProjectedCoordinates), per pixel otherwise or
+ * with AutomaticCoordinates off. Hardware selection draws the input itself (its point ids).
  *
  * @code
  * vtkNew<vtkHatchingPolyDataMapper> mapper;
@@ -179,14 +181,17 @@ public:
    * The coordinate mode the last draw used (a vtkHatchingStyle::CoordinateModeType):
    * the requested one, CurvatureAligned for a mesh without texture coordinates drawn
    * with automatic coordinates, or ObjectSpace where the coordinates asked for are
-   * missing.
+   * missing. ObjectSpace whether projected once per mesh or per pixel
+   * (GetUsedProjectedCoordinates tells which).
    */
   int GetUsedCoordinateMode();
 
   /**
    * Whether the last draw's object-space (triplanar) placement came from coordinates
-   * projected once per mesh (a mesh without texture coordinates that holds still, with
-   * vtkHatchingStyle::AutomaticCoordinates on) rather than chosen per pixel.
+   * projected once per mesh (a mesh of polygons that holds still, with
+   * vtkHatchingStyle::AutomaticCoordinates on: ObjectSpace asked for, or the fallback of
+   * a mesh without texture coordinates) rather than chosen per pixel.
+   * GetUsedCoordinateMode says ObjectSpace for both.
    */
   bool GetUsedProjectedCoordinates();
 

@@ -90,8 +90,13 @@ public:
     /// Fixed to the paper, in pixels: strokes do not follow the surface.
     ScreenSpace = 1,
     /// Triplanar: axis-aligned projections of the model coordinates, the one the normal
-    /// faces most (without scale coherence, two blended in narrow bands where they trade
-    /// places). Needs no texture coordinates; strokes stay on the surface.
+    /// faces most. Needs no texture coordinates; strokes stay on the surface. A mesh of
+    /// polygons that holds still (the rule of AutomaticCoordinates: no vertex, line or
+    /// strip cells, not changed at two or more of the last four renders) is projected
+    /// once per mesh, each polygon along the axis its normal faces most, and drawn at the
+    /// cost of mesh coordinates; otherwise, and with AutomaticCoordinates off, the
+    /// projection is chosen per pixel (without scale coherence, two blended in narrow
+    /// bands where they trade places). Both are continuous across pieces and ranks.
     ObjectSpace = 2,
     /// Strokes along the principal curvature directions: the point array
     /// CurvatureCoordinatesArrayName (made by vtkCurvatureStrokeCoordinates), in model
@@ -181,8 +186,13 @@ public:
    * object and reason. Object space for a mesh of polygons that holds still is itself
    * projected once per mesh (each polygon along the axis its normal faces most, the
    * points on the seams duplicated) and drawn as stroke coordinates, at the cost of mesh
-   * coordinates; an animated mesh is placed per pixel. Off: object space (triplanar)
-   * per pixel, as before, with a warning.
+   * coordinates; an animated mesh is placed per pixel. The ObjectSpace mode asked for
+   * follows the same rule, whatever the mesh's texture coordinates: a mesh of polygons
+   * (no vertex, line or strip cells) that is not animated is projected once per mesh, an
+   * animated one, or one with vertex, line or strip cells, is placed per pixel, without
+   * a warning. Off: no coordinates computed or projected; TextureCoordinates on a mesh
+   * without them and ObjectSpace place the strokes in object space (triplanar) per
+   * pixel, the former with a warning: the switch for exactly the per-pixel placement.
    * vtkHatchingCompositePolyDataMapper applies the rule to each block.
    */
   vtkSetMacro(AutomaticCoordinates, bool);

@@ -219,7 +219,8 @@ struct Options
   std::vector<Size> Sizes{ { 1280, 720 }, { 1920, 1080 }, { 3840, 2160 } };
   std::vector<std::string> Modes{ "stock-b", "halftone-tcoord", "halftone-screen",
     "strokemap-tcoord", "strokemap-screen", "halftone-object", "strokemap-object",
-    "halftone-curvature", "strokemap-curvature", "strokemap-default" };
+    "halftone-object-perpixel", "strokemap-object-perpixel", "halftone-curvature",
+    "strokemap-curvature", "strokemap-default" };
   int Rounds = 8;
   int Frames = 10;
   int MinRounds = 3;
@@ -250,7 +251,10 @@ void Usage(const char* program)
     << "                       (hatching mapper, SetHatching(false)) halftone-tcoord\n"
     << "                       halftone-screen strokemap-tcoord strokemap-screen\n"
     << "                       halftone-object strokemap-object (triplanar, when the\n"
-    << "                       style has vtkHatchingStyle::ObjectSpace)\n"
+    << "                       style has vtkHatchingStyle::ObjectSpace: projected once\n"
+    << "                       per mesh on a static scene)\n"
+    << "                       halftone-object-perpixel strokemap-object-perpixel\n"
+    << "                       (triplanar chosen per pixel: AutomaticCoordinates off)\n"
     << "                       halftone-curvature strokemap-curvature (stroke\n"
     << "                       coordinates from vtkCurvatureStrokeCoordinates)\n"
     << "                       strokemap-default halftone-default (the scene without\n"
@@ -870,6 +874,11 @@ bool MakeMode(const std::string& fullName, vtkPolyData* data, Mode& mode)
         std::cerr << "mode " << name << ": this vtkHatchingStyle has no object space" << std::endl;
         return false;
       }
+      if (name.find("-perpixel") != std::string::npos)
+      {
+        // nothing projected once per mesh: the projection chosen per pixel
+        style->SetAutomaticCoordinates(false);
+      }
     }
     const bool automatic = name.find("-default") != std::string::npos;
     if (automatic)
@@ -1143,9 +1152,11 @@ void RunCase(Stage& stage, const std::string& sceneName, vtkIdType triangles,
     mode.BuildsUnchanged = mode.UploadsUnchanged = -1;
     stage.Actor->SetMapper(mode.Mapper);
     mode.FirstFrameMs = stage.Frame();
-    if (mode.Hatching && mode.Input)
+    if (mode.Hatching &&
+      (mode.Input || mode.Hatching->GetStyle()->GetCoordinateMode() == ObjectSpaceMode))
     {
-      // what the default style made of the scene without texture coordinates
+      // what the default style made of the scene without texture coordinates, or how
+      // object space was placed
       const int used = mode.Hatching->GetUsedCoordinateMode();
       std::cout << "mode " << mode.Name << ": "
                 << (used == vtkHatchingStyle::CurvatureAligned ? "automatic curvature-aligned"

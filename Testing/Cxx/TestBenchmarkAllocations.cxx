@@ -4,7 +4,8 @@
 // is replaced in this test's own executable) over blocks of unchanged frames, for
 // stock, stock drawing with a texture (VTK 9.1's texture activation allocates a map
 // node per frame, which every texture pays), and hatching configurations: the
-// computed line screen must allocate what stock does, textured patterns what stock
+// computed line screen (on texture coordinates, in object space placed per pixel, and
+// with scale coherence) must allocate what stock does, textured patterns what stock
 // with a texture does; so must the default style on an ellipsoid without texture
 // coordinates, drawn with its automatic curvature-aligned coordinates (computed once,
 // before the counted frames).
@@ -153,8 +154,12 @@ int TestBenchmarkAllocations(int, char*[])
         s->SetScreenToLine();
         s->SetCoordinateModeToTextureCoordinates();
       } },
-    { "halftone line screen, triplanar", false,
-      [](vtkHatchingStyle* s) { s->SetCoordinateModeToObjectSpace(); } },
+    { "halftone line screen, triplanar per pixel", false,
+      [](vtkHatchingStyle* s)
+      {
+        s->SetCoordinateModeToObjectSpace();
+        s->AutomaticCoordinatesOff(); // chosen per pixel, not projected once per mesh
+      } },
     { "halftone line screen, scale coherence", false,
       [](vtkHatchingStyle* s)
       {

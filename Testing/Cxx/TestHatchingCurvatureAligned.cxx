@@ -11,11 +11,12 @@
 //    family of strokes along the meridians, the other along the parallels; and the
 //    PBR and geometry-shader (edges) paths hatch in this mode too.
 // 3. fallback: without the coordinate array the mapper warns, naming the filter to
-//    run, and draws exactly what object space (triplanar) draws. The default mode
+//    run, and draws exactly what object space (triplanar) placed per pixel draws (the
+//    object space asked for with AutomaticCoordinates off). The default mode
 //    (texture coordinates) on a mesh that has none draws the mapper's automatic
 //    curvature-aligned coordinates (GetUsedCoordinateMode), without a warning, a
 //    picture with ink that differs from object space's; with AutomaticCoordinates off
-//    it warns and draws exactly what object space draws.
+//    it warns and draws exactly what object space per pixel draws.
 #include "vtkCurvatureStrokeCoordinates.h"
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
@@ -161,8 +162,10 @@ int TestHatchingCurvatureAligned(int argc, char* argv[])
       "no coordinate array: warning naming the filter to run");
     auto fallback = vtkHatchingTest::Capture(scene.Window);
     style->SetCoordinateModeToObjectSpace();
+    style->AutomaticCoordinatesOff(); // object space per pixel, not projected once
     scene.Window->Render();
     auto triplanar = vtkHatchingTest::Capture(scene.Window);
+    style->AutomaticCoordinatesOn();
     ok &= Check(vtkHatchingTest::DifferingBytes(fallback, triplanar) == 0 &&
         vtkHatchingTest::MeanInk(fallback, 110, 190, 40, 260) > 0.3,
       "no coordinate array: drawn exactly as object space, not blank");
@@ -173,7 +176,6 @@ int TestHatchingCurvatureAligned(int argc, char* argv[])
     style->SetCoordinateModeToTextureCoordinates();
     scene.Mapper->SetInputData(nullptr);
     scene.Mapper->SetInputData(cylinder);
-    cylinder->Modified(); // a new input time: the mapper checks it again
     scene.Window->Render();
     ok &= Check(scene.Mapper->GetUsedCoordinateMode() == vtkHatchingStyle::CurvatureAligned &&
         !warnings->GetWarning(),
