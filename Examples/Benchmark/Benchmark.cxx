@@ -799,6 +799,27 @@ struct Mode
   int UnchangedFrames = 0;
 };
 
+//------------------------------------------------------------------------------
+// After a mode's first frame: what the default style made of the scene without texture
+// coordinates, or how object space was placed (projected once per mesh or per pixel).
+void SayPlacement(const Mode& mode)
+{
+  if (!mode.Hatching ||
+    (!mode.Input && mode.Hatching->GetStyle()->GetCoordinateMode() != ObjectSpaceMode))
+  {
+    return;
+  }
+  const int used = mode.Hatching->GetUsedCoordinateMode();
+  std::cout << "mode " << mode.Name << ": "
+            << (used == vtkHatchingStyle::CurvatureAligned        ? "automatic curvature-aligned"
+                   : mode.Hatching->GetUsedProjectedCoordinates() ? "projected object-space"
+                                                                  : "per-pixel object-space")
+            << " coordinates (" << mode.Hatching->GetAutomaticCoordinatesComputeCount()
+            << " computed, "
+            << static_cast<long>(1000.0 * mode.Hatching->GetAutomaticCoordinatesSeconds())
+            << " ms of processor time)" << std::endl;
+}
+
 bool MakeMode(const std::string& fullName, vtkPolyData* data, Mode& mode)
 {
   mode.Name = fullName;
@@ -1093,6 +1114,7 @@ int Snapshots(const Options& options)
       stage.Actor->SetMapper(mode.Mapper);
       stage.FrameScene();
       stage.Window->Render();
+      SayPlacement(mode);
       vtkNew<vtkWindowToImageFilter> grab;
       grab->SetInput(stage.Window);
       grab->SetInputBufferTypeToRGB();
@@ -1152,21 +1174,7 @@ void RunCase(Stage& stage, const std::string& sceneName, vtkIdType triangles,
     mode.BuildsUnchanged = mode.UploadsUnchanged = -1;
     stage.Actor->SetMapper(mode.Mapper);
     mode.FirstFrameMs = stage.Frame();
-    if (mode.Hatching &&
-      (mode.Input || mode.Hatching->GetStyle()->GetCoordinateMode() == ObjectSpaceMode))
-    {
-      // what the default style made of the scene without texture coordinates, or how
-      // object space was placed
-      const int used = mode.Hatching->GetUsedCoordinateMode();
-      std::cout << "mode " << mode.Name << ": "
-                << (used == vtkHatchingStyle::CurvatureAligned ? "automatic curvature-aligned"
-                       : mode.Hatching->GetUsedProjectedCoordinates() ? "projected object-space"
-                                                                      : "per-pixel object-space")
-                << " coordinates (" << mode.Hatching->GetAutomaticCoordinatesComputeCount()
-                << " computed, "
-                << static_cast<long>(1000.0 * mode.Hatching->GetAutomaticCoordinatesSeconds())
-                << " ms of processor time)" << std::endl;
-    }
+    SayPlacement(mode);
   }
   // warm-up: a second frame of each
   double roundMs = 0.0;
