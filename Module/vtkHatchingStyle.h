@@ -96,7 +96,10 @@ public:
     /// once per mesh, each polygon along the axis its normal faces most, and drawn at the
     /// cost of mesh coordinates; otherwise, and with AutomaticCoordinates off, the
     /// projection is chosen per pixel (without scale coherence, two blended in narrow
-    /// bands where they trade places). Both are continuous across pieces and ranks.
+    /// bands where they trade places). Both place the strokes alike on every piece of a
+    /// distributed mesh (the projection is per polygon); projected, the octave level is
+    /// taken at the vertices, from the triangles of their own piece, so on a piece's
+    /// border it may differ a little from the whole mesh's.
     ObjectSpace = 2,
     /// Strokes along the principal curvature directions: the point array
     /// CurvatureCoordinatesArrayName (made by vtkCurvatureStrokeCoordinates), in model
