@@ -63,24 +63,27 @@ noperspective in vec2 hatchOctaveRatesVSOutput;
 // view, so these still only blend octaves; it steps on fixed lines of the surface (where
 // the interpolated ratio crosses a half octave), where the finer side holds every stroke
 // of the coarser one (integer multiples of a tile tile the same).
-float hatchOctaveRateOf(vec2 dx, vec2 dy, out vec2 extra)
+// Returned as its inverse, from the squared lengths by inversesqrt: no square root per
+// axis and no division per pixel (each costs llvmpipe more time than its count).
+float hatchOctaveInverseRateOf(vec2 dx, vec2 dy, out vec2 extra)
 {
   extra = vec2(0.0);
 #if defined(HATCH_LINE_SCREEN)
-  return length(vec2(dx.y, dy.y));
+  return inversesqrt(max(dx.y * dx.y + dy.y * dy.y, 1e-24));
 #else
 #if defined(HATCH_OCTAVE_AXES)
   // the axis whose coordinate changes more slowly along the surface gets the rounded
   // log2 of the ratio as extra octaves (the other none)
   float axes = hatchOctaveAxesVSOutput;
   extra = clamp(floor(vec2(axes, -axes) + 0.5), 0.0, HATCH_OCTAVE_MAX_EXTRA);
-  // the screen frequencies of both axes, extra octaves included (2^n of an integer n in
-  // [0, 6] by a shift: exp2 is a polynomial on llvmpipe): the octave follows the higher
-  vec2 rates = sqrt(dx * dx + dy * dy) * vec2(ivec2(1) << ivec2(extra));
+  // the screen frequencies of both axes squared, extra octaves included (4^n of an
+  // integer n in [0, 6] by a shift: exp2 is a polynomial on llvmpipe): the octave
+  // follows the higher
+  vec2 squared = (dx * dx + dy * dy) * vec2(ivec2(1) << ivec2(2.0 * extra));
 #else
-  vec2 rates = sqrt(dx * dx + dy * dy);
+  vec2 squared = dx * dx + dy * dy;
 #endif
-  return max(rates.x, rates.y);
+  return inversesqrt(max(max(squared.x, squared.y), 1e-24));
 #endif
 }
 
@@ -108,24 +111,11 @@ vec4 hatchOctaveSplit(float q, vec2 extra)
 #endif
 }
 
-// The octave (hatchOctaveSplit) at screen frequency `rate` (hatchOctaveRateOf).
-vec4 hatchOctaveLevel(float rate, vec2 extra)
-{
-#if !defined(HATCH_OCTAVE_FIXED)
-  // (a huge or zero rate gives an octave far off, never a non-finite one: the rate is
-  // at least 1e-12 and hatchOctaveRate about 1/256, and a ratio that underflows to 0 has
-  // 2^k = 0, drawn as the pattern's flat value)
-  return hatchOctaveSplit(hatchOctaveRate / max(rate, 1e-12), extra);
-#else
-  return hatchOctaveSplit(1.0, extra); // a lightmap without scale coherence: own size
-#endif
-}
-
 #if defined(HATCH_OCTAVE_VERTEX_LEVEL)
 // The octave from the vertices' frequencies of st.x and st.y (hatchOctaveRatesOf,
 // interpolated over the triangle): the line screen goes by st.y's, a 2D pattern by the
 // finer of the two (the larger), the extra octaves of an axis multiplying its frequency
-// as in hatchOctaveRateOf. The pattern's scale is gl_FragCoord.w^2 over it.
+// as in hatchOctaveInverseRateOf. The pattern's scale is gl_FragCoord.w^2 over it.
 vec4 hatchOctaveOfVertices()
 {
   vec2 rates = hatchOctaveRatesVSOutput;
@@ -149,8 +139,15 @@ vec4 hatchOctaveOfVertices()
 vec4 hatchOctaveOf(vec2 dx, vec2 dy)
 {
   vec2 extra;
-  float rate = hatchOctaveRateOf(dx, dy, extra);
-  return hatchOctaveLevel(rate, extra);
+  float inverseRate = hatchOctaveInverseRateOf(dx, dy, extra);
+#if !defined(HATCH_OCTAVE_FIXED)
+  // (a huge or zero rate gives an octave far off, never a non-finite one: the squared
+  // rate is at least 1e-24 and hatchOctaveRate about 1/256, and a ratio that underflows
+  // to 0 has 2^k = 0, drawn as the pattern's flat value)
+  return hatchOctaveSplit(hatchOctaveRate * inverseRate, extra);
+#else
+  return hatchOctaveSplit(1.0, extra); // a lightmap without scale coherence: own size
+#endif
 }
 
 // g of the union at coverage c and blend f (bilinear in the table)
@@ -283,29 +280,35 @@ float hatchOctavePaperAtValid(vec2 st, vec4 o, float c, vec2 valid)
   // triangle wave at twice the frequency is a function of octave k's,
   // |2 fract(2 x + 1/2) - 1| = 1 - |1 - 2 |2 fract(x + 1/2) - 1||
   float tk = abs(2.0 * fract(s * st.y + 0.5) - 1.0);
-  float tk1 = 1.0 - abs(1.0 - 2.0 * tk);
   // ink where octave k is below g c (g = 1 - f/2, its share) or octave k + 1 below f c:
   // where their union value min(tk / g, tk1 / f), uniform as tk is (the union inks
   // exactly c), is below c. Thresholded in the units of the octave that sets that value
   // here (compared without dividing): its own triangle wave at its own coverage, so the
   // ramp is that octave's, a pixel wide (in the union value's units the fading-in
-  // octave's ramp would be 1 / f times wider)
-  float g = 1.0 - f * (1.0 - hatchOctaveShare);
-  bool next = tk1 * g < tk * f;
-  float T = next ? tk1 : tk;
-  float a = c * (next ? f : g);
+  // octave's ramp would be 1 / f times wider). With octave k's share 1/2 octave k + 1
+  // sets it where tk1 g < tk f, which is where tk > g (for tk <= 1/2 never, as
+  // tk1 = 2 tk; above, tk1 = 2 - 2 tk): one comparison, no products
+  float g = 1.0 - 0.5 * f;
+  bool next = tk > g;
 #if defined(HATCH_THRESHOLD_ANTIALIASED) && !defined(HATCH_OCTAVE_FIXED)
   // the octave's change across a pixel, known: its triangle wave changes by 2 per period,
   // 2^k periods per unit of st.y, which changes by hatchOctaveRate 2^-L per pixel, so
   // 2 hatchOctaveRate 2^-f (2^-f is 1 / (1 + f) for the float-bits logarithm), twice
   // that for octave k + 1; no derivatives, and none across projections. The ramp takes
-  // its inverse (twin vtkHatching::LineOctaveInverseSlope)
-  float iw = (1.0 + f) * hatchOctaveHalfTileVSOutput * (next ? 0.5 : 1.0);
+  // its inverse (twin vtkHatching::LineOctaveInverseSlope). Octave k + 1 is taken at half
+  // its units (wave 1 - tk, coverage c f / 2), where its ramp's inverse width is octave
+  // k's: the same ramp, fewer operations on each pixel's dependency chain
+  float T = next ? 1.0 - tk : tk;
+  float a = c * (next ? 0.5 * f : g);
+  float iw = (1.0 + f) * hatchOctaveHalfTileVSOutput;
 #if defined(HATCH_LIGHTMAP)
   iw *= exp2(-hatchDetailShift); // coarser lines: the level moved by the shift
 #endif
   return hatchOctaveRampInverseWidth(T, a, iw) * hatchOctaveBlack(c);
 #else
+  float tk1 = 1.0 - abs(1.0 - 2.0 * tk);
+  float T = next ? tk1 : tk;
+  float a = c * (next ? f : g);
 #if defined(HATCH_OCTAVE_FIXED)
   float w = hatchOctaveSlope(T, valid);
 #else
