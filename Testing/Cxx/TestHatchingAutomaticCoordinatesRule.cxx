@@ -8,6 +8,8 @@
 // chosen per pixel otherwise:
 // - a triangulated cylinder (48 sides, no caps, texture coordinates removed): drawn
 //   curvature-aligned, computed once, without a warning; a second frame computes nothing;
+//   object space asked for then draws projected, without a warning, and the default
+//   mode after it curvature-aligned again without computing;
 // - the same cylinder with its quads: object space, projected, nothing computed, a
 //   warning naming the cells other than triangles;
 // - the cylinder with AutomaticCoordinatesMaximumPoints below its point count: object
@@ -125,6 +127,18 @@ int TestHatchingAutomaticCoordinatesRule(int, char*[])
       b.Mode == Curvature && b.Computed == 1, "a second frame computes nothing" + Describe(b));
     ok &= Check(!observer->GetWarning() && !observer->GetError(),
       "no warning: '" + observer->GetWarningMessage() + observer->GetErrorMessage() + "'");
+    // object space asked for in between: projected, and the curvature coordinates kept
+    s.Mapper->GetStyle()->SetCoordinateModeToObjectSpace();
+    const Draw object = Render(s);
+    s.Mapper->GetStyle()->SetCoordinateModeToTextureCoordinates();
+    const Draw back = Render(s);
+    ok &= Check(object.Mode == Object && object.Projected && object.Computed == 1 &&
+        back.Mode == Curvature && back.Computed == 1,
+      "object space asked for in between is projected, and the curvature coordinates are "
+      "not computed again" +
+        Describe(object) + Describe(back));
+    ok &= Check(!observer->GetWarning(),
+      "object space asked for: no warning '" + observer->GetWarningMessage() + "'");
   }
   // quads
   {
