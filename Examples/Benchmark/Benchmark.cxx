@@ -219,7 +219,8 @@ struct Options
   std::vector<Size> Sizes{ { 1280, 720 }, { 1920, 1080 }, { 3840, 2160 } };
   std::vector<std::string> Modes{ "stock-b", "halftone-tcoord", "halftone-screen",
     "strokemap-tcoord", "strokemap-screen", "halftone-object", "strokemap-object",
-    "halftone-curvature", "strokemap-curvature", "strokemap-default" };
+    "halftone-object-perpixel", "strokemap-object-perpixel", "halftone-curvature",
+    "strokemap-curvature", "strokemap-default" };
   int Rounds = 8;
   int Frames = 10;
   int MinRounds = 3;
@@ -250,7 +251,10 @@ void Usage(const char* program)
     << "                       (hatching mapper, SetHatching(false)) halftone-tcoord\n"
     << "                       halftone-screen strokemap-tcoord strokemap-screen\n"
     << "                       halftone-object strokemap-object (triplanar, when the\n"
-    << "                       style has vtkHatchingStyle::ObjectSpace)\n"
+    << "                       style has vtkHatchingStyle::ObjectSpace: projected once\n"
+    << "                       per mesh on a static scene)\n"
+    << "                       halftone-object-perpixel strokemap-object-perpixel\n"
+    << "                       (triplanar chosen per pixel: AutomaticCoordinates off)\n"
     << "                       halftone-curvature strokemap-curvature (stroke\n"
     << "                       coordinates from vtkCurvatureStrokeCoordinates)\n"
     << "                       strokemap-default halftone-default (the scene without\n"
@@ -795,6 +799,27 @@ struct Mode
   int UnchangedFrames = 0;
 };
 
+//------------------------------------------------------------------------------
+// After a mode's first frame: what the default style made of the scene without texture
+// coordinates, or how object space was placed (projected once per mesh or per pixel).
+void SayPlacement(const Mode& mode)
+{
+  if (!mode.Hatching ||
+    (!mode.Input && mode.Hatching->GetStyle()->GetCoordinateMode() != ObjectSpaceMode))
+  {
+    return;
+  }
+  const int used = mode.Hatching->GetUsedCoordinateMode();
+  std::cout << "mode " << mode.Name << ": "
+            << (used == vtkHatchingStyle::CurvatureAligned        ? "automatic curvature-aligned"
+                   : mode.Hatching->GetUsedProjectedCoordinates() ? "projected object-space"
+                                                                  : "per-pixel object-space")
+            << " coordinates (" << mode.Hatching->GetAutomaticCoordinatesComputeCount()
+            << " computed, "
+            << static_cast<long>(1000.0 * mode.Hatching->GetAutomaticCoordinatesSeconds())
+            << " ms of processor time)" << std::endl;
+}
+
 bool MakeMode(const std::string& fullName, vtkPolyData* data, Mode& mode)
 {
   mode.Name = fullName;
@@ -869,6 +894,11 @@ bool MakeMode(const std::string& fullName, vtkPolyData* data, Mode& mode)
       {
         std::cerr << "mode " << name << ": this vtkHatchingStyle has no object space" << std::endl;
         return false;
+      }
+      if (name.find("-perpixel") != std::string::npos)
+      {
+        // nothing projected once per mesh: the projection chosen per pixel
+        style->SetAutomaticCoordinates(false);
       }
     }
     const bool automatic = name.find("-default") != std::string::npos;
@@ -1084,6 +1114,7 @@ int Snapshots(const Options& options)
       stage.Actor->SetMapper(mode.Mapper);
       stage.FrameScene();
       stage.Window->Render();
+      SayPlacement(mode);
       vtkNew<vtkWindowToImageFilter> grab;
       grab->SetInput(stage.Window);
       grab->SetInputBufferTypeToRGB();
@@ -1143,19 +1174,7 @@ void RunCase(Stage& stage, const std::string& sceneName, vtkIdType triangles,
     mode.BuildsUnchanged = mode.UploadsUnchanged = -1;
     stage.Actor->SetMapper(mode.Mapper);
     mode.FirstFrameMs = stage.Frame();
-    if (mode.Hatching && mode.Input)
-    {
-      // what the default style made of the scene without texture coordinates
-      const int used = mode.Hatching->GetUsedCoordinateMode();
-      std::cout << "mode " << mode.Name << ": "
-                << (used == vtkHatchingStyle::CurvatureAligned ? "automatic curvature-aligned"
-                       : mode.Hatching->GetUsedProjectedCoordinates() ? "projected object-space"
-                                                                      : "per-pixel object-space")
-                << " coordinates (" << mode.Hatching->GetAutomaticCoordinatesComputeCount()
-                << " computed, "
-                << static_cast<long>(1000.0 * mode.Hatching->GetAutomaticCoordinatesSeconds())
-                << " ms of processor time)" << std::endl;
-    }
+    SayPlacement(mode);
   }
   // warm-up: a second frame of each
   double roundMs = 0.0;
