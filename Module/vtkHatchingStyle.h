@@ -380,7 +380,10 @@ public:
    * built-in cross-hatching is drawn: computed per pixel where scale coherence is on
    * (strokes in two directions, nested across octaves, no texture: on a software
    * rasterizer a texture fetch costs more than the rest of the pattern), and sampled
-   * from a default vtkStrokeMapSource otherwise (and for regions).
+   * from a default vtkStrokeMapSource otherwise (and for regions). Its directions lie
+   * at +-45 degrees to the pattern's axes, but on curvature coordinates (given or
+   * automatic, not projected object space), where the first runs along the field (u)
+   * and the second across it, each at the octave of the coordinate its rows cross.
    */
   void SetStrokeMapData(vtkImageData* image);
   void SetStrokeMapConnection(vtkAlgorithmOutput* output);
