@@ -8,10 +8,10 @@
 // - the global line field (the default GlobalSmoothing), at the gallery's smoothing
 //   length of 10 mm;
 // each followed by vtkCurvatureStrokeCoordinates at the gallery's period (the line
-// screen's tile at Angle 0, vtkCurvatureStrokeCoordinates' default whole periods).
+// screen's tile at Angle 45, vtkCurvatureStrokeCoordinates' default whole periods).
 // Both are drawn in CurvatureAligned mode with the same view (the gallery's: from the
 // left, superior up, zoom 1.45, 600x600) and the same style: the halftone line screen
-// at the gallery's Angle 0, StrokeScale 1, in two lightings, unlit at a uniform grey
+// at the gallery's Angle 45, StrokeScale 1, in two lightings, unlit at a uniform grey
 // of 0.5 (the strokes alone, every line equally wide) and lit as the gallery is (a key
 // light from the upper left, specular 0.3). The stroke map is not measured: its two
 // crossing layers have two orientations by design.
@@ -105,7 +105,7 @@ struct Coherence
   double Mean = 0.0;
 };
 
-/// Draws `field` as the gallery does (line screen, Angle 0), unlit grey or lit, and
+/// Draws `field` as the gallery does (line screen, Angle 45), unlit grey or lit, and
 /// measures the mean coherence of the picture.
 Coherence Draw(const Field& field, bool lit, int argc, char* argv[])
 {
@@ -115,6 +115,7 @@ Coherence Draw(const Field& field, bool lit, int argc, char* argv[])
   scene.Mapper->SetInputConnection(field.Strokes->GetOutputPort());
   style->SetModeToHalftone();
   style->SetScreenToLine();
+  style->SetAngle(45.0);
   if (lit)
   {
     scene.Actor->GetProperty()->SetSpecular(0.3);
@@ -189,9 +190,9 @@ int TestCurvatureStrokeCoordinatesBrainPicture(int argc, char* argv[])
   bool ok = true;
   auto surface = vtkHatchingTest::MakeBrainSurface(volume.GetPointer(), 2);
   // the gallery's period: the line screen's tile (8 units of the mapper's default
-  // ObjectUnit, 1/512 of the bounds' diagonal), whole tiles at Angle 0
+  // ObjectUnit, 1/512 of the bounds' diagonal) times sqrt 2, whole tiles at Angle 45
   const double diagonal = surface->GetLength();
-  const double period = 8.0 * diagonal / 512.0;
+  const double period = std::sqrt(2.0) * 8.0 * diagonal / 512.0;
   const Field earlier = MakeField(surface, true, period);
   const Field global = MakeField(surface, false, period);
 

@@ -71,7 +71,9 @@ struct Subject
   double Azimuth;
   double Elevation;
   double Zoom;
-  double Angle = 0.0;       // of the pattern (on curvature coordinates 0 follows u and v)
+  // of the halftone screen (45 on the brain's field: its lines read the folds best);
+  // the stroke map is drawn at 0, which on curvature coordinates follows u and v
+  double HalftoneAngle = 0.0;
   double StrokeScale = 1.0; // of the pattern
   // tone from data, with a legend
   std::string ToneArray;
@@ -85,9 +87,10 @@ struct Subject
 
 /**
  * The period vtkCurvatureStrokeCoordinates makes its seams' jumps whole multiples of,
- * for the line screen drawn at the pattern Angle 0 (as the curvature-aligned subjects
- * are): the screen's tile, 8 units of the mapper's default ObjectUnit (1/512 of the
- * bounds' diagonal) at StrokeScale 1.
+ * for the line screen drawn at the pattern Angle 45 (as the curvature-aligned subjects'
+ * halftones are): the screen's tile (8 units of the mapper's default ObjectUnit, 1/512 of
+ * the bounds' diagonal, at StrokeScale 1) times sqrt(2), whose multiples along u and v
+ * are whole tiles of the rotated screen.
  */
 double SeamPeriod(vtkAlgorithm* surface)
 {
@@ -97,7 +100,7 @@ double SeamPeriod(vtkAlgorithm* surface)
   const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
     (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
     (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
-  return 8.0 * diagonal / 512.0;
+  return std::sqrt(2.0) * 8.0 * diagonal / 512.0;
 }
 
 void Render(const Subject& subject, bool strokeMap, const std::string& folder)
@@ -106,7 +109,7 @@ void Render(const Subject& subject, bool strokeMap, const std::string& folder)
   mapper->SetInputConnection(subject.Source->GetOutputPort());
   mapper->ScalarVisibilityOff(); // ink from the light (and the tone array), not colours
   mapper->GetStyle()->SetCoordinateMode(subject.Coordinates);
-  mapper->GetStyle()->SetAngle(subject.Angle);
+  mapper->GetStyle()->SetAngle(strokeMap ? 0.0 : subject.HalftoneAngle);
   mapper->GetStyle()->SetStrokeScale(subject.StrokeScale);
   if (!subject.ToneArray.empty())
   {
@@ -301,6 +304,7 @@ int main(int argc, char* argv[])
       strokes->Update();
       Subject brain(earlier ? "brain-local" : "brain", strokes, vtkHatchingStyle::CurvatureAligned,
         0.0, 0.0, 1.45);
+      brain.HalftoneAngle = 45.0;
       brain.StrokeScale = 1.0;
       brain.ViewFrom[0] = -1.0; // seen from the left, superior up
       brain.ViewUp[1] = 0.0;
@@ -353,6 +357,7 @@ int main(int argc, char* argv[])
     subjects.push_back(
       Subject("iso-object", isoNormals, vtkHatchingStyle::ObjectSpace, 30.0, 20.0, 1.2));
     Subject aligned("iso-curvature", strokes, vtkHatchingStyle::CurvatureAligned, 30.0, 20.0, 1.2);
+    aligned.HalftoneAngle = 45.0;
     subjects.push_back(aligned);
 
     Subject wave("field", field, vtkHatchingStyle::ObjectSpace, 30.0, 20.0, 1.2);
