@@ -186,16 +186,30 @@ bool vtkHatchingAutomaticCoordinates::RecordRender(vtkPolyData* input)
 }
 
 //------------------------------------------------------------------------------
-vtkPolyData* vtkHatchingAutomaticCoordinates::GetProjectedInput(
-  vtkPolyData* input, vtkHatchingStyle* style)
+bool vtkHatchingAutomaticCoordinates::StartRender(
+  vtkPolyData* input, vtkHatchingStyle* style, bool& animated)
 {
   this->Drawn = nullptr;
   if (!input || !style)
   {
     this->Result = NotTriangles;
+    return false;
+  }
+  // the history, whatever the answer, so that turning the setting on during an
+  // animation does not compute at once
+  animated = this->RecordRender(input);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkPolyData* vtkHatchingAutomaticCoordinates::GetProjectedInput(
+  vtkPolyData* input, vtkHatchingStyle* style)
+{
+  bool animated = false;
+  if (!this->StartRender(input, style, animated))
+  {
     return nullptr;
   }
-  const bool animated = this->RecordRender(input);
   this->Result = !style->GetAutomaticCoordinates() ? Disabled
     : animated                                     ? Animated
     : input->GetNumberOfVerts() + input->GetNumberOfLines() + input->GetNumberOfStrips() > 0 ||
@@ -209,15 +223,11 @@ vtkPolyData* vtkHatchingAutomaticCoordinates::GetProjectedInput(
 vtkPolyData* vtkHatchingAutomaticCoordinates::GetDrawnInput(
   vtkPolyData* input, vtkHatchingStyle* style)
 {
-  this->Drawn = nullptr;
-  if (!input || !style)
+  bool animated = false;
+  if (!this->StartRender(input, style, animated))
   {
-    this->Result = NotTriangles;
     return nullptr;
   }
-  // the history, whatever the answer, so that turning the setting on during an
-  // animation does not compute at once
-  const bool animated = this->RecordRender(input);
   const vtkMTimeType time = input->GetMTime();
 
   this->Result = Eligibility(input, style);

@@ -155,6 +155,11 @@ protected:
   /// changed at two or more of the last four renders, this one included).
   bool RecordRender(vtkPolyData* input);
 
+  /// The start of GetDrawnInput and GetProjectedInput: forgets the mesh drawn last and
+  /// records this render (RecordRender, `animated`); false (NotTriangles) without an
+  /// input or a style.
+  bool StartRender(vtkPolyData* input, vtkHatchingStyle* style, bool& animated);
+
   /// Warns once per input object and reason.
   void Report(vtkPolyData* input);
 

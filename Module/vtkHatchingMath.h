@@ -855,6 +855,19 @@ inline float CrossHatchRow(float v, float u, float f, float g2, float x, float i
 }
 
 /**
+ * Each direction's coverage (x_a, x_b) of the computed cross-hatching at ink coverage c
+ * (GLSL hatchCrossCoverages): the first to CrossHatchFirst, then the second to it, then
+ * both at 1 - sqrt(1 - c).
+ */
+inline glm::vec2 CrossHatchCoverages(float c)
+{
+  const float H = CrossHatchFirst;
+  const float both = 1.0f - std::sqrt(std::max(1.0f - c, 0.0f));
+  return glm::vec2(
+    std::min(c, std::max(H, both)), std::max(std::min((c - H) * (1.0f / (1.0f - H)), both), 0.0f));
+}
+
+/**
  * Paper amount of the computed cross-hatching (GLSL hatchCrossHatchPaper) at pattern
  * coordinates st whose screen derivatives are dx and dy, octave k (2^k `scale`, blend
  * f, `extra` octaves per axis) and ink coverage c; the antialiased ramp or the
@@ -867,10 +880,7 @@ inline float CrossHatchPaper(const glm::vec2& st, const glm::vec2& dx, const glm
   const glm::vec2 p = S * st;
   const float va = p.x + p.y;
   const float vb = p.y - p.x;
-  const float H = CrossHatchFirst;
-  const float both = 1.0f - std::sqrt(std::max(1.0f - c, 0.0f));
-  const float xa = std::min(c, std::max(H, both));
-  const float xb = std::max(std::min((c - H) * (1.0f / (1.0f - H)), both), 0.0f);
+  const glm::vec2 x = CrossHatchCoverages(c);
   const float g2 = 2.0f - f;
   glm::vec2 iw(sharpness);
   if (antialiased)
@@ -883,7 +893,7 @@ inline float CrossHatchPaper(const glm::vec2& st, const glm::vec2& dx, const glm
     iw = glm::max(0.5f / glm::sqrt(q), 1.0f);
   }
   const float ink = std::max(
-    CrossHatchRow(va, vb, f, g2, xa, iw.x, 0.0f), CrossHatchRow(vb, -va, f, g2, xb, iw.y, 0.5f));
+    CrossHatchRow(va, vb, f, g2, x.x, iw.x, 0.0f), CrossHatchRow(vb, -va, f, g2, x.y, iw.y, 0.5f));
   return (1.0f - glm::clamp(ink, 0.0f, 1.0f)) * OctaveBlack(c);
 }
 

@@ -25,9 +25,11 @@
 // inkier of the two, each under the octave ramp's shape, hatchOctaveReach), and the
 // tone is 1 - I (TestCoherenceMirror checks it against the CPU twin).
 //
-// The ramp is a pixel wide: t's change across the pixel from the screen derivatives of
-// the pattern coordinates (continuous; the octave's scale is applied after), so
-// stretched and grazing views stay sharp along either direction.
+// The ramp is a pixel wide: t's change across the pixel from the vertices' frame where
+// the octave level comes from it (vtkHatchingCrossWidthsVS; on curvature coordinates
+// each axis's known rate), else from the screen derivatives of the pattern coordinates
+// (continuous; the octave's scale is applied after), so stretched and grazing views stay
+// sharp along either direction.
 // The CPU twin is vtkHatching::CrossHatchPaper (vtkHatchingMath.h): keep both identical.
 
 #define HATCH_CROSS_ROWS 28.0   // rows per tile and direction at octave k
@@ -74,6 +76,18 @@ float hatchCrossRow(float v, float u, float f, float g2, float x, float iw, floa
   return hatchOctaveReach(a * iw) - (spill ? 2.0 - t : t) * iw;
 }
 
+// Each direction's coverage (x_a, x_b) at ink coverage c: a alone up to H, then b up to
+// H, then both, each at 1 - sqrt(1 - c) (their ink is independent: paper
+// (1 - xa)(1 - xb) = 1 - c). As minima and maxima, no comparisons: `both` is at most c,
+// below H until c2 = 1 - (1 - H)^2 and above it after; convex, it lies below b's line
+// (c - H) / (1 - H) between c2 and 1, where the two meet, and above it before c2.
+vec2 hatchCrossCoverages(float c)
+{
+  const float H = HATCH_CROSS_FIRST;
+  float both = 1.0 - sqrt(max(1.0 - c, 0.0));
+  return vec2(min(c, max(H, both)), max(min((c - H) * (1.0 / (1.0 - H)), both), 0.0));
+}
+
 #if defined(HATCH_CROSS_VERTEX_WIDTHS)
 // the ramps' widths from the vertices' frame (vtkHatchingCrossWidthsVS), to be scaled by
 // (1 + f) / C
@@ -90,19 +104,11 @@ float hatchCrossHatchPaperWidths(vec2 st, vec2 iw, vec4 o, float c)
   float va = p.x + p.y;
   float vb = p.y - p.x;
   float f = o.y;
-  // each direction's coverage: a alone up to H, then b up to H, then both, each at
-  // 1 - sqrt(1 - c) (their ink is independent: paper (1 - xa)(1 - xb) = 1 - c). As
-  // minima and maxima, no comparisons: `both` is at most c, below H until
-  // c2 = 1 - (1 - H)^2 and above it after; convex, it lies below b's line
-  // (c - H) / (1 - H) between c2 and 1, where the two meet, and above it before c2
-  const float H = HATCH_CROSS_FIRST;
-  float both = 1.0 - sqrt(max(1.0 - c, 0.0));
-  float xa = min(c, max(H, both));
-  float xb = max(min((c - H) * (1.0 / (1.0 - H)), both), 0.0);
+  vec2 x = hatchCrossCoverages(c);
   float g2 = 2.0 - f;
   // ink where either direction inks
-  float ink = max(hatchCrossRow(va, vb, f, g2, xa, iw.x, 0.0),
-    hatchCrossRow(vb, -va, f, g2, xb, iw.y, 0.5));
+  float ink = max(hatchCrossRow(va, vb, f, g2, x.x, iw.x, 0.0),
+    hatchCrossRow(vb, -va, f, g2, x.y, iw.y, 0.5));
   return (1.0 - clamp(ink, 0.0, 1.0)) * hatchOctaveBlack(c);
 }
 
@@ -159,17 +165,11 @@ float hatchCrossHatchPaper(vec2 st, vec4 o, float c, vec2 valid)
 // is (1 + f) hatchOctaveHalfTile / (2 HATCH_CROSS_ROWS), no derivatives.
 float hatchCrossHatchPaperAligned(vec2 st, float c)
 {
-  vec2 rates = hatchOctaveRatesVSOutput;
-  float w2 = gl_FragCoord.w * gl_FragCoord.w;
-  vec4 oa = hatchOctaveSplit(w2 / max(rates.y, 1e-30), vec2(0.0));
-  vec4 ob = hatchOctaveSplit(w2 / max(rates.x, 1e-30), vec2(0.0));
+  vec4 oa = hatchOctaveOfVertexRate(hatchOctaveRatesVSOutput.y, vec2(0.0));
+  vec4 ob = hatchOctaveOfVertexRate(hatchOctaveRatesVSOutput.x, vec2(0.0));
   vec2 pa = (oa.x * (2.0 * HATCH_CROSS_ROWS)) * st;
   vec2 pb = (ob.x * (2.0 * HATCH_CROSS_ROWS)) * st;
-  // each direction's coverage as in hatchCrossHatchPaperWidths
-  const float H = HATCH_CROSS_FIRST;
-  float both = 1.0 - sqrt(max(1.0 - c, 0.0));
-  float xa = min(c, max(H, both));
-  float xb = max(min((c - H) * (1.0 / (1.0 - H)), both), 0.0);
+  vec2 x = hatchCrossCoverages(c);
 #if defined(HATCH_THRESHOLD_ANTIALIASED)
   vec2 iw = vec2(1.0 + oa.y, 1.0 + ob.y) * (hatchOctaveHalfTileVSOutput * (0.5 / HATCH_CROSS_ROWS));
 #if defined(HATCH_LIGHTMAP)
@@ -179,8 +179,8 @@ float hatchCrossHatchPaperAligned(vec2 st, float c)
 #else
   vec2 iw = vec2(hatchSharpness); // the calibrated ramp, 1/c wide
 #endif
-  float ink = max(hatchCrossRow(pa.y, pa.x, oa.y, 2.0 - oa.y, xa, iw.x, 0.0),
-    hatchCrossRow(pb.x, -pb.y, ob.y, 2.0 - ob.y, xb, iw.y, 0.5));
+  float ink = max(hatchCrossRow(pa.y, pa.x, oa.y, 2.0 - oa.y, x.x, iw.x, 0.0),
+    hatchCrossRow(pb.x, -pb.y, ob.y, 2.0 - ob.y, x.y, iw.y, 0.5));
   return (1.0 - clamp(ink, 0.0, 1.0)) * hatchOctaveBlack(c);
 }
 #endif

@@ -112,10 +112,18 @@ vec4 hatchOctaveSplit(float q, vec2 extra)
 }
 
 #if defined(HATCH_OCTAVE_VERTEX_LEVEL)
+// The octave of one of the vertices' frequencies (hatchOctaveRatesOf, interpolated over
+// the triangle): the pattern's scale is gl_FragCoord.w^2 over it.
+vec4 hatchOctaveOfVertexRate(float rate, vec2 extra)
+{
+  float w = gl_FragCoord.w;
+  return hatchOctaveSplit((w * w) / max(rate, 1e-30), extra);
+}
+
 // The octave from the vertices' frequencies of st.x and st.y (hatchOctaveRatesOf,
 // interpolated over the triangle): the line screen goes by st.y's, a 2D pattern by the
 // finer of the two (the larger), the extra octaves of an axis multiplying its frequency
-// as in hatchOctaveInverseRateOf. The pattern's scale is gl_FragCoord.w^2 over it.
+// as in hatchOctaveInverseRateOf.
 vec4 hatchOctaveOfVertices()
 {
   vec2 rates = hatchOctaveRatesVSOutput;
@@ -130,8 +138,7 @@ vec4 hatchOctaveOfVertices()
 #endif
   float rate = max(rates.x, rates.y);
 #endif
-  float w = gl_FragCoord.w;
-  return hatchOctaveSplit((w * w) / max(rate, 1e-30), extra);
+  return hatchOctaveOfVertexRate(rate, extra);
 }
 #endif
 
@@ -185,6 +192,13 @@ float hatchOctaveThresholdWidth(float T, float a, float w)
 #endif
 }
 
+// The ink at T = 0 of a stroke reaching v pixels from its line's centre: the ramp's
+// start below (hatchOctaveRampInverseWidth), also the built-in stroke map's rows'.
+float hatchOctaveReach(float v)
+{
+  return v < 0.5 ? sqrt(2.0 * v) : 0.5 + v;
+}
+
 // Paper amount of an octave value T at ink coverage a under the antialiased threshold,
 // iw the inverse of the ramp's width in T (1 / w, w being T's change across a pixel, at
 // most 1). The stroke (T < a) reaches v = a / w pixels from its line's centre (T = 0).
@@ -205,12 +219,6 @@ float hatchOctaveThresholdWidth(float T, float a, float w)
 // under four pixels (iw below 2) fades to its box-filtered tone, all of it at two
 // pixels (iw = 1); towards black hatchOctaveBlack inks all.
 // Twin: vtkHatching::OctaveRampInverseWidth.
-// the ink at T = 0 (P above) of a stroke reaching v pixels from its line's centre
-float hatchOctaveReach(float v)
-{
-  return v < 0.5 ? sqrt(2.0 * v) : 0.5 + v;
-}
-
 float hatchOctaveRampInverseWidth(float T, float a, float iw)
 {
   float paper = 1.0 - clamp(hatchOctaveReach(a * iw) - T * iw, 0.0, 1.0);
