@@ -302,6 +302,9 @@ const double TurnCost = 20.0;
 /// Pull of every coordinate towards 0, relative to the mean diagonal (see RequestData).
 const double RegularizationWeight = 1e-9;
 
+/// The seam distance is given up to this many periods (SeamDistanceArrayName).
+const double SeamDistanceLimit = 4.0;
+
 struct Edge
 {
   vtkIdType A, B; // points, A < B
@@ -317,6 +320,78 @@ struct InteriorEdge
   bool Forced = false; // the field's sign disagrees across it
   bool Cut = true;     // the mesh is cut here
 };
+
+/**
+ * The distance of every output point from the nearest point on a seam, along the edges
+ * of the output's triangles (Dijkstra from all seam points at once), at most `cap`
+ * (points farther, or in a part without seams, get `cap`). The mapper fades a stroke
+ * map's jitter out towards the seams with it (vtkHatchingCrossHatchFS).
+ */
+std::vector<float> SeamDistances(vtkPoints* points, vtkIdType nOut,
+  const std::vector<vtkIdType>& cornerPoint, const std::vector<char>& onSeam, double cap)
+{
+  const std::size_t n = static_cast<std::size_t>(nOut);
+  // the triangles' edges of each point (compressed rows; an edge shared by two
+  // triangles is listed twice, which Dijkstra does not mind)
+  std::vector<vtkIdType> start(n + 1, 0);
+  for (const vtkIdType p : cornerPoint)
+  {
+    start[p + 1] += 2;
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<vtkIdType> neighbours(static_cast<std::size_t>(start[n]));
+  {
+    std::vector<vtkIdType> at(start.begin(), start.end() - 1);
+    for (std::size_t c = 0; c < cornerPoint.size(); c += 3)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType a = cornerPoint[c + k];
+        neighbours[at[a]++] = cornerPoint[c + (k + 1) % 3];
+        neighbours[at[a]++] = cornerPoint[c + (k + 2) % 3];
+      }
+    }
+  }
+  std::vector<V3> position(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    double p[3];
+    points->GetPoint(static_cast<vtkIdType>(i), p);
+    position[i] = V3(p[0], p[1], p[2]);
+  }
+  using Item = std::pair<double, vtkIdType>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  std::vector<double> best(n, cap);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (onSeam[i])
+    {
+      best[i] = 0.0;
+      queue.emplace(0.0, static_cast<vtkIdType>(i));
+    }
+  }
+  while (!queue.empty())
+  {
+    const Item top = queue.top();
+    queue.pop();
+    const vtkIdType i = top.second;
+    if (top.first > best[i])
+    {
+      continue;
+    }
+    for (vtkIdType slot = start[i]; slot < start[i + 1]; ++slot)
+    {
+      const vtkIdType j = neighbours[slot];
+      const double d = top.first + Norm(position[i] - position[j]);
+      if (d < best[j])
+      {
+        best[j] = d;
+        queue.emplace(d, j);
+      }
+    }
+  }
+  return std::vector<float>(best.begin(), best.end());
+}
 
 /// What SolveWithIntegerJumps did.
 struct JumpResult
@@ -812,6 +887,7 @@ vtkCurvatureStrokeCoordinates::vtkCurvatureStrokeCoordinates()
 {
   this->SetDirectionArrayName("MaxCurvatureDirection");
   this->SetOutputArrayName("CurvatureStrokeCoordinates");
+  this->SetSeamDistanceArrayName("CurvatureStrokeSeamDistance");
 }
 
 //------------------------------------------------------------------------------
@@ -819,6 +895,7 @@ vtkCurvatureStrokeCoordinates::~vtkCurvatureStrokeCoordinates()
 {
   this->SetDirectionArrayName(nullptr);
   this->SetOutputArrayName(nullptr);
+  this->SetSeamDistanceArrayName(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -1474,18 +1551,18 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
   // (SolveWithIntegerJumps).
   bool solved = false;
   bool failed = false;
+  double period = this->Period;
+  if (!(period > 0.0))
+  {
+    double bounds[6];
+    input->GetBounds(bounds);
+    const double dx = bounds[1] - bounds[0];
+    const double dy = bounds[3] - bounds[2];
+    const double dz = bounds[5] - bounds[4];
+    period = std::sqrt(dx * dx + dy * dy + dz * dz) / 64.0;
+  }
   if (this->IntegerJumps && symmetry == LineField && this->NumberOfSeamEdges > 0)
   {
-    double period = this->Period;
-    if (!(period > 0.0))
-    {
-      double bounds[6];
-      input->GetBounds(bounds);
-      const double dx = bounds[1] - bounds[0];
-      const double dy = bounds[3] - bounds[2];
-      const double dz = bounds[5] - bounds[4];
-      period = std::sqrt(dx * dx + dy * dy + dz * dz) / 64.0;
-    }
     if (std::isfinite(period) && period > 0.0)
     {
       const JumpResult jumps = SolveWithIntegerJumps(
@@ -1584,6 +1661,32 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
   }
   outPD->AddArray(coordinates);
 
+  // each point's distance from the seams, up to SeamDistanceLimit periods
+  std::vector<char> onSeam(static_cast<std::size_t>(nOut), 0);
+  {
+    std::vector<char> seamInput(static_cast<std::size_t>(nPts), 0);
+    for (const InteriorEdge& e : interior)
+    {
+      if (e.Cut)
+      {
+        seamInput[e.A] = seamInput[e.B] = 1;
+      }
+    }
+    for (std::size_t c = 0; c < cornerPoint.size(); ++c)
+    {
+      onSeam[cornerPoint[c]] = seamInput[tris[c / 3][c % 3]];
+    }
+  }
+  const double limit = std::isfinite(period) && period > 0.0 ? SeamDistanceLimit * period : 0.0;
+  const std::vector<float> seamDistance = SeamDistances(points, nOut, cornerPoint, onSeam, limit);
+  vtkNew<vtkFloatArray> seams;
+  seams->SetName(this->SeamDistanceArrayName && *this->SeamDistanceArrayName
+      ? this->SeamDistanceArrayName
+      : "CurvatureStrokeSeamDistance");
+  seams->SetNumberOfTuples(nOut);
+  std::copy(seamDistance.begin(), seamDistance.end(), seams->GetPointer(0));
+  outPD->AddArray(seams);
+
   vtkNew<vtkCellArray> polys;
   polys->AllocateEstimate(nTris, 3);
   vtkCellData* inCD = input->GetCellData();
@@ -1629,6 +1732,8 @@ void vtkCurvatureStrokeCoordinates::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "OutputArrayName: " << (this->OutputArrayName ? this->OutputArrayName : "(none)")
      << "\n";
+  os << indent << "SeamDistanceArrayName: "
+     << (this->SeamDistanceArrayName ? this->SeamDistanceArrayName : "(none)") << "\n";
   os << indent << "DirectionWeight: " << this->DirectionWeight << "\n";
   os << indent << "FieldSymmetry: " << this->FieldSymmetry << "\n";
   os << indent << "UsedFieldSymmetry: " << this->UsedFieldSymmetry << "\n";

@@ -40,8 +40,11 @@
  * of a line field the two sides' coordinates are related by u2 = +-u1 + c (a reflection
  * where the combed field flips, a translation elsewhere, the same for v); with
  * IntegerJumps (default) every c is a whole multiple of Period, so that the line and
- * dot screens drawn at that period continue across the seam. A stroke map, which has no
- * such symmetry and a much larger tile, still shows the seams (as do a cross field's,
+ * dot screens drawn at that period continue across the seam. The built-in stroke map's
+ * rows are whole fractions of that period too, but its strokes are jittered across their
+ * rows by a hash that no reflection or translation keeps: the mapper straightens them
+ * towards the seams (SeamDistanceArrayName), so that there they run across as the line
+ * screen's lines do. A sampled stroke map still shows the seams (as do a cross field's,
  * where u and v trade places); the fewer singularities the field has, the shorter the
  * seams.
  *
@@ -55,8 +58,10 @@
  * triangles), plus the float point array OutputArrayName (default
  * "CurvatureStrokeCoordinates", 2 components): u grows along the direction field, v
  * across it (along n x d), so strokes at Angle 0 run along the field, and the second
- * layer of a cross-hatching map (at 90 degrees) across it. Without a usable direction
- * array the output is the input unchanged, with an error.
+ * layer of a cross-hatching map (at 90 degrees) across it; and the float point array
+ * SeamDistanceArrayName (default "CurvatureStrokeSeamDistance"), each point's distance
+ * from the seams. Without a usable direction array the output is the input unchanged,
+ * with an error.
  *
  * @code
  * vtkNew<vtkPrincipalCurvatureDirections> curvature;
@@ -99,6 +104,18 @@ public:
    */
   vtkSetStringMacro(OutputArrayName);
   vtkGetStringMacro(OutputArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * Name of the output's float point array of each point's distance from the nearest
+   * seam (model units, along the mesh's edges; 0 on a seam, at most 4 periods, see
+   * Period). Default "CurvatureStrokeSeamDistance", the name vtkHatchingStyle looks
+   * for: the built-in stroke map straightens its strokes towards the seams with it, so
+   * that they run across them as the line screen's lines do.
+   */
+  vtkSetStringMacro(SeamDistanceArrayName);
+  vtkGetStringMacro(SeamDistanceArrayName);
   ///@}
 
   ///@{
@@ -221,6 +238,7 @@ protected:
 
   char* DirectionArrayName = nullptr;
   char* OutputArrayName = nullptr;
+  char* SeamDistanceArrayName = nullptr;
   double DirectionWeight = 100.0;
   int FieldSymmetry = SymmetryFromInput;
   double Tolerance = 1e-6;

@@ -27,6 +27,7 @@ namespace
 /// itself, not the style's array name).
 const char* const CoordinatesName = "AutomaticStrokeCoordinates";
 const char* const ProjectedName = "ProjectedStrokeCoordinates";
+const char* const SeamDistanceName = "AutomaticStrokeSeamDistance";
 
 /// Collects the filters' errors and warnings instead of printing them: the mapper gives
 /// one warning of its own.
@@ -293,6 +294,14 @@ vtkDataArray* vtkHatchingAutomaticCoordinates::GetCoordinates()
 }
 
 //------------------------------------------------------------------------------
+vtkDataArray* vtkHatchingAutomaticCoordinates::GetSeamDistances()
+{
+  return this->Drawn && !this->IsProjected()
+    ? this->Drawn->GetPointData()->GetArray(SeamDistanceName)
+    : nullptr;
+}
+
+//------------------------------------------------------------------------------
 vtkPolyData* vtkHatchingAutomaticCoordinates::Project(vtkPolyData* input)
 {
   // an animated mesh is projected per pixel (no work per frame on the CPU); with
@@ -395,6 +404,7 @@ int vtkHatchingAutomaticCoordinates::Compute(vtkPolyData* input, std::string& pr
   strokes->AddObserver(vtkCommand::WarningEvent, messages);
   strokes->SetInputConnection(curvature->GetOutputPort());
   strokes->SetOutputArrayName(CoordinatesName);
+  strokes->SetSeamDistanceArrayName(SeamDistanceName);
   strokes->Update();
   this->ComputeSeconds = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
   if (!messages->Problem.empty())

@@ -122,6 +122,8 @@ public:
 
   /// The stroke coordinates of the mesh GetDrawnInput returned (2 components, model units).
   vtkDataArray* GetCoordinates();
+  /// Their seams' distances (vtkCurvatureStrokeCoordinates), null when projected.
+  vtkDataArray* GetSeamDistances();
 
   /// Whether the mesh GetDrawnInput returned has object-space (projected) coordinates
   /// rather than curvature-aligned ones (GetResult then says why).

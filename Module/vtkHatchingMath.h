@@ -830,9 +830,11 @@ inline float Fract(float x)
 /**
  * One direction's ink at its coverage x before the clamp (GLSL hatchCrossRow): v across
  * and u along the rows of octave k + 1, blend f (g2 = 2 - f), iw the inverse of its
- * rows' t's change across a pixel, `salt` the direction's.
+ * rows' t's change across a pixel, `salt` the direction's, `jitter` the most a stroke
+ * is shifted across its row (less towards the seams of curvature coordinates).
  */
-inline float CrossHatchRow(float v, float u, float f, float g2, float x, float iw, float salt)
+inline float CrossHatchRow(float v, float u, float f, float g2, float x, float iw, float salt,
+  float jitter = CrossHatchJitter)
 {
   const float h = v + 0.5f;
   const float i = std::floor(h);
@@ -847,7 +849,7 @@ inline float CrossHatchRow(float v, float u, float f, float g2, float x, float i
   const float m = i * inv;
   const float j = std::floor(u * (CrossHatchLength * inv) + m * 0.618034f);
   const float n = Fract(j * 0.7548776662f + m * 0.2849201455f + salt);
-  const float t = std::abs(2.0f * Fract((h - i) + (n - 0.5f) * CrossHatchJitter) - 1.0f);
+  const float t = std::abs(2.0f * Fract((h - i) + (n - 0.5f) * jitter) - 1.0f);
   const bool old = lsb != 1;
   const bool spill = !old && t > f;
   const float a = x * (old || spill ? g2 : f);

@@ -115,6 +115,20 @@ vtkDataArray* vtkHatchingPatternPlacement::GetCurvatureCoordinates(
 }
 
 //------------------------------------------------------------------------------
+vtkDataArray* vtkHatchingPatternPlacement::GetCurvatureSeamDistances(
+  vtkPolyData* current, vtkHatchingStyle* style)
+{
+  if (this->IsDrawnInput(current))
+  {
+    return this->Automatic->GetSeamDistances();
+  }
+  vtkDataArray* data = current
+    ? current->GetPointData()->GetArray(style->GetCurvatureSeamDistanceArrayName())
+    : nullptr;
+  return data && data->GetNumberOfComponents() == 1 ? data : nullptr;
+}
+
+//------------------------------------------------------------------------------
 bool vtkHatchingPatternPlacement::UseTonalArtMap(vtkHatchingStyle* style)
 {
   return style->GetMode() == vtkHatchingStyle::StrokeMap && style->GetTonalArtMap();

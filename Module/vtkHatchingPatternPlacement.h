@@ -100,6 +100,13 @@ public:
   vtkDataArray* GetCurvatureCoordinates(vtkPolyData* current, vtkHatchingStyle* style,
     int requested, vtkHatchingPointAttributes* points);
 
+  /**
+   * The distances from the seams of those coordinates: the automatic ones' on the mesh
+   * made with them, else the style's 1-component point array of `current`
+   * (vtkHatchingStyle::GetCurvatureSeamDistanceArrayName), or null.
+   */
+  vtkDataArray* GetCurvatureSeamDistances(vtkPolyData* current, vtkHatchingStyle* style);
+
   ///@{
   /**
    * The octave path. A tonal art map's levels take the octaves' place (stroke map mode

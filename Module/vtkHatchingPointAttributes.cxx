@@ -289,7 +289,8 @@ bool vtkHatchingPointAttributes::NeedsRebuild(
   vtkHatchingStyle* style, bool octaveAxes, int frame, bool lightmapArray, bool toneFromData) const
 {
   // the curvature attribute is taken from the array the style names
-  if (this->CurvatureArrayBuilt != style->GetCurvatureCoordinatesArrayName())
+  if (this->CurvatureArrayBuilt != style->GetCurvatureCoordinatesArrayName() ||
+    this->SeamArrayBuilt != style->GetCurvatureSeamDistanceArrayName())
   {
     return true;
   }
@@ -315,7 +316,8 @@ bool vtkHatchingPointAttributes::NeedsRebuild(
 //------------------------------------------------------------------------------
 void vtkHatchingPointAttributes::Build(vtkOpenGLVertexBufferObjectGroup* vbos,
   vtkOpenGLRenderWindow* window, vtkPolyData* input, vtkHatchingStyle* style, bool octaveAxes,
-  int frame, vtkDataArray* curvature, vtkDataArray* pointTone, vtkDataArray* lightmap)
+  int frame, vtkDataArray* curvature, vtkDataArray* seams, vtkDataArray* pointTone,
+  vtkDataArray* lightmap)
 {
   vtkDataArray* tcoords = input ? input->GetPointData()->GetTCoords() : nullptr;
   if (tcoords && tcoords->GetNumberOfComponents() != 2 && tcoords->GetNumberOfComponents() != 3)
@@ -337,6 +339,8 @@ void vtkHatchingPointAttributes::Build(vtkOpenGLVertexBufferObjectGroup* vbos,
   // no rebuild)
   this->CurvatureArrayBuilt = style->GetCurvatureCoordinatesArrayName();
   vbos->CacheDataArray("hatchCurvatureMC", curvature, window->GetVBOCache(), VTK_FLOAT);
+  this->SeamArrayBuilt = style->GetCurvatureSeamDistanceArrayName();
+  vbos->CacheDataArray("hatchSeamMC", seams, window->GetVBOCache(), VTK_FLOAT);
 
   // the frame of the coordinates the pattern is placed by, for the octave level per
   // vertex (when the draw takes it so)
@@ -383,6 +387,7 @@ void vtkHatchingPointAttributes::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "CurvatureArrayBuilt: " << this->CurvatureArrayBuilt << "\n";
+  os << indent << "SeamArrayBuilt: " << this->SeamArrayBuilt << "\n";
   os << indent << "LightmapArrayBuilt: " << this->LightmapArrayBuilt << "\n";
   os << indent << "OctaveAxesBuilt: " << (this->OctaveAxesBuilt ? "On" : "Off") << "\n";
   os << indent << "FrameBuilt: " << this->FrameBuilt << "\n";

@@ -77,12 +77,12 @@ public:
   /**
    * Put the arrays of `input` into `vbos` (through `window`'s buffer cache): the
    * texture coordinates and, with `octaveAxes`, their metric; `curvature`; the frame of
-   * the coordinates `frame` names (FrameSource); `pointTone` through the style's tone
-   * function; `lightmap`. Null arrays are left out.
+   * the coordinates `frame` names (FrameSource); `seams`, their seams' distances;
+   * `pointTone` through the style's tone function; `lightmap`. Null arrays are left out.
    */
   void Build(vtkOpenGLVertexBufferObjectGroup* vbos, vtkOpenGLRenderWindow* window,
     vtkPolyData* input, vtkHatchingStyle* style, bool octaveAxes, int frame,
-    vtkDataArray* curvature, vtkDataArray* pointTone, vtkDataArray* lightmap);
+    vtkDataArray* curvature, vtkDataArray* seams, vtkDataArray* pointTone, vtkDataArray* lightmap);
 
 protected:
   vtkHatchingPointAttributes();
@@ -90,6 +90,7 @@ protected:
 
   vtkObject* Owner = nullptr;
   std::string CurvatureArrayBuilt; // the arrays in the buffers
+  std::string SeamArrayBuilt;
   std::string LightmapArrayBuilt;
   bool OctaveAxesBuilt = false;
   int FrameBuilt = NoFrame;

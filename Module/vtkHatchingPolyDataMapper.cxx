@@ -75,6 +75,8 @@ constexpr int KeyBlackOnWhite = 1 << 24;
 constexpr int KeyBuiltInStrokeMap = 1 << 25;
 // ... drawn along the axes of curvature coordinates (not projected object space)
 constexpr int KeyCrossAligned = 1 << 11;
+// ... straightened towards the seams of those coordinates (their seam distances given)
+constexpr int KeyCrossSeams = 1 << 12;
 
 // The style draws black ink on white paper (its default colours): the shader may write
 // the paper amount as the colour.
@@ -316,6 +318,10 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
       !this->Placement->IsProjected()
     ? KeyCrossAligned
     : 0;
+  key |= (key & KeyCrossAligned) != 0 &&
+      this->Placement->GetCurvatureSeamDistances(this->CurrentInput, style)
+    ? KeyCrossSeams
+    : 0;
   key |= style->GetInkFromColor() ? KeyInkFromColor : 0;
   // The colours are uniforms, but for black ink on white paper (the default) the shader
   // writes the paper amount itself (llvmpipe reads two flat colours per pixel quad for
@@ -482,6 +488,7 @@ void vtkHatchingPolyDataMapper::ComputeShaderState(vtkRenderer* ren, vtkActor* a
   state.TonalArtMap = vtkHatchingPatternPlacement::UseTonalArtMap(style);
   state.CrossHatch = (this->ShaderKey & KeyBuiltInStrokeMap) != 0;
   state.CrossAligned = (this->ShaderKey & KeyCrossAligned) != 0 && state.OctaveVertexLevel;
+  state.CrossSeams = (this->ShaderKey & KeyCrossSeams) != 0 && state.CrossAligned;
   state.Lightmap = this->Textures->GetLightmap();
   state.PaperImage = this->Textures->GetPaperImage();
   state.PaperOnSurface = this->Textures->GetPaperOnSurface();
@@ -676,7 +683,7 @@ void vtkHatchingPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* a
     this->Placement->UseOctaveAxes(this->Style), this->GetOctaveLevelFrame(),
     this->Placement->GetCurvatureCoordinates(
       poly, this->Style, this->GetRequestedCoordinateMode(), this->Points),
-    pointTone, lightmap);
+    this->Placement->GetCurvatureSeamDistances(poly, this->Style), pointTone, lightmap);
   this->Superclass::BuildBufferObjects(ren, act);
   this->Cells->Build(renWin, this->CurrentInput, this->Style,
     this->Cells->GetCellTone() ? this->GetToneArray() : nullptr, this->CellCellMap,

@@ -28,9 +28,10 @@ bool vtkHatchingShaderState::operator==(const vtkHatchingShaderState& o) const
     this->NormalMC == o.NormalMC && this->Octaves == o.Octaves &&
     this->OctaveAxes == o.OctaveAxes && this->OctaveVertexLevel == o.OctaveVertexLevel &&
     this->TonalArtMap == o.TonalArtMap && this->CrossHatch == o.CrossHatch &&
-    this->CrossAligned == o.CrossAligned && this->Lightmap == o.Lightmap &&
-    this->PaperImage == o.PaperImage && this->PaperOnSurface == o.PaperOnSurface &&
-    this->Tone == o.Tone && this->CellTone == o.CellTone && this->Regions == o.Regions &&
+    this->CrossAligned == o.CrossAligned && this->CrossSeams == o.CrossSeams &&
+    this->Lightmap == o.Lightmap && this->PaperImage == o.PaperImage &&
+    this->PaperOnSurface == o.PaperOnSurface && this->Tone == o.Tone &&
+    this->CellTone == o.CellTone && this->Regions == o.Regions &&
     this->RegionScreens == o.RegionScreens && this->RegionMap == o.RegionMap &&
     this->InkFromColor == o.InkFromColor && this->BlackOnWhite == o.BlackOnWhite &&
     this->LightOnly == o.LightOnly && this->ToneCurve == o.ToneCurve && this->Edges == o.Edges &&
@@ -192,6 +193,8 @@ std::string vtkHatchingShaderComposer::OctaveDefines(const State& state)
     // on curvature coordinates the rows follow their axes, each at its axis's octave
     // (the vertices' rates): strokes along the lines of curvature and across them
     defines += state.CrossAligned ? "#define HATCH_CROSS_ALIGNED\n" : "";
+    // ... straightened towards the coordinates' seams
+    defines += state.CrossSeams ? "#define HATCH_CROSS_SEAMS\n" : "";
   }
   else if (!state.TonalArtMap && (state.Octaves || state.Lightmap != 0) &&
     (state.StrokeMap || !state.LineScreen))
@@ -369,6 +372,20 @@ void vtkHatchingShaderComposer::AddCoordinateOutputs(const State& state, Outputs
       else
       {
         AddVarying(out, "vec2", "hatchCurvatureMC", "hatchCurvature", "hatchCurvatureMC");
+      }
+      if (state.CrossSeams)
+      {
+        // the built-in map's jitter, none on the coordinates' seams and all two line-screen
+        // periods (16 units of the 256 of its tile) from them (vtkHatchingCrossHatchFS);
+        // (interpolated as the rates are: a weight, no perspective needed)
+        out.VertexDeclarations += "in float hatchSeamMC;\n"
+                                  "noperspective out float hatchCrossJitterVSOutput;\n";
+        out.VertexImplementation += "hatchCrossJitterVSOutput = min(hatchSeamMC * "
+                                    "hatchObjectScale * length(hatchPatternMatrix.xy) * "
+                                    "(256.0 / 16.0), 1.0);\n";
+        out.GeometryDeclarations += "noperspective in float hatchCrossJitterVSOutput[];\n"
+                                    "noperspective out float hatchCrossJitterGSOutput;\n";
+        out.GeometryImplementation += "hatchCrossJitterGSOutput = hatchCrossJitterVSOutput[i];\n";
       }
       break;
     case vtkHatchingStyle::ObjectSpace:

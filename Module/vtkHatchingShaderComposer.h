@@ -37,6 +37,7 @@ struct vtkHatchingShaderState
   bool TonalArtMap = false;
   bool CrossHatch = false;     ///< the built-in stroke map computed (no map set, octaves)
   bool CrossAligned = false;   ///< ... along the curvature coordinates' axes (not projected)
+  bool CrossSeams = false;     ///< ... straightened towards their seams (seam distances)
   int Lightmap = 0;            ///< 0 none, 1 point array, 2 image on the texture coordinates
   bool PaperImage = false;     ///< a paper image
   bool PaperOnSurface = false; ///< placed by the texture coordinates

@@ -159,6 +159,17 @@ void vtkHatchingStyle::SetCurvatureCoordinatesArrayName(const char* name)
 }
 
 //------------------------------------------------------------------------------
+void vtkHatchingStyle::SetCurvatureSeamDistanceArrayName(const char* name)
+{
+  const std::string value = name ? name : "";
+  if (value != this->CurvatureSeamDistanceArrayName)
+  {
+    this->CurvatureSeamDistanceArrayName = value; // the mapper re-reads the array
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkHatchingStyle::SetToneFunction(vtkPiecewiseFunction* function)
 {
   if (function != this->ToneFunction)
@@ -687,6 +698,8 @@ void vtkHatchingStyle::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StrokeScale: " << this->StrokeScale << "\n";
   os << indent << "ObjectUnit: " << this->ObjectUnit << "\n";
   os << indent << "CurvatureCoordinatesArrayName: " << this->CurvatureCoordinatesArrayName << "\n";
+  os << indent << "CurvatureSeamDistanceArrayName: " << this->CurvatureSeamDistanceArrayName
+     << "\n";
   os << indent << "AutomaticCoordinates: " << (this->AutomaticCoordinates ? "On" : "Off") << "\n";
   os << indent << "AutomaticCoordinatesMaximumPoints: " << this->AutomaticCoordinatesMaximumPoints
      << "\n";

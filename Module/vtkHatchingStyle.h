@@ -168,6 +168,22 @@ public:
 
   ///@{
   /**
+   * The float point array of each point's distance from the seams of the curvature
+   * coordinates, in model units, as vtkCurvatureStrokeCoordinates makes it. Default
+   * "CurvatureStrokeSeamDistance". Where it is there, the built-in stroke map on those
+   * coordinates straightens its strokes over two periods of the line screen (16
+   * ObjectUnit at StrokeScale 1) towards the seams, so that its rows run across them;
+   * without it the strokes keep their jitter up to the seams, which then show.
+   */
+  void SetCurvatureSeamDistanceArrayName(const char* name);
+  const char* GetCurvatureSeamDistanceArrayName() const
+  {
+    return this->CurvatureSeamDistanceArrayName.c_str();
+  }
+  ///@}
+
+  ///@{
+  /**
    * Curvature-aligned strokes for meshes without texture coordinates (default on). In
    * TextureCoordinates mode, a mesh that has no (2- or 3-component) texture coordinates
    * is drawn with stroke coordinates that vtkHatchingPolyDataMapper computes once per
@@ -646,6 +662,7 @@ protected:
   double StrokeScale = 1.0;
   double ObjectUnit = 0.0;
   std::string CurvatureCoordinatesArrayName = "CurvatureStrokeCoordinates";
+  std::string CurvatureSeamDistanceArrayName = "CurvatureStrokeSeamDistance";
   bool AutomaticCoordinates = true;
   vtkIdType AutomaticCoordinatesMaximumPoints = 50000;
   double Angle = 0.0;

@@ -40,8 +40,10 @@
 // One direction's ink at its coverage x before the clamp to [0, 1], by its rows' t (0 on
 // a stroke's centre line, 1 half a row away) and iw, the inverse of t's change across a
 // pixel, for v across and u along the rows of octave k + 1, blend f (g2 = 2 - f);
-// `salt` tells the directions' hashes apart.
-float hatchCrossRow(float v, float u, float f, float g2, float x, float iw, float salt)
+// `salt` tells the directions' hashes apart, `jitter` is the most a stroke is shifted
+// (HATCH_CROSS_JITTER, less towards the seams of curvature coordinates).
+float hatchCrossRow(
+  float v, float u, float f, float g2, float x, float iw, float salt, float jitter)
 {
   float h = v + 0.5;
   float i = floor(h);
@@ -64,7 +66,7 @@ float hatchCrossRow(float v, float u, float f, float g2, float x, float iw, floa
   float n = fract(j * 0.7548776662 + m * 0.2849201455 + salt);
   // t from the wrapped distance d + 1/2 = (h - i) + shift (0 on the centre line, 1 half a
   // row away)
-  float t = abs(2.0 * fract((h - i) + (n - 0.5) * HATCH_CROSS_JITTER) - 1.0);
+  float t = abs(2.0 * fract((h - i) + (n - 0.5) * jitter) - 1.0);
   // an old row inks t < 2 g x, a new one t < f x, or 2 - t < 2 g x where its old
   // neighbours reach it first: U = min(t / f, (2 - t) / 2g) is the second where
   // (2 - t) f < t (2 - f), that is where t > f
@@ -107,8 +109,8 @@ float hatchCrossHatchPaperWidths(vec2 st, vec2 iw, vec4 o, float c)
   vec2 x = hatchCrossCoverages(c);
   float g2 = 2.0 - f;
   // ink where either direction inks
-  float ink = max(hatchCrossRow(va, vb, f, g2, x.x, iw.x, 0.0),
-    hatchCrossRow(vb, -va, f, g2, x.y, iw.y, 0.5));
+  float ink = max(hatchCrossRow(va, vb, f, g2, x.x, iw.x, 0.0, HATCH_CROSS_JITTER),
+    hatchCrossRow(vb, -va, f, g2, x.y, iw.y, 0.5, HATCH_CROSS_JITTER));
   return (1.0 - clamp(ink, 0.0, 1.0)) * hatchOctaveBlack(c);
 }
 
@@ -152,6 +154,19 @@ float hatchCrossHatchPaper(vec2 st, vec4 o, float c, vec2 valid)
 }
 
 #if defined(HATCH_CROSS_ALIGNED)
+// Rows per tile and direction at octave k along the axes: 32, so that at octave k >= -1
+// a whole number of rows (2^(k + 1)) spans the line screen's period, 8 units, which the
+// curvature coordinates' jumps across their seams are whole multiples of
+// (vtkCurvatureStrokeCoordinates::Period); the octave's level is scaled by 28 / 32 to
+// keep the diagonal rows' density on the screen.
+#define HATCH_CROSS_AXIS_ROWS 32.0
+#if defined(HATCH_CROSS_SEAMS)
+// the share of the jitter left at the pixel: none on a seam of the coordinates (the
+// jitter's hash is not even nor periodic there, the rows are), all two line-screen periods
+// away from it
+noperspective in float hatchCrossJitterVSOutput;
+#endif
+
 // Along the coordinates' axes (curvature coordinates: strokes along the field and across
 // it, as an illustrator follows the lines of curvature), each direction at the octave of
 // the axis its rows cross: direction a's rows lie at constant st.y (strokes along st.x,
@@ -165,12 +180,19 @@ float hatchCrossHatchPaper(vec2 st, vec4 o, float c, vec2 valid)
 // is (1 + f) hatchOctaveHalfTile / (2 HATCH_CROSS_ROWS), no derivatives.
 float hatchCrossHatchPaperAligned(vec2 st, float c)
 {
-  vec4 oa = hatchOctaveOfVertexRate(hatchOctaveRatesVSOutput.y, vec2(0.0));
-  vec4 ob = hatchOctaveOfVertexRate(hatchOctaveRatesVSOutput.x, vec2(0.0));
-  vec2 pa = (oa.x * (2.0 * HATCH_CROSS_ROWS)) * st;
-  vec2 pb = (ob.x * (2.0 * HATCH_CROSS_ROWS)) * st;
+  const float density = HATCH_CROSS_AXIS_ROWS / HATCH_CROSS_ROWS;
+  vec4 oa = hatchOctaveOfVertexRate(hatchOctaveRatesVSOutput.y * density, vec2(0.0));
+  vec4 ob = hatchOctaveOfVertexRate(hatchOctaveRatesVSOutput.x * density, vec2(0.0));
+  vec2 pa = (oa.x * (2.0 * HATCH_CROSS_AXIS_ROWS)) * st;
+  vec2 pb = (ob.x * (2.0 * HATCH_CROSS_AXIS_ROWS)) * st;
   vec2 x = hatchCrossCoverages(c);
+#if defined(HATCH_CROSS_SEAMS)
+  float jitter = HATCH_CROSS_JITTER * hatchCrossJitterVSOutput;
+#else
+  float jitter = HATCH_CROSS_JITTER;
+#endif
 #if defined(HATCH_THRESHOLD_ANTIALIASED)
+  // (the level scaled by 1 / density: the same inverse width as at HATCH_CROSS_ROWS)
   vec2 iw = vec2(1.0 + oa.y, 1.0 + ob.y) * (hatchOctaveHalfTileVSOutput * (0.5 / HATCH_CROSS_ROWS));
 #if defined(HATCH_LIGHTMAP)
   iw *= exp2(-hatchDetailShift); // coarser strokes: the level moved by the shift
@@ -179,8 +201,8 @@ float hatchCrossHatchPaperAligned(vec2 st, float c)
 #else
   vec2 iw = vec2(hatchSharpness); // the calibrated ramp, 1/c wide
 #endif
-  float ink = max(hatchCrossRow(pa.y, pa.x, oa.y, 2.0 - oa.y, x.x, iw.x, 0.0),
-    hatchCrossRow(pb.x, -pb.y, ob.y, 2.0 - ob.y, x.y, iw.y, 0.5));
+  float ink = max(hatchCrossRow(pa.y, pa.x, oa.y, 2.0 - oa.y, x.x, iw.x, 0.0, jitter),
+    hatchCrossRow(pb.x, -pb.y, ob.y, 2.0 - ob.y, x.y, iw.y, 0.5, jitter));
   return (1.0 - clamp(ink, 0.0, 1.0)) * hatchOctaveBlack(c);
 }
 #endif

@@ -11,21 +11,31 @@
 // a whole multiple of the period the filter reports using (its default, 1/64 of the
 // bounds' diagonal, and an explicit 0.05), and the same at both ends; the ellipsoid's
 // seams include reflections; no seam conflict, warning or error, residual below 1e-6.
+// The seam distance array (CurvatureStrokeSeamDistance): 0 on every seam copy, within
+// [0, 4 periods], some point farther than a period, and along no triangle edge changing
+// faster than the edge's length (it is a distance along them).
 // The measurement is shown to see breaks: with IntegerJumps off (the free jumps), more
 // than half of the seam edges are off a whole period.
 #include "vtkCurvatureStrokeCoordinates.h"
 #include "vtkHatchingTestUtilities.h"
 #include "vtkPrincipalCurvatureDirections.h"
 
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkCleanPolyData.h"
+#include "vtkDataArray.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkParametricEllipsoid.h"
 #include "vtkParametricFunctionSource.h"
 #include "vtkParametricTorus.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkTestErrorObserver.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -93,6 +103,42 @@ bool Assess(
       !observer->GetError() && strokes->GetResidual() < 1e-6,
     what + ": no conflict, warning or error (" + observer->GetWarningMessage() +
       observer->GetErrorMessage() + ")");
+
+  // the seam distances: 0 on the seam copies, within [0, 4 periods], and no steeper than
+  // the mesh's edges (a distance along them)
+  vtkPolyData* out = strokes->GetOutput();
+  vtkDataArray* distance = out->GetPointData()->GetArray("CurvatureStrokeSeamDistance");
+  bool distances = distance && distance->GetNumberOfComponents() == 1 &&
+    distance->GetNumberOfTuples() == out->GetNumberOfPoints();
+  double largest = 0.0;
+  double steepest = 0.0;
+  for (vtkIdType i = 0; distances && i < out->GetNumberOfPoints(); ++i)
+  {
+    const double d = distance->GetTuple1(i);
+    distances &= d >= 0.0 && d <= 4.0 * used * (1.0 + 1e-6) && (i < inputPoints || d == 0.0);
+    largest = std::max(largest, d);
+  }
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  auto cells = vtk::TakeSmartPointer(out->GetPolys()->NewIterator());
+  for (cells->GoToFirstCell(); distances && !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+  {
+    cells->GetCurrentCell(npts, pts);
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      double a[3];
+      double b[3];
+      out->GetPoint(pts[k], a);
+      out->GetPoint(pts[(k + 1) % npts], b);
+      const double edge = std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+      const double change =
+        std::abs(distance->GetTuple1(pts[k]) - distance->GetTuple1(pts[(k + 1) % npts]));
+      steepest = std::max(steepest, edge > 0.0 ? change / edge : 0.0);
+    }
+  }
+  ok &= Check(distances && largest > used && steepest <= 1.0 + 1e-4,
+    what + ": seam distances 0 on the seam copies, up to 4 periods (largest " + Num(largest) +
+      "), changing at most as fast as along the edges (" + Num(steepest) + ")");
 
   // the free jumps break (the measurement sees them)
   vtkNew<vtkCurvatureStrokeCoordinates> free;

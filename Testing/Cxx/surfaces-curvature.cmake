@@ -6,5 +6,6 @@ vtkhatching_add_tests(surfaces
   TestCurvatureStrokeCoordinates.cxx,NO_VALID
   TestCurvatureStrokeCoordinatesPicture.cxx,NO_VALID
   TestCurvatureStrokeCoordinatesSeams.cxx,NO_VALID
+  TestHatchingCurvatureSeams.cxx,NO_VALID
   TestHatchingCurvatureAligned.cxx
   )

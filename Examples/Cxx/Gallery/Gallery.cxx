@@ -75,6 +75,9 @@ struct Subject
   // the stroke map is drawn at 0, which on curvature coordinates follows u and v
   double HalftoneAngle = 0.0;
   double StrokeScale = 1.0; // of the pattern
+  // the stroke map's input, when not Source: curvature coordinates whose seams jump by
+  // whole periods of the pattern at Angle 0 (the halftone's at 45 are sqrt(2) times those)
+  vtkSmartPointer<vtkAlgorithm> StrokeMapSource;
   // tone from data, with a legend
   std::string ToneArray;
   vtkSmartPointer<vtkPiecewiseFunction> ToneFunction;
@@ -106,7 +109,9 @@ double SeamPeriod(vtkAlgorithm* surface)
 void Render(const Subject& subject, bool strokeMap, const std::string& folder)
 {
   vtkNew<vtkHatchingPolyDataMapper> mapper;
-  mapper->SetInputConnection(subject.Source->GetOutputPort());
+  vtkAlgorithm* source =
+    strokeMap && subject.StrokeMapSource ? subject.StrokeMapSource.Get() : subject.Source.Get();
+  mapper->SetInputConnection(source->GetOutputPort());
   mapper->ScalarVisibilityOff(); // ink from the light (and the tone array), not colours
   mapper->GetStyle()->SetCoordinateMode(subject.Coordinates);
   mapper->GetStyle()->SetAngle(strokeMap ? 0.0 : subject.HalftoneAngle);
@@ -302,9 +307,12 @@ int main(int argc, char* argv[])
       strokes->SetInputConnection(curvature->GetOutputPort());
       strokes->SetPeriod(period);
       strokes->Update();
+      vtkNew<vtkCurvatureStrokeCoordinates> mapStrokes; // the default period: Angle 0's
+      mapStrokes->SetInputConnection(curvature->GetOutputPort());
       Subject brain(earlier ? "brain-local" : "brain", strokes, vtkHatchingStyle::CurvatureAligned,
         0.0, 0.0, 1.45);
       brain.HalftoneAngle = 45.0;
+      brain.StrokeMapSource = mapStrokes;
       brain.StrokeScale = 1.0;
       brain.ViewFrom[0] = -1.0; // seen from the left, superior up
       brain.ViewUp[1] = 0.0;
@@ -356,8 +364,11 @@ int main(int argc, char* argv[])
       Subject("iso-screen", isoNormals, vtkHatchingStyle::ScreenSpace, 30.0, 20.0, 1.2));
     subjects.push_back(
       Subject("iso-object", isoNormals, vtkHatchingStyle::ObjectSpace, 30.0, 20.0, 1.2));
+    vtkNew<vtkCurvatureStrokeCoordinates> mapStrokes; // the default period: Angle 0's
+    mapStrokes->SetInputConnection(curvature->GetOutputPort());
     Subject aligned("iso-curvature", strokes, vtkHatchingStyle::CurvatureAligned, 30.0, 20.0, 1.2);
     aligned.HalftoneAngle = 45.0;
+    aligned.StrokeMapSource = mapStrokes;
     subjects.push_back(aligned);
 
     Subject wave("field", field, vtkHatchingStyle::ObjectSpace, 30.0, 20.0, 1.2);
