@@ -332,13 +332,13 @@ void vtkHatchingPointAttributes::Build(vtkOpenGLVertexBufferObjectGroup* vbos,
   {
     ComputeTCoordMetric(input, tcoords, metric);
   }
-  vbos->CacheDataArray("hatchTCoordMetricMC", this->OctaveAxesBuilt ? metric.GetPointer() : nullptr,
+  vbos->CacheDataArray("hatchMetricMC", this->OctaveAxesBuilt ? metric.GetPointer() : nullptr,
     window->GetVBOCache(), VTK_FLOAT);
 
   // curvature-aligned stroke coordinates, whatever the mode (a mode change then needs
   // no rebuild)
   this->CurvatureArrayBuilt = style->GetCurvatureCoordinatesArrayName();
-  vbos->CacheDataArray("hatchCurvatureMC", curvature, window->GetVBOCache(), VTK_FLOAT);
+  vbos->CacheDataArray("hatchStrokeUVMC", curvature, window->GetVBOCache(), VTK_FLOAT);
   this->SeamArrayBuilt = style->GetCurvatureSeamDistanceArrayName();
   vbos->CacheDataArray("hatchSeamMC", seams, window->GetVBOCache(), VTK_FLOAT);
 

@@ -6,15 +6,18 @@
  * VTK's mapper passes texture coordinates only to textured actors, so the hatching
  * shader takes its per-point inputs under its own attribute names, added to the
  * mapper's vertex buffer group before the superclass builds it: a copy of the texture
- * coordinates (hatchTCoordMC), their metric for per-axis octaves (hatchTCoordMetricMC,
+ * coordinates (hatchTCoordMC), their metric for per-axis octaves (hatchMetricMC,
  * computed here, so the fragment shader needs no derivatives of it), the frame of the
  * coordinates the pattern is placed by (hatchFrameSMC, hatchFrameTMC: dP/ds and dP/dt,
  * from which the vertex shader takes the octave level), the
- * curvature-aligned stroke coordinates (hatchCurvatureMC), the tone array through the
+ * curvature-aligned stroke coordinates (hatchStrokeUVMC), the tone array through the
  * style's tone function (hatchToneMC) and the lightmap's point array
- * (hatchLightmapMC). It finds the tone and curvature arrays in the input (a warning
- * once per change when they cannot be used) and says when the buffers hold other
- * arrays than a draw needs, so they are rebuilt only then.
+ * (hatchLightmapMC), and the curvature coordinates' seam distances (hatchSeamMC). The
+ * names are at most 15 characters: VTK 9.1 copies each attribute's name into a
+ * std::string when it binds the vertex array (vtkOpenGLVertexBufferObjectGroup::
+ * AddAllAttributesToVAO) every frame, and libstdc++ allocates for longer ones. It finds the tone
+ * and curvature arrays in the input (a warning once per change when they cannot be used) and says
+ * when the buffers hold other arrays than a draw needs, so they are rebuilt only then.
  *
  * Errors and warnings are reported by the owner (the mapper), whose observers see
  * them. Private to the module: not installed, not wrapped.

@@ -349,9 +349,9 @@ void vtkHatchingShaderComposer::AddCoordinateOutputs(const State& state, Outputs
       {
         // the octaves of each axis follow the coordinates' rates on the surface
         // (vtkHatching::OctaveAxes of the pattern axes, per vertex)
-        out.VertexDeclarations += "in vec2 hatchTCoordMetricMC;\n";
+        out.VertexDeclarations += "in vec2 hatchMetricMC;\n";
         out.VertexImplementation +=
-          "vec3 hatchH = vec3(hatchTCoordMetricMC, 1.0 - hatchTCoordMetricMC.x);\n"
+          "vec3 hatchH = vec3(hatchMetricMC, 1.0 - hatchMetricMC.x);\n"
           "vec2 hatchMx = hatchPatternMatrix.xy;\n"
           "vec2 hatchMy = hatchPatternMatrix.zw;\n"
           "float hatchQx = dot(hatchMx, vec2(hatchH.x * hatchMx.x + hatchH.y * hatchMx.y, "
@@ -366,12 +366,12 @@ void vtkHatchingShaderComposer::AddCoordinateOutputs(const State& state, Outputs
       // vtkCurvatureStrokeCoordinates's (u, v), used like texture coordinates
       if (PatternFromVertices(state))
       {
-        AddVarying(out, "vec2", "hatchCurvatureMC", "hatchPatternCoord",
-          PatternOf("(hatchCurvatureMC * hatchObjectScale)"));
+        AddVarying(out, "vec2", "hatchStrokeUVMC", "hatchPatternCoord",
+          PatternOf("(hatchStrokeUVMC * hatchObjectScale)"));
       }
       else
       {
-        AddVarying(out, "vec2", "hatchCurvatureMC", "hatchCurvature", "hatchCurvatureMC");
+        AddVarying(out, "vec2", "hatchStrokeUVMC", "hatchCurvature", "hatchStrokeUVMC");
       }
       if (state.CrossSeams)
       {
