@@ -125,7 +125,11 @@ vtkDataArray* vtkHatchingPatternPlacement::GetCurvatureSeamDistances(
   vtkDataArray* data = current
     ? current->GetPointData()->GetArray(style->GetCurvatureSeamDistanceArrayName())
     : nullptr;
-  return data && data->GetNumberOfComponents() == 1 ? data : nullptr;
+  // (an array of another size would be read past its end by the vertex buffer)
+  return data && data->GetNumberOfComponents() == 1 &&
+      data->GetNumberOfTuples() == current->GetNumberOfPoints()
+    ? data
+    : nullptr;
 }
 
 //------------------------------------------------------------------------------

@@ -267,7 +267,8 @@ vtkDataArray* vtkHatchingPointAttributes::GetCurvatureCoordinates(
   const char* name = style->GetCurvatureCoordinatesArrayName();
   vtkAbstractArray* array = input->GetPointData()->GetAbstractArray(name);
   vtkDataArray* data = vtkDataArray::SafeDownCast(array);
-  if (data && data->GetNumberOfComponents() == 2)
+  if (data && data->GetNumberOfComponents() == 2 &&
+    data->GetNumberOfTuples() == input->GetNumberOfPoints())
   {
     return data;
   }

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Bad input gets a clear message and a safe fallback, never a crash or a blank
 // picture: out-of-range and NaN parameters, missing and mismatched layer images, a
-// malformed stroke map, meshes without normals or texture coordinates, empty data.
+// malformed stroke map, meshes without normals or texture coordinates, curvature
+// arrays of the wrong size, empty data.
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTestUtilities.h"
@@ -9,6 +10,7 @@
 
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
@@ -182,6 +184,50 @@ int TestHatchingBadInput(int, char*[])
     // warned once per input, not every frame
     scene.Window->Render();
     ok &= Check(!observer->GetWarning(), "the warning is not repeated every frame");
+  }
+
+  // curvature coordinates and seam distances shorter than the points (a hand-made or
+  // corrupt array): the coordinates are refused with a warning (object space instead),
+  // and with good coordinates a short seam array is left out (the strokes keep their
+  // jitter): never read past their ends
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(48);
+    sphere->SetPhiResolution(24);
+    sphere->Update();
+    vtkNew<vtkPolyData> mesh;
+    mesh->DeepCopy(sphere->GetOutput());
+    const vtkIdType n = mesh->GetNumberOfPoints();
+    vtkNew<vtkFloatArray> uv;
+    uv->SetName("CurvatureStrokeCoordinates");
+    uv->SetNumberOfComponents(2);
+    uv->SetNumberOfTuples(n / 2);
+    uv->FillValue(0.0f);
+    mesh->GetPointData()->AddArray(uv);
+    vtkHatchingTest::Scene scene = vtkHatchingTest::MakeScene(nullptr);
+    scene.Mapper->AddObserver(vtkCommand::WarningEvent, observer);
+    scene.Mapper->GetStyle()->SetCoordinateModeToCurvatureAligned();
+    scene.Mapper->SetInputData(mesh);
+    scene.Renderer->ResetCamera();
+    ok &= DrawsHatching(scene, "curvature coordinates shorter than the points");
+    ok &= Says(observer, false, "wrong type or size",
+      "curvature coordinates shorter than the points: warning (object-space fallback)");
+    uv->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double p[3];
+      mesh->GetPoint(i, p);
+      uv->SetTuple2(i, p[0], p[1]);
+    }
+    vtkNew<vtkFloatArray> seams;
+    seams->SetName("CurvatureStrokeSeamDistance");
+    seams->SetNumberOfTuples(n / 3);
+    seams->FillValue(0.0f);
+    mesh->GetPointData()->AddArray(seams);
+    mesh->Modified();
+    ok &= DrawsHatching(scene, "seam distances shorter than the points");
+    ok &= Check(scene.Mapper->GetUsedCoordinateMode() == vtkHatchingStyle::CurvatureAligned,
+      "seam distances shorter than the points: the coordinates are still used");
   }
 
   // empty polydata: a warning, nothing drawn, no crash; paper stays paper
