@@ -377,14 +377,14 @@ void vtkHatchingShaderComposer::AddCoordinateOutputs(const State& state, Outputs
       {
         // the built-in map's jitter, none on the coordinates' seams and all two line-screen
         // periods (16 units of the 256 of its tile) from them (vtkHatchingCrossHatchFS);
-        // (interpolated as the rates are: a weight, no perspective needed)
+        // (a surface quantity, interpolated with perspective as the rates are)
         out.VertexDeclarations += "in float hatchSeamMC;\n"
-                                  "noperspective out float hatchCrossJitterVSOutput;\n";
+                                  "out float hatchCrossJitterVSOutput;\n";
         out.VertexImplementation += "hatchCrossJitterVSOutput = min(hatchSeamMC * "
                                     "hatchObjectScale * length(hatchPatternMatrix.xy) * "
                                     "(256.0 / 16.0), 1.0);\n";
-        out.GeometryDeclarations += "noperspective in float hatchCrossJitterVSOutput[];\n"
-                                    "noperspective out float hatchCrossJitterGSOutput;\n";
+        out.GeometryDeclarations += "in float hatchCrossJitterVSOutput[];\n"
+                                    "out float hatchCrossJitterGSOutput;\n";
         out.GeometryImplementation += "hatchCrossJitterGSOutput = hatchCrossJitterVSOutput[i];\n";
       }
       break;
@@ -419,28 +419,29 @@ void vtkHatchingShaderComposer::AddOctaveLevelOutputs(const State& state, Output
   out.VertexDeclarations += "in vec3 hatchFrameSMC;\nin vec3 hatchFrameTMC;\n"
                             "uniform vec3 hatchFrameScale;\nuniform vec2 hatchViewportHalf;\n" +
     std::string(vtkHatchingOctaveLevelVS) + "\n";
-  // interpolated linearly on the screen (noperspective): see the snippet
+  // over the clip w, interpolated with perspective like the pattern coordinates: see the
+  // snippet
   const std::string value =
     std::string("hatchOctaveRatesOf(MCDCMatrix, vertexMC, hatchFrameSMC * hatchFrameScale, "
                 "hatchFrameTMC * hatchFrameScale, hatchPatternMatrix, ") +
     (curvature ? "hatchObjectScale" : "1.0") + ", hatchOctaveRate, hatchViewportHalf)";
-  out.VertexDeclarations += "noperspective out vec2 hatchOctaveRatesVSOutput;\n";
+  out.VertexDeclarations += "out vec2 hatchOctaveRatesVSOutput;\n";
   out.VertexImplementation += "hatchOctaveRatesVSOutput = " + value + ";\n";
-  out.GeometryDeclarations += "noperspective in vec2 hatchOctaveRatesVSOutput[];\n"
-                              "noperspective out vec2 hatchOctaveRatesGSOutput;\n";
+  out.GeometryDeclarations += "in vec2 hatchOctaveRatesVSOutput[];\n"
+                              "out vec2 hatchOctaveRatesGSOutput;\n";
   out.GeometryImplementation += "hatchOctaveRatesGSOutput = hatchOctaveRatesVSOutput[i];\n";
   if (CrossWidthsFromVertices(state))
   {
     // the cross-hatching's ramp widths from the same frame (vtkHatchingCrossWidthsVS.glsl),
     // interpolated as the rates are
     out.VertexDeclarations += std::string(vtkHatchingCrossWidthsVS) +
-      "\nnoperspective out vec2 hatchCrossWidthsVSOutput;\n";
+      "\nout vec2 hatchCrossWidthsVSOutput;\n";
     out.VertexImplementation +=
       std::string("hatchCrossWidthsVSOutput = hatchCrossWidthsOf(MCDCMatrix, vertexMC, "
                   "hatchFrameSMC * hatchFrameScale, hatchFrameTMC * hatchFrameScale, "
                   "hatchPatternMatrix, hatchOctaveRate, hatchViewportHalf);\n");
-    out.GeometryDeclarations += "noperspective in vec2 hatchCrossWidthsVSOutput[];\n"
-                                "noperspective out vec2 hatchCrossWidthsGSOutput;\n";
+    out.GeometryDeclarations += "in vec2 hatchCrossWidthsVSOutput[];\n"
+                                "out vec2 hatchCrossWidthsGSOutput;\n";
     out.GeometryImplementation += "hatchCrossWidthsGSOutput = hatchCrossWidthsVSOutput[i];\n";
   }
 }

@@ -93,7 +93,7 @@ vec2 hatchCrossCoverages(float c)
 #if defined(HATCH_CROSS_VERTEX_WIDTHS)
 // the ramps' widths from the vertices' frame (vtkHatchingCrossWidthsVS), to be scaled by
 // (1 + f) / C
-noperspective in vec2 hatchCrossWidthsVSOutput;
+in vec2 hatchCrossWidthsVSOutput;
 #endif
 
 // paper amount of the computed cross-hatching at pattern coordinates st (one unit a
@@ -164,7 +164,7 @@ float hatchCrossHatchPaper(vec2 st, vec4 o, float c, vec2 valid)
 // the share of the jitter left at the pixel: none on a seam of the coordinates (the
 // jitter's hash is not even nor periodic there, the rows are), all two line-screen periods
 // away from it
-noperspective in float hatchCrossJitterVSOutput;
+in float hatchCrossJitterVSOutput;
 #endif
 
 // Along the coordinates' axes (curvature coordinates: strokes along the field and across

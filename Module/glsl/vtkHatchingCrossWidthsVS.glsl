@@ -8,9 +8,9 @@
 // is the pixel's q / (1 + f), q = wanted / max(|grad st.x|, |grad st.y|)
 // (hatchOctaveOfVertices), so iw = (1 + f) / C times max(|grad st.x|, |grad st.y|) / (2
 // wanted |grad(st.x +- st.y)|): a ratio of screen frequencies, returned per vertex
-// (interpolated on the screen as the rates are) for the fragment shader to scale by (1 +
-// f) / C. On a planar facet the ratio is constant, and across a mesh it follows the
-// frame: no derivatives per pixel.
+// (interpolated with perspective, as the rates are) for the fragment shader to scale by
+// (1 + f) / C. On a planar facet the ratio is constant (so its interpolation does not
+// matter there), and across a mesh it follows the frame: no derivatives per pixel.
 vec2 hatchCrossWidthsOf(mat4 mcdc, vec4 vertex, vec3 frameS, vec3 frameT, vec4 M,
   float wanted, vec2 viewportHalf)
 {

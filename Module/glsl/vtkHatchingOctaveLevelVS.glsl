@@ -14,15 +14,20 @@
 // positions (vtkOpenGLVertexBufferObject's coordinate shift and scale), so the frame is
 // scaled alike.
 //
-// Returned per axis: the frequency over the wanted one (hatchOctaveRate), over w^2 (w
-// the clip coordinate), which the fragment shader puts back at its own 1 / w
-// (gl_FragCoord.w). On a planar facet the screen's change of c is a function of the pixel
-// position that is affine but for a factor 1 / w^2, so the value returned is the length
-// of an affine vector: interpolated linearly on the screen (noperspective) it is close to
-// exact even where a triangle spans a wide range of depths, and a pixel's level is
-// log2(gl_FragCoord.w^2 / value) without a logarithm per vertex or per pixel. Behind the
-// eye or edge-on the ratio is held within 2^60 either way (such a vertex's triangle is
-// clipped or a line of pixels).
+// Returned per axis: the frequency over the wanted one (hatchOctaveRate), over w (w the
+// clip coordinate). On a planar facet the screen's change of c is a function of the pixel
+// position that is affine but for a factor 1 / w^2, so the frequency over w^2 is the
+// length of an affine vector, which interpolated linearly on the screen is close to exact
+// even where a triangle spans a wide range of depths. Over w alone and interpolated with
+// perspective (as VTK's own outputs are), the fragment shader receives that linear value
+// times w at the pixel: A = (sum l_i A_i / w_i) / (sum l_i / w_i), sum l_i / w_i being
+// gl_FragCoord.w. So a pixel's level is log2(gl_FragCoord.w / value), without a logarithm
+// per vertex or per pixel, and the value shares its interpolation with the pattern
+// coordinates: llvmpipe packs outputs of one interpolation into the same 4-component
+// slots and sets each slot up per triangle (a noperspective vec2 of its own cost the
+// bunny's line screen 0.6% of stock's instructions). Behind the eye or edge-on the ratio
+// is held within 2^60 either way (such a vertex's triangle is clipped or a line of
+// pixels), and |w| keeps it positive through clipping.
 // The screen's change of the pattern coordinates st at a vertex, as the rows of
 // d(st)/d(pixels) times det J (ax for st.x, ay for st.y), and |det J| (see above).
 float hatchPatternGradientsOf(mat4 mcdc, vec4 vertex, vec3 frameS, vec3 frameT, vec4 M,
@@ -52,5 +57,5 @@ vec2 hatchOctaveRatesOf(mat4 mcdc, vec4 vertex, vec3 frameS, vec3 frameT, vec4 M
   float det = hatchPatternGradientsOf(mcdc, vertex, frameS, frameT, M, viewportHalf, ax, ay, iw);
   vec2 rates = vec2(length(ax), length(ay)) * (scale / det);
   vec2 ratio = clamp(rates / wanted, vec2(exp2(-60.0)), vec2(exp2(60.0)));
-  return min(ratio * (iw * iw), vec2(1e30));
+  return min(ratio * abs(iw), vec2(1e30));
 }

@@ -45,8 +45,9 @@ in float hatchOctaveAxesVSOutput;
 #endif
 #if defined(HATCH_OCTAVE_VERTEX_LEVEL)
 // the screen frequencies of st.x and st.y over the wanted one at the vertices, over the
-// clip w^2 there (vtkHatchingOctaveLevelVS), linear on the screen
-noperspective in vec2 hatchOctaveRatesVSOutput;
+// clip w there (vtkHatchingOctaveLevelVS), interpolated with perspective: the linear
+// value over w^2 times the pixel's w
+in vec2 hatchOctaveRatesVSOutput;
 #endif
 
 // The screen frequency that picks the octave, of pattern coordinates whose screen
@@ -113,11 +114,10 @@ vec4 hatchOctaveSplit(float q, vec2 extra)
 
 #if defined(HATCH_OCTAVE_VERTEX_LEVEL)
 // The octave of one of the vertices' frequencies (hatchOctaveRatesOf, interpolated over
-// the triangle): the pattern's scale is gl_FragCoord.w^2 over it.
+// the triangle): the pattern's scale is gl_FragCoord.w over it.
 vec4 hatchOctaveOfVertexRate(float rate, vec2 extra)
 {
-  float w = gl_FragCoord.w;
-  return hatchOctaveSplit((w * w) / max(rate, 1e-30), extra);
+  return hatchOctaveSplit(gl_FragCoord.w / max(rate, 1e-30), extra);
 }
 
 // The octave from the vertices' frequencies of st.x and st.y (hatchOctaveRatesOf,
