@@ -4,7 +4,8 @@
 // program holds from malloc/new: glibc's mallinfo2, or the sanitizer allocator's count
 // under AddressSanitizer) must grow by less than 1 MB from frame 500 to frame 5000, so
 // a leak of 256 bytes per frame (1.15 MB over those 4,500 frames) fails. Resident memory
-// is reported and bounded loosely (4 MB): the allocator's arenas make it move in steps.
+// is reported and bounded loosely (4 MB): the allocator's arenas make it move in steps;
+// under AddressSanitizer, whose quarantine holds freed blocks, it is only reported.
 // No GL error may be raised, and no shader may be rebuilt nor the pattern uploaded
 // again after the first frame (the colours start other than black on white, so their mix
 // is compiled in from it). First each parameter is changed alone for 3 frames to
@@ -255,8 +256,19 @@ int TestReliabilitySoak(int argc, char* argv[])
         " bytes from frame " + Num(Baseline) + " to " + Num(frames) + " (" +
         std::to_string(static_cast<long>(heapGrowth)) + ")");
   }
+#if defined(VTKHATCHING_ASAN)
+  // Under AddressSanitizer freed blocks wait in its quarantine (256 MB by default) before
+  // they are reused, so the resident set grows until the quarantine is full, however
+  // much leaks: by 1.2 to 9.5 MB from frame 150 to 1500 between builds of the same
+  // program (what llvmpipe frees per frame early on), by under 0.5 MB with a 1 MB
+  // quarantine (ASAN_OPTIONS=quarantine_size_mb=1, measured). The sanitizer's own
+  // count of the bytes in use (above) is the leak check there; the resident set is only
+  // reported.
+  std::cout << "resident memory: not bounded under AddressSanitizer (its quarantine)\n";
+#else
   ok &= Check(growth < 4096.0 + (injectLeak * frames) / 1024.0,
     "resident memory grows by less than 4 MB (" + Num(growth) + " KiB)");
+#endif
   ok &= Check(glErrors == 0, "no GL error (" + Num(glErrors) + ")");
   ok &= Check(scene.Mapper->GetShaderBuildCount() == builds,
     "no shader rebuilt (" + Num(scene.Mapper->GetShaderBuildCount() - builds) + ")");
