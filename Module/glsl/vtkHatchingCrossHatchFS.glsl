@@ -154,16 +154,17 @@ float hatchCrossHatchPaper(vec2 st, vec4 o, float c, vec2 valid)
 }
 
 #if defined(HATCH_CROSS_ALIGNED)
-// Rows per tile and direction at octave k along the axes: 32, so that at octave k >= -1
-// a whole number of rows (2^(k + 1)) spans the line screen's period, 8 units, which the
-// curvature coordinates' jumps across their seams are whole multiples of
-// (vtkCurvatureStrokeCoordinates::Period); the octave's level is scaled by 28 / 32 to
-// keep the diagonal rows' density on the screen.
+// Rows per tile and direction at octave k along the axes: 32, so that from octave 0 on an
+// even number of rows (2^(k + 1), old and new alternating) spans the line screen's
+// period, 8 units, which the curvature coordinates' jumps across their seams are whole
+// multiples of (vtkCurvatureStrokeCoordinates::Period): the rows are periodic and even
+// there. The octave's level is scaled by 28 / 32 to keep the density of the other
+// placements' HATCH_CROSS_ROWS on the screen.
 #define HATCH_CROSS_AXIS_ROWS 32.0
 #if defined(HATCH_CROSS_SEAMS)
 // the share of the jitter left at the pixel: none on a seam of the coordinates (the
-// jitter's hash is not even nor periodic there, the rows are), all two line-screen periods
-// away from it
+// jitter's hash of row and segment is neither even nor periodic, the rows are), all of it
+// two line-screen periods away
 in float hatchCrossJitterVSOutput;
 #endif
 
