@@ -376,16 +376,11 @@ void vtkHatchingShaderComposer::AddCoordinateOutputs(const State& state, Outputs
       if (state.CrossSeams)
       {
         // the built-in map's jitter, none on the coordinates' seams and all two line-screen
-        // periods (16 units of the 256 of its tile) from them (vtkHatchingCrossHatchFS);
-        // (a surface quantity, interpolated with perspective as the rates are)
-        out.VertexDeclarations += "in float hatchSeamMC;\n"
-                                  "out float hatchCrossJitterVSOutput;\n";
-        out.VertexImplementation += "hatchCrossJitterVSOutput = min(hatchSeamMC * "
-                                    "hatchObjectScale * length(hatchPatternMatrix.xy) * "
-                                    "(256.0 / 16.0), 1.0);\n";
-        out.GeometryDeclarations += "in float hatchCrossJitterVSOutput[];\n"
-                                    "out float hatchCrossJitterGSOutput;\n";
-        out.GeometryImplementation += "hatchCrossJitterGSOutput = hatchCrossJitterVSOutput[i];\n";
+        // periods (16 units of the 256 of its tile) from them (vtkHatchingCrossHatchFS): a
+        // surface quantity, interpolated with perspective as the rates are
+        AddVarying(out, "float", "hatchSeamMC", "hatchCrossJitter",
+          "min(hatchSeamMC * hatchObjectScale * length(hatchPatternMatrix.xy) * (256.0 / 16.0), "
+          "1.0)");
       }
       break;
     case vtkHatchingStyle::ObjectSpace:
@@ -425,24 +420,16 @@ void vtkHatchingShaderComposer::AddOctaveLevelOutputs(const State& state, Output
     std::string("hatchOctaveRatesOf(MCDCMatrix, vertexMC, hatchFrameSMC * hatchFrameScale, "
                 "hatchFrameTMC * hatchFrameScale, hatchPatternMatrix, ") +
     (curvature ? "hatchObjectScale" : "1.0") + ", hatchOctaveRate, hatchViewportHalf)";
-  out.VertexDeclarations += "out vec2 hatchOctaveRatesVSOutput;\n";
-  out.VertexImplementation += "hatchOctaveRatesVSOutput = " + value + ";\n";
-  out.GeometryDeclarations += "in vec2 hatchOctaveRatesVSOutput[];\n"
-                              "out vec2 hatchOctaveRatesGSOutput;\n";
-  out.GeometryImplementation += "hatchOctaveRatesGSOutput = hatchOctaveRatesVSOutput[i];\n";
+  AddVarying(out, "vec2", "", "hatchOctaveRates", value);
   if (CrossWidthsFromVertices(state))
   {
     // the cross-hatching's ramp widths from the same frame (vtkHatchingCrossWidthsVS.glsl),
     // interpolated as the rates are
-    out.VertexDeclarations += std::string(vtkHatchingCrossWidthsVS) +
-      "\nout vec2 hatchCrossWidthsVSOutput;\n";
-    out.VertexImplementation +=
-      std::string("hatchCrossWidthsVSOutput = hatchCrossWidthsOf(MCDCMatrix, vertexMC, "
-                  "hatchFrameSMC * hatchFrameScale, hatchFrameTMC * hatchFrameScale, "
-                  "hatchPatternMatrix, hatchOctaveRate, hatchViewportHalf);\n");
-    out.GeometryDeclarations += "in vec2 hatchCrossWidthsVSOutput[];\n"
-                                "out vec2 hatchCrossWidthsGSOutput;\n";
-    out.GeometryImplementation += "hatchCrossWidthsGSOutput = hatchCrossWidthsVSOutput[i];\n";
+    out.VertexDeclarations += std::string(vtkHatchingCrossWidthsVS) + "\n";
+    AddVarying(out, "vec2", "", "hatchCrossWidths",
+      "hatchCrossWidthsOf(MCDCMatrix, vertexMC, hatchFrameSMC * hatchFrameScale, "
+      "hatchFrameTMC * hatchFrameScale, hatchPatternMatrix, hatchOctaveRate, "
+      "hatchViewportHalf)");
   }
 }
 
