@@ -11,7 +11,10 @@ option(VTKHATCHING_USE_CHOLMOD "Factor the curvature filters' systems with CHOLM
 if (VTKHATCHING_USE_CHOLMOD)
   find_path(VTKHATCHING_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
   find_library(VTKHATCHING_CHOLMOD_LIBRARY cholmod)
-  if (VTKHATCHING_CHOLMOD_INCLUDE_DIR AND VTKHATCHING_CHOLMOD_LIBRARY)
+  # (SuiteSparse_config, whose allocation hooks the filters set: its own library)
+  find_library(VTKHATCHING_SUITESPARSECONFIG_LIBRARY suitesparseconfig)
+  if (VTKHATCHING_CHOLMOD_INCLUDE_DIR AND VTKHATCHING_CHOLMOD_LIBRARY AND
+      VTKHATCHING_SUITESPARSECONFIG_LIBRARY)
     message(STATUS "vtkHatching: curvature filters factor with CHOLMOD (${VTKHATCHING_CHOLMOD_LIBRARY})")
   else ()
     message(STATUS "vtkHatching: CHOLMOD not found (libsuitesparse-dev); the curvature filters use Eigen's SimplicialLDLT")
@@ -97,9 +100,11 @@ vtk_module_add_module(vtkHatching::Hatching
 
 vtk_module_link(vtkHatching::Hatching PRIVATE glm::glm $<BUILD_INTERFACE:Eigen3::Eigen>
   $<BUILD_INTERFACE:PkgConfig::CAIRO>)
-if (VTKHATCHING_USE_CHOLMOD AND VTKHATCHING_CHOLMOD_INCLUDE_DIR AND VTKHATCHING_CHOLMOD_LIBRARY)
+if (VTKHATCHING_USE_CHOLMOD AND VTKHATCHING_CHOLMOD_INCLUDE_DIR AND VTKHATCHING_CHOLMOD_LIBRARY
+    AND VTKHATCHING_SUITESPARSECONFIG_LIBRARY)
   vtk_module_include(vtkHatching::Hatching PRIVATE "${VTKHATCHING_CHOLMOD_INCLUDE_DIR}")
-  vtk_module_link(vtkHatching::Hatching PRIVATE "${VTKHATCHING_CHOLMOD_LIBRARY}")
+  vtk_module_link(vtkHatching::Hatching PRIVATE "${VTKHATCHING_CHOLMOD_LIBRARY}"
+    "${VTKHATCHING_SUITESPARSECONFIG_LIBRARY}")
   vtk_module_definitions(vtkHatching::Hatching PRIVATE VTKHATCHING_HAS_CHOLMOD)
   # CHOLMOD's supernodal factorisation opens OpenMP regions of a fixed thread count; the
   # filters run them on the calling thread (vtkHatchingSparse::CallingThreadOnly), which

@@ -788,6 +788,7 @@ JumpResult SolveWithIntegerJumps(double period, vtkIdType nPts, vtkIdType nOut,
   // uncut mesh's system in the same order with unit jumps interleaved (the zeros stay
   // zeros). That saves the second analysis and a copy of the matrices.
   const vtkHatchingSparse::CallingThreadOnly threads;
+  const vtkHatchingSparse::LargeBlocksOnHugePages pages;
   vtkHatchingSparse::Cholesky<double> solver;
   vtkHatchingSparse::Quiet(solver);
   vtkHatchingSparse::Amalgamate(solver);
@@ -1594,6 +1595,7 @@ int vtkCurvatureStrokeCoordinates::RequestData(vtkInformation* vtkNotUsed(reques
     // free jumps: one sparse Cholesky factorisation per coordinate, on one shared
     // analysis (of the cut mesh, which fills little)
     const vtkHatchingSparse::CallingThreadOnly threads;
+    const vtkHatchingSparse::LargeBlocksOnHugePages pages;
     vtkHatchingSparse::LowFillCholesky<double> solver;
     vtkHatchingSparse::Quiet(solver);
     for (int fam = 0; fam < 2; ++fam)

@@ -41,6 +41,19 @@
 #ifndef VTKHATCHING_HAS_DLSYM
 #define VTKHATCHING_HAS_DLSYM 0
 #endif
+// CHOLMOD's large blocks on transparent huge pages (Linux's madvise)
+#if defined(VTKHATCHING_HAS_CHOLMOD) && defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+#if defined(VTKHATCHING_HAS_CHOLMOD) && defined(MADV_HUGEPAGE)
+#define VTKHATCHING_HAS_HUGE_PAGES 1
+#include <cstdint>
+#include <cstdlib>
+#include <mutex>
+#else
+#define VTKHATCHING_HAS_HUGE_PAGES 0
+#endif
 
 namespace vtkHatchingSparse
 {
@@ -72,10 +85,11 @@ inline void* FindBlasFunction(const char* name)
 
 /**
  * While it lives, the factorisations run on the calling thread alone: OpenMP regions it
- * opens get one thread (dynamic adjustment with a thread count of one, settings of the
- * calling thread only), and OpenBLAS, where it is the BLAS loaded, uses one thread (a
- * setting of the process, found at run time; other BLAS libraries are left as they are).
- * Both are restored after.
+ * opens get one thread (no active levels of parallelism and a thread count of one,
+ * settings of the calling thread only: a region takes the calling thread at once, where
+ * dynamic adjustment asked the system for its load in each region that wanted threads),
+ * and OpenBLAS, where it is the BLAS loaded, uses one thread (a setting of the process,
+ * found at run time; other BLAS libraries are left as they are). Both are restored after.
  * Why: on a surface mesh CHOLMOD's supernodes are small. Factoring the brain at 1 mm it
  * opens about 200,000 OpenMP regions per factorisation, asking for a fixed number of
  * threads (4 in Debian's build) whatever OMP_NUM_THREADS says, and makes as many BLAS
@@ -90,9 +104,9 @@ public:
   CallingThreadOnly()
   {
 #ifdef VTKHATCHING_HAS_OPENMP
-    this->Dynamic = omp_get_dynamic();
+    this->Levels = omp_get_max_active_levels();
     this->Threads = omp_get_max_threads();
-    omp_set_dynamic(1);
+    omp_set_max_active_levels(0);
     omp_set_num_threads(1);
 #endif
 #if VTKHATCHING_HAS_DLSYM
@@ -115,7 +129,7 @@ public:
   {
 #ifdef VTKHATCHING_HAS_OPENMP
     omp_set_num_threads(this->Threads);
-    omp_set_dynamic(this->Dynamic);
+    omp_set_max_active_levels(this->Levels);
 #endif
 #if VTKHATCHING_HAS_DLSYM
     if (this->SetBlasThreads)
@@ -129,13 +143,116 @@ public:
 
 private:
 #ifdef VTKHATCHING_HAS_OPENMP
-  int Dynamic = 0;
+  int Levels = 1;
   int Threads = 1;
 #endif
 #if VTKHATCHING_HAS_DLSYM
   using SetThreads = void (*)(int);
   SetThreads SetBlasThreads = nullptr;
   int BlasThreads = 1;
+#endif
+};
+
+/**
+ * While one lives, CHOLMOD's blocks of 4 MiB and more are allocated on transparent huge
+ * pages where the kernel offers them on request (Linux's madvise mode, Debian's
+ * default): the blocks are the C library's own (SuiteSparse_config's malloc, calloc and
+ * realloc call them and then advise the kernel; free is unchanged), so a block freed
+ * after the last one is gone is freed as any other.
+ * Why: a factor of the brain at 1 mm holds 8 million entries (68 MB real, 127 MB
+ * complex), new for each factorisation (the C library maps blocks that large afresh and
+ * unmaps them when freed), and CHOLMOD writes them in its first pass. Faulting that in
+ * 4 KiB pages cost more than the arithmetic on a virtual machine: the direction field's
+ * factorisation took 1.13 s on small pages and 0.66 s on huge ones, the stroke
+ * coordinates' first 0.65 s and 0.29 s (the later ones, which reuse the factor, 0.3 s
+ * either way).
+ * SuiteSparse_config is the process's: the hooks are installed only where they are the C
+ * library's functions (never over an application's own), by the first of the filters
+ * running at once, and put back by the last, so that no hook of this module outlives it.
+ */
+class LargeBlocksOnHugePages
+{
+public:
+  LargeBlocksOnHugePages()
+  {
+#if VTKHATCHING_HAS_HUGE_PAGES
+    const std::lock_guard<std::mutex> lock(Mutex());
+    State& state = Installed();
+    if (state.Users++ == 0 && SuiteSparse_config.malloc_func == &std::malloc &&
+      SuiteSparse_config.calloc_func == &std::calloc &&
+      SuiteSparse_config.realloc_func == &std::realloc)
+    {
+      SuiteSparse_config.malloc_func = &Malloc;
+      SuiteSparse_config.calloc_func = &Calloc;
+      SuiteSparse_config.realloc_func = &Realloc;
+      state.Hooked = true;
+    }
+#endif
+  }
+  ~LargeBlocksOnHugePages()
+  {
+#if VTKHATCHING_HAS_HUGE_PAGES
+    const std::lock_guard<std::mutex> lock(Mutex());
+    State& state = Installed();
+    if (--state.Users == 0 && state.Hooked)
+    {
+      SuiteSparse_config.malloc_func = &std::malloc;
+      SuiteSparse_config.calloc_func = &std::calloc;
+      SuiteSparse_config.realloc_func = &std::realloc;
+      state.Hooked = false;
+    }
+#endif
+  }
+  LargeBlocksOnHugePages(const LargeBlocksOnHugePages&) = delete;
+  LargeBlocksOnHugePages& operator=(const LargeBlocksOnHugePages&) = delete;
+
+private:
+#if VTKHATCHING_HAS_HUGE_PAGES
+  struct State
+  {
+    int Users = 0;
+    bool Hooked = false;
+  };
+  static std::mutex& Mutex()
+  {
+    static std::mutex mutex;
+    return mutex;
+  }
+  static State& Installed()
+  {
+    static State state;
+    return state;
+  }
+  /// The whole pages inside a block, advised (a hint: a kernel without huge pages on
+  /// request ignores or refuses it, and the block stays on small pages)
+  static void* Advise(void* block, std::size_t size)
+  {
+    const std::size_t large = std::size_t(4) << 20;
+    if (block && size >= large)
+    {
+      const std::uintptr_t page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+      const std::uintptr_t start = reinterpret_cast<std::uintptr_t>(block);
+      const std::uintptr_t first = (start + page - 1) / page * page;
+      const std::uintptr_t last = (start + size) / page * page;
+      if (last > first)
+      {
+        madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+      }
+    }
+    return block;
+  }
+  static void* Malloc(std::size_t size)
+  {
+    return Advise(std::malloc(size), size);
+  }
+  static void* Calloc(std::size_t count, std::size_t size)
+  {
+    return Advise(std::calloc(count, size), count * size);
+  }
+  static void* Realloc(void* block, std::size_t size)
+  {
+    return Advise(std::realloc(block, size), size);
+  }
 #endif
 };
 

@@ -483,6 +483,7 @@ bool SolveField(const std::vector<V3>& P, const std::vector<V3>& N, const std::v
   std::copy(inner.begin(), inner.end(), A.innerIndexPtr());
   std::copy(values.begin(), values.end(), A.valuePtr());
   const vtkHatchingSparse::CallingThreadOnly threads;
+  const vtkHatchingSparse::LargeBlocksOnHugePages pages;
   vtkHatchingSparse::Cholesky<Complex> solver;
   vtkHatchingSparse::Quiet(solver);
   solver.analyzePattern(A);
