@@ -167,6 +167,15 @@ int vtkHatchingPatternPlacement::GetOctaveLevelFrame(
   {
     return vtkHatchingPointAttributes::NoFrame;
   }
+  // The line screen takes its level from the pixel's derivatives of its one coordinate
+  // instead: the rates would take a third input slot, which costs llvmpipe more per
+  // small triangle than the derivatives cost per pixel
+  // (vtkHatchingShaderComposer::LineCoordinate)
+  if (style->GetMode() == vtkHatchingStyle::Halftone &&
+    style->GetScreen() == vtkHatchingStyle::LineScreen)
+  {
+    return vtkHatchingPointAttributes::NoFrame;
+  }
   if (this->Coordinates == vtkHatchingStyle::TextureCoordinates)
   {
     return vtkHatchingPointAttributes::TCoordFrame;

@@ -54,6 +54,13 @@ bool vtkHatchingShaderComposer::PatternFromVertices(const State& state)
 }
 
 //------------------------------------------------------------------------------
+bool vtkHatchingShaderComposer::LineCoordinate(const State& state)
+{
+  return !state.StrokeMap && state.LineScreen && PatternFromVertices(state) &&
+    !state.OctaveVertexLevel;
+}
+
+//------------------------------------------------------------------------------
 bool vtkHatchingShaderComposer::CrossWidthsFromVertices(const State& state)
 {
   // the vertex frame knows the screen's change of both row directions where the octave
@@ -71,6 +78,13 @@ std::string vtkHatchingShaderComposer::PatternOf(const std::string& coordinates)
   // and their multiplications (llvmpipe runs them for every pixel)
   return "vec2(dot(hatchPatternMatrix.xy, " + coordinates + "), dot(hatchPatternMatrix.zw, " +
     coordinates + ")) + hatchPatternOffset";
+}
+
+//------------------------------------------------------------------------------
+std::string vtkHatchingShaderComposer::LineOf(const std::string& coordinates)
+{
+  // the t of PatternOf: all the line screen reads
+  return "dot(hatchPatternMatrix.zw, " + coordinates + ") + hatchPatternOffset.y";
 }
 
 //------------------------------------------------------------------------------
@@ -94,10 +108,14 @@ std::string vtkHatchingShaderComposer::CoordinateDefines(const State& state)
   {
     case vtkHatchingStyle::TextureCoordinates:
       return std::string("#define HATCH_COORDINATES_TCOORD\n") +
-        (PatternFromVertices(state) ? "#define HATCH_PATTERN_FROM_VERTICES\n" : "");
+        (PatternFromVertices(state) ? "#define HATCH_PATTERN_FROM_VERTICES\n" : "") +
+        (LineCoordinate(state) ? "#define HATCH_LINE_COORDINATE\n#define HATCH_UNIFORM_CONSTANTS\n"
+                               : "");
     case vtkHatchingStyle::CurvatureAligned:
       return std::string("#define HATCH_COORDINATES_CURVATURE\n") +
-        (PatternFromVertices(state) ? "#define HATCH_PATTERN_FROM_VERTICES\n" : "");
+        (PatternFromVertices(state) ? "#define HATCH_PATTERN_FROM_VERTICES\n" : "") +
+        (LineCoordinate(state) ? "#define HATCH_LINE_COORDINATE\n#define HATCH_UNIFORM_CONSTANTS\n"
+                               : "");
     case vtkHatchingStyle::ObjectSpace:
       // without VTK's normalMC the shader takes facet normals
       return std::string("#define HATCH_COORDINATES_OBJECT\n") +
@@ -337,7 +355,12 @@ void vtkHatchingShaderComposer::AddCoordinateOutputs(const State& state, Outputs
   switch (state.Coordinates)
   {
     case vtkHatchingStyle::TextureCoordinates:
-      if (PatternFromVertices(state))
+      if (LineCoordinate(state))
+      {
+        out.VertexDeclarations += "in vec2 hatchTCoordMC;\n";
+        AddVarying(out, "float", "", "hatchPatternCoord", LineOf("hatchTCoordMC"));
+      }
+      else if (PatternFromVertices(state))
       {
         AddVarying(out, "vec2", "hatchTCoordMC", "hatchPatternCoord", PatternOf("hatchTCoordMC"));
       }
@@ -364,7 +387,13 @@ void vtkHatchingShaderComposer::AddCoordinateOutputs(const State& state, Outputs
       break;
     case vtkHatchingStyle::CurvatureAligned:
       // vtkCurvatureStrokeCoordinates's (u, v), used like texture coordinates
-      if (PatternFromVertices(state))
+      if (LineCoordinate(state))
+      {
+        out.VertexDeclarations += "in vec2 hatchStrokeUVMC;\n";
+        AddVarying(
+          out, "float", "", "hatchPatternCoord", LineOf("(hatchStrokeUVMC * hatchObjectScale)"));
+      }
+      else if (PatternFromVertices(state))
       {
         AddVarying(out, "vec2", "hatchStrokeUVMC", "hatchPatternCoord",
           PatternOf("(hatchStrokeUVMC * hatchObjectScale)"));
@@ -459,14 +488,19 @@ void vtkHatchingShaderComposer::AddConstants(const State& state, Outputs& out)
       "flat in " + type + " " + name + "VSOutput[];\nflat out " + type + " " + name + "GSOutput;\n";
     out.GeometryImplementation += name + "GSOutput = " + name + "VSOutput[i];\n";
   };
+  // (the line screen on mesh coordinates reads them as uniforms: see LineCoordinate)
+  const bool flat = !LineCoordinate(state);
   for (const auto& constant : constants)
   {
     const std::string type = constant.first;
     const std::string name = constant.second;
     out.VertexDeclarations += "uniform " + type + " " + name + ";\n";
-    passOn(type, name, name);
+    if (flat)
+    {
+      passOn(type, name, name);
+    }
   }
-  if (UsesOctaveCode(state))
+  if (flat && UsesOctaveCode(state))
   {
     // the line screen's ramp takes the inverse of its slope: computed once per vertex,
     // not divided per pixel (a division costs llvmpipe far more time than its count)

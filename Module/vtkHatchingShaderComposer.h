@@ -99,6 +99,19 @@ public:
   /// without regions): HATCH_PATTERN_FROM_VERTICES.
   static bool PatternFromVertices(const State& state);
 
+  /**
+   * The line screen on the mesh's own coordinates (PatternFromVertices): its lines run
+   * along the pattern's s axis, so the vertex shader passes t alone, the octave level
+   * comes from the pixel's derivatives of t and the fragment shader reads the per-draw
+   * constants as uniforms: HATCH_LINE_COORDINATE and HATCH_UNIFORM_CONSTANTS.
+   * Why: on llvmpipe a triangle's setup and its fragments' interpolation cost per
+   * input slot, with a step above VTK's own two slots (normal, view position) and the
+   * position; a third slot (the level's rate, a second coordinate, a flat constant)
+   * costs the bunny at 1080p about 0.1 of stock's frame, more than the derivatives and
+   * the uniform reads cost per pixel (Documentation/speed.md).
+   */
+  static bool LineCoordinate(const State& state);
+
   /// The vertex shader gives the built-in cross-hatching's ramp widths (the octave level
   /// from the vertices, one scale for both axes, the antialiased ramp):
   /// HATCH_CROSS_VERTEX_WIDTHS.
@@ -118,6 +131,7 @@ private:
   static void AddVarying(Outputs& out, const std::string& type, const std::string& attribute,
     const std::string& name, const std::string& value);
   static std::string PatternOf(const std::string& coordinates);
+  static std::string LineOf(const std::string& coordinates);
   static void AddToneOutputs(const State& state, Outputs& out);
   static void AddIllustrationOutputs(const State& state, Outputs& out);
   static void AddCoordinateOutputs(const State& state, Outputs& out);

@@ -53,11 +53,20 @@ float hatchPaperAt(vec2 p, float I)
 #if defined(HATCH_PATTERN_FROM_VERTICES)
 // mesh or curvature coordinates, already in pattern coordinates (the style's transform
 // is affine: the vertex shader applies it, vtkHatchingShaderComposer::PatternOf)
+#if defined(HATCH_LINE_COORDINATE)
+// the line screen's t alone: its lines run along s (vtkHatchingShaderComposer::LineCoordinate)
+in float hatchPatternCoordVSOutput;
+float hatchPaperAmount(float I)
+{
+  return hatchPaperOfPattern(vec2(0.0, hatchPatternCoordVSOutput), I);
+}
+#else
 in vec2 hatchPatternCoordVSOutput;
 float hatchPaperAmount(float I)
 {
   return hatchPaperOfPattern(hatchPatternCoordVSOutput, I);
 }
+#endif
 #elif defined(HATCH_COORDINATES_TCOORD)
 // the mesh's own texture coordinates
 in vec2 hatchTCoordVSOutput;

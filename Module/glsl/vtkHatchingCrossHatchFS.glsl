@@ -194,7 +194,7 @@ float hatchCrossHatchPaperAligned(vec2 st, float c)
 #endif
 #if defined(HATCH_THRESHOLD_ANTIALIASED)
   // (the level scaled by 1 / density: the same inverse width as at HATCH_CROSS_ROWS)
-  vec2 iw = vec2(1.0 + oa.y, 1.0 + ob.y) * (hatchOctaveHalfTileVSOutput * (0.5 / HATCH_CROSS_ROWS));
+  vec2 iw = vec2(1.0 + oa.y, 1.0 + ob.y) * (hatchOctaveHalfTile * (0.5 / HATCH_CROSS_ROWS));
 #if defined(HATCH_LIGHTMAP)
   iw *= exp2(-hatchDetailShift); // coarser strokes: the level moved by the shift
 #endif

@@ -26,11 +26,18 @@
 #define HATCH_OCTAVE_COLUMNS 17 // c = 0, 1/16, ..., 1
 #define HATCH_OCTAVE_MAX_EXTRA 6.0 // at most 2^6 more along the less compressed axis
 // (flat inputs from the vertex shader's uniforms of the same names: see vtkHatchingToneFS)
+#if defined(HATCH_UNIFORM_CONSTANTS)
+uniform float hatchOctaveRate;
+uniform float hatchOctaveShare;
+#define hatchOctaveHalfTile (0.5 / hatchOctaveRate)
+#else
 flat in float hatchOctaveRateVSOutput;  // wanted pattern tiles per pixel
 #define hatchOctaveRate hatchOctaveRateVSOutput
 flat in float hatchOctaveShareVSOutput; // share of octave k + 1's strokes that octave k has
 #define hatchOctaveShare hatchOctaveShareVSOutput
 flat in float hatchOctaveHalfTileVSOutput; // 1 / (2 hatchOctaveRate), the vertex shader's
+#define hatchOctaveHalfTile hatchOctaveHalfTileVSOutput
+#endif
 #if defined(HATCH_OCTAVE_LAYERS)
 // the octave layers (vtkHatching::OctaveLayers): layer j, at blend f = j / (rows - 1),
 // the union of octaves k and k + 1 as one value whose threshold at c inks c
@@ -311,7 +318,7 @@ float hatchOctavePaperAtValid(vec2 st, vec4 o, float c, vec2 valid)
   // k's: the same ramp, fewer operations on each pixel's dependency chain
   float T = next ? 1.0 - tk : tk;
   float a = c * (next ? 0.5 * f : g);
-  float iw = (1.0 + f) * hatchOctaveHalfTileVSOutput;
+  float iw = (1.0 + f) * hatchOctaveHalfTile;
 #if defined(HATCH_LIGHTMAP)
   iw *= exp2(-hatchDetailShift); // coarser lines: the level moved by the shift
 #endif

@@ -8,10 +8,19 @@
 
 uniform sampler2D hatchPattern;
 // Per-draw constants: uniforms of these names in the vertex shader, passed on as flat
-// inputs (vtkHatchingPolyDataMapper::ReplaceShaderTCoord). llvmpipe (Mesa 22) reads a
-// uniform in a fragment shader at several instructions per pixel and scalar, a flat
-// input at about the cost of a constant; the values are the same bits.
+// inputs (vtkHatchingShaderComposer::AddConstants). llvmpipe (Mesa 22) reads a uniform
+// in a fragment shader at several instructions per pixel and scalar, a flat input at
+// about the cost of a constant; the values are the same bits. The line screen on mesh
+// coordinates reads the uniforms (HATCH_UNIFORM_CONSTANTS): its inputs fit in fewer
+// slots so (vtkHatchingShaderComposer::LineCoordinate).
 // hatch coordinates -> pattern texture coordinates: st = (dot(m.xy, p), dot(m.zw, p)) + offset
+#if defined(HATCH_UNIFORM_CONSTANTS)
+uniform vec4 hatchPatternMatrix;
+uniform vec2 hatchPatternOffset;
+uniform float hatchSharpness;
+uniform vec3 hatchInkColor;
+uniform vec3 hatchPaperColor;
+#else
 flat in vec4 hatchPatternMatrixVSOutput;
 #define hatchPatternMatrix hatchPatternMatrixVSOutput
 flat in vec2 hatchPatternOffsetVSOutput;
@@ -22,6 +31,7 @@ flat in vec3 hatchInkColorVSOutput;
 #define hatchInkColor hatchInkColorVSOutput
 flat in vec3 hatchPaperColorVSOutput;
 #define hatchPaperColor hatchPaperColorVSOutput
+#endif
 #if defined(HATCH_TONE_DATA) || defined(HATCH_TONE_DATA_LIGHT)
 in float hatchToneVSOutput; // intensity from a data array, mapped on the CPU
 #endif
