@@ -102,20 +102,26 @@ std::string vtkHatchingShaderComposer::ThresholdDefines(const State& state)
 }
 
 //------------------------------------------------------------------------------
+std::string vtkHatchingShaderComposer::MeshCoordinateDefines(const State& state)
+{
+  // texture and curvature coordinates alike
+  std::string defines = PatternFromVertices(state) ? "#define HATCH_PATTERN_FROM_VERTICES\n" : "";
+  if (LineCoordinate(state))
+  {
+    defines += "#define HATCH_LINE_COORDINATE\n#define HATCH_UNIFORM_CONSTANTS\n";
+  }
+  return defines;
+}
+
+//------------------------------------------------------------------------------
 std::string vtkHatchingShaderComposer::CoordinateDefines(const State& state)
 {
   switch (state.Coordinates)
   {
     case vtkHatchingStyle::TextureCoordinates:
-      return std::string("#define HATCH_COORDINATES_TCOORD\n") +
-        (PatternFromVertices(state) ? "#define HATCH_PATTERN_FROM_VERTICES\n" : "") +
-        (LineCoordinate(state) ? "#define HATCH_LINE_COORDINATE\n#define HATCH_UNIFORM_CONSTANTS\n"
-                               : "");
+      return "#define HATCH_COORDINATES_TCOORD\n" + MeshCoordinateDefines(state);
     case vtkHatchingStyle::CurvatureAligned:
-      return std::string("#define HATCH_COORDINATES_CURVATURE\n") +
-        (PatternFromVertices(state) ? "#define HATCH_PATTERN_FROM_VERTICES\n" : "") +
-        (LineCoordinate(state) ? "#define HATCH_LINE_COORDINATE\n#define HATCH_UNIFORM_CONSTANTS\n"
-                               : "");
+      return "#define HATCH_COORDINATES_CURVATURE\n" + MeshCoordinateDefines(state);
     case vtkHatchingStyle::ObjectSpace:
       // without VTK's normalMC the shader takes facet normals
       return std::string("#define HATCH_COORDINATES_OBJECT\n") +

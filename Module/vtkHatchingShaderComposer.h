@@ -121,6 +121,7 @@ private:
   // one function per feature: its preprocessor switches
   static std::string ThresholdDefines(const State& state);
   static std::string CoordinateDefines(const State& state);
+  static std::string MeshCoordinateDefines(const State& state);
   static std::string PatternDefines(const State& state);
   static std::string ToneDefines(const State& state);
   static std::string CellAttributeDefines(const State& state);
