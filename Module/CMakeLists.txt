@@ -8,6 +8,8 @@ vtk_module_find_package(PRIVATE PACKAGE Eigen3)
 # is there (vtkHatchingSparseCholesky.h); SuiteSparse ships no CMake package on Debian 12,
 # so the header and library are found directly. A private, shared-library dependency.
 option(VTKHATCHING_USE_CHOLMOD "Factor the curvature filters' systems with CHOLMOD when found" ON)
+# VTKHATCHING_WITH_CHOLMOD: the outcome, for the module and its tests
+set(VTKHATCHING_WITH_CHOLMOD OFF CACHE INTERNAL "")
 if (VTKHATCHING_USE_CHOLMOD)
   find_path(VTKHATCHING_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
   find_library(VTKHATCHING_CHOLMOD_LIBRARY cholmod)
@@ -15,6 +17,7 @@ if (VTKHATCHING_USE_CHOLMOD)
   find_library(VTKHATCHING_SUITESPARSECONFIG_LIBRARY suitesparseconfig)
   if (VTKHATCHING_CHOLMOD_INCLUDE_DIR AND VTKHATCHING_CHOLMOD_LIBRARY AND
       VTKHATCHING_SUITESPARSECONFIG_LIBRARY)
+    set(VTKHATCHING_WITH_CHOLMOD ON CACHE INTERNAL "")
     message(STATUS "vtkHatching: curvature filters factor with CHOLMOD (${VTKHATCHING_CHOLMOD_LIBRARY})")
   else ()
     message(STATUS "vtkHatching: CHOLMOD not found (libsuitesparse-dev); the curvature filters use Eigen's SimplicialLDLT")
@@ -100,8 +103,7 @@ vtk_module_add_module(vtkHatching::Hatching
 
 vtk_module_link(vtkHatching::Hatching PRIVATE glm::glm $<BUILD_INTERFACE:Eigen3::Eigen>
   $<BUILD_INTERFACE:PkgConfig::CAIRO>)
-if (VTKHATCHING_USE_CHOLMOD AND VTKHATCHING_CHOLMOD_INCLUDE_DIR AND VTKHATCHING_CHOLMOD_LIBRARY
-    AND VTKHATCHING_SUITESPARSECONFIG_LIBRARY)
+if (VTKHATCHING_WITH_CHOLMOD)
   vtk_module_include(vtkHatching::Hatching PRIVATE "${VTKHATCHING_CHOLMOD_INCLUDE_DIR}")
   vtk_module_link(vtkHatching::Hatching PRIVATE "${VTKHATCHING_CHOLMOD_LIBRARY}"
     "${VTKHATCHING_SUITESPARSECONFIG_LIBRARY}")

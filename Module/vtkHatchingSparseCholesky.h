@@ -176,8 +176,8 @@ public:
   LargeBlocksOnHugePages()
   {
 #if VTKHATCHING_HAS_HUGE_PAGES
-    const std::lock_guard<std::mutex> lock(Mutex());
-    State& state = Installed();
+    Installation& state = Shared();
+    const std::lock_guard<std::mutex> lock(state.Mutex);
     if (state.Users++ == 0 && SuiteSparse_config.malloc_func == &std::malloc &&
       SuiteSparse_config.calloc_func == &std::calloc &&
       SuiteSparse_config.realloc_func == &std::realloc)
@@ -192,8 +192,8 @@ public:
   ~LargeBlocksOnHugePages()
   {
 #if VTKHATCHING_HAS_HUGE_PAGES
-    const std::lock_guard<std::mutex> lock(Mutex());
-    State& state = Installed();
+    Installation& state = Shared();
+    const std::lock_guard<std::mutex> lock(state.Mutex);
     if (--state.Users == 0 && state.Hooked)
     {
       SuiteSparse_config.malloc_func = &std::malloc;
@@ -208,20 +208,17 @@ public:
 
 private:
 #if VTKHATCHING_HAS_HUGE_PAGES
-  struct State
+  /// Who holds the hooks: the filters factoring now, and whether theirs are installed
+  struct Installation
   {
+    std::mutex Mutex;
     int Users = 0;
     bool Hooked = false;
   };
-  static std::mutex& Mutex()
+  static Installation& Shared()
   {
-    static std::mutex mutex;
-    return mutex;
-  }
-  static State& Installed()
-  {
-    static State state;
-    return state;
+    static Installation installation;
+    return installation;
   }
   /// The whole pages inside a block, advised (a hint: a kernel without huge pages on
   /// request ignores or refuses it, and the block stays on small pages)

@@ -12,8 +12,7 @@ vtkhatching_add_tests(surfaces
   )
 
 # the allocation-hook test reads SuiteSparse_config, as the module does (its own library)
-if (VTKHATCHING_USE_CHOLMOD AND VTKHATCHING_CHOLMOD_INCLUDE_DIR AND VTKHATCHING_CHOLMOD_LIBRARY
-    AND VTKHATCHING_SUITESPARSECONFIG_LIBRARY)
+if (VTKHATCHING_WITH_CHOLMOD)
   target_include_directories(vtkHatchingTests-surfaces-curvature PRIVATE
     "${VTKHATCHING_CHOLMOD_INCLUDE_DIR}")
   target_link_libraries(vtkHatchingTests-surfaces-curvature PRIVATE
