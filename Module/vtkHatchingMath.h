@@ -523,9 +523,55 @@ inline float OctaveLog2(float q)
   return static_cast<float>(e - 1) + (2.0f * m - 1.0f);
 }
 
+/// A float's bits as an integer and back (GLSL floatBitsToInt, intBitsToFloat).
+inline std::int32_t FloatBits(float x)
+{
+  std::int32_t bits = 0;
+  std::memcpy(&bits, &x, sizeof(bits));
+  return bits;
+}
+
+inline float BitsFloat(std::int32_t bits)
+{
+  float x = 0.0f;
+  std::memcpy(&x, &bits, sizeof(x));
+  return x;
+}
+
+/// The square root from the float's bits (GLSL hatchSqrtBits): exact at powers of four,
+/// at most 6.1% above between; x >= 0 (the sign bit is dropped).
+inline float SqrtBits(float x)
+{
+  return BitsFloat(((FloatBits(x) & 0x7fffffff) >> 1) + 0x1fc00000);
+}
+
+/// Its inverse (GLSL hatchInverseSqrtBits), within 3.4%.
+inline float InverseSqrtBits(float x)
+{
+  return BitsFloat(0x5f375a86 - ((FloatBits(x) & 0x7fffffff) >> 1));
+}
+
+/// The octave of a pattern changing by `rate` tiles per pixel where `target` are wanted
+/// (GLSL hatchOctaveOf): L = OctaveLog2(target) - OctaveLog2(rate^2) / 2 by the floats'
+/// bits, as the GPU takes it from the squared rate, kept within the floats.
 inline Octave OctaveOf(float rate, float target)
 {
-  const float L = OctaveLog2(target / std::max(rate, 1e-12f));
+  const float squared = std::max(rate * rate, 1e-24f);
+  const std::int32_t bits =
+    std::min(std::max(FloatBits(target) + 0x1fc00000 - (FloatBits(squared) >> 1), 0), 0x7effffff);
+  const float L = OctaveLog2(BitsFloat(bits));
+  Octave o;
+  o.K = std::floor(L);
+  o.F = L - o.K;
+  return o;
+}
+
+/// The same as the GPU takes it from the vertices' rates (GLSL hatchOctaveOfVertexRate,
+/// under a parallel projection: w = 1): L = OctaveLog2(1 / (rate / target)).
+inline Octave OctaveOfVertexRate(float rate, float target)
+{
+  const float ratio = glm::clamp(rate / target, std::exp2(-60.0f), std::exp2(60.0f));
+  const float L = OctaveLog2(1.0f / std::max(ratio, 1e-30f));
   Octave o;
   o.K = std::floor(L);
   o.F = L - o.K;
@@ -769,10 +815,10 @@ inline float OctaveThreshold(float T, float a, float w)
  * falls from 2 to 1 (a period of four to two pixels). Towards black OctaveBlack.
  */
 /// The ink at T = 0 of a stroke reaching v pixels from its line's centre (GLSL
-/// hatchOctaveReach): sqrt(2 v) below half a pixel, 1/2 + v above.
+/// hatchOctaveReach): sqrt(2 v) below half a pixel (SqrtBits), 1/2 + v above.
 inline float OctaveReach(float v)
 {
-  return v < 0.5f ? std::sqrt(2.0f * v) : 0.5f + v;
+  return v < 0.5f ? SqrtBits(2.0f * v) : 0.5f + v;
 }
 
 inline float OctaveRampInverseWidth(float T, float a, float iw, bool fade)
@@ -892,7 +938,7 @@ inline float CrossHatchPaper(const glm::vec2& st, const glm::vec2& dx, const glm
     const glm::vec2 ga(sx.x + sx.y, sy.x + sy.y);
     const glm::vec2 gb(sx.y - sx.x, sy.y - sy.x);
     const glm::vec2 q = glm::max(glm::vec2(glm::dot(ga, ga), glm::dot(gb, gb)), 2.5e-9f);
-    iw = glm::max(0.5f / glm::sqrt(q), 1.0f);
+    iw = glm::max(0.5f * glm::vec2(InverseSqrtBits(q.x), InverseSqrtBits(q.y)), 1.0f);
   }
   const float ink = std::max(
     CrossHatchRow(va, vb, f, g2, x.x, iw.x, 0.0f), CrossHatchRow(vb, -va, f, g2, x.y, iw.y, 0.5f));
@@ -1006,11 +1052,13 @@ inline float OctaveAxes(const glm::vec3& H, const glm::vec4& m)
  * computed; `crossHatch` for the built-in stroke map, CrossHatchPaper), `target` the
  * wanted tiles per pixel. Calibrated (`sharpness` c) or
  * Antialiased (a sampled pattern's slope from coarse derivatives over 2x2 pixel quads,
- * as the GPU takes them; the line screen's known, LineOctaveInverseSlope).
+ * as the GPU takes them; the line screen's known, LineOctaveInverseSlope). The level as
+ * the GPU takes it from the vertices' rates (`levelFromVertices`: 2D patterns on mesh
+ * coordinates) or from the pixels' derivatives.
  */
 inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone, float I,
   bool antialiased, float sharpness, const glm::mat2& A, const glm::vec2& b, float target,
-  int pixelsX, int pixelsY, bool crossHatch = false)
+  int pixelsX, int pixelsY, bool crossHatch = false, bool levelFromVertices = false)
 {
   const bool lineScreen = !layers && !crossHatch;
   // the line screen by the change across its lines, 2D patterns by the change of each
@@ -1022,7 +1070,7 @@ inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone,
   const glm::vec2 extra = lineScreen ? glm::vec2(0.0f) : OctaveExtra(rates);
   const glm::vec2 effective = rates * glm::exp2(extra);
   const float rate = lineScreen ? rates.y : std::max(effective.x, effective.y);
-  const Octave o = OctaveOf(rate, target);
+  const Octave o = levelFromVertices ? OctaveOfVertexRate(rate, target) : OctaveOf(rate, target);
   const glm::vec2 s = std::exp2(o.K) * glm::exp2(extra);
   const float f = o.F;
   const float c = 1.0f - I;
@@ -1086,17 +1134,17 @@ inline double PredictMeanInkOctaves(const OctaveLayerSet* layers, bool halftone,
         ink += 1.0 - paper * OctaveBlack(c);
         continue;
       }
-      float w = 1.0f / sharpness;
       if (antialiased)
       {
+        // the inverse slope from the squared one's bits (GLSL hatchOctaveInverseSlope)
         const float t00 = value(qx, qy, nullptr);
         const float dx = value(qx + 1.0f, qy, nullptr) - t00;
         const float dy = value(qx, qy + 1.0f, nullptr) - t00;
-        w = std::sqrt(dx * dx + dy * dy);
+        const float iw = glm::clamp(InverseSqrtBits(dx * dx + dy * dy), 1.0f, 1e4f);
+        ink += 1.0 - OctaveRampInverseWidth(t, c, iw, halftone) * OctaveBlack(c);
+        continue;
       }
-      ink += 1.0 -
-        (antialiased ? OctaveRampAntialiased(t, c, w, halftone) * OctaveBlack(c)
-                     : OctaveThreshold(t, c, 1.0f / sharpness));
+      ink += 1.0 - OctaveThreshold(t, c, 1.0f / sharpness);
     }
   }
   return ink / (static_cast<double>(pixelsX) * pixelsY);

@@ -246,15 +246,17 @@ std::string vtkHatchingShaderComposer::EdgeDefines(const State& state)
 //------------------------------------------------------------------------------
 std::string vtkHatchingShaderComposer::FragmentExtensions(const State& state)
 {
-  // The octave level takes 2^k and its blend from a float's bits (hatchOctaveSplit): core in
-  // GLSL 3.30, an extension of the GLSL 1.50 VTK asks for on desktop GL; a driver
-  // without it defines no GL_ARB_shader_bit_encoding and the shader falls back to
-  // log2/exp2 ("enable" only warns about an unknown extension)
+  // The octave level, ramp widths and a stroke's reach come from floats' bits
+  // (hatchOctaveSplit, hatchSqrtBits; every hatched shader has the latter two): core in
+  // GLSL 3.30, an extension of the GLSL 1.50 VTK asks for on desktop GL. Mesa defines the
+  // extension's macro whether or not it is enabled, so it is enabled in every hatched
+  // shader; a driver without it defines no GL_ARB_shader_bit_encoding and the shader
+  // falls back to sqrt and log2/exp2 ("enable" only warns about an unknown extension)
+  (void)state;
 #ifdef GL_ES_VERSION_3_0
-  (void)state; // GLSL ES wants extensions before VTK's precision statements; log2 there
-  return "";
+  return ""; // GLSL ES wants extensions before VTK's precision statements; sqrt there
 #else
-  return UsesOctaveCode(state) ? "#extension GL_ARB_shader_bit_encoding : enable\n" : "";
+  return "#extension GL_ARB_shader_bit_encoding : enable\n";
 #endif
 }
 

@@ -120,15 +120,15 @@ float hatchCrossHatchPaperGrad(vec2 st, vec2 gx, vec2 gy, vec4 o, float c)
 #if defined(HATCH_THRESHOLD_ANTIALIASED)
   // the ramp a pixel wide: t's change across the pixel (2 per row), from the screen
   // derivatives gx, gy of the continuous coordinates (st; the octave's scale S steps
-  // where the level does), its inverse from inversesqrt: no square root, no division
-  // (each costs llvmpipe more time than its count)
+  // where the level does), its inverse from the squared lengths' bits
+  // (hatchInverseSqrtBits): no square root, no division
   vec2 S = hatchOctaveScale(o) * (2.0 * HATCH_CROSS_ROWS * 0.70710678);
   vec2 dx = S * gx;
   vec2 dy = S * gy;
   vec2 ga = vec2(dx.x + dx.y, dy.x + dy.y);
   vec2 gb = vec2(dx.y - dx.x, dy.y - dy.x);
   // (a ramp at most t's whole range wide, as the octave ramp's)
-  vec2 iw = max(0.5 * inversesqrt(max(vec2(dot(ga, ga), dot(gb, gb)), 2.5e-9)), 1.0);
+  vec2 iw = max(0.5 * hatchInverseSqrtBits(max(vec2(dot(ga, ga), dot(gb, gb)), 2.5e-9)), 1.0);
 #else
   vec2 iw = vec2(hatchSharpness); // the calibrated ramp, 1/c wide
 #endif

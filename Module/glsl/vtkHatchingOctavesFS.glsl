@@ -71,13 +71,13 @@ in vec2 hatchOctaveRatesVSOutput;
 // view, so these still only blend octaves; it steps on fixed lines of the surface (where
 // the interpolated ratio crosses a half octave), where the finer side holds every stroke
 // of the coarser one (integer multiples of a tile tile the same).
-// Returned as its inverse, from the squared lengths by inversesqrt: no square root per
-// axis and no division per pixel (each costs llvmpipe more time than its count).
-float hatchOctaveInverseRateOf(vec2 dx, vec2 dy, out vec2 extra)
+// Returned squared (at least 1e-24): its octave is taken from its float's bits
+// (hatchOctaveOf), no square root per axis and no division per pixel.
+float hatchOctaveSquaredRateOf(vec2 dx, vec2 dy, out vec2 extra)
 {
   extra = vec2(0.0);
 #if defined(HATCH_LINE_SCREEN)
-  return inversesqrt(max(dx.y * dx.y + dy.y * dy.y, 1e-24));
+  return max(dx.y * dx.y + dy.y * dy.y, 1e-24);
 #else
 #if defined(HATCH_OCTAVE_AXES)
   // the axis whose coordinate changes more slowly along the surface gets the rounded
@@ -91,7 +91,7 @@ float hatchOctaveInverseRateOf(vec2 dx, vec2 dy, out vec2 extra)
 #else
   vec2 squared = dx * dx + dy * dy;
 #endif
-  return inversesqrt(max(max(squared.x, squared.y), 1e-24));
+  return max(max(squared.x, squared.y), 1e-24);
 #endif
 }
 
@@ -102,18 +102,33 @@ float hatchOctaveInverseRateOf(vec2 dx, vec2 dy, out vec2 extra)
 // mantissa cleared and f the mantissa: no logarithm, floor or power per pixel (llvmpipe
 // evaluates log2 and exp2 as polynomials). The float bits are core in GLSL 3.30,
 // ARB_shader_bit_encoding before it (the composer enables the extension).
+// Where L is a sum or a difference of such logarithms the caller adds or subtracts the
+// floats' bits (2^23 (L + 127) is a positive float's bits) and hands them here: no
+// division or square root per pixel either (hatchOctaveOf).
+#if __VERSION__ >= 330 || defined(GL_ARB_shader_bit_encoding)
+vec4 hatchOctaveSplitBits(int bits, vec2 extra)
+{
+#if defined(HATCH_LIGHTMAP)
+  // coarser where the lightmap asks less detail: L + shift
+  bits += int(hatchDetailShift * 8388608.0);
+#endif
+  // (no snap to whole octaves: the picture at f -> 1 of octave k is octave k + 1's at
+  // f = 0, so where L rounds either way the picture is the same; L kept within the
+  // floats, 2^-127 <= 2^k <= 2^126, whatever the rates)
+  bits = clamp(bits, 0, 0x7effffff);
+  return vec4(intBitsToFloat(bits & 0x7f800000),
+    intBitsToFloat((bits & 0x007fffff) | 0x3f800000) - 1.0, extra);
+}
+#endif
+
 vec4 hatchOctaveSplit(float q, vec2 extra)
 {
+#if __VERSION__ >= 330 || defined(GL_ARB_shader_bit_encoding)
+  return hatchOctaveSplitBits(floatBitsToInt(q), extra);
+#else
 #if defined(HATCH_LIGHTMAP)
   q *= exp2(hatchDetailShift); // coarser where the lightmap asks less detail
 #endif
-  // (no snap to whole octaves: the picture at f -> 1 of octave k is octave k + 1's at
-  // f = 0, so where L rounds either way the picture is the same)
-#if __VERSION__ >= 330 || defined(GL_ARB_shader_bit_encoding)
-  int bits = floatBitsToInt(q);
-  return vec4(intBitsToFloat(bits & 0x7f800000),
-    intBitsToFloat((bits & 0x007fffff) | 0x3f800000) - 1.0, extra);
-#else
   float s = exp2(floor(log2(max(q, 1e-30)))); // (q may underflow to 0, as the bits allow)
   return vec4(s, q / s - 1.0, extra);
 #endif
@@ -121,7 +136,11 @@ vec4 hatchOctaveSplit(float q, vec2 extra)
 
 #if defined(HATCH_OCTAVE_VERTEX_LEVEL)
 // The octave of one of the vertices' frequencies (hatchOctaveRatesOf, interpolated over
-// the triangle): the pattern's scale is gl_FragCoord.w over it.
+// the triangle): the pattern's scale is gl_FragCoord.w over it. (Its level as the
+// difference of the two floats' bits, L(w) - L(rate), saves the division but errs by up
+// to twice as much and differently with the depth: a plane of two triangles in
+// perspective then drew its near strokes 17% sparser than the same plane finely
+// tessellated, against 15% with the division; TestCoherencePerspective.)
 vec4 hatchOctaveOfVertexRate(float rate, vec2 extra)
 {
   return hatchOctaveSplit(gl_FragCoord.w / max(rate, 1e-30), extra);
@@ -130,7 +149,7 @@ vec4 hatchOctaveOfVertexRate(float rate, vec2 extra)
 // The octave from the vertices' frequencies of st.x and st.y (hatchOctaveRatesOf,
 // interpolated over the triangle): the line screen goes by st.y's, a 2D pattern by the
 // finer of the two (the larger), the extra octaves of an axis multiplying its frequency
-// as in hatchOctaveInverseRateOf.
+// as in hatchOctaveSquaredRateOf.
 vec4 hatchOctaveOfVertices()
 {
   vec2 rates = hatchOctaveRatesVSOutput;
@@ -153,12 +172,18 @@ vec4 hatchOctaveOfVertices()
 vec4 hatchOctaveOf(vec2 dx, vec2 dy)
 {
   vec2 extra;
-  float inverseRate = hatchOctaveInverseRateOf(dx, dy, extra);
+  float squared = hatchOctaveSquaredRateOf(dx, dy, extra);
 #if !defined(HATCH_OCTAVE_FIXED)
-  // (a huge or zero rate gives an octave far off, never a non-finite one: the squared
-  // rate is at least 1e-24 and hatchOctaveRate about 1/256, and a ratio that underflows
-  // to 0 has 2^k = 0, drawn as the pattern's flat value)
-  return hatchOctaveSplit(hatchOctaveRate * inverseRate, extra);
+  // q = hatchOctaveRate / sqrt(squared): L = L(hatchOctaveRate) - L(squared) / 2, whose
+  // bits are the rate's plus 63.5 2^23 minus half the squared rate's (twin
+  // vtkHatching::OctaveOf; a huge or zero rate gives an octave far off, never a
+  // non-finite one)
+#if __VERSION__ >= 330 || defined(GL_ARB_shader_bit_encoding)
+  return hatchOctaveSplitBits(
+    floatBitsToInt(hatchOctaveRate) + 0x1fc00000 - (floatBitsToInt(squared) >> 1), extra);
+#else
+  return hatchOctaveSplit(hatchOctaveRate * inversesqrt(squared), extra);
+#endif
 #else
   return hatchOctaveSplit(1.0, extra); // a lightmap without scale coherence: own size
 #endif
@@ -200,10 +225,13 @@ float hatchOctaveThresholdWidth(float T, float a, float w)
 }
 
 // The ink at T = 0 of a stroke reaching v pixels from its line's centre: the ramp's
-// start below (hatchOctaveRampInverseWidth), also the built-in stroke map's rows'.
+// start below (hatchOctaveRampInverseWidth), also the built-in stroke map's rows'. Its
+// square root from the float's bits (hatchSqrtBits: exact at v = 1/2, where the two
+// branches meet, and at most 6.1% above below it): a sub-pixel stroke inks at most 12.5%
+// more than its coverage, a stroke a pixel wide or more exactly it.
 float hatchOctaveReach(float v)
 {
-  return v < 0.5 ? sqrt(2.0 * v) : 0.5 + v;
+  return v < 0.5 ? hatchSqrtBits(2.0 * v) : 0.5 + v;
 }
 
 // Paper amount of an octave value T at ink coverage a under the antialiased threshold,
@@ -262,6 +290,15 @@ float hatchOctaveSlope(float T, vec2 valid)
   return length(vec2(dFdx(T), dFdy(T)) * valid);
 }
 
+// its inverse as the antialiased ramp takes it (hatchOctaveRampAntialiased's 1 / clamp(w,
+// 1e-4, 1)), from the squared length's bits (hatchInverseSqrtBits): no square root or
+// division per pixel
+float hatchOctaveInverseSlope(float T, vec2 valid)
+{
+  vec2 g = vec2(dFdx(T), dFdy(T)) * valid;
+  return clamp(hatchInverseSqrtBits(dot(g, g)), 1.0, 1e4);
+}
+
 // Paper amount of one octave's value T at ink coverage a: the ramp a pixel wide
 // (antialiased) or 1/c wide.
 float hatchOctaveThreshold(float T, float a)
@@ -311,8 +348,10 @@ float hatchOctavePaperAtValid(vec2 st, vec4 o, float c, vec2 valid)
 #if defined(HATCH_THRESHOLD_ANTIALIASED) && !defined(HATCH_OCTAVE_FIXED)
   // the octave's change across a pixel, known: its triangle wave changes by 2 per period,
   // 2^k periods per unit of st.y, which changes by hatchOctaveRate 2^-L per pixel, so
-  // 2 hatchOctaveRate 2^-f (2^-f is 1 / (1 + f) for the float-bits logarithm), twice
-  // that for octave k + 1; no derivatives, and none across projections. The ramp takes
+  // 2 hatchOctaveRate 2^-f (2^-f is 1 / (1 + f) for the float-bits logarithm; the
+  // level's bits, the rate's less half the pixel's, give 2^L within -6% and +9% of the
+  // exact ratio, the ramp as much softer or sharper), twice that for octave k + 1; no
+  // derivatives, and none across projections. The ramp takes
   // its inverse (twin vtkHatching::LineOctaveInverseSlope). Octave k + 1 is taken at half
   // its units (wave 1 - tk, coverage c f / 2), where its ramp's inverse width is octave
   // k's: the same ramp, fewer operations on each pixel's dependency chain
@@ -353,7 +392,8 @@ float hatchOctavePaperAtValid(vec2 st, vec4 o, float c, vec2 valid)
     vec3(s * st, (o.y * float(HATCH_OCTAVE_ROWS - 1) + 0.5) / float(HATCH_OCTAVE_ROWS)), 0.0)
               .r;
 #if defined(HATCH_THRESHOLD_ANTIALIASED)
-  return hatchOctaveRampAntialiased(u, c, hatchOctaveSlope(u, valid)) * hatchOctaveBlack(c);
+  return hatchOctaveRampInverseWidth(u, c, hatchOctaveInverseSlope(u, valid)) *
+    hatchOctaveBlack(c);
 #else
   return hatchOctaveThresholdWidth(u, c, hatchOctaveSlope(u, valid));
 #endif

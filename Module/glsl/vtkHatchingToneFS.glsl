@@ -41,6 +41,41 @@ float hatchLuminance(vec3 rgb)
   return dot(rgb, vec3(0.2126, 0.7152, 0.0722));
 }
 
+// Square root and its inverse from the float's bits (the float-bits logarithm, exponent
+// plus mantissa, halved by one shift): the square root exact at powers of four and at
+// most 6.1% above between, the inverse within 3.4% (Lomont's constant). llvmpipe (Mesa 22)
+// evaluates sqrt, inversesqrt (a square root and a division) and divisions as
+// instructions whose latency lies on the pixel's dependency chain, which costs a frame
+// far more time than their count; these take two integer operations. For ramp widths
+// and a stroke's reach, not for tone. x >= 0 (the sign bit is dropped). Twins:
+// vtkHatching::SqrtBits and InverseSqrtBits.
+float hatchSqrtBits(float x)
+{
+#if __VERSION__ >= 330 || defined(GL_ARB_shader_bit_encoding)
+  return intBitsToFloat(((floatBitsToInt(x) & 0x7fffffff) >> 1) + 0x1fc00000);
+#else
+  return sqrt(abs(x));
+#endif
+}
+
+float hatchInverseSqrtBits(float x)
+{
+#if __VERSION__ >= 330 || defined(GL_ARB_shader_bit_encoding)
+  return intBitsToFloat(0x5f375a86 - ((floatBitsToInt(x) & 0x7fffffff) >> 1));
+#else
+  return inversesqrt(abs(x));
+#endif
+}
+
+vec2 hatchInverseSqrtBits(vec2 x)
+{
+#if __VERSION__ >= 330 || defined(GL_ARB_shader_bit_encoding)
+  return intBitsToFloat(ivec2(0x5f375a86) - ((floatBitsToInt(x) & ivec2(0x7fffffff)) >> 1));
+#else
+  return inversesqrt(abs(x));
+#endif
+}
+
 #if defined(HATCH_LIGHT_ONLY)
 // The tone from the light alone, as an illustrator shades: called before VTK's lighting
 // code, it makes the material white (of the surface's ambient and diffuse intensities ka

@@ -5,9 +5,11 @@
 // A unit quad with texture coordinates 0..1, unlit at grey I, seen straight on under a
 // parallel projection in a 256x256 window: its pattern coordinates are affine in the
 // pixel centres, so the mirror can simulate every pixel, octave choice and blend
-// included. For each style, two zooms (two blend values f) and I = 0.2 ... 0.8, the
-// mean ink read back must be within 0.02 of the prediction, and the prediction must
-// tell the octave path from the plain one (at least one case 0.03 apart). Then the same
+// included (2D patterns take their level from the vertices' rates there, the line screen
+// from its derivatives, each mirrored). For each style, two zooms (two blend values f)
+// and I = 0.2 ... 0.8, the mean ink read back must be within 0.02 of the prediction,
+// and the prediction must tell the octave path from the plain one (at least one case
+// 0.03 apart). Then the same
 // on anisotropic coordinates (the quad 4x wider along x, so s changes 4x slower than
 // t on the surface): 2D patterns get two extra octaves along s, which the mirror must predict too.
 // The stroke map both ways: the built-in one (no map set; computed per pixel, mirrored
@@ -144,7 +146,7 @@ int TestCoherenceMirror(int, char*[])
           const double gpu = vtkHatchingTest::MeanInk(vtkHatchingTest::Capture(scene.Window));
           const double cpu = vtkHatching::PredictMeanInkOctaves(line ? nullptr : &layers, halftone,
             I, c.Threshold == vtkHatchingStyle::Antialiased,
-            static_cast<float>(style->GetSharpness()), A, b, target, size, size, crossHatch);
+            static_cast<float>(style->GetSharpness()), A, b, target, size, size, crossHatch, !line);
           if (crossHatch)
           {
             // the built-in map's tone is exact by construction: 1 - I, less what the
