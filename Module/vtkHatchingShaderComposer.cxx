@@ -61,6 +61,12 @@ bool vtkHatchingShaderComposer::LineCoordinate(const State& state)
 }
 
 //------------------------------------------------------------------------------
+bool vtkHatchingShaderComposer::UniformConstants(const State& state)
+{
+  return LineCoordinate(state) || state.CrossAligned;
+}
+
+//------------------------------------------------------------------------------
 bool vtkHatchingShaderComposer::CrossWidthsFromVertices(const State& state)
 {
   // the vertex frame knows the screen's change of both row directions where the octave
@@ -106,10 +112,8 @@ std::string vtkHatchingShaderComposer::MeshCoordinateDefines(const State& state)
 {
   // texture and curvature coordinates alike
   std::string defines = PatternFromVertices(state) ? "#define HATCH_PATTERN_FROM_VERTICES\n" : "";
-  if (LineCoordinate(state))
-  {
-    defines += "#define HATCH_LINE_COORDINATE\n#define HATCH_UNIFORM_CONSTANTS\n";
-  }
+  defines += LineCoordinate(state) ? "#define HATCH_LINE_COORDINATE\n" : "";
+  defines += UniformConstants(state) ? "#define HATCH_UNIFORM_CONSTANTS\n" : "";
   return defines;
 }
 
@@ -497,7 +501,7 @@ void vtkHatchingShaderComposer::AddConstants(const State& state, Outputs& out)
     out.GeometryImplementation += name + "GSOutput = " + name + "VSOutput[i];\n";
   };
   // (the line screen on mesh coordinates reads them as uniforms: see LineCoordinate)
-  const bool flat = !LineCoordinate(state);
+  const bool flat = !UniformConstants(state);
   for (const auto& constant : constants)
   {
     const std::string type = constant.first;

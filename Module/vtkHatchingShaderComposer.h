@@ -112,6 +112,14 @@ public:
    */
   static bool LineCoordinate(const State& state);
 
+  /**
+   * Whether the fragment shader reads the per-draw constants as uniforms instead of flat
+   * inputs from the vertex shader: where its inputs would otherwise take a slot more
+   * than VTK's two and the pattern's (the line screen on mesh coordinates, the
+   * cross-hatching along curvature coordinates).
+   */
+  static bool UniformConstants(const State& state);
+
   /// The vertex shader gives the built-in cross-hatching's ramp widths (the octave level
   /// from the vertices, one scale for both axes, the antialiased ramp):
   /// HATCH_CROSS_VERTEX_WIDTHS.

@@ -11,8 +11,9 @@ uniform sampler2D hatchPattern;
 // inputs (vtkHatchingShaderComposer::AddConstants). llvmpipe (Mesa 22) reads a uniform
 // in a fragment shader at several instructions per pixel and scalar, a flat input at
 // about the cost of a constant; the values are the same bits. The line screen on mesh
-// coordinates reads the uniforms (HATCH_UNIFORM_CONSTANTS): its inputs fit in fewer
-// slots so (vtkHatchingShaderComposer::LineCoordinate).
+// coordinates and the cross-hatching along curvature coordinates read the uniforms
+// (HATCH_UNIFORM_CONSTANTS): their inputs fit in one slot fewer so
+// (vtkHatchingShaderComposer::UniformConstants).
 // hatch coordinates -> pattern texture coordinates: st = (dot(m.xy, p), dot(m.zw, p)) + offset
 #if defined(HATCH_UNIFORM_CONSTANTS)
 uniform vec4 hatchPatternMatrix;
