@@ -153,6 +153,19 @@ using Clock = std::chrono::steady_clock;
 // --shader-dir: where each mode's shaders are written (<mode>.vert.dump, .frag.dump) and,
 // when <mode>.vert or .frag exists there, read back instead (variants without a rebuild)
 std::string ShaderDir;
+// replacements that did not compile: the run ends in an error after the frame that
+// built them (StopOnShaderFailure)
+int ShaderReplacementFailures = 0;
+
+void StopOnShaderFailure()
+{
+  if (ShaderReplacementFailures > 0)
+  {
+    std::cerr << "vtkHatchingBenchmark: stopped: " << ShaderReplacementFailures
+              << " --shader-dir replacement(s) did not compile" << std::endl;
+    std::exit(EXIT_FAILURE);
+  }
+}
 // --callgrind N: instructions of N unchanged frames per mode, counted by callgrind
 int CallgrindFrames = 0;
 std::string TraceFile;
@@ -630,19 +643,54 @@ protected:
     }
     const std::pair<vtkShader::Type, const char*> stages[] = { { vtkShader::Vertex, ".vert" },
       { vtkShader::Fragment, ".frag" } };
+    std::map<vtkShader::Type, std::string> built;
+    std::string replaced;
     for (const auto& stage : stages)
     {
       const std::string path = ShaderDir + "/" + this->HookName + stage.second;
-      std::ofstream(path + ".dump") << shaders[stage.first]->GetSource();
+      built[stage.first] = shaders[stage.first]->GetSource();
+      std::ofstream(path + ".dump") << built[stage.first];
       std::ifstream replacement(path);
       if (replacement)
       {
         std::stringstream text;
         text << replacement.rdbuf();
         shaders[stage.first]->SetSource(text.str());
-        std::cout << "(" << this->HookName << ": shader from " << path << ")" << std::endl;
+        replaced += (replaced.empty() ? "" : ", ") + path;
       }
     }
+    if (replaced.empty())
+    {
+      return;
+    }
+    // VTK 9.1's UpdateShaders dereferences the program without checking it: a replacement
+    // that does not compile is compiled here first (copies, as the hatching mapper does:
+    // the cache then finds the program VTK asks for) and, failing, the built shaders are
+    // put back and the run ends with an error instead of a crash
+    vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+    std::map<vtkShader::Type, vtkShader*> copies;
+    vtkNew<vtkShader> copy[3];
+    const vtkShader::Type types[3] = { vtkShader::Vertex, vtkShader::Fragment,
+      vtkShader::Geometry };
+    for (int i = 0; i < 3; ++i)
+    {
+      copy[i]->SetType(types[i]);
+      copy[i]->SetSource(shaders[types[i]]->GetSource());
+      copies[types[i]] = copy[i];
+    }
+    if (window && !window->GetShaderCache()->ReadyShaderProgram(copies))
+    {
+      for (const auto& stage : built)
+      {
+        shaders[stage.first]->SetSource(stage.second);
+      }
+      std::cerr << "vtkHatchingBenchmark: " << replaced
+                << " does not compile (the log above): mode " << this->HookName << " is not timed"
+                << std::endl;
+      ++ShaderReplacementFailures;
+      return;
+    }
+    std::cout << "(" << this->HookName << ": shader from " << replaced << ")" << std::endl;
   }
 
 private:
@@ -978,6 +1026,7 @@ struct Stage
     const Clock::time_point start = Clock::now();
     this->Window->Render();
     this->Window->WaitForCompletion();
+    StopOnShaderFailure();
     return MsSince(start);
   }
 
@@ -995,6 +1044,7 @@ struct Stage
       this->Window->WaitForCompletion();
     }
     const double ms = MsSince(start) / frames;
+    StopOnShaderFailure();
     if (record)
     {
       mode.BlockMs.push_back(ms);
