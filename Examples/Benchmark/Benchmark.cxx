@@ -1224,6 +1224,11 @@ void RunCase(Stage& stage, const std::string& sceneName, vtkIdType triangles,
     mode.BuildsUnchanged = mode.UploadsUnchanged = -1;
     stage.Actor->SetMapper(mode.Mapper);
     mode.FirstFrameMs = stage.Frame();
+    if (mode.Hatching && mode.Hatching->GetPatternUploadCount() == 0)
+    {
+      // a computed pattern (the line screen, the built-in stroke map): no texture
+      mode.TextureBytes = 0;
+    }
     SayPlacement(mode);
   }
   // warm-up: a second frame of each
