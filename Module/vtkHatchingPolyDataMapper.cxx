@@ -73,6 +73,8 @@ constexpr int KeyCoverage = 1 << 30;
 constexpr int KeyBlackOnWhite = 1 << 24;
 // the built-in stroke map (no map set) with scale coherence: computed, not sampled
 constexpr int KeyBuiltInStrokeMap = 1 << 25;
+// the line screen's fade to its flat tone under scale coherence (periods under 4 pixels)
+constexpr int KeyLineFade = 1 << 13;
 // ... drawn along the axes of curvature coordinates (not projected object space)
 constexpr int KeyCrossAligned = 1 << 11;
 // ... straightened towards the seams of those coordinates (their seam distances given)
@@ -278,7 +280,7 @@ vtkUnsignedCharArray* vtkHatchingPolyDataMapper::MapScalars(double alpha, int& c
 }
 
 //------------------------------------------------------------------------------
-int vtkHatchingPolyDataMapper::ComputeShaderKey()
+int vtkHatchingPolyDataMapper::ComputeShaderKey(vtkRenderer* ren)
 {
   if (!this->Hatching)
   {
@@ -341,6 +343,19 @@ int vtkHatchingPolyDataMapper::ComputeShaderKey()
   key |= this->Textures->GetLightmap() == 1 ? KeyLightmapArray : 0;
   key |= this->Textures->GetLightmap() == 2 ? KeyLightmapImage : 0;
   key |= this->Textures->GetPaperImage() ? KeyPaperImage : 0;
+  // The line screen fades to its flat tone where its period is under four pixels (its
+  // ramp's inverse width below 2). Under scale coherence that width is (1 + f) times half
+  // the wanted tile, so with a tile of four pixels or more (the default line screen: 8)
+  // the fade is nothing on every pixel, yet its mix costs a frame about 0.015 of stock's
+  // on llvmpipe (Documentation/speed.md): it is compiled in when the tile first falls
+  // under four pixels (or a lightmap may coarsen it), and then kept, as the tone curve's
+  // code.
+  const bool lineOctaves = (key & KeyLineScreen) && (key & KeyOctaves);
+  this->LineFadeCompiled = this->LineFadeCompiled ||
+    (lineOctaves &&
+      (this->Textures->GetLightmap() != 0 ||
+        vtkHatchingUniforms::GetOctaveTilePixels(style, ren) < 4.0));
+  key |= lineOctaves && this->LineFadeCompiled ? KeyLineFade : 0;
   return key;
 }
 
@@ -387,7 +402,7 @@ void vtkHatchingPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act
   this->LastWindow = window;
   this->UseDrawnInput(ren); // done before the camera's shift and scale; the same mesh
 
-  const int key = this->ComputeShaderKey() |
+  const int key = this->ComputeShaderKey(ren) |
     (this->Hatching && vtkHatchingVectorExporter::IsCoverageRender(ren) ? KeyCoverage : 0);
   const bool paperOnSurface = this->Textures->GetPaperOnSurface();
   if (key != this->ShaderKey || paperOnSurface != this->PaperOnSurfaceBuilt)
@@ -506,6 +521,7 @@ void vtkHatchingPolyDataMapper::ComputeShaderState(vtkRenderer* ren, vtkActor* a
   // an unlit surface has no light to take the tone from: it keeps its colour's
   state.LightOnly = this->LightOnlyTone && state.Lit;
   state.ToneCurve = this->ToneCurveCompiled;
+  state.LineFade = (this->ShaderKey & KeyLineFade) != 0;
   // VTK's edge code (a geometry shader computing emix) runs for the triangles of a
   // surface with visible edges
   state.Edges =

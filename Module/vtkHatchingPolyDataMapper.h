@@ -244,7 +244,7 @@ protected:
   vtkDataArray* GetToneArray();
 
   /// Shader-affecting choices, packed; a change rebuilds the shaders.
-  int ComputeShaderKey();
+  int ComputeShaderKey(vtkRenderer* ren);
 
   /// The coordinates whose frame gives the octave level per vertex
   /// (vtkHatchingPointAttributes::FrameSource), NoFrame where it is taken per pixel.
@@ -274,6 +274,9 @@ protected:
   // the tone curve's code is in the shader from the first frame with a gamma or a curve
   // on, and stays (see ComputeShaderKey)
   bool ToneCurveCompiled = false;
+  // the line screen's fade to its flat tone under scale coherence, from the first frame
+  // whose tile is under four pixels (or with a lightmap), and it stays
+  bool LineFadeCompiled = false;
   bool HaveNormals = false;
   int Tone = 0;               // vtkHatchingStyle::ToneSourceType in use
   bool LightOnlyTone = false; // the lights on a white material set the tone (LightTone)

@@ -34,8 +34,9 @@ bool vtkHatchingShaderState::operator==(const vtkHatchingShaderState& o) const
     this->CellTone == o.CellTone && this->Regions == o.Regions &&
     this->RegionScreens == o.RegionScreens && this->RegionMap == o.RegionMap &&
     this->InkFromColor == o.InkFromColor && this->BlackOnWhite == o.BlackOnWhite &&
-    this->LightOnly == o.LightOnly && this->ToneCurve == o.ToneCurve && this->Edges == o.Edges &&
-    this->EdgeOpacity == o.EdgeOpacity && this->Lit == o.Lit && this->Coverage == o.Coverage;
+    this->LightOnly == o.LightOnly && this->ToneCurve == o.ToneCurve &&
+    this->LineFade == o.LineFade && this->Edges == o.Edges && this->EdgeOpacity == o.EdgeOpacity &&
+    this->Lit == o.Lit && this->Coverage == o.Coverage;
 }
 
 //------------------------------------------------------------------------------
@@ -163,6 +164,7 @@ std::string vtkHatchingShaderComposer::ToneDefines(const State& state)
   }
   defines += state.LightOnly ? "#define HATCH_LIGHT_ONLY\n" : "";
   defines += state.ToneCurve ? "#define HATCH_TONE_CURVE\n" : "";
+  defines += state.LineFade ? "#define HATCH_LINE_FADE\n" : "";
   return defines;
 }
 

@@ -50,6 +50,7 @@ struct vtkHatchingShaderState
   bool BlackOnWhite = false; ///< black ink, white paper, no paper image
   bool LightOnly = false;    ///< VTK's lights on a white material set the tone
   bool ToneCurve = false;    ///< gamma and curve code compiled in
+  bool LineFade = false;     ///< the line screen's fade to its flat tone (octaves)
   bool Edges = false;        ///< VTK draws the edges of this surface (its emix)
   bool EdgeOpacity = false;  ///< VTK's edge code fades the edges by edgeOpacity
   bool Lit = false;          ///< VTK's lighting code ran (else the unlit colour)

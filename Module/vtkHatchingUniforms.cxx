@@ -107,7 +107,7 @@ void vtkHatchingUniforms::Set(vtkShaderProgram* program, const Draw& draw)
   {
     SetRegionParameters(program, draw, unit, strokeScale);
   }
-  SetCoherenceParameters(program, draw, tileUnits);
+  SetCoherenceParameters(program, draw);
   SetOctaveLevelParameters(program, draw);
   SetIllustrationParameters(program, draw);
 }
@@ -121,25 +121,32 @@ double vtkHatchingUniforms::GetStrokeScale(vtkHatchingStyle* style, vtkRenderer*
 }
 
 //------------------------------------------------------------------------------
-void vtkHatchingUniforms::SetCoherenceParameters(
-  vtkShaderProgram* program, const Draw& draw, const double tileUnits[2])
+double vtkHatchingUniforms::GetOctaveTilePixels(vtkHatchingStyle* style, vtkRenderer* renderer)
+{
+  // octaves: one tile spans StrokeScale * tileUnits pixels, as in screen space; in a
+  // magnified picture drawn in tiles (SetTileParameters) that many window pixels times
+  // the tile scale, so the picture is the window's, magnified
+  double tileUnits[2];
+  style->GetPatternTileUnits(tileUnits);
+  const double tile = 0.5 * (tileUnits[0] + tileUnits[1]);
+  int scale[2] = { 1, 1 };
+  vtkWindow* window = renderer ? renderer->GetVTKWindow() : nullptr;
+  if (window)
+  {
+    window->GetTileScale(scale);
+  }
+  const double magnification = 0.5 * (std::max(scale[0], 1) + std::max(scale[1], 1));
+  return GetStrokeScale(style, renderer) * tile * magnification;
+}
+
+//------------------------------------------------------------------------------
+void vtkHatchingUniforms::SetCoherenceParameters(vtkShaderProgram* program, const Draw& draw)
 {
   vtkHatchingStyle* style = draw.Style;
   if (program->IsUniformUsed("hatchOctaveRate"))
   {
-    // octaves: one tile spans StrokeScale * tileUnits pixels, as in screen space; in a
-    // magnified picture drawn in tiles (SetTileParameters) that many window pixels
-    // times the tile scale, so the picture is the window's, magnified
-    const double tile = 0.5 * (tileUnits[0] + tileUnits[1]);
-    int scale[2] = { 1, 1 };
-    vtkWindow* window = draw.Renderer ? draw.Renderer->GetVTKWindow() : nullptr;
-    if (window)
-    {
-      window->GetTileScale(scale);
-    }
-    const double magnification = 0.5 * (std::max(scale[0], 1) + std::max(scale[1], 1));
-    program->SetUniformf("hatchOctaveRate",
-      static_cast<float>(1.0 / (GetStrokeScale(style, draw.Renderer) * tile * magnification)));
+    program->SetUniformf(
+      "hatchOctaveRate", static_cast<float>(1.0 / GetOctaveTilePixels(style, draw.Renderer)));
   }
   // (a tonal art map uses the table alone: its tone correction)
   if (program->IsUniformUsed("hatchOctaveShare") || program->IsUniformUsed("hatchOctaveTable"))

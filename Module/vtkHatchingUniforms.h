@@ -49,14 +49,17 @@ public:
   /// The style's stroke scale times the print export's factor of `renderer`.
   static double GetStrokeScale(vtkHatchingStyle* style, vtkRenderer* renderer);
 
+  /// The pixels one pattern tile spans under scale coherence (the octaves' wanted size,
+  /// 1 / hatchOctaveRate): the stroke scale, the print factor and the window's tile scale.
+  static double GetOctaveTilePixels(vtkHatchingStyle* style, vtkRenderer* renderer);
+
 private:
   static void SetObjectSpaceParameters(vtkShaderProgram* program, const Draw& draw);
   static void SetObjectUnitParameters(vtkShaderProgram* program, const Draw& draw);
   static void SetOctaveLevelParameters(vtkShaderProgram* program, const Draw& draw);
   static void SetRegionParameters(
     vtkShaderProgram* program, const Draw& draw, double unit, double strokeScale);
-  static void SetCoherenceParameters(
-    vtkShaderProgram* program, const Draw& draw, const double tileUnits[2]);
+  static void SetCoherenceParameters(vtkShaderProgram* program, const Draw& draw);
   static void SetIllustrationParameters(vtkShaderProgram* program, const Draw& draw);
   /// Screen-space pattern matrix and offset for tiled (magnified) rendering.
   static void SetTileParameters(vtkRenderer* renderer, float matrix[4], float offset[2]);

@@ -253,10 +253,15 @@ float hatchOctaveReach(float v)
 // 2 a (peak 1) would take a division by a, and alias. A halftone screen whose period is
 // under four pixels (iw below 2) fades to its box-filtered tone, all of it at two
 // pixels (iw = 1); towards black hatchOctaveBlack inks all.
-// Twin: vtkHatching::OctaveRampInverseWidth.
+// Twin: vtkHatching::OctaveRampInverseWidth (its `fade`; hatchOctaveRampSharp without).
+float hatchOctaveRampSharp(float T, float a, float iw)
+{
+  return 1.0 - clamp(hatchOctaveReach(a * iw) - T * iw, 0.0, 1.0);
+}
+
 float hatchOctaveRampInverseWidth(float T, float a, float iw)
 {
-  float paper = 1.0 - clamp(hatchOctaveReach(a * iw) - T * iw, 0.0, 1.0);
+  float paper = hatchOctaveRampSharp(T, a, iw);
 #if defined(HATCH_HALFTONE)
   paper = mix(paper, 1.0 - a, clamp(2.0 - iw, 0.0, 1.0));
 #endif
@@ -361,7 +366,12 @@ float hatchOctavePaperAtValid(vec2 st, vec4 o, float c, vec2 valid)
 #if defined(HATCH_LIGHTMAP)
   iw *= exp2(-hatchDetailShift); // coarser lines: the level moved by the shift
 #endif
+#if defined(HATCH_LINE_FADE)
   return hatchOctaveRampInverseWidth(T, a, iw) * hatchOctaveBlack(c);
+#else
+  // its period four pixels or more (iw >= 2: the mapper's KeyLineFade), no fade
+  return hatchOctaveRampSharp(T, a, iw) * hatchOctaveBlack(c);
+#endif
 #else
   float tk1 = 1.0 - abs(1.0 - 2.0 * tk);
   float T = next ? tk1 : tk;

@@ -17,6 +17,9 @@
 //   other one: fewer, longer strokes per block).
 // - Shimmer: moving the camera by quarter pixels (8 frames, tilted 75 degrees) changes
 //   the mean ink by less than 0.01.
+// - A wanted tile under four pixels (2.5, line screen, four zoom steps over an octave):
+//   the screen fades towards its flat tone where its drawn period nears the tile (over
+//   90% of the pixels grey at one step) with its mean ink within 0.05 of 1 - I.
 #include "vtkHatchingPolyDataMapper.h"
 #include "vtkHatchingStyle.h"
 #include "vtkHatchingTestUtilities.h"
@@ -186,6 +189,32 @@ int TestCoherenceAntialiasing(int argc, char* argv[])
     ok &= Check(high - low < 0.01, shimmer.str());
     scene.Actor->SetOrientation(0.0, 0.0, 0.0);
   }
+
+  // with octaves and a wanted tile under four pixels (2.5), the line screen fades
+  // towards its flat tone where its drawn period nears the tile (the mapper compiles that
+  // fade in only for tiles under four pixels)
+  style->SetModeToHalftone();
+  style->SetScreenToLine();
+  double tileUnits[2];
+  style->GetPatternTileUnits(tileUnits);
+  style->SetStrokeScale(2.5 / tileUnits[0]);
+  scene.Actor->SetOrientation(0.0, 0.0, 0.0);
+  double fineGrey = 0.0;
+  double fineTone = 0.0;
+  for (int i = 0; i < 4; ++i) // an octave of zoom: every blend f
+  {
+    vtkHatchingTest::LookAtQuad(scene.Renderer, near * std::pow(2.0, i / 4.0));
+    scene.Window->Render();
+    auto fine = vtkHatchingTest::Capture(scene.Window);
+    fineGrey = std::max(fineGrey, vtkHatchingTest::GreyShare(fine));
+    fineTone = std::max(fineTone, std::abs(vtkHatchingTest::MeanInk(fine) - (1.0 - I)));
+  }
+  ok &= Check(fineGrey > 0.9 && fineTone <= 0.05,
+    "a wanted tile of 2.5 pixels: the line screen fades to its flat tone (grey share at most " +
+      vtkHatchingTest::Num(fineGrey) +
+      " > 0.9 at one of 4 zoom steps), ink within 0.05 of 1 - I (" +
+      vtkHatchingTest::Num(fineTone) + ")");
+  style->SetStrokeScale(1.0);
 
   // without octaves, the screen at 16x the distance is finer than a pixel: grey
   style->SetModeToHalftone();
