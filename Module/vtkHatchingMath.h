@@ -551,6 +551,15 @@ inline float InverseSqrtBits(float x)
   return BitsFloat(0x5f375a86 - ((FloatBits(x) & 0x7fffffff) >> 1));
 }
 
+/// Octave k and blend f of level L.
+inline Octave OctaveOfLevel(float L)
+{
+  Octave o;
+  o.K = std::floor(L);
+  o.F = L - o.K;
+  return o;
+}
+
 /// The octave of a pattern changing by `rate` tiles per pixel where `target` are wanted
 /// (GLSL hatchOctaveOf): L = OctaveLog2(target) - OctaveLog2(rate^2) / 2 by the floats'
 /// bits, as the GPU takes it from the squared rate, kept within the floats.
@@ -559,11 +568,7 @@ inline Octave OctaveOf(float rate, float target)
   const float squared = std::max(rate * rate, 1e-24f);
   const std::int32_t bits =
     std::min(std::max(FloatBits(target) + 0x1fc00000 - (FloatBits(squared) >> 1), 0), 0x7effffff);
-  const float L = OctaveLog2(BitsFloat(bits));
-  Octave o;
-  o.K = std::floor(L);
-  o.F = L - o.K;
-  return o;
+  return OctaveOfLevel(OctaveLog2(BitsFloat(bits)));
 }
 
 /// The same as the GPU takes it from the vertices' rates (GLSL hatchOctaveOfVertexRate,
@@ -571,11 +576,7 @@ inline Octave OctaveOf(float rate, float target)
 inline Octave OctaveOfVertexRate(float rate, float target)
 {
   const float ratio = glm::clamp(rate / target, std::exp2(-60.0f), std::exp2(60.0f));
-  const float L = OctaveLog2(1.0f / std::max(ratio, 1e-30f));
-  Octave o;
-  o.K = std::floor(L);
-  o.F = L - o.K;
-  return o;
+  return OctaveOfLevel(OctaveLog2(1.0f / std::max(ratio, 1e-30f)));
 }
 
 /// Share of octave k + 1's strokes that octave k holds: 1/2 for line and cross-hatch
@@ -886,12 +887,7 @@ inline float CrossHatchRow(float v, float u, float f, float g2, float x, float i
   const float i = std::floor(h);
   std::int32_t lsb = static_cast<std::int32_t>(i) | 0x100000;
   lsb &= -lsb;
-  const float lsbf = static_cast<float>(lsb);
-  std::int32_t bits = 0;
-  std::memcpy(&bits, &lsbf, sizeof(bits));
-  bits = 0x7f000000 - bits;
-  float inv = 0.0f;
-  std::memcpy(&inv, &bits, sizeof(inv));
+  const float inv = BitsFloat(0x7f000000 - FloatBits(static_cast<float>(lsb)));
   const float m = i * inv;
   const float j = std::floor(u * (CrossHatchLength * inv) + m * 0.618034f);
   const float n = Fract(j * 0.7548776662f + m * 0.2849201455f + salt);
